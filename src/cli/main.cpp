@@ -1,0 +1,41 @@
+// phongrast command line: a thin client of the library.
+//
+//   phongrast                      render the built-in demo scene
+//   phongrast render SCENE [...]   render a scene file, mesh file or procedural scene
+//   phongrast pick SCENE --at X,Y  what is under a pixel
+#include "cli/commands.h"
+
+#include "phongrast/error.h"
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv)
+{
+    std::vector<std::string> args(argv + 1, argv + argc);
+    try {
+        if (args.empty()) return phongrast::cli::runDemo({});
+        const std::string command = args.front();
+        const std::vector<std::string> rest(args.begin() + 1, args.end());
+        if (command == "render") return phongrast::cli::runRender(rest);
+        if (command == "demo") return phongrast::cli::runDemo(rest);
+        if (command == "pick") return phongrast::cli::runPick(rest);
+        if (command == "--help" || command == "-h" || command == "help") {
+            std::fputs(phongrast::cli::kUsage, stdout);
+            return 0;
+        }
+        std::fprintf(stderr, "phongrast: unknown command '%s'\n\n%s", command.c_str(), phongrast::cli::kUsage);
+        return 2;
+    } catch (const phongrast::cli::UsageError& e) {
+        std::fprintf(stderr, "phongrast: %s\n(see phongrast --help)\n", e.what());
+        return 2;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "phongrast: out of memory\n");
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "phongrast: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,56 @@
+#include "frame/frame_context.h"
+
+#include "scene/quick_look.h"
+#include "scene/vertex_normals.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace phongrast {
+
+void makeFrameContext(const Scene& scene, const RenderOptions& options, FrameContext& f)
+{
+    validateScene(scene, options);
+    const glm::vec4 sphere = (scene.camera && scene.lighting) ? glm::vec4(0, 0, 0, 1) : boundingSphere(scene);
+    f.camera = scene.camera ? *scene.camera : quickLookCamera(sphere);
+    const Lighting lighting = scene.lighting ? *scene.lighting : quickLookLighting(sphere.w);
+
+    f.eyeFromWorld = glm::lookAtRH(f.camera.eye, f.camera.target, f.camera.up);
+    f.clipFromEye = glm::perspectiveRH_ZO(glm::radians(f.camera.fovyDegrees),
+                                          float(options.width) / float(options.height), f.camera.near,
+                                          f.camera.far);
+
+    f.lights = {};
+    f.lights.ambient = lighting.ambient;
+    for (const PointLight& p : lighting.points) {
+        const glm::vec3 pos = p.space == Space::Eye ? p.position : glm::vec3(f.eyeFromWorld * glm::vec4(p.position, 1.0f));
+        f.lights.points.push_back({pos, p.intensity, p.c1, p.c2, p.c3});
+    }
+    for (const DirectionalLight& d : lighting.directionals) {
+        const glm::vec3 dir = d.space == Space::Eye ? d.towardsLight : glm::mat3(f.eyeFromWorld) * d.towardsLight;
+        f.lights.directionals.push_back({glm::normalize(dir), d.intensity});
+    }
+
+    f.meshes.clear();
+    f.meshesWithNormals.clear();
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+        const Mesh* mesh = &scene.meshes[i];
+        if (mesh->normals.empty() && !mesh->triangles.empty()) {
+            f.meshesWithNormals.push_back(*mesh);
+            computeVertexNormals(f.meshesWithNormals.back(), mesh->creaseDegrees);
+            mesh = &f.meshesWithNormals.back();
+        }
+        MeshFrame m;
+        m.mesh = mesh;
+        m.eyeFromObject = f.eyeFromWorld * mesh->model;
+        m.clipFromObject = f.clipFromEye * m.eyeFromObject;
+        m.normalToEye = glm::transpose(glm::inverse(glm::mat3(m.eyeFromObject)));
+        m.shading = options.shading.value_or(mesh->shading);
+        m.objectId = std::uint32_t(i);
+        f.meshes.push_back(m);
+    }
+    f.viewport = {options.width, options.height, options.cull, options.interpolation};
+    f.planes = makeClipPlanes(options.width, options.height);
+    f.background = scene.background;
+}
+
+} // namespace phongrast

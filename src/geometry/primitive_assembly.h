@@ -1,0 +1,28 @@
+// From a mesh triangle to the raster triangles that cover it: flat colour,
+// trivial reject, homogeneous clipping, fan triangulation and setup. Both
+// renderers call this, so their triangles are identical.
+#pragma once
+
+#include "frame/frame_context.h"
+#include "geometry/clip_triangle.h"
+#include "geometry/triangle_setup.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace phongrast {
+
+inline constexpr int kMaxRasterTrianglesPerTriangle = kMaxClippedVertices - 2;
+
+struct AssemblyCounters {
+    std::uint64_t culled = 0;  // nothing of the triangle reaches a pixel centre
+    std::uint64_t clipped = 0; // the triangle crossed a clip plane
+    std::uint64_t rasterized = 0;
+};
+
+// Writes the raster triangles of mesh triangle t into out; returns how many.
+int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh,
+                     const std::vector<ClipVertex>& vertices, std::uint32_t t,
+                     RasterTriangle out[kMaxRasterTrianglesPerTriangle], AssemblyCounters& counters);
+
+} // namespace phongrast

@@ -1,0 +1,106 @@
+#include "geometry/triangle_setup.h"
+
+#include "geometry/fixed_point.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace phongrast {
+namespace {
+
+bool isTopLeft(std::int64_t dx, std::int64_t dy) { return (dy == 0 && dx > 0) || dy < 0; }
+
+// Plane through three per-vertex values, in pixel offsets from the box origin,
+// computed in double from the exact fixed-point edge coefficients.
+Plane makePlane(const RasterTriangle& t, const double value[3])
+{
+    double a = 0, b = 0, c = 0;
+    for (int i = 0; i < 3; ++i) {
+        const double inv = 1.0 / double(t.area2);
+        a += value[i] * double(t.stepX[i]) * kSubpixelScale * inv;
+        b += value[i] * double(t.stepY[i]) * kSubpixelScale * inv;
+        // Unbiased edge value at the box origin (the bias only breaks ties).
+        const double e = double(t.edgeAtOrigin[i] - t.bias[i]);
+        c += value[i] * e * inv;
+    }
+    return {float(a), float(b), float(c)};
+}
+
+} // namespace
+
+bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
+                   const Viewport& vp, RasterTriangle& t)
+{
+    const ClipVertex* v[3] = {&v0, &v1, &v2};
+    float invW[3], zNdc[3];
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec4& c = v[i]->clip;
+        invW[i] = 1.0f / c.w;
+        const float xPix = (c.x * invW[i] * 0.5f + 0.5f) * float(vp.width);
+        const float yPix = (0.5f - c.y * invW[i] * 0.5f) * float(vp.height);
+        t.x[i] = snapToFixed(xPix);
+        t.y[i] = snapToFixed(yPix);
+        zNdc[i] = c.z * invW[i];
+    }
+    std::int64_t area2 = std::int64_t(t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) -
+                         std::int64_t(t.x[2] - t.x[0]) * (t.y[1] - t.y[0]);
+    if (area2 == 0) return false;
+    // Counter-clockwise in NDC (y up) is clockwise on screen (y down): negative area.
+    t.frontFacing = area2 < 0;
+    if ((vp.cull == Cull::Back && !t.frontFacing) || (vp.cull == Cull::Front && t.frontFacing))
+        return false;
+    int order[3] = {0, 1, 2};
+    if (area2 < 0) {
+        std::swap(order[1], order[2]);
+        std::swap(t.x[1], t.x[2]);
+        std::swap(t.y[1], t.y[2]);
+        area2 = -area2;
+    }
+    t.area2 = area2;
+
+    // Pixels whose centre 256 p + 128 lies within the fixed-point bounds.
+    const std::int32_t loX = std::min({t.x[0], t.x[1], t.x[2]}), hiX = std::max({t.x[0], t.x[1], t.x[2]});
+    const std::int32_t loY = std::min({t.y[0], t.y[1], t.y[2]}), hiY = std::max({t.y[0], t.y[1], t.y[2]});
+    t.minX = int(std::max<std::int64_t>(0, -floorDiv(-(loX - kHalfPixel), kSubpixelScale)));
+    t.minY = int(std::max<std::int64_t>(0, -floorDiv(-(loY - kHalfPixel), kSubpixelScale)));
+    t.maxX = int(std::min<std::int64_t>(vp.width - 1, floorDiv(hiX - kHalfPixel, kSubpixelScale)));
+    t.maxY = int(std::min<std::int64_t>(vp.height - 1, floorDiv(hiY - kHalfPixel, kSubpixelScale)));
+    if (t.minX > t.maxX || t.minY > t.maxY) return false;
+
+    const std::int64_t originX = std::int64_t(t.minX) * kSubpixelScale + kHalfPixel;
+    const std::int64_t originY = std::int64_t(t.minY) * kSubpixelScale + kHalfPixel;
+    for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3, b = (i + 2) % 3;
+        const std::int64_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
+        t.stepX[i] = -dy;
+        t.stepY[i] = dx;
+        const std::int64_t e = t.stepX[i] * (originX - t.x[a]) + t.stepY[i] * (originY - t.y[a]);
+        t.bias[i] = isTopLeft(dx, dy) ? 0 : -1;
+        t.edgeAtOrigin[i] = e + t.bias[i];
+    }
+
+    const bool perspective = vp.interpolation == Interpolation::Perspective;
+    double depth[3], w[3], b1[3], b2[3];
+    for (int i = 0; i < 3; ++i) {
+        const int src = order[i];
+        depth[i] = zNdc[src];
+        t.invWVertex[i] = perspective ? invW[src] : 1.0f;
+        w[i] = t.invWVertex[i];
+        b1[i] = i == 1 ? w[i] : 0.0;
+        b2[i] = i == 2 ? w[i] : 0.0;
+        t.eyePos[i] = v[src]->eyePos;
+        t.eyeNormal[i] = v[src]->eyeNormal;
+        t.color[i] = v[src]->color;
+    }
+    t.depth = makePlane(t, depth);
+    t.invW = makePlane(t, w);
+    t.bary1 = makePlane(t, b1);
+    t.bary2 = makePlane(t, b2);
+    const glm::vec3 n = glm::cross(v[1]->eyePos - v[0]->eyePos, v[2]->eyePos - v[0]->eyePos);
+    const float len = glm::length(n);
+    t.geometricNormal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    return true;
+}
+
+} // namespace phongrast

@@ -1,0 +1,49 @@
+#include "geometry/vertex_stage.h"
+
+#include "shade/phong_lighting.h"
+
+#include <cmath>
+
+namespace phongrast {
+
+ClipVertex transformVertex(const MeshFrame& m, std::size_t i)
+{
+    const glm::vec4 p(m.mesh->positions[i], 1.0f);
+    ClipVertex v;
+    v.eyePos = glm::vec3(m.eyeFromObject * p);
+    v.clip = m.clipFromObject * p;
+    const glm::vec3 n = m.normalToEye * m.mesh->normals[i];
+    const float len = glm::length(n);
+    v.eyeNormal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    v.color = glm::vec3(0.0f);
+    return v;
+}
+
+void runVertexStage(const MeshFrame& m, const EyeLights& lights, std::vector<ClipVertex>& out)
+{
+    out.resize(m.mesh->positions.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        out[i] = transformVertex(m, i);
+        if (m.shading == Shading::Gouraud)
+            out[i].color = shadePoint(m.mesh->material, lights, out[i].eyePos, out[i].eyeNormal);
+    }
+}
+
+glm::vec3 flatColor(const MeshFrame& m, const EyeLights& lights, const ClipVertex& a,
+                    const ClipVertex& b, const ClipVertex& c)
+{
+    const glm::vec3 n = glm::cross(b.eyePos - a.eyePos, c.eyePos - a.eyePos);
+    const float len = glm::length(n);
+    const glm::vec3 normal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    const glm::vec3 centroid = (a.eyePos + b.eyePos + c.eyePos) / 3.0f;
+    return shadePoint(m.mesh->material, lights, centroid, normal);
+}
+
+bool isFinite(const ClipVertex& v)
+{
+    return std::isfinite(v.clip.x) && std::isfinite(v.clip.y) && std::isfinite(v.clip.z) &&
+           std::isfinite(v.clip.w) && std::isfinite(v.eyePos.x) && std::isfinite(v.eyePos.y) &&
+           std::isfinite(v.eyePos.z);
+}
+
+} // namespace phongrast

@@ -1,0 +1,91 @@
+// phongrast — rendering a Scene into a Framebuffer.
+//
+// Two renderers draw the same image:
+// - renderReference(): the scalar reference, one triangle at a time on one
+//   thread. It is the definition every fast path is compared with.
+// - Renderer: the fast path (tiles on oneTBB workers, SIMD kernels chosen at
+//   run time). Coverage, depth and ids equal the reference exactly; colour is
+//   within 1 unit of 8 bits per channel.
+//
+// Framebuffer layout: row-major, top row first, pixel (x, y) sampled at its
+// centre (x + 1/2, y + 1/2).
+#pragma once
+
+#include "phongrast/scene.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phongrast {
+
+// Instruction set used by the kernels. Auto picks the best one this CPU and
+// OS support; a higher request than the CPU offers is capped to what it has.
+enum class Isa : std::uint8_t { Scalar, Sse4, Avx2, Avx512, Auto };
+
+enum class Cull : std::uint8_t { None, Back, Front };
+
+// Perspective-correct is the default (PHONG_SPEC.md section 4); Linear is the
+// slides' screen-space interpolation.
+enum class Interpolation : std::uint8_t { Perspective, Linear };
+
+// Largest accepted image side, in pixels. Together with the guard band it
+// bounds the fixed-point coordinates (see geometry/fixed_point.h).
+inline constexpr int kMaxImageSide = 16384;
+
+struct RenderOptions {
+    int width = 1920;
+    int height = 1080;
+    std::optional<Shading> shading; // overrides every mesh's own shading
+    Cull cull = Cull::None;
+    Interpolation interpolation = Interpolation::Perspective;
+    Isa isa = Isa::Auto;
+    int threads = 0;      // 0: every CPU this process may use
+    int tileWidth = 64;   // fast path only
+    int tileHeight = 64;
+};
+
+struct Framebuffer {
+    int width = 0;
+    int height = 0;
+    std::vector<float> color;              // linear RGB, 3 floats per pixel, unclamped
+    std::vector<float> depth;              // window depth in [0, 1]; 1 = far plane and background
+    std::vector<std::uint32_t> triangleId; // triangle index within its mesh + 1; 0 = background
+    std::vector<std::uint32_t> objectId;   // mesh index + 1; 0 = background
+
+    void resize(int w, int h);
+    void clear(const glm::vec3& background);
+    std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }
+    glm::vec3 colorAt(int x, int y) const;
+};
+
+// Counters of one frame. Times are wall-clock milliseconds.
+struct FrameStats {
+    std::uint64_t trianglesIn = 0;      // triangles submitted
+    std::uint64_t trianglesCulled = 0;  // facing, degenerate, outside the frustum or covering no pixel centre
+    std::uint64_t trianglesClipped = 0; // triangles that needed clipping
+    std::uint64_t trianglesRasterized = 0; // after clipping (a clipped triangle can become several)
+    std::uint64_t trianglesBinned = 0;  // triangle-tile pairs (fast path)
+    std::uint64_t tilesTouched = 0;     // tiles with at least one triangle (fast path)
+    std::uint64_t pixelsCovered = 0;    // pixel-triangle pairs that passed the edge tests
+    std::uint64_t pixelsShaded = 0;     // pixels on which the lighting equation ran
+    double msSetup = 0, msRaster = 0, msTotal = 0;
+    std::string isa;                    // kernels used
+    int threads = 1;
+};
+
+// Validates the scene, fills in the quick-look camera and lighting where the
+// scene has none and computes missing vertex normals; throws Error naming the
+// mesh and element when the scene is malformed.
+void validateScene(const Scene& scene, const RenderOptions& options);
+
+// The scalar reference renderer.
+void renderReference(const Scene& scene, const RenderOptions& options, Framebuffer& out,
+                     FrameStats* stats = nullptr);
+
+// Name of an instruction set ("scalar", "sse4", "avx2", "avx512", "auto").
+const char* isaName(Isa isa);
+std::optional<Isa> parseIsa(const std::string& name);
+
+} // namespace phongrast

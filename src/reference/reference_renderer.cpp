@@ -1,0 +1,98 @@
+// The scalar reference renderer: the definition of what phongrast draws.
+//
+// One mesh, one triangle, one pixel at a time, on one thread: scan the
+// triangle's bounding box, test the three fixed-point edge functions, test
+// depth ("less"), shade and write. Barycentrics come straight from the edge
+// functions (lambda_i = E_i / sum E) and are made perspective-correct with the
+// vertices' 1/w, so this file can be checked by reading.
+#include "frame/frame_context.h"
+#include "geometry/fixed_point.h"
+#include "geometry/primitive_assembly.h"
+#include "geometry/vertex_stage.h"
+#include "shade/phong_lighting.h"
+
+#include <chrono>
+
+namespace phongrast {
+namespace {
+
+glm::vec3 shadePixel(const RasterTriangle& t, const MeshFrame& mesh, const EyeLights& lights,
+                     const std::int64_t e[3])
+{
+    if (mesh.shading == Shading::Flat) return t.color[0];
+    // Unbiased edge values: the bias only decides ownership of edge pixels.
+    double lambda[3], sum = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        lambda[i] = double(e[i] - t.bias[i]) / double(t.area2) * t.invWVertex[i];
+        sum += lambda[i];
+    }
+    float b[3];
+    for (int i = 0; i < 3; ++i) b[i] = float(lambda[i] / sum);
+    if (mesh.shading == Shading::Gouraud) return b[0] * t.color[0] + b[1] * t.color[1] + b[2] * t.color[2];
+    const glm::vec3 P = b[0] * t.eyePos[0] + b[1] * t.eyePos[1] + b[2] * t.eyePos[2];
+    const glm::vec3 n = b[0] * t.eyeNormal[0] + b[1] * t.eyeNormal[1] + b[2] * t.eyeNormal[2];
+    const float len = glm::length(n);
+    const glm::vec3 N = len > 0.0f ? n / len : t.geometricNormal;
+    return shadePoint(mesh.mesh->material, lights, P, N);
+}
+
+void rasterize(const RasterTriangle& t, const MeshFrame& mesh, const EyeLights& lights,
+               Framebuffer& fb, FrameStats& stats)
+{
+    for (int y = t.minY; y <= t.maxY; ++y) {
+        for (int x = t.minX; x <= t.maxX; ++x) {
+            std::int64_t e[3];
+            bool inside = true;
+            for (int i = 0; i < 3; ++i) {
+                e[i] = t.edgeAtOrigin[i] + t.stepX[i] * kSubpixelScale * (x - t.minX) + t.stepY[i] * kSubpixelScale * (y - t.minY);
+                inside = inside && e[i] >= 0;
+            }
+            if (!inside) continue;
+            ++stats.pixelsCovered;
+            const float z = depthAt(t, x, y);
+            const std::size_t p = fb.index(x, y);
+            if (!(z < fb.depth[p])) continue;
+            const glm::vec3 c = shadePixel(t, mesh, lights, e);
+            ++stats.pixelsShaded;
+            fb.depth[p] = z;
+            fb.color[3 * p + 0] = c.x;
+            fb.color[3 * p + 1] = c.y;
+            fb.color[3 * p + 2] = c.z;
+            fb.triangleId[p] = t.triangleId + 1;
+            fb.objectId[p] = t.objectId + 1;
+        }
+    }
+}
+
+} // namespace
+
+void renderReference(const Scene& scene, const RenderOptions& options, Framebuffer& fb, FrameStats* statsOut)
+{
+    const auto start = std::chrono::steady_clock::now();
+    FrameContext frame;
+    makeFrameContext(scene, options, frame);
+    fb.resize(options.width, options.height);
+    fb.clear(frame.background);
+
+    FrameStats stats;
+    stats.isa = "reference";
+    AssemblyCounters counters;
+    std::vector<ClipVertex> vertices;
+    RasterTriangle triangles[kMaxRasterTrianglesPerTriangle];
+    for (const MeshFrame& mesh : frame.meshes) {
+        runVertexStage(mesh, frame.lights, vertices);
+        const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
+        stats.trianglesIn += count;
+        for (std::uint32_t t = 0; t < count; ++t) {
+            const int made = assembleTriangle(frame, mesh, vertices, t, triangles, counters);
+            for (int i = 0; i < made; ++i) rasterize(triangles[i], mesh, frame.lights, fb, stats);
+        }
+    }
+    stats.trianglesCulled = counters.culled;
+    stats.trianglesClipped = counters.clipped;
+    stats.trianglesRasterized = counters.rasterized;
+    stats.msTotal = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (statsOut) *statsOut = stats;
+}
+
+} // namespace phongrast

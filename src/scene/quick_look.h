@@ -1,0 +1,25 @@
+// BENCH_SCENES.md's quick-look camera and lighting: what a scene without a
+// camera or without lights is drawn with, to the last constant.
+#pragma once
+
+#include "phongrast/scene.h"
+
+namespace phongrast {
+
+// Centre of the world-space axis-aligned box of all vertices and the distance
+// from it to the farthest vertex (xyz = centre, w = radius).
+glm::vec4 boundingSphere(const Scene& scene);
+
+// Eye at c + (0, 0, d), d = r / sin 22.5 deg, looking down -Z, +Y up,
+// fovy 45 deg, near = d - 1.01 r, far = d + 1.01 r.
+Camera quickLookCamera(const glm::vec4& sphere);
+
+// Ia = 0.2 grey; a point light Ip = 1 at eye-space (r, r, 0) with c1 = 1,
+// c2 = 0.1 / r, c3 = 0.01 / r^2; a directional light towards normalize(-1, 1, 1)
+// with Ip = (0.25, 0.30, 0.45), in eye space.
+Lighting quickLookLighting(float radius);
+
+// The quick-look grey material: ke = 0, ka = 0.1, kd = 0.7, ks = 0.5, n = 32.
+Material quickLookMaterial();
+
+} // namespace phongrast
