@@ -1,0 +1,76 @@
+// The contract between the tiled renderer (src/frame, src/bin) and the
+// per-instruction-set kernels (src/raster, src/shade, simd/).
+//
+// Kernels work on one screen tile at a time, in tile-local planar buffers that
+// stay in cache while the tile is worked. They never throw and never allocate.
+// Every kernel covers exactly the pixels the reference covers (the shared
+// fixed-point edge functions of geometry/triangle_setup.h) and writes exactly
+// the reference's depth (depthAt); colours agree with the reference within 1
+// unit of 8 bits.
+#pragma once
+
+#include "frame/frame_context.h"
+#include "geometry/triangle_setup.h"
+#include "phongrast/render.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace phongrast {
+
+// One tile's buffers. Planes are row-major with `stride` elements per row,
+// tile-local: element (x - x0, y - y0) holds image pixel (x, y).
+struct TileBuffers {
+    int x0, y0;          // tile origin in image pixels
+    int width, height;   // pixels of this tile inside the image
+    int stride;          // row pitch of every plane, a multiple of 16
+    float* depth;        // cleared to 1
+    std::uint32_t* slot; // 0 = background, else (index of the RasterTriangle in the frame) + 1
+    float* red;          // colour planes, cleared to the background
+    float* green;
+    float* blue;
+};
+
+// What lighting a triangle needs besides its RasterTriangle.
+struct ShadeParams {
+    const Material* material;
+    const EyeLights* lights;
+    Shading shading;
+};
+
+struct TileCounters {
+    std::uint64_t pixelsCovered = 0; // pixel-triangle pairs inside the edges
+    std::uint64_t pixelsShaded = 0;  // pixels the lighting equation (or Gouraud interpolation) ran for
+};
+
+struct KernelTable {
+    Isa isa;
+    const char* name; // "scalar", "sse4", "avx2", "avx512"
+    int lanes;        // W
+
+    // Visibility pass: coverage and depth test "less"; writes depth and slot.
+    void (*rasterizeVisibility)(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile,
+                                TileCounters& counters);
+    // Deferred lighting: colours every pixel of t's box inside the tile whose
+    // slot equals `slot` (those are exactly the pixels t won).
+    void (*shadeVisible)(const RasterTriangle& t, const ShadeParams& params, std::uint32_t slot,
+                         TileBuffers& tile, TileCounters& counters);
+    // Forward path: coverage, depth, lighting and all writes in one pass.
+    void (*rasterizeAndShade)(const RasterTriangle& t, const ShadeParams& params, std::uint32_t slot,
+                              TileBuffers& tile, TileCounters& counters);
+    // Vertex stage for vertices [begin, end) of a mesh: the same results as
+    // geometry/vertex_stage.h (lit per vertex when mesh.shading is Gouraud).
+    void (*transformVertices)(const MeshFrame& mesh, const EyeLights& lights, std::size_t begin,
+                              std::size_t end, ClipVertex* out);
+};
+
+// The best instruction set this CPU and OS support (CPUID and XGETBV).
+Isa detectIsa();
+bool isaSupported(Isa isa);
+// Caps a request to what the machine supports (Auto -> detectIsa()); falls back
+// AVX-512 -> AVX2 -> SSE4.1 -> scalar.
+Isa resolveIsa(Isa requested);
+// The kernels of a supported (resolved) instruction set.
+const KernelTable& kernelTable(Isa resolved);
+
+} // namespace phongrast
