@@ -6,38 +6,41 @@ namespace phongrast {
 
 int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh,
                      const std::vector<ClipVertex>& vertices, std::uint32_t t,
+                     std::deque<ClipVertex>& clipped,
                      RasterTriangle out[kMaxRasterTrianglesPerTriangle], AssemblyCounters& counters)
 {
     const glm::uvec3 index = mesh.mesh->triangles[t];
-    ClipVertex v[3] = {vertices[index.x], vertices[index.y], vertices[index.z]};
-    if (!isFinite(v[0]) || !isFinite(v[1]) || !isFinite(v[2])) {
+    const ClipVertex* v[3] = {&vertices[index.x], &vertices[index.y], &vertices[index.z]};
+    if (!isFinite(*v[0]) || !isFinite(*v[1]) || !isFinite(*v[2])) {
         ++counters.culled;
         return 0;
     }
-    const unsigned c0 = outcode(v[0].clip, frame.planes), c1 = outcode(v[1].clip, frame.planes),
-                   c2 = outcode(v[2].clip, frame.planes);
+    const unsigned c0 = outcode(v[0]->clip, frame.planes), c1 = outcode(v[1]->clip, frame.planes),
+                   c2 = outcode(v[2]->clip, frame.planes);
     if (c0 & c1 & c2) { // all outside one plane
         ++counters.culled;
         return 0;
     }
-    if (mesh.shading == Shading::Flat) {
-        const glm::vec3 color = flatColor(mesh, frame.lights, v[0], v[1], v[2]);
-        v[0].color = v[1].color = v[2].color = color;
-    }
-    ClipVertex polygon[kMaxClippedVertices];
+    const glm::vec3 flat = mesh.shading == Shading::Flat ? flatColor(mesh, frame.lights, *v[0], *v[1], *v[2])
+                                                         : glm::vec3(0.0f);
+    const ClipVertex* polygon[kMaxClippedVertices] = {v[0], v[1], v[2]};
     int count = 3;
     if (c0 | c1 | c2) {
         ++counters.clipped;
-        count = clipTriangle(v[0], v[1], v[2], frame.planes, polygon);
-    } else {
-        polygon[0] = v[0], polygon[1] = v[1], polygon[2] = v[2];
+        ClipVertex result[kMaxClippedVertices];
+        count = clipTriangle(*v[0], *v[1], *v[2], frame.planes, result);
+        for (int i = 0; i < count; ++i) {
+            clipped.push_back(result[i]);
+            polygon[i] = &clipped.back();
+        }
     }
     int made = 0;
     for (int i = 1; i + 1 < count; ++i) {
         RasterTriangle& r = out[made];
-        if (!setupTriangle(polygon[0], polygon[i], polygon[i + 1], frame.viewport, r)) continue;
+        if (!setupTriangle(*polygon[0], *polygon[i], *polygon[i + 1], frame.viewport, r)) continue;
         r.triangleId = t;
         r.objectId = mesh.objectId;
+        r.flatColor = flat;
         ++made;
     }
     if (made == 0) ++counters.culled;

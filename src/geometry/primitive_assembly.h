@@ -8,6 +8,7 @@
 #include "geometry/triangle_setup.h"
 
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 namespace phongrast {
@@ -21,8 +22,11 @@ struct AssemblyCounters {
 };
 
 // Writes the raster triangles of mesh triangle t into out; returns how many.
+// They point into `vertices` (unclipped) or into `clipped`, where the clipper's
+// new vertices are appended (a deque: its elements never move).
 int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh,
                      const std::vector<ClipVertex>& vertices, std::uint32_t t,
+                     std::deque<ClipVertex>& clipped,
                      RasterTriangle out[kMaxRasterTrianglesPerTriangle], AssemblyCounters& counters);
 
 } // namespace phongrast

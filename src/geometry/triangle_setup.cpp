@@ -89,9 +89,7 @@ bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex&
         w[i] = t.invWVertex[i];
         b1[i] = i == 1 ? w[i] : 0.0;
         b2[i] = i == 2 ? w[i] : 0.0;
-        t.eyePos[i] = v[src]->eyePos;
-        t.eyeNormal[i] = v[src]->eyeNormal;
-        t.color[i] = v[src]->color;
+        t.vertex[i] = v[src];
     }
     t.depth = makePlane(t, depth);
     t.invW = makePlane(t, w);
@@ -100,6 +98,7 @@ bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex&
     const glm::vec3 n = glm::cross(v[1]->eyePos - v[0]->eyePos, v[2]->eyePos - v[0]->eyePos);
     const float len = glm::length(n);
     t.geometricNormal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    t.flatColor = glm::vec3(0.0f);
     return true;
 }
 

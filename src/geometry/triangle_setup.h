@@ -43,9 +43,12 @@ struct RasterTriangle {
     // Perspective-correct barycentrics: b_i = plane_i / invW for i = 1, 2
     // (b_0 = 1 - b_1 - b_2). With Interpolation::Linear, invW == 1.
     Plane invW, bary1, bary2;
-    // Attributes of the three vertices, in the same order as x, y.
-    glm::vec3 eyePos[3], eyeNormal[3], color[3];
+    // The three vertices (eye position, normal, Gouraud colour), in the same
+    // order as x, y. They point into storage that outlives the triangle: the
+    // frame's vertex arrays, or the clipper's output (primitive_assembly.h).
+    const ClipVertex* vertex[3];
     float invWVertex[3];       // 1 / w of each vertex (1 for Linear)
+    glm::vec3 flatColor;       // Shading::Flat: the triangle's one colour
     glm::vec3 geometricNormal; // unit eye-space face normal (fallback for a zero normal)
     std::uint32_t triangleId;  // index within its mesh
     std::uint32_t objectId;    // mesh index
@@ -60,7 +63,8 @@ struct Viewport {
 
 // Projects, snaps and sets up one clipped triangle. Returns false when it is
 // culled: facing, degenerate after snapping, or covering no pixel centre of
-// the viewport's bounding box.
+// the viewport's bounding box. The vertices must outlive `out` (it keeps
+// pointers to them).
 bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                    const Viewport& viewport, RasterTriangle& out);
 

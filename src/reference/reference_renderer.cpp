@@ -19,7 +19,7 @@ namespace {
 glm::vec3 shadePixel(const RasterTriangle& t, const MeshFrame& mesh, const EyeLights& lights,
                      const std::int64_t e[3])
 {
-    if (mesh.shading == Shading::Flat) return t.color[0];
+    if (mesh.shading == Shading::Flat) return t.flatColor;
     // Unbiased edge values: the bias only decides ownership of edge pixels.
     double lambda[3], sum = 0.0;
     for (int i = 0; i < 3; ++i) {
@@ -28,9 +28,10 @@ glm::vec3 shadePixel(const RasterTriangle& t, const MeshFrame& mesh, const EyeLi
     }
     float b[3];
     for (int i = 0; i < 3; ++i) b[i] = float(lambda[i] / sum);
-    if (mesh.shading == Shading::Gouraud) return b[0] * t.color[0] + b[1] * t.color[1] + b[2] * t.color[2];
-    const glm::vec3 P = b[0] * t.eyePos[0] + b[1] * t.eyePos[1] + b[2] * t.eyePos[2];
-    const glm::vec3 n = b[0] * t.eyeNormal[0] + b[1] * t.eyeNormal[1] + b[2] * t.eyeNormal[2];
+    const ClipVertex &v0 = *t.vertex[0], &v1 = *t.vertex[1], &v2 = *t.vertex[2];
+    if (mesh.shading == Shading::Gouraud) return b[0] * v0.color + b[1] * v1.color + b[2] * v2.color;
+    const glm::vec3 P = b[0] * v0.eyePos + b[1] * v1.eyePos + b[2] * v2.eyePos;
+    const glm::vec3 n = b[0] * v0.eyeNormal + b[1] * v1.eyeNormal + b[2] * v2.eyeNormal;
     const float len = glm::length(n);
     const glm::vec3 N = len > 0.0f ? n / len : t.geometricNormal;
     return shadePoint(mesh.mesh->material, lights, P, N);
@@ -78,14 +79,16 @@ void renderReference(const Scene& scene, const RenderOptions& options, Framebuff
     stats.isa = "reference";
     AssemblyCounters counters;
     std::vector<ClipVertex> vertices;
+    std::deque<ClipVertex> clipped;
     RasterTriangle triangles[kMaxRasterTrianglesPerTriangle];
     for (const MeshFrame& mesh : frame.meshes) {
         runVertexStage(mesh, frame.lights, vertices);
         const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
         stats.trianglesIn += count;
         for (std::uint32_t t = 0; t < count; ++t) {
-            const int made = assembleTriangle(frame, mesh, vertices, t, triangles, counters);
+            const int made = assembleTriangle(frame, mesh, vertices, t, clipped, triangles, counters);
             for (int i = 0; i < made; ++i) rasterize(triangles[i], mesh, frame.lights, fb, stats);
+            clipped.clear();
         }
     }
     stats.trianglesCulled = counters.culled;
