@@ -15,6 +15,11 @@
 int main(int argc, char** argv)
 {
     std::vector<std::string> args(argv + 1, argv + argc);
+    for (const std::string& a : args)
+        if (a == "--help" || a == "-h" || a == "help") {
+            std::fputs(phongrast::cli::kUsage, stdout);
+            return 0;
+        }
     try {
         if (args.empty()) return phongrast::cli::runDemo({});
         const std::string command = args.front();
@@ -22,10 +27,6 @@ int main(int argc, char** argv)
         if (command == "render") return phongrast::cli::runRender(rest);
         if (command == "demo") return phongrast::cli::runDemo(rest);
         if (command == "pick") return phongrast::cli::runPick(rest);
-        if (command == "--help" || command == "-h" || command == "help") {
-            std::fputs(phongrast::cli::kUsage, stdout);
-            return 0;
-        }
         std::fprintf(stderr, "phongrast: unknown command '%s'\n\n%s", command.c_str(), phongrast::cli::kUsage);
         return 2;
     } catch (const phongrast::cli::UsageError& e) {

@@ -25,7 +25,8 @@ struct TileBuffers {
     int width, height;   // pixels of this tile inside the image
     int stride;          // row pitch of every plane, a multiple of 16
     float* depth;        // cleared to 1
-    std::uint32_t* slot; // 0 = background, else (index of the RasterTriangle in the frame) + 1
+    std::uint32_t* slot; // 0 = background, else the slot of the triangle that won the pixel:
+                         // an identifier > 0 the caller gives each triangle, unique within the tile
     float* red;          // colour planes, cleared to the background
     float* green;
     float* blue;

@@ -1,0 +1,78 @@
+#include "bin/triangle_batch.h"
+
+#include "geometry/fixed_point.h"
+
+#include <algorithm>
+
+namespace phongrast {
+namespace {
+
+// Largest biased edge value of edge i over the pixel centres of the box
+// [x0, x1] x [y0, y1]: negative means the whole box is outside that edge.
+std::int64_t maxEdgeOver(const RasterTriangle& t, int i, int x0, int y0, int x1, int y1)
+{
+    const std::int64_t x = t.stepX[i] > 0 ? x1 : x0;
+    const std::int64_t y = t.stepY[i] > 0 ? y1 : y0;
+    return t.edgeAtOrigin[i] + t.stepX[i] * kSubpixelScale * (x - t.minX) + t.stepY[i] * kSubpixelScale * (y - t.minY);
+}
+
+bool tileOutside(const RasterTriangle& t, int x0, int y0, int x1, int y1)
+{
+    for (int i = 0; i < 3; ++i)
+        if (maxEdgeOver(t, i, x0, y0, x1, y1) < 0) return true;
+    return false;
+}
+
+// Tiles per triangle above which each tile is tested against the edges: a
+// long thin diagonal triangle's box holds many tiles it never touches.
+constexpr int kEdgeTestTileCount = 4;
+
+} // namespace
+
+void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& vertices, const TileGrid& grid,
+                 TriangleBatch& batch)
+{
+    batch.triangles.clear();
+    batch.clippedVertices.clear();
+    batch.binStart.clear();
+    batch.binEntries.clear();
+    batch.counters = {};
+    RasterTriangle made[kMaxRasterTrianglesPerTriangle];
+    for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle; ++t) {
+        const int n = assembleTriangle(frame, *batch.mesh, vertices, t, batch.clippedVertices, made, batch.counters);
+        batch.triangles.insert(batch.triangles.end(), made, made + n);
+    }
+    if (batch.triangles.empty()) return;
+
+    // (tile, triangle) pairs, then a counting sort by tile that keeps the
+    // triangles of each tile in submission order.
+    thread_local std::vector<std::uint32_t> pairTile, pairTriangle;
+    pairTile.clear();
+    pairTriangle.clear();
+    for (std::uint32_t i = 0; i < batch.triangles.size(); ++i) {
+        const RasterTriangle& r = batch.triangles[i];
+        const int tx0 = r.minX / grid.tileWidth, tx1 = r.maxX / grid.tileWidth;
+        const int ty0 = r.minY / grid.tileHeight, ty1 = r.maxY / grid.tileHeight;
+        const bool testEdges = (tx1 - tx0 + 1) * (ty1 - ty0 + 1) > kEdgeTestTileCount;
+        for (int ty = ty0; ty <= ty1; ++ty)
+            for (int tx = tx0; tx <= tx1; ++tx) {
+                if (testEdges) {
+                    const int x0 = std::max(tx * grid.tileWidth, r.minX), y0 = std::max(ty * grid.tileHeight, r.minY);
+                    const int x1 = std::min((tx + 1) * grid.tileWidth - 1, r.maxX);
+                    const int y1 = std::min((ty + 1) * grid.tileHeight - 1, r.maxY);
+                    if (tileOutside(r, x0, y0, x1, y1)) continue;
+                }
+                pairTile.push_back(std::uint32_t(ty * grid.columns + tx));
+                pairTriangle.push_back(i);
+            }
+    }
+    batch.binStart.assign(std::size_t(grid.count()) + 1, 0);
+    for (std::uint32_t tile : pairTile) ++batch.binStart[tile + 1];
+    for (int k = 0; k < grid.count(); ++k) batch.binStart[k + 1] += batch.binStart[k];
+    batch.binEntries.resize(pairTile.size());
+    thread_local std::vector<std::uint32_t> cursor;
+    cursor.assign(batch.binStart.begin(), batch.binStart.end() - 1);
+    for (std::size_t p = 0; p < pairTile.size(); ++p) batch.binEntries[cursor[pairTile[p]]++] = pairTriangle[p];
+}
+
+} // namespace phongrast

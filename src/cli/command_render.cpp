@@ -1,0 +1,136 @@
+// `phongrast render SCENE [options]` and `phongrast demo [options]`.
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "cli/stats_report.h"
+
+#include "io/image_io.h"
+#include "phongrast/error.h"
+#include "phongrast/renderer.h"
+#include "scene/demo_scene.h"
+#include "scene/load_scene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phongrast::cli {
+namespace {
+
+struct RenderJob {
+    std::optional<std::string> scene;
+    RenderOptions options;
+    std::string output;
+    std::string depthOutput, idOutput;
+    int frames = 1;
+    std::string stats; // "", "text" or "json"
+    bool reference = false;
+};
+
+Shading parseShading(const std::string& text)
+{
+    if (text == "flat") return Shading::Flat;
+    if (text == "gouraud") return Shading::Gouraud;
+    if (text == "phong") return Shading::Phong;
+    throw UsageError("--shading: '" + text + "' is not flat, gouraud or phong");
+}
+
+Cull parseCull(const std::string& text)
+{
+    if (text == "none") return Cull::None;
+    if (text == "back") return Cull::Back;
+    if (text == "front") return Cull::Front;
+    throw UsageError("--cull: '" + text + "' is not none, back or front");
+}
+
+RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const std::string& defaultOutput)
+{
+    RenderJob job;
+    job.output = defaultOutput;
+    ArgumentCursor cursor(args);
+    while (!cursor.done()) {
+        const std::string arg = cursor.next();
+        if (arg == "--size") {
+            const auto [w, h] = parseSize(arg, cursor.value(arg), 1, kMaxImageSide);
+            job.options.width = w;
+            job.options.height = h;
+        } else if (arg == "--shading") job.options.shading = parseShading(cursor.value(arg));
+        else if (arg == "-o" || arg == "--output") job.output = cursor.value(arg);
+        else if (arg == "--depth") job.depthOutput = cursor.value(arg);
+        else if (arg == "--ids") job.idOutput = cursor.value(arg);
+        else if (arg == "--frames") job.frames = parseInt(arg, cursor.value(arg), 1, 100000);
+        else if (arg == "--stats") {
+            job.stats = cursor.hasInlineValue() ? cursor.value(arg) : "text";
+            if (job.stats != "text" && job.stats != "json") throw UsageError("--stats: use --stats=text or --stats=json");
+        } else if (arg == "--threads") job.options.threads = parseInt(arg, cursor.value(arg), 1, 4096);
+        else if (arg == "--tile") {
+            const auto [w, h] = parseSize(arg, cursor.value(arg), 8, 1024);
+            if (w % 8 || h % 8) throw UsageError("--tile: both sides must be multiples of 8");
+            job.options.tileWidth = w;
+            job.options.tileHeight = h;
+        } else if (arg == "--isa") {
+            const std::string text = cursor.value(arg);
+            const auto isa = parseIsa(text);
+            if (!isa) throw UsageError("--isa: '" + text + "' is not scalar, sse4, avx2, avx512 or auto");
+            job.options.isa = *isa;
+        } else if (arg == "--reference") job.reference = true;
+        else if (arg == "--cull") job.options.cull = parseCull(cursor.value(arg));
+        else if (arg == "--linear") job.options.interpolation = Interpolation::Linear;
+        else if (!arg.empty() && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
+        else if (wantsScene && !job.scene) job.scene = arg;
+        else throw UsageError("unexpected argument '" + arg + "'");
+    }
+    if (wantsScene && !job.scene) throw UsageError("render needs a SCENE (a .json, .obj, .ply, .gltf file or sphere:N, torus:N, quads:K)");
+    return job;
+}
+
+int runJob(const Scene& scene, const RenderJob& job)
+{
+    Framebuffer fb;
+    FrameStats stats;
+    std::vector<double> ms;
+    Renderer renderer(job.options);
+    for (int i = 0; i < job.frames; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        if (job.reference) renderReference(scene, job.options, fb, &stats);
+        else renderer.render(scene, fb, &stats);
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    writeColorImage(fb, job.output);
+    if (!job.depthOutput.empty()) writeDepthImage(fb, job.depthOutput);
+    if (!job.idOutput.empty()) writeIdImage(fb, job.idOutput);
+
+    std::printf("wrote %s (%dx%d, %s", job.output.c_str(), fb.width, fb.height, stats.isa.c_str());
+    if (!job.reference) std::printf(", %d thread%s", stats.threads, stats.threads == 1 ? "" : "s");
+    std::printf(")\n");
+    if (job.frames > 1) {
+        std::vector<double> sorted = ms;
+        std::sort(sorted.begin(), sorted.end());
+        const std::size_t n = sorted.size();
+        const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+        std::printf("frames: %d  median %.3f ms  min %.3f ms  max %.3f ms  (%.1f fps at the median)\n", job.frames,
+                    median, sorted.front(), sorted.back(), 1000.0 / median);
+    }
+    if (job.stats == "text") std::fputs(formatStatsText(stats).c_str(), stdout);
+    if (job.stats == "json") std::printf("%s\n", formatStatsJson(stats).c_str());
+    return 0;
+}
+
+} // namespace
+
+int runRender(const std::vector<std::string>& args)
+{
+    const RenderJob job = parseJob(args, true, "render.png");
+    const Scene scene = loadScene(*job.scene, job.options.width, job.options.height);
+    return runJob(scene, job);
+}
+
+int runDemo(const std::vector<std::string>& args)
+{
+    const RenderJob job = parseJob(args, false, "phongrast-demo.png");
+    return runJob(makeDemoScene(), job);
+}
+
+} // namespace phongrast::cli

@@ -1,0 +1,45 @@
+#include "cli/stats_report.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+namespace phongrast::cli {
+
+std::string formatStatsText(const FrameStats& s)
+{
+    char buf[1024];
+    std::snprintf(buf, sizeof buf,
+                  "kernels        %s, %d thread%s\n"
+                  "triangles in   %llu\n"
+                  "  culled       %llu\n"
+                  "  clipped      %llu\n"
+                  "  rasterized   %llu\n"
+                  "  binned       %llu triangle-tile pairs\n"
+                  "tiles touched  %llu\n"
+                  "pixels covered %llu\n"
+                  "pixels shaded  %llu\n"
+                  "time           setup %.3f ms, raster+shade %.3f ms, total %.3f ms\n",
+                  s.isa.c_str(), s.threads, s.threads == 1 ? "" : "s", (unsigned long long)s.trianglesIn,
+                  (unsigned long long)s.trianglesCulled, (unsigned long long)s.trianglesClipped,
+                  (unsigned long long)s.trianglesRasterized, (unsigned long long)s.trianglesBinned,
+                  (unsigned long long)s.tilesTouched, (unsigned long long)s.pixelsCovered,
+                  (unsigned long long)s.pixelsShaded, s.msSetup, s.msRaster, s.msTotal);
+    return buf;
+}
+
+std::string formatStatsJson(const FrameStats& s)
+{
+    const nlohmann::json j = {
+        {"kernels", s.isa},
+        {"threads", s.threads},
+        {"triangles", {{"in", s.trianglesIn}, {"culled", s.trianglesCulled}, {"clipped", s.trianglesClipped},
+                       {"rasterized", s.trianglesRasterized}, {"binned", s.trianglesBinned}}},
+        {"tilesTouched", s.tilesTouched},
+        {"pixels", {{"covered", s.pixelsCovered}, {"shaded", s.pixelsShaded}}},
+        {"ms", {{"setup", s.msSetup}, {"rasterShade", s.msRaster}, {"total", s.msTotal}}},
+    };
+    return j.dump();
+}
+
+} // namespace phongrast::cli

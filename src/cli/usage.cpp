@@ -1,0 +1,41 @@
+#include "cli/commands.h"
+
+namespace phongrast::cli {
+
+const char* const kUsage = R"(phongrast — a CPU rasterizer for per-pixel Phong lighting
+
+Usage:
+  phongrast                       render the built-in demo scene to phongrast-demo.png
+  phongrast demo [options]        the same, with render options
+  phongrast render SCENE [options]
+  phongrast pick SCENE --at X,Y [--at X,Y ...] [--rect X0,Y0,X1,Y1] [--size WxH]
+
+SCENE is one of
+  sphere:N  torus:N  quads:K      the procedural benchmark scenes (BENCH_SCENES.md)
+  FILE.json                       a scene file (docs/SCENE_FORMAT.md)
+  FILE.obj FILE.ply FILE.gltf FILE.glb   a mesh, drawn with the quick-look camera and lights
+
+Render options:
+  --size WxH            image size (default 1920x1080, at most 16384 a side)
+  --shading flat|gouraud|phong   override every mesh's shading
+  -o, --output FILE     colour image; the extension picks the format (.png, .jpg, .tif,
+                        .exr for float). Default: render.png (demo: phongrast-demo.png)
+  --depth FILE          window depth in [0, 1] (float in .exr/.tif, else 16-bit)
+  --ids FILE            triangle id + 1 and object id + 1 as 32-bit channels (.tif or .exr)
+  --frames N            render N times and print median/min/max milliseconds per frame
+  --stats[=text|json]   print frame counters and times
+  --threads N           worker threads (default: the CPUs this process may use)
+  --tile WxH            screen tile size (default 64x64, multiples of 8)
+  --isa scalar|sse4|avx2|avx512|auto   cap the kernels' instruction set (default auto)
+  --reference           draw with the scalar reference renderer instead
+  --cull none|back|front  face culling (default none)
+  --linear              screen-space (not perspective-correct) interpolation
+  -h, --help            this text
+
+Examples:
+  phongrast render sphere:10000 --shading phong -o sphere.png
+  phongrast render /usr/share/assimp/models/PLY/Wuson.ply --size 800x600 --stats
+  phongrast render quads:16 --frames 20 --threads 2
+)";
+
+} // namespace phongrast::cli

@@ -1,0 +1,159 @@
+// The fast renderer: front end (vertex stage, set-up and binning in batches)
+// and back end (tiles), both on oneTBB workers inside one task arena sized to
+// the thread count. See phongrast/renderer.h for the contract.
+#include "phongrast/renderer.h"
+
+#include "bin/tile_grid.h"
+#include "bin/triangle_batch.h"
+#include "frame/frame_context.h"
+#include "frame/tile_worker.h"
+#include "raster/kernel_table.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <memory>
+
+namespace phongrast {
+namespace {
+
+// Triangles per front-end batch. Fixed, never derived from the thread count,
+// so the binned order and hence the image are the same at any thread count.
+// 2048 triangles amortise a batch's per-tile bookkeeping and still give a
+// million-triangle mesh ~500 tasks to balance.
+constexpr std::uint32_t kBatchTriangles = 2048;
+// Vertices per vertex-stage task.
+constexpr std::size_t kVertexChunk = 4096;
+
+double msSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+struct Renderer::Impl {
+    RenderOptions options;
+    Isa isa = Isa::Scalar;
+    int threads = 1;
+    std::unique_ptr<tbb::task_arena> arena;
+    FrameContext frame;
+    std::vector<std::vector<ClipVertex>> vertices; // per mesh
+    std::vector<TriangleBatch> batches;
+    tbb::enumerable_thread_specific<TileScratch> scratch;
+
+    void configure(const RenderOptions& o)
+    {
+        options = o;
+        isa = resolveIsa(o.isa);
+        threads = o.threads > 0 ? o.threads : availableCpus();
+        arena = std::make_unique<tbb::task_arena>(threads);
+    }
+
+    void render(const Scene& scene, Framebuffer& fb, FrameStats* statsOut);
+};
+
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>()) { impl_->configure(options); }
+Renderer::~Renderer() = default;
+void Renderer::setOptions(const RenderOptions& options) { impl_->configure(options); }
+const RenderOptions& Renderer::options() const { return impl_->options; }
+Isa Renderer::isa() const { return impl_->isa; }
+int Renderer::threads() const { return impl_->threads; }
+void Renderer::render(const Scene& scene, Framebuffer& out, FrameStats* stats) { impl_->render(scene, out, stats); }
+
+void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* statsOut)
+{
+    const auto start = std::chrono::steady_clock::now();
+    makeFrameContext(scene, options, frame);
+    const KernelTable& kernels = kernelTable(isa);
+    const TileGrid grid(options.width, options.height, options.tileWidth, options.tileHeight);
+    fb.resize(options.width, options.height); // every pixel is written by its tile
+
+    // Batches: consecutive triangles of one mesh, in scene order.
+    std::size_t batchCount = 0;
+    for (const MeshFrame& m : frame.meshes)
+        batchCount += (m.mesh->triangles.size() + kBatchTriangles - 1) / kBatchTriangles;
+    if (batches.size() < batchCount) batches.resize(batchCount);
+    {
+        std::size_t b = 0;
+        for (const MeshFrame& m : frame.meshes) {
+            const std::uint32_t n = std::uint32_t(m.mesh->triangles.size());
+            for (std::uint32_t first = 0; first < n; first += kBatchTriangles, ++b) {
+                batches[b].mesh = &m;
+                batches[b].firstTriangle = first;
+                batches[b].endTriangle = std::min(n, first + kBatchTriangles);
+            }
+        }
+    }
+    vertices.resize(frame.meshes.size());
+
+    std::vector<ShadeParams> params(frame.meshes.size());
+    for (std::size_t i = 0; i < frame.meshes.size(); ++i)
+        params[i] = {&frame.meshes[i].mesh->material, &frame.lights, frame.meshes[i].shading};
+
+    FrameStats stats;
+    stats.isa = kernels.name;
+    stats.threads = threads;
+    tbb::combinable<TileCounters> tileCounters;
+    tbb::combinable<std::uint64_t> tilesTouched;
+    double msSetup = 0.0;
+    const auto backEndStart = [&] {
+        arena->execute([&] {
+            // Vertex stage.
+            for (std::size_t m = 0; m < frame.meshes.size(); ++m) {
+                const MeshFrame& mesh = frame.meshes[m];
+                vertices[m].resize(mesh.mesh->positions.size());
+                ClipVertex* out = vertices[m].data();
+                tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices[m].size(), kVertexChunk),
+                                  [&](const tbb::blocked_range<std::size_t>& r) {
+                                      kernels.transformVertices(mesh, frame.lights, r.begin(), r.end(), out);
+                                  });
+            }
+            // Set-up and binning.
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batchCount, 1),
+                              [&](const tbb::blocked_range<std::size_t>& r) {
+                                  for (std::size_t b = r.begin(); b < r.end(); ++b) {
+                                      TriangleBatch& batch = batches[b];
+                                      setupAndBin(frame, vertices[batch.mesh->objectId], grid, batch);
+                                  }
+                              });
+        });
+        msSetup = msSince(start);
+        return std::chrono::steady_clock::now();
+    }();
+
+    // batches may hold more than batchCount from an earlier, larger frame.
+    const TileJob job{&grid, batches.data(), batchCount, &params, &kernels, frame.background, &fb};
+    arena->execute([&] {
+        tbb::parallel_for(tbb::blocked_range<int>(0, grid.count(), 1), [&](const tbb::blocked_range<int>& r) {
+            TileScratch& s = scratch.local();
+            TileCounters& c = tileCounters.local();
+            for (int tile = r.begin(); tile < r.end(); ++tile)
+                if (drawTile(job, tile, s, c)) ++tilesTouched.local();
+        });
+    });
+
+    for (std::size_t b = 0; b < batchCount; ++b) {
+        const TriangleBatch& batch = batches[b];
+        stats.trianglesIn += batch.endTriangle - batch.firstTriangle;
+        stats.trianglesCulled += batch.counters.culled;
+        stats.trianglesClipped += batch.counters.clipped;
+        stats.trianglesRasterized += batch.counters.rasterized;
+        stats.trianglesBinned += batch.binEntries.size();
+    }
+    tileCounters.combine_each([&](const TileCounters& c) {
+        stats.pixelsCovered += c.pixelsCovered;
+        stats.pixelsShaded += c.pixelsShaded;
+    });
+    stats.tilesTouched = tilesTouched.combine([](std::uint64_t a, std::uint64_t b) { return a + b; });
+    stats.msSetup = msSetup;
+    stats.msRaster = msSince(backEndStart);
+    stats.msTotal = msSince(start);
+    if (statsOut) *statsOut = stats;
+}
+
+} // namespace phongrast

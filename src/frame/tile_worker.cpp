@@ -1,0 +1,109 @@
+#include "frame/tile_worker.h"
+
+#include <algorithm>
+
+namespace phongrast {
+namespace {
+
+// Deferred lighting pays a second walk over the tile's triangles; it wins
+// once per-pixel lit triangles cover the tile more than about this many times
+// over (sum of their box areas in the tile / tile area), i.e. once overdraw
+// would otherwise light hidden pixels.
+constexpr float kDeferredOverdraw = 1.5f;
+
+void clearTile(TileBuffers& b, TileScratch& s, const glm::vec3& background)
+{
+    const std::size_t n = std::size_t(b.stride) * std::size_t(b.height);
+    std::fill_n(s.depth.begin(), n, 1.0f);
+    std::fill_n(s.slot.begin(), n, 0u);
+    std::fill_n(s.red.begin(), n, background.x);
+    std::fill_n(s.green.begin(), n, background.y);
+    std::fill_n(s.blue.begin(), n, background.z);
+}
+
+void writeTile(const TileBuffers& b, const TileScratch& s, Framebuffer& fb)
+{
+    for (int y = 0; y < b.height; ++y) {
+        const std::size_t row = std::size_t(y) * std::size_t(b.stride);
+        std::size_t p = fb.index(b.x0, b.y0 + y);
+        for (int x = 0; x < b.width; ++x, ++p) {
+            const std::size_t i = row + std::size_t(x);
+            fb.color[3 * p + 0] = s.red[i];
+            fb.color[3 * p + 1] = s.green[i];
+            fb.color[3 * p + 2] = s.blue[i];
+            fb.depth[p] = s.depth[i];
+            const std::uint32_t slot = s.slot[i];
+            if (slot == 0) {
+                fb.triangleId[p] = 0;
+                fb.objectId[p] = 0;
+            } else {
+                const RasterTriangle* t = s.triangles[slot - 1];
+                fb.triangleId[p] = t->triangleId + 1;
+                fb.objectId[p] = t->objectId + 1;
+            }
+        }
+    }
+}
+
+} // namespace
+
+bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counters)
+{
+    const TileGrid& grid = *job.grid;
+    TileBuffers b;
+    b.x0 = grid.x0(tile);
+    b.y0 = grid.y0(tile);
+    b.width = grid.width(tile);
+    b.height = grid.height(tile);
+    b.stride = (grid.tileWidth + 15) / 16 * 16;
+    const std::size_t n = std::size_t(b.stride) * std::size_t(grid.tileHeight);
+    if (s.depth.size() < n) {
+        s.depth.resize(n);
+        s.red.resize(n);
+        s.green.resize(n);
+        s.blue.resize(n);
+        s.slot.resize(n);
+    }
+    b.depth = s.depth.data();
+    b.slot = s.slot.data();
+    b.red = s.red.data();
+    b.green = s.green.data();
+    b.blue = s.blue.data();
+
+    // Gather the tile's triangles in submission order and weigh the lighting work.
+    s.triangles.clear();
+    s.params.clear();
+    double perPixelArea = 0.0;
+    for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
+        const TriangleBatch& batch = job.batches[bi];
+        const std::uint32_t count = batch.binSize(tile);
+        if (count == 0) continue;
+        const ShadeParams* params = &(*job.paramsPerMesh)[batch.mesh->objectId];
+        const std::uint32_t* entry = batch.binEntries.data() + batch.binStart[tile];
+        for (std::uint32_t k = 0; k < count; ++k) {
+            const RasterTriangle& t = batch.triangles[entry[k]];
+            s.triangles.push_back(&t);
+            s.params.push_back(params);
+            if (params->shading == Shading::Phong) {
+                const int w = std::min(t.maxX, b.x0 + b.width - 1) - std::max(t.minX, b.x0) + 1;
+                const int h = std::min(t.maxY, b.y0 + b.height - 1) - std::max(t.minY, b.y0) + 1;
+                perPixelArea += double(w) * double(h);
+            }
+        }
+    }
+    clearTile(b, s, job.background);
+    const KernelTable& k = *job.kernels;
+    const std::size_t count = s.triangles.size();
+    if (perPixelArea > kDeferredOverdraw * double(b.width) * double(b.height)) {
+        for (std::size_t i = 0; i < count; ++i) k.rasterizeVisibility(*s.triangles[i], std::uint32_t(i + 1), b, counters);
+        for (std::size_t i = 0; i < count; ++i)
+            k.shadeVisible(*s.triangles[i], *s.params[i], std::uint32_t(i + 1), b, counters);
+    } else {
+        for (std::size_t i = 0; i < count; ++i)
+            k.rasterizeAndShade(*s.triangles[i], *s.params[i], std::uint32_t(i + 1), b, counters);
+    }
+    writeTile(b, s, *job.out);
+    return count > 0;
+}
+
+} // namespace phongrast

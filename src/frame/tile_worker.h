@@ -1,0 +1,43 @@
+// The back end's unit of work: one screen tile, from cleared buffers to the
+// pixels written into the framebuffer.
+//
+// Visibility first, lighting after: all surfaces are opaque, so a tile with
+// overdraw of per-pixel lit triangles first resolves depth and the winning
+// triangle of every pixel (rasterizeVisibility), then lights each visible
+// pixel once (shadeVisible). A tile whose triangles barely overlap, or whose
+// lighting is cheap (flat, Gouraud), is drawn in one forward pass instead,
+// which saves the second walk over the triangles.
+#pragma once
+
+#include "bin/tile_grid.h"
+#include "bin/triangle_batch.h"
+#include "raster/kernel_table.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace phongrast {
+
+// Per-thread scratch: the tile's planes and the triangles it holds.
+struct TileScratch {
+    std::vector<float> depth, red, green, blue;
+    std::vector<std::uint32_t> slot;
+    std::vector<const RasterTriangle*> triangles; // slot k + 1 <-> triangles[k]
+    std::vector<const ShadeParams*> params;
+};
+
+struct TileJob {
+    const TileGrid* grid;
+    const TriangleBatch* batches; // this frame's batches, in submission order
+    std::size_t batchCount;
+    const std::vector<ShadeParams>* paramsPerMesh; // indexed by objectId
+    const KernelTable* kernels;
+    glm::vec3 background;
+    Framebuffer* out;
+};
+
+// Draws tile `tile`; returns false when no triangle touches it (it is then
+// only cleared).
+bool drawTile(const TileJob& job, int tile, TileScratch& scratch, TileCounters& counters);
+
+} // namespace phongrast
