@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages phongrast builds and tests with, when any
+# is missing. Run as root (or with sudo available); safe to run again.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libembree-dev libtbb-dev libglm-dev libbenchmark-dev libopenimageio-dev libgtest-dev
+  nlohmann-json3-dev libtinygltf-dev
+  assimp-testmodels   # real meshes (Wuson.ply) for tests and benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "phongrast: installing missing packages: ${missing[*]}" >&2
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then sudo="sudo"; else
+    echo "phongrast: not root and no sudo; install these packages first: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
