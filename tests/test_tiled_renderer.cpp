@@ -1,0 +1,179 @@
+// The tiled, threaded Renderer against the reference, and against itself at
+// other thread counts and tile sizes.
+#include "framebuffer_compare.h"
+#include "random_soup.h"
+
+#include "phongrast/renderer.h"
+#include "raster/kernel_table.h"
+#include "scene/procedural.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using namespace phongrast;
+using phongrast::testing::identicalImage;
+using phongrast::testing::randomSoup;
+using phongrast::testing::sameImage;
+
+namespace {
+
+const Shading kShadings[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+
+Framebuffer renderFast(const Scene& scene, RenderOptions o)
+{
+    Renderer r(o);
+    Framebuffer fb;
+    r.render(scene, fb);
+    return fb;
+}
+
+Framebuffer renderRef(const Scene& scene, const RenderOptions& o)
+{
+    Framebuffer fb;
+    renderReference(scene, o, fb);
+    return fb;
+}
+
+RenderOptions options(int w, int h, Shading s, int threads)
+{
+    RenderOptions o;
+    o.width = w;
+    o.height = h;
+    o.shading = s;
+    o.threads = threads;
+    return o;
+}
+
+} // namespace
+
+TEST(TiledRenderer, MatchesTheReferenceOnProceduralScenes)
+{
+    for (const char* name : {"sphere:3000", "torus:3000", "quads:8"})
+        for (Shading s : kShadings) {
+            const RenderOptions o = options(256, 160, s, 2);
+            const Scene scene = *makeProceduralScene(name, o.width, o.height);
+            EXPECT_TRUE(sameImage(renderRef(scene, o), renderFast(scene, o), 1)) << name << " shading " << int(s);
+        }
+}
+
+TEST(TiledRenderer, MatchesTheReferenceOnRandomSoups)
+{
+    for (float size : {0.004f, 0.05f, 0.4f, 2.5f})
+        for (Shading s : kShadings) {
+            const RenderOptions o = options(240, 176, s, 2);
+            const Scene scene = randomSoup(unsigned(size * 1000), size > 1 ? 12 : 300, size, o.width, o.height);
+            EXPECT_TRUE(sameImage(renderRef(scene, o), renderFast(scene, o), 1)) << "size " << size << " shading " << int(s);
+        }
+}
+
+TEST(TiledRenderer, ImageDoesNotDependOnThreadCount)
+{
+    for (Shading s : kShadings) {
+        const Scene sphere = *makeProceduralScene("sphere:20000", 320, 200);
+        const Scene soup = randomSoup(7, 400, 0.2f, 320, 200);
+        for (const Scene* scene : {&sphere, &soup}) {
+            const Framebuffer one = renderFast(*scene, options(320, 200, s, 1));
+            for (int threads : {2, 3, 4, 7, 16})
+                EXPECT_TRUE(identicalImage(one, renderFast(*scene, options(320, 200, s, threads))))
+                    << threads << " threads, shading " << int(s);
+        }
+    }
+}
+
+TEST(TiledRenderer, ImageDoesNotDependOnTileSize)
+{
+    const Scene scene = randomSoup(11, 300, 0.3f, 200, 120);
+    RenderOptions o = options(200, 120, Shading::Phong, 2);
+    const Framebuffer reference = renderRef(scene, o);
+    for (auto [tw, th] : {std::pair{8, 8}, {16, 64}, {64, 64}, {128, 32}, {1024, 1024}}) {
+        o.tileWidth = tw;
+        o.tileHeight = th;
+        EXPECT_TRUE(sameImage(reference, renderFast(scene, o), 1)) << tw << "x" << th;
+    }
+}
+
+TEST(TiledRenderer, OddImageSizes)
+{
+    for (auto [w, h] : {std::pair{1, 1}, {4097, 3}, {3, 700}, {65, 65}, {63, 129}}) {
+        const RenderOptions o = options(w, h, Shading::Phong, 3);
+        const Scene scene = *makeProceduralScene("sphere:500", w, h);
+        EXPECT_TRUE(sameImage(renderRef(scene, o), renderFast(scene, o), 1)) << w << "x" << h;
+    }
+}
+
+TEST(TiledRenderer, TrianglesOnTileBoundariesAndSpanningManyTiles)
+{
+    // A quad whose edges fall exactly on tile boundaries (64-pixel tiles),
+    // plus large triangles crossing every tile.
+    const int w = 256, h = 192;
+    Scene scene;
+    Mesh quad;
+    // Orthographic-like placement: camera at z = 1 looking at z = 0 with fovy
+    // chosen so that NDC maps exactly; easier: build in eye space with w = 1.
+    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
+    auto at = [&](float px, float py) {
+        const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
+        return glm::vec3(ndcX * t * aspect, ndcY * t, -1.0f);
+    };
+    quad.positions = {at(64, 64), at(192, 64), at(192, 128), at(64, 128), at(0, 0), at(256, 10), at(10, 192)};
+    quad.normals.assign(quad.positions.size(), glm::vec3(0, 0, 1));
+    quad.triangles = {{0, 3, 2}, {0, 2, 1}, {4, 6, 5}};
+    scene.meshes.push_back(quad);
+    scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, 0.5f, 4.0f};
+    for (Shading s : kShadings) {
+        const RenderOptions o = options(w, h, s, 2);
+        EXPECT_TRUE(sameImage(renderRef(scene, o), renderFast(scene, o), 1)) << int(s);
+    }
+}
+
+TEST(TiledRenderer, EmptyAndFullyCulledScenes)
+{
+    const RenderOptions o = options(96, 64, Shading::Phong, 2);
+    Scene empty;
+    empty.background = {0.1f, 0.2f, 0.3f};
+    const Framebuffer fb = renderFast(empty, o);
+    EXPECT_TRUE(identicalImage(renderRef(empty, o), fb));
+    EXPECT_FLOAT_EQ(fb.color[0], 0.1f);
+    EXPECT_EQ(fb.triangleId[0], 0u);
+
+    Scene culled = *makeProceduralScene("sphere:800", 96, 64);
+    RenderOptions front = o;
+    front.cull = Cull::Front;
+    RenderOptions both = o;
+    both.cull = Cull::Back;
+    // Back-face culling of a closed sphere keeps the visible half exactly.
+    EXPECT_TRUE(sameImage(renderRef(culled, o), renderFast(culled, both), 1));
+    // Moving the sphere behind the camera culls everything.
+    culled.camera = Camera{{0, 0, 3}, {0, 0, 4}, {0, 1, 0}, 45.0f, 0.1f, 10.0f};
+    FrameStats stats;
+    Renderer r(o);
+    Framebuffer out;
+    r.render(culled, out, &stats);
+    EXPECT_EQ(stats.trianglesCulled, stats.trianglesIn);
+    for (std::uint32_t id : out.triangleId) ASSERT_EQ(id, 0u);
+}
+
+class TiledRendererIsa : public ::testing::TestWithParam<Isa> {};
+
+TEST_P(TiledRendererIsa, MatchesTheReference)
+{
+    const Isa isa = GetParam();
+    if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
+    for (Shading s : kShadings) {
+        RenderOptions o = options(200, 150, s, 2);
+        o.isa = isa;
+        const Scene soup = randomSoup(3, 200, 0.15f, o.width, o.height);
+        const Scene torus = *makeProceduralScene("torus:2000", o.width, o.height);
+        Renderer r(o);
+        EXPECT_EQ(r.isa(), isa);
+        for (const Scene* scene : {&soup, &torus}) {
+            Framebuffer fb;
+            r.render(*scene, fb);
+            EXPECT_TRUE(sameImage(renderRef(*scene, o), fb, 1)) << isaName(isa) << " shading " << int(s);
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllIsas, TiledRendererIsa, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
+                         [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isaName(info.param)); });
