@@ -1,0 +1,78 @@
+#include "pick/pick_scene.h"
+
+namespace phongrast {
+
+PickScene::PickScene(EmbreeDevice& device) : device_(device)
+{
+    top_ = EmbreeScene(rtcNewScene(device_.get()));
+    device_.check("creating the top-level scene");
+    // Dynamic: the top level is re-committed whenever a transform changes.
+    rtcSetSceneFlags(top_.get(), RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_ROBUST);
+    rtcCommitScene(top_.get());
+    device_.check("committing the empty top-level scene");
+    usable_ = true;
+}
+
+std::size_t PickScene::update(const Scene& scene, const glm::mat4& eyeFromWorld)
+{
+    const std::size_t count = scene.meshes.size();
+
+    // Phase 1, no visible change: reuse or build every mesh's BVH.
+    std::vector<std::shared_ptr<const PickMesh>> meshes(count);
+    std::size_t rebuilt = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const Mesh& mesh = scene.meshes[i];
+        if (mesh.triangles.empty()) continue;
+        if (i < instances_.size() && instances_[i].mesh && instances_[i].mesh->sameGeometry(mesh)) {
+            meshes[i] = instances_[i].mesh;
+        } else {
+            meshes[i] = std::make_shared<const PickMesh>(device_, mesh);
+            ++rebuilt;
+        }
+    }
+
+    // Phase 2: point the instances at them and move those whose matrix changed.
+    usable_ = false;
+    RTCDevice d = device_.get();
+    for (std::size_t i = count; i < instances_.size(); ++i)
+        if (instances_[i].mesh) rtcDetachGeometry(top_.get(), unsigned(i));
+    instances_.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        PickInstance& inst = instances_[i];
+        const Mesh& mesh = scene.meshes[i];
+        if (!meshes[i]) {
+            if (inst.mesh) rtcDetachGeometry(top_.get(), unsigned(i));
+            inst = PickInstance{};
+        } else {
+            const bool attached = inst.mesh != nullptr;
+            const bool newMesh = inst.mesh != meshes[i];
+            const bool moved = !attached || inst.model != mesh.model;
+            if (!inst.instance.get()) {
+                inst.instance = EmbreeGeometry(rtcNewGeometry(d, RTC_GEOMETRY_TYPE_INSTANCE));
+                device_.check("creating an instance");
+            }
+            if (newMesh) rtcSetGeometryInstancedScene(inst.instance.get(), meshes[i]->bvh());
+            if (moved)
+                rtcSetGeometryTransform(inst.instance.get(), 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &mesh.model[0][0]);
+            if (newMesh || moved) {
+                rtcCommitGeometry(inst.instance.get());
+                device_.check("committing an instance");
+            }
+            if (!attached) {
+                rtcAttachGeometryByID(top_.get(), inst.instance.get(), unsigned(i));
+                device_.check("attaching an instance");
+            }
+            inst.mesh = meshes[i];
+            inst.model = mesh.model;
+            inst.normalToWorld = glm::transpose(glm::inverse(glm::mat3(mesh.model)));
+        }
+        // The camera may have moved even where the mesh did not.
+        inst.normalToEye = glm::transpose(glm::inverse(glm::mat3(eyeFromWorld * inst.model)));
+    }
+    rtcCommitScene(top_.get());
+    device_.check("building the top-level BVH");
+    usable_ = true;
+    return rebuilt;
+}
+
+} // namespace phongrast
