@@ -96,7 +96,8 @@ if(PHONGRAST_BENCH)
   list(FILTER PHONGRAST_BENCH_SOURCES EXCLUDE REGEX "/bench/osmesa_")
   if(PHONGRAST_BENCH_SOURCES)
     add_executable(phongrast_bench ${PHONGRAST_BENCH_SOURCES})
-    target_link_libraries(phongrast_bench PRIVATE phongrast phongrast_flags benchmark::benchmark)
+    # main() comes from benchmark_main: no bench file defines one.
+    target_link_libraries(phongrast_bench PRIVATE phongrast phongrast_flags benchmark::benchmark benchmark::benchmark_main)
   endif()
   # Mesa llvmpipe comparison, only where Debian's OSMesa is installed.
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)

@@ -1,0 +1,88 @@
+// Whole frames of BENCH_SCENES.md's benchmark set through the tiled Renderer:
+// scene x shading x thread count (1, 2 and nproc), 1920x1080, best ISA (or
+// PHONGRAST_BENCH_ISA=scalar|sse4|avx2|avx512). Counters: triangles/s and
+// shaded pixels/s; compare thread counts within one run (the machine is shared
+// and noisy, so ratios mean more than absolute times).
+//
+//   build/phongrast_bench --benchmark_filter=Frame/ --benchmark_min_time=0.5
+#include "phongrast/renderer.h"
+#include "scene/load_scene.h"
+#include "scene/procedural.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+using namespace phongrast;
+
+namespace {
+
+constexpr int kWidth = 1920, kHeight = 1080;
+const char* const kWuson = "/usr/share/assimp/models/PLY/Wuson.ply";
+
+const Scene& benchScene(const std::string& name)
+{
+    static std::map<std::string, std::unique_ptr<Scene>> cache;
+    auto& slot = cache[name];
+    if (!slot) slot = std::make_unique<Scene>(loadScene(name, kWidth, kHeight));
+    return *slot;
+}
+
+Isa benchIsa()
+{
+    const char* env = std::getenv("PHONGRAST_BENCH_ISA");
+    if (env) {
+        if (auto isa = parseIsa(env)) return *isa;
+    }
+    return Isa::Auto;
+}
+
+void frame(benchmark::State& state, const std::string& sceneName, Shading shading, int threads)
+{
+    const Scene& scene = benchScene(sceneName);
+    RenderOptions o;
+    o.width = kWidth;
+    o.height = kHeight;
+    o.shading = shading;
+    o.threads = threads;
+    o.isa = benchIsa();
+    Renderer renderer(o);
+    Framebuffer fb;
+    FrameStats stats;
+    renderer.render(scene, fb, &stats); // warm-up: buffers, normals, arena
+    for (auto _ : state) {
+        renderer.render(scene, fb, &stats);
+        benchmark::DoNotOptimize(fb.color.data());
+    }
+    state.counters["triangles/s"] = benchmark::Counter(double(stats.trianglesIn), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["pixels/s"] = benchmark::Counter(double(stats.pixelsShaded), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["threads"] = double(renderer.threads());
+    state.SetLabel(stats.isa);
+}
+
+const char* shadingName(Shading s) { return s == Shading::Flat ? "flat" : s == Shading::Gouraud ? "gouraud" : "phong"; }
+
+int registerFrames()
+{
+    std::vector<std::string> scenes = {"sphere:1000000", "sphere:10000", "quads:16"};
+    if (std::filesystem::exists(kWuson)) scenes.push_back(kWuson);
+    const int cpus = availableCpus();
+    std::vector<int> threadCounts = {1, 2};
+    if (cpus > 2) threadCounts.push_back(cpus);
+    for (const std::string& scene : scenes)
+        for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+            for (int t : threadCounts) {
+                const std::string label = scene == kWuson ? "Wuson.ply" : scene;
+                const std::string name = "Frame/" + label + "/" + shadingName(s) + "/threads:" + std::to_string(t);
+                benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t)->Unit(benchmark::kMillisecond)->UseRealTime();
+            }
+    return 0;
+}
+
+const int registered = registerFrames();
+
+} // namespace
