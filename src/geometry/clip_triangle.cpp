@@ -32,12 +32,12 @@ ClipPlanes makeClipPlanes(int width, int height)
     return {1.0f + 2.0f * g / float(width), 1.0f + 2.0f * g / float(height)};
 }
 
-unsigned outcode(const glm::vec4& clip, const ClipPlanes& planes)
+unsigned outcode(const glm::vec4& v, const ClipPlanes& p)
 {
-    unsigned code = 0;
-    for (int i = 0; i < kPlaneCount; ++i)
-        if (!(planeDistance(clip, i, planes) >= 0.0f)) code |= 1u << i; // NaN counts as outside
-    return code;
+    // Plane by plane as planeDistance() numbers them; NaN counts as outside.
+    return unsigned(!(v.z >= 0.0f)) | unsigned(!(v.w - v.z >= 0.0f)) << 1 |
+           unsigned(!(v.x + p.guardX * v.w >= 0.0f)) << 2 | unsigned(!(p.guardX * v.w - v.x >= 0.0f)) << 3 |
+           unsigned(!(v.y + p.guardY * v.w >= 0.0f)) << 4 | unsigned(!(p.guardY * v.w - v.y >= 0.0f)) << 5;
 }
 
 int clipTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,

@@ -26,20 +26,18 @@ inline constexpr std::int32_t kHalfPixel = kSubpixelScale / 2;    // 128
 inline constexpr float kGuardBandPixels = 32000.0f;
 inline constexpr std::int32_t kMaxFixed = (1 << 23) - 1;
 
-// Round to the nearest subpixel (ties away from zero), clamped to the band.
+// Round to the nearest subpixel (ties to even: the default rounding mode,
+// which std::lrint uses without a library call), clamped to the band.
 inline std::int32_t snapToFixed(float pixels)
 {
-    float s = std::round(pixels * float(kSubpixelScale));
+    float s = pixels * float(kSubpixelScale);
     if (!(s >= -float(kMaxFixed))) s = -float(kMaxFixed); // also catches NaN
     if (s > float(kMaxFixed)) s = float(kMaxFixed);
-    return std::int32_t(s);
+    return std::int32_t(std::lrint(s));
 }
 
-// floor(a / b) for b > 0, correct for negative a.
-inline std::int64_t floorDiv(std::int64_t a, std::int64_t b)
-{
-    std::int64_t q = a / b;
-    return (a % b != 0 && a < 0) ? q - 1 : q;
-}
+// floor(v / 256) for any sign: an arithmetic shift (C++20 defines >> on
+// negative values as one).
+inline std::int32_t floorToPixel(std::int32_t subpixels) { return subpixels >> kSubpixelBits; }
 
 } // namespace phongrast

@@ -11,20 +11,30 @@ namespace {
 
 bool isTopLeft(std::int64_t dx, std::int64_t dy) { return (dy == 0 && dx > 0) || dy < 0; }
 
-// Plane through three per-vertex values, in pixel offsets from the box origin,
-// computed in double from the exact fixed-point edge coefficients.
-Plane makePlane(const RasterTriangle& t, const double value[3])
+// Plane through three per-vertex values, in pixel offsets from the box
+// origin. lambda_i = E_i / area2 is affine in the pixel position: it grows by
+// stepX_i 256 / area2 per pixel in x, stepY_i 256 / area2 in y, and is the
+// unbiased edge value over area2 at the origin.
+struct BarycentricPlanes {
+    double a[3], b[3], c[3];
+};
+
+BarycentricPlanes barycentricPlanes(const RasterTriangle& t)
 {
-    double a = 0, b = 0, c = 0;
+    BarycentricPlanes p;
+    const double inv = 1.0 / double(t.area2);
     for (int i = 0; i < 3; ++i) {
-        const double inv = 1.0 / double(t.area2);
-        a += value[i] * double(t.stepX[i]) * kSubpixelScale * inv;
-        b += value[i] * double(t.stepY[i]) * kSubpixelScale * inv;
-        // Unbiased edge value at the box origin (the bias only breaks ties).
-        const double e = double(t.edgeAtOrigin[i] - t.bias[i]);
-        c += value[i] * e * inv;
+        p.a[i] = double(t.stepX[i]) * kSubpixelScale * inv;
+        p.b[i] = double(t.stepY[i]) * kSubpixelScale * inv;
+        p.c[i] = double(t.edgeAtOrigin[i] - t.bias[i]) * inv;
     }
-    return {float(a), float(b), float(c)};
+    return p;
+}
+
+Plane makePlane(const BarycentricPlanes& p, double v0, double v1, double v2)
+{
+    return {float(p.a[0] * v0 + p.a[1] * v1 + p.a[2] * v2), float(p.b[0] * v0 + p.b[1] * v1 + p.b[2] * v2),
+            float(p.c[0] * v0 + p.c[1] * v1 + p.c[2] * v2)};
 }
 
 } // namespace
@@ -62,10 +72,11 @@ bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex&
     // Pixels whose centre 256 p + 128 lies within the fixed-point bounds.
     const std::int32_t loX = std::min({t.x[0], t.x[1], t.x[2]}), hiX = std::max({t.x[0], t.x[1], t.x[2]});
     const std::int32_t loY = std::min({t.y[0], t.y[1], t.y[2]}), hiY = std::max({t.y[0], t.y[1], t.y[2]});
-    t.minX = int(std::max<std::int64_t>(0, -floorDiv(-(loX - kHalfPixel), kSubpixelScale)));
-    t.minY = int(std::max<std::int64_t>(0, -floorDiv(-(loY - kHalfPixel), kSubpixelScale)));
-    t.maxX = int(std::min<std::int64_t>(vp.width - 1, floorDiv(hiX - kHalfPixel, kSubpixelScale)));
-    t.maxY = int(std::min<std::int64_t>(vp.height - 1, floorDiv(hiY - kHalfPixel, kSubpixelScale)));
+    // ceil(a / 256) = floor((a + 255) / 256).
+    t.minX = std::max(0, floorToPixel(loX - kHalfPixel + kSubpixelScale - 1));
+    t.minY = std::max(0, floorToPixel(loY - kHalfPixel + kSubpixelScale - 1));
+    t.maxX = std::min(vp.width - 1, floorToPixel(hiX - kHalfPixel));
+    t.maxY = std::min(vp.height - 1, floorToPixel(hiY - kHalfPixel));
     if (t.minX > t.maxX || t.minY > t.maxY) return false;
 
     const std::int64_t originX = std::int64_t(t.minX) * kSubpixelScale + kHalfPixel;
@@ -81,20 +92,15 @@ bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex&
     }
 
     const bool perspective = vp.interpolation == Interpolation::Perspective;
-    double depth[3], w[3], b1[3], b2[3];
     for (int i = 0; i < 3; ++i) {
-        const int src = order[i];
-        depth[i] = zNdc[src];
-        t.invWVertex[i] = perspective ? invW[src] : 1.0f;
-        w[i] = t.invWVertex[i];
-        b1[i] = i == 1 ? w[i] : 0.0;
-        b2[i] = i == 2 ? w[i] : 0.0;
-        t.vertex[i] = v[src];
+        t.invWVertex[i] = perspective ? invW[order[i]] : 1.0f;
+        t.vertex[i] = v[order[i]];
     }
-    t.depth = makePlane(t, depth);
-    t.invW = makePlane(t, w);
-    t.bary1 = makePlane(t, b1);
-    t.bary2 = makePlane(t, b2);
+    const BarycentricPlanes p = barycentricPlanes(t);
+    t.depth = makePlane(p, zNdc[order[0]], zNdc[order[1]], zNdc[order[2]]);
+    t.invW = makePlane(p, t.invWVertex[0], t.invWVertex[1], t.invWVertex[2]);
+    t.bary1 = makePlane(p, 0.0, t.invWVertex[1], 0.0);
+    t.bary2 = makePlane(p, 0.0, 0.0, t.invWVertex[2]);
     const glm::vec3 n = glm::cross(v[1]->eyePos - v[0]->eyePos, v[2]->eyePos - v[0]->eyePos);
     const float len = glm::length(n);
     t.geometricNormal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
