@@ -29,8 +29,8 @@ constexpr int kEdgeTestTileCount = 4;
 
 } // namespace
 
-void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& vertices, const TileGrid& grid,
-                 TriangleBatch& batch)
+void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& vertices, const std::uint8_t* outcodes,
+                 const TileGrid& grid, TriangleBatch& batch)
 {
     batch.triangles.clear();
     batch.clippedVertices.clear();
@@ -39,7 +39,7 @@ void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& verti
     batch.counters = {};
     RasterTriangle made[kMaxRasterTrianglesPerTriangle];
     for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle; ++t) {
-        const int n = assembleTriangle(frame, *batch.mesh, vertices, t, batch.clippedVertices, made, batch.counters);
+        const int n = assembleTriangle(frame, *batch.mesh, vertices, outcodes, t, batch.clippedVertices, made, batch.counters);
         batch.triangles.insert(batch.triangles.end(), made, made + n);
     }
     if (batch.triangles.empty()) return;

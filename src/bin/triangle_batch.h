@@ -35,7 +35,7 @@ struct TriangleBatch {
 
 // Sets up the batch's triangles from the mesh's transformed vertices and
 // bins them into grid. Reuses the batch's storage.
-void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& vertices, const TileGrid& grid,
-                 TriangleBatch& batch);
+void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& vertices, const std::uint8_t* outcodes,
+                 const TileGrid& grid, TriangleBatch& batch);
 
 } // namespace phongrast

@@ -43,6 +43,7 @@ struct Renderer::Impl {
     std::unique_ptr<tbb::task_arena> arena;
     FrameContext frame;
     std::vector<std::vector<ClipVertex>> vertices; // per mesh
+    std::vector<std::vector<std::uint8_t>> outcodes; // per mesh, per vertex
     std::vector<TriangleBatch> batches;
     tbb::enumerable_thread_specific<TileScratch> scratch;
 
@@ -90,6 +91,7 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
         }
     }
     vertices.resize(frame.meshes.size());
+    outcodes.resize(frame.meshes.size());
 
     std::vector<ShadeParams> params(frame.meshes.size());
     for (std::size_t i = 0; i < frame.meshes.size(); ++i)
@@ -107,10 +109,13 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
             for (std::size_t m = 0; m < frame.meshes.size(); ++m) {
                 const MeshFrame& mesh = frame.meshes[m];
                 vertices[m].resize(mesh.mesh->positions.size());
+                outcodes[m].resize(mesh.mesh->positions.size());
                 ClipVertex* out = vertices[m].data();
+                std::uint8_t* codes = outcodes[m].data();
                 tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices[m].size(), kVertexChunk),
                                   [&](const tbb::blocked_range<std::size_t>& r) {
                                       kernels.transformVertices(mesh, frame.lights, r.begin(), r.end(), out);
+                                      computeOutcodes(frame, out + r.begin(), r.size(), codes + r.begin());
                                   });
             }
             // Set-up and binning.
@@ -118,7 +123,8 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
                               [&](const tbb::blocked_range<std::size_t>& r) {
                                   for (std::size_t b = r.begin(); b < r.end(); ++b) {
                                       TriangleBatch& batch = batches[b];
-                                      setupAndBin(frame, vertices[batch.mesh->objectId], grid, batch);
+                                      const std::uint32_t m = batch.mesh->objectId;
+                                      setupAndBin(frame, vertices[m], outcodes[m].data(), grid, batch);
                                   }
                               });
         });

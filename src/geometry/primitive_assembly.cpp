@@ -4,20 +4,21 @@
 
 namespace phongrast {
 
+void computeOutcodes(const FrameContext& frame, const ClipVertex* vertices, std::size_t count, std::uint8_t* out)
+{
+    for (std::size_t i = 0; i < count; ++i)
+        out[i] = isFinite(vertices[i]) ? std::uint8_t(outcode(vertices[i].clip, frame.planes)) : kNonFinite;
+}
+
 int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh,
-                     const std::vector<ClipVertex>& vertices, std::uint32_t t,
+                     const std::vector<ClipVertex>& vertices, const std::uint8_t* outcodes, std::uint32_t t,
                      std::deque<ClipVertex>& clipped,
                      RasterTriangle out[kMaxRasterTrianglesPerTriangle], AssemblyCounters& counters)
 {
     const glm::uvec3 index = mesh.mesh->triangles[t];
     const ClipVertex* v[3] = {&vertices[index.x], &vertices[index.y], &vertices[index.z]};
-    if (!isFinite(*v[0]) || !isFinite(*v[1]) || !isFinite(*v[2])) {
-        ++counters.culled;
-        return 0;
-    }
-    const unsigned c0 = outcode(v[0]->clip, frame.planes), c1 = outcode(v[1]->clip, frame.planes),
-                   c2 = outcode(v[2]->clip, frame.planes);
-    if (c0 & c1 & c2) { // all outside one plane
+    const unsigned c0 = outcodes[index.x], c1 = outcodes[index.y], c2 = outcodes[index.z];
+    if ((c0 & c1 & c2) || c0 == kNonFinite || c1 == kNonFinite || c2 == kNonFinite) { // all outside one plane, or inf/NaN
         ++counters.culled;
         return 0;
     }

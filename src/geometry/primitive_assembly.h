@@ -21,11 +21,17 @@ struct AssemblyCounters {
     std::uint64_t rasterized = 0;
 };
 
+// Per vertex: the clip outcode (bit i set when outside plane i, see
+// clip_triangle.h), or kNonFinite when a coordinate is inf or NaN (huge input
+// coordinates overflow; such triangles are dropped, never drawn wrong).
+inline constexpr std::uint8_t kNonFinite = 0xff;
+void computeOutcodes(const FrameContext& frame, const ClipVertex* vertices, std::size_t count, std::uint8_t* out);
+
 // Writes the raster triangles of mesh triangle t into out; returns how many.
 // They point into `vertices` (unclipped) or into `clipped`, where the clipper's
 // new vertices are appended (a deque: its elements never move).
 int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh,
-                     const std::vector<ClipVertex>& vertices, std::uint32_t t,
+                     const std::vector<ClipVertex>& vertices, const std::uint8_t* outcodes, std::uint32_t t,
                      std::deque<ClipVertex>& clipped,
                      RasterTriangle out[kMaxRasterTrianglesPerTriangle], AssemblyCounters& counters);
 

@@ -26,12 +26,16 @@ glm::vec3 shadePixel(const RasterTriangle& t, const MeshFrame& mesh, const EyeLi
         lambda[i] = double(e[i] - t.bias[i]) / double(t.area2) * t.invWVertex[i];
         sum += lambda[i];
     }
-    float b[3];
-    for (int i = 0; i < 3; ++i) b[i] = float(lambda[i] / sum);
+    const float b1 = float(lambda[1] / sum), b2 = float(lambda[2] / sum);
+    // a0 + b1 (a1 - a0) + b2 (a2 - a0): equal vertex values come out exactly,
+    // so a constant colour (emissive alone) stays one colour per object.
+    const auto mix = [b1, b2](const glm::vec3& a0, const glm::vec3& a1, const glm::vec3& a2) {
+        return a0 + b1 * (a1 - a0) + b2 * (a2 - a0);
+    };
     const ClipVertex &v0 = *t.vertex[0], &v1 = *t.vertex[1], &v2 = *t.vertex[2];
-    if (mesh.shading == Shading::Gouraud) return b[0] * v0.color + b[1] * v1.color + b[2] * v2.color;
-    const glm::vec3 P = b[0] * v0.eyePos + b[1] * v1.eyePos + b[2] * v2.eyePos;
-    const glm::vec3 n = b[0] * v0.eyeNormal + b[1] * v1.eyeNormal + b[2] * v2.eyeNormal;
+    if (mesh.shading == Shading::Gouraud) return mix(v0.color, v1.color, v2.color);
+    const glm::vec3 P = mix(v0.eyePos, v1.eyePos, v2.eyePos);
+    const glm::vec3 n = mix(v0.eyeNormal, v1.eyeNormal, v2.eyeNormal);
     const float len = glm::length(n);
     const glm::vec3 N = len > 0.0f ? n / len : t.geometricNormal;
     return shadePoint(mesh.mesh->material, lights, P, N);
@@ -79,14 +83,17 @@ void renderReference(const Scene& scene, const RenderOptions& options, Framebuff
     stats.isa = "reference";
     AssemblyCounters counters;
     std::vector<ClipVertex> vertices;
+    std::vector<std::uint8_t> outcodes;
     std::deque<ClipVertex> clipped;
     RasterTriangle triangles[kMaxRasterTrianglesPerTriangle];
     for (const MeshFrame& mesh : frame.meshes) {
         runVertexStage(mesh, frame.lights, vertices);
+        outcodes.resize(vertices.size());
+        computeOutcodes(frame, vertices.data(), vertices.size(), outcodes.data());
         const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
         stats.trianglesIn += count;
         for (std::uint32_t t = 0; t < count; ++t) {
-            const int made = assembleTriangle(frame, mesh, vertices, t, clipped, triangles, counters);
+            const int made = assembleTriangle(frame, mesh, vertices, outcodes.data(), t, clipped, triangles, counters);
             for (int i = 0; i < made; ++i) rasterize(triangles[i], mesh, frame.lights, fb, stats);
             clipped.clear();
         }
