@@ -1,0 +1,48 @@
+// The vector operations of every instruction set, callable from baseline code
+// over arrays: how tests/test_simd_ops.cpp checks each operation against
+// plain C (in the spirit of llvmpipe's lp_test_arit) without being compiled
+// with any instruction set's flags itself.
+//
+// Every function processes n elements, n a multiple of 16, W lanes at a time.
+#pragma once
+
+#include "phongrast/render.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace phongrast {
+
+enum class FloatOp1 : std::uint8_t { Neg, Abs, Sqrt, Rsqrt, Rcp, Floor, Round, Log, Exp };
+enum class FloatOp2 : std::uint8_t { Add, Sub, Mul, Div, Min, Max };
+enum class FloatOp3 : std::uint8_t { Madd, Nmadd };
+enum class CompareOp : std::uint8_t { Lt, Le, Gt, Ge, Eq, Ne };
+enum class IntOp : std::uint8_t { Add, Sub, Mul, And, Or, Xor, Shl, Sra, Srl, Min, Max, Eq, Lt, Gt };
+
+struct VectorProbe {
+    int lanes;
+    void (*float1)(FloatOp1 op, const float* a, float* out, std::size_t n);
+    void (*float2)(FloatOp2 op, const float* a, const float* b, float* out, std::size_t n);
+    void (*float3)(FloatOp3 op, const float* a, const float* b, const float* c, float* out, std::size_t n);
+    void (*pow)(const float* x, float exponent, float* out, std::size_t n);
+    // out = select(a op b, 1, 0): compares and integer select together.
+    void (*compare)(CompareOp op, const float* a, const float* b, std::int32_t* out, std::size_t n);
+    // Shifts use `shift` as the count; compares give select(m, -1, 0).
+    void (*int2)(IntOp op, const std::int32_t* a, const std::int32_t* b, int shift, std::int32_t* out,
+                 std::size_t n);
+    void (*toFloat)(const std::int32_t* a, float* out, std::size_t n);
+    void (*toInt)(const float* a, std::int32_t* out, std::size_t n); // truncation
+    // Per vector of W lanes (mask lane i = on[i] != 0): any, none, all, popcount,
+    // and the first-n-lanes mask of n = on[first lane of the vector] & 31.
+    void (*maskReduce)(const std::int32_t* on, std::int32_t* anyOut, std::int32_t* noneOut, std::int32_t* allOut,
+                       std::int32_t* countOut, std::int32_t* firstLanesOut, std::size_t n);
+    // loaded = maskedLoad(on, src); maskedStore(on, stored, src), float and uint32.
+    void (*masked)(const std::int32_t* on, const float* src, float* loaded, float* stored,
+                   const std::uint32_t* srcInt, std::uint32_t* loadedInt, std::uint32_t* storedInt, std::size_t n);
+};
+
+// The probe of a supported instruction set, nullptr otherwise (Auto: the
+// resolved one).
+const VectorProbe* vectorProbe(Isa isa);
+
+} // namespace phongrast

@@ -1,0 +1,145 @@
+// The VectorProbe (simd/vector_probe.h) written once over W; each
+// vector_probe.<isa>.cpp includes its ISA header and then this file.
+#pragma once
+
+#ifndef PHONGRAST_ISA_NAMESPACE
+#error "include an ISA header (simd/vfloat*_*.h) before simd/vector_probe_impl.h"
+#endif
+
+#include "simd/vector_probe.h"
+#include "simd/vmath.h"
+
+namespace phongrast::PHONGRAST_ISA_NAMESPACE {
+
+template<int W> struct ProbeImpl {
+    using F = vfloat<W>;
+    using I = vint<W>;
+    using B = vbool<W>;
+
+    static void float1(FloatOp1 op, const float* a, float* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            const F x = F::load(a + i);
+            F r;
+            switch (op) {
+            case FloatOp1::Neg: r = -x; break;
+            case FloatOp1::Abs: r = abs(x); break;
+            case FloatOp1::Sqrt: r = sqrt(x); break;
+            case FloatOp1::Rsqrt: r = rsqrt(x); break;
+            case FloatOp1::Rcp: r = rcp(x); break;
+            case FloatOp1::Floor: r = floor(x); break;
+            case FloatOp1::Round: r = round(x); break;
+            case FloatOp1::Log: r = fastLog(x); break;
+            case FloatOp1::Exp: r = fastExp(x); break;
+            }
+            r.store(out + i);
+        }
+    }
+    static void float2(FloatOp2 op, const float* a, const float* b, float* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            const F x = F::load(a + i), y = F::load(b + i);
+            F r;
+            switch (op) {
+            case FloatOp2::Add: r = x + y; break;
+            case FloatOp2::Sub: r = x - y; break;
+            case FloatOp2::Mul: r = x * y; break;
+            case FloatOp2::Div: r = x / y; break;
+            case FloatOp2::Min: r = min(x, y); break;
+            case FloatOp2::Max: r = max(x, y); break;
+            }
+            r.store(out + i);
+        }
+    }
+    static void float3(FloatOp3 op, const float* a, const float* b, const float* c, float* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            const F x = F::load(a + i), y = F::load(b + i), z = F::load(c + i);
+            (op == FloatOp3::Madd ? madd(x, y, z) : nmadd(x, y, z)).store(out + i);
+        }
+    }
+    static void pow(const float* x, float e, float* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) fastPow(F::load(x + i), e).store(out + i);
+    }
+    static void compare(CompareOp op, const float* a, const float* b, std::int32_t* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            const F x = F::load(a + i), y = F::load(b + i);
+            B m;
+            switch (op) {
+            case CompareOp::Lt: m = x < y; break;
+            case CompareOp::Le: m = x <= y; break;
+            case CompareOp::Gt: m = x > y; break;
+            case CompareOp::Ge: m = x >= y; break;
+            case CompareOp::Eq: m = x == y; break;
+            case CompareOp::Ne: m = x != y; break;
+            }
+            select(m, I(1), I(0)).store(out + i);
+        }
+    }
+    static void int2(IntOp op, const std::int32_t* a, const std::int32_t* b, int shift, std::int32_t* out,
+                     std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            const I x = I::load(a + i), y = I::load(b + i);
+            I r;
+            switch (op) {
+            case IntOp::Add: r = x + y; break;
+            case IntOp::Sub: r = x - y; break;
+            case IntOp::Mul: r = x * y; break;
+            case IntOp::And: r = x & y; break;
+            case IntOp::Or: r = x | y; break;
+            case IntOp::Xor: r = x ^ y; break;
+            case IntOp::Shl: r = x << shift; break;
+            case IntOp::Sra: r = x >> shift; break;
+            case IntOp::Srl: r = srl(x, shift); break;
+            case IntOp::Min: r = min(x, y); break;
+            case IntOp::Max: r = max(x, y); break;
+            case IntOp::Eq: r = select(x == y, I(-1), I(0)); break;
+            case IntOp::Lt: r = select(x < y, I(-1), I(0)); break;
+            case IntOp::Gt: r = select(x > y, I(-1), I(0)); break;
+            }
+            r.store(out + i);
+        }
+    }
+    static void toFloatArray(const std::int32_t* a, float* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) toFloat(I::load(a + i)).store(out + i);
+    }
+    static void toIntArray(const float* a, std::int32_t* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) toInt(F::load(a + i)).store(out + i);
+    }
+    static void maskReduce(const std::int32_t* on, std::int32_t* anyOut, std::int32_t* noneOut,
+                           std::int32_t* allOut, std::int32_t* countOut, std::int32_t* firstOut, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            const B m = I::load(on + i) != I(0);
+            const std::size_t v = i / W;
+            anyOut[v] = any(m);
+            noneOut[v] = none(m);
+            allOut[v] = all(m);
+            countOut[v] = popcount(m);
+            select(firstLanes(on[i] & 31), I(1), I(0)).store(firstOut + i);
+        }
+    }
+    static void masked(const std::int32_t* on, const float* src, float* loaded, float* stored,
+                       const std::uint32_t* srcInt, std::uint32_t* loadedInt, std::uint32_t* storedInt, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            const B m = I::load(on + i) != I(0);
+            maskedLoad(m, src + i).store(loaded + i);
+            maskedStore(m, stored + i, F::load(src + i));
+            maskedLoad(m, srcInt + i).store(loadedInt + i);
+            maskedStore(m, storedInt + i, I::load(srcInt + i));
+        }
+    }
+
+    static constexpr VectorProbe table()
+    {
+        return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce, &masked};
+    }
+};
+
+} // namespace phongrast::PHONGRAST_ISA_NAMESPACE

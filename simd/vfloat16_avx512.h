@@ -1,0 +1,130 @@
+// W = 16 on AVX-512 F/BW/DQ/VL: vbool<16>, vint<16>, vfloat<16> in namespace
+// phongrast::avx512. Conventions: see simd/vtypes.h. Masks are opmask
+// registers (__mmask16), so select and masked stores are single instructions.
+//
+// Precision: rsqrt and rcp start from VRSQRT14PS / VRCP14PS (relative error
+// < 2^-14) and take one Newton-Raphson step: below 2^-22 relative.
+#pragma once
+
+#if !defined(__AVX512F__) || !defined(__AVX512BW__) || !defined(__AVX512DQ__) || !defined(__AVX512VL__)
+#error "simd/vfloat16_avx512.h needs -mavx512f -mavx512bw -mavx512dq -mavx512vl: include it only from *.avx512.cpp files"
+#endif
+#ifdef PHONGRAST_ISA_NAMESPACE
+#error "one ISA header per translation unit"
+#endif
+#define PHONGRAST_ISA_NAMESPACE avx512
+#include "simd/vtypes.h"
+
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace phongrast::avx512 {
+
+template<> struct vbool<16> {
+    __mmask16 m;
+    vbool() = default;
+    explicit vbool(__mmask16 v) : m(v) {}
+    vbool(bool b) : m(b ? 0xffff : 0) {}
+    static constexpr int size = 16;
+};
+inline vbool<16> operator&(vbool<16> a, vbool<16> b) { return vbool<16>(__mmask16(a.m & b.m)); }
+inline vbool<16> operator|(vbool<16> a, vbool<16> b) { return vbool<16>(__mmask16(a.m | b.m)); }
+inline vbool<16> operator^(vbool<16> a, vbool<16> b) { return vbool<16>(__mmask16(a.m ^ b.m)); }
+inline vbool<16> operator!(vbool<16> a) { return vbool<16>(__mmask16(~a.m)); }
+inline vbool<16> andnot(vbool<16> a, vbool<16> b) { return vbool<16>(__mmask16(~a.m & b.m)); } // !a & b
+inline unsigned bits(vbool<16> a) { return a.m; } // lane i -> bit i
+inline bool any(vbool<16> a) { return a.m != 0; }
+inline bool none(vbool<16> a) { return a.m == 0; }
+inline bool all(vbool<16> a) { return a.m == 0xffff; }
+inline int popcount(vbool<16> a) { return __builtin_popcount(a.m); }
+inline vbool<16> firstLanes(int n) // lanes [0, n)
+{
+    return vbool<16>(__mmask16(n >= 16 ? 0xffff : (n <= 0 ? 0 : (1u << n) - 1)));
+}
+
+template<> struct vint<16> {
+    __m512i m;
+    vint() = default;
+    explicit vint(__m512i v) : m(v) {}
+    vint(std::int32_t v) : m(_mm512_set1_epi32(v)) {}
+    static constexpr int size = 16;
+    static vint load(const std::int32_t* p) { return vint(_mm512_loadu_si512(p)); }
+    static vint load(const std::uint32_t* p) { return vint(_mm512_loadu_si512(p)); }
+    static vint iota() { return vint(_mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)); }
+    void store(std::int32_t* p) const { _mm512_storeu_si512(p, m); }
+    void store(std::uint32_t* p) const { _mm512_storeu_si512(p, m); }
+};
+inline vint<16> operator+(vint<16> a, vint<16> b) { return vint<16>(_mm512_add_epi32(a.m, b.m)); }
+inline vint<16> operator-(vint<16> a, vint<16> b) { return vint<16>(_mm512_sub_epi32(a.m, b.m)); }
+inline vint<16> operator*(vint<16> a, vint<16> b) { return vint<16>(_mm512_mullo_epi32(a.m, b.m)); }
+inline vint<16> operator&(vint<16> a, vint<16> b) { return vint<16>(_mm512_and_si512(a.m, b.m)); }
+inline vint<16> operator|(vint<16> a, vint<16> b) { return vint<16>(_mm512_or_si512(a.m, b.m)); }
+inline vint<16> operator^(vint<16> a, vint<16> b) { return vint<16>(_mm512_xor_si512(a.m, b.m)); }
+inline vint<16> operator<<(vint<16> a, int n) { return vint<16>(_mm512_slli_epi32(a.m, unsigned(n))); }
+inline vint<16> operator>>(vint<16> a, int n) { return vint<16>(_mm512_srai_epi32(a.m, unsigned(n))); } // arithmetic
+inline vint<16> srl(vint<16> a, int n) { return vint<16>(_mm512_srli_epi32(a.m, unsigned(n))); }        // logical
+inline vbool<16> operator==(vint<16> a, vint<16> b) { return vbool<16>(_mm512_cmpeq_epi32_mask(a.m, b.m)); }
+inline vbool<16> operator!=(vint<16> a, vint<16> b) { return vbool<16>(_mm512_cmpneq_epi32_mask(a.m, b.m)); }
+inline vbool<16> operator<(vint<16> a, vint<16> b) { return vbool<16>(_mm512_cmplt_epi32_mask(a.m, b.m)); }
+inline vbool<16> operator>(vint<16> a, vint<16> b) { return vbool<16>(_mm512_cmpgt_epi32_mask(a.m, b.m)); }
+inline vint<16> select(vbool<16> m, vint<16> t, vint<16> f) { return vint<16>(_mm512_mask_blend_epi32(m.m, f.m, t.m)); }
+inline vint<16> min(vint<16> a, vint<16> b) { return vint<16>(_mm512_min_epi32(a.m, b.m)); }
+inline vint<16> max(vint<16> a, vint<16> b) { return vint<16>(_mm512_max_epi32(a.m, b.m)); }
+
+template<> struct vfloat<16> {
+    __m512 m;
+    vfloat() = default;
+    explicit vfloat(__m512 v) : m(v) {}
+    vfloat(float v) : m(_mm512_set1_ps(v)) {}
+    static constexpr int size = 16;
+    static vfloat load(const float* p) { return vfloat(_mm512_loadu_ps(p)); }
+    void store(float* p) const { _mm512_storeu_ps(p, m); }
+};
+inline vfloat<16> operator+(vfloat<16> a, vfloat<16> b) { return vfloat<16>(_mm512_add_ps(a.m, b.m)); }
+inline vfloat<16> operator-(vfloat<16> a, vfloat<16> b) { return vfloat<16>(_mm512_sub_ps(a.m, b.m)); }
+inline vfloat<16> operator*(vfloat<16> a, vfloat<16> b) { return vfloat<16>(_mm512_mul_ps(a.m, b.m)); }
+inline vfloat<16> operator/(vfloat<16> a, vfloat<16> b) { return vfloat<16>(_mm512_div_ps(a.m, b.m)); }
+inline vfloat<16> operator-(vfloat<16> a)
+{
+    return vfloat<16>(_mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(a.m), _mm512_set1_epi32(int(0x80000000u)))));
+}
+inline vbool<16> operator<(vfloat<16> a, vfloat<16> b) { return vbool<16>(_mm512_cmp_ps_mask(a.m, b.m, _CMP_LT_OQ)); }
+inline vbool<16> operator<=(vfloat<16> a, vfloat<16> b) { return vbool<16>(_mm512_cmp_ps_mask(a.m, b.m, _CMP_LE_OQ)); }
+inline vbool<16> operator>(vfloat<16> a, vfloat<16> b) { return vbool<16>(_mm512_cmp_ps_mask(a.m, b.m, _CMP_GT_OQ)); }
+inline vbool<16> operator>=(vfloat<16> a, vfloat<16> b) { return vbool<16>(_mm512_cmp_ps_mask(a.m, b.m, _CMP_GE_OQ)); }
+inline vbool<16> operator==(vfloat<16> a, vfloat<16> b) { return vbool<16>(_mm512_cmp_ps_mask(a.m, b.m, _CMP_EQ_OQ)); }
+inline vbool<16> operator!=(vfloat<16> a, vfloat<16> b) { return vbool<16>(_mm512_cmp_ps_mask(a.m, b.m, _CMP_NEQ_UQ)); }
+inline vfloat<16> select(vbool<16> m, vfloat<16> t, vfloat<16> f) { return vfloat<16>(_mm512_mask_blend_ps(m.m, f.m, t.m)); }
+// VMINPS/VMAXPS semantics (second operand on NaN), like SSE and AVX2.
+inline vfloat<16> min(vfloat<16> a, vfloat<16> b) { return vfloat<16>(_mm512_min_ps(a.m, b.m)); }
+inline vfloat<16> max(vfloat<16> a, vfloat<16> b) { return vfloat<16>(_mm512_max_ps(a.m, b.m)); }
+inline vfloat<16> madd(vfloat<16> a, vfloat<16> b, vfloat<16> c) { return vfloat<16>(_mm512_fmadd_ps(a.m, b.m, c.m)); }
+inline vfloat<16> nmadd(vfloat<16> a, vfloat<16> b, vfloat<16> c) { return vfloat<16>(_mm512_fnmadd_ps(a.m, b.m, c.m)); } // c - a b
+inline vfloat<16> sqrt(vfloat<16> a) { return vfloat<16>(_mm512_sqrt_ps(a.m)); }
+inline vfloat<16> rsqrt(vfloat<16> a)
+{
+    const vfloat<16> r(_mm512_rsqrt14_ps(a.m));
+    return r * nmadd(vfloat<16>(0.5f) * a, r * r, vfloat<16>(1.5f)); // one Newton-Raphson step
+}
+inline vfloat<16> rcp(vfloat<16> a)
+{
+    const vfloat<16> r(_mm512_rcp14_ps(a.m));
+    return r * nmadd(a, r, vfloat<16>(2.0f)); // one Newton-Raphson step
+}
+inline vfloat<16> abs(vfloat<16> a) { return vfloat<16>(_mm512_abs_ps(a.m)); }
+inline vfloat<16> floor(vfloat<16> a) { return vfloat<16>(_mm512_roundscale_ps(a.m, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)); }
+inline vfloat<16> round(vfloat<16> a) { return vfloat<16>(_mm512_roundscale_ps(a.m, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC)); }
+inline vfloat<16> toFloat(vint<16> a) { return vfloat<16>(_mm512_cvtepi32_ps(a.m)); }
+inline vint<16> toInt(vfloat<16> a) { return vint<16>(_mm512_cvttps_epi32(a.m)); } // truncates
+inline vint<16> asInt(vfloat<16> a) { return vint<16>(_mm512_castps_si512(a.m)); }
+inline vfloat<16> asFloat(vint<16> a) { return vfloat<16>(_mm512_castsi512_ps(a.m)); }
+
+// Masked memory access: lanes outside the mask are neither read nor written
+// and do not fault; loads give 0 there.
+inline vfloat<16> maskedLoad(vbool<16> m, const float* p) { return vfloat<16>(_mm512_maskz_loadu_ps(m.m, p)); }
+inline vint<16> maskedLoad(vbool<16> m, const std::uint32_t* p) { return vint<16>(_mm512_maskz_loadu_epi32(m.m, p)); }
+inline void maskedStore(vbool<16> m, float* p, vfloat<16> v) { _mm512_mask_storeu_ps(p, m.m, v.m); }
+inline void maskedStore(vbool<16> m, std::uint32_t* p, vint<16> v) { _mm512_mask_storeu_epi32(p, m.m, v.m); }
+
+} // namespace phongrast::avx512

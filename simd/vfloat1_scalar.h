@@ -1,0 +1,114 @@
+// W = 1: the vector types as plain scalars (thin wrappers over float,
+// int32_t and bool, so that kernels written over W compile unchanged), in
+// namespace phongrast::scalar. Conventions: see simd/vtypes.h.
+//
+// Precision: sqrt, rsqrt = 1 / sqrt and rcp = 1 / x are correctly rounded
+// IEEE operations here (no estimate instructions), so W = 1 is the most
+// accurate width.
+#pragma once
+
+#if defined(__AVX__)
+#error "simd/vfloat1_scalar.h is the baseline x86-64 path: compile it without -mavx/-mavx2/-mavx512*"
+#endif
+#ifdef PHONGRAST_ISA_NAMESPACE
+#error "one ISA header per translation unit"
+#endif
+#define PHONGRAST_ISA_NAMESPACE scalar
+#include "simd/vtypes.h"
+
+#include <cmath>
+#include <cstdint>
+
+namespace phongrast::scalar {
+
+template<> struct vbool<1> {
+    bool m;
+    vbool() = default;
+    vbool(bool b) : m(b) {}
+    static constexpr int size = 1;
+};
+inline vbool<1> operator&(vbool<1> a, vbool<1> b) { return a.m && b.m; }
+inline vbool<1> operator|(vbool<1> a, vbool<1> b) { return a.m || b.m; }
+inline vbool<1> operator^(vbool<1> a, vbool<1> b) { return a.m != b.m; }
+inline vbool<1> operator!(vbool<1> a) { return !a.m; }
+inline vbool<1> andnot(vbool<1> a, vbool<1> b) { return !a.m && b.m; } // !a & b
+inline bool any(vbool<1> a) { return a.m; }
+inline bool none(vbool<1> a) { return !a.m; }
+inline bool all(vbool<1> a) { return a.m; }
+inline int popcount(vbool<1> a) { return a.m ? 1 : 0; }
+inline unsigned bits(vbool<1> a) { return a.m ? 1u : 0u; } // lane i -> bit i
+inline vbool<1> firstLanes(int n) { return n > 0; }      // lanes [0, n)
+
+template<> struct vint<1> {
+    std::int32_t m;
+    vint() = default;
+    vint(std::int32_t v) : m(v) {}
+    static constexpr int size = 1;
+    static vint load(const std::int32_t* p) { return *p; }
+    static vint load(const std::uint32_t* p) { return std::int32_t(*p); }
+    static vint iota() { return 0; } // lane i holds i
+    void store(std::int32_t* p) const { *p = m; }
+    void store(std::uint32_t* p) const { *p = std::uint32_t(m); }
+};
+// Integer arithmetic wraps (two's complement), as in the vector ISAs.
+inline vint<1> operator+(vint<1> a, vint<1> b) { return std::int32_t(std::uint32_t(a.m) + std::uint32_t(b.m)); }
+inline vint<1> operator-(vint<1> a, vint<1> b) { return std::int32_t(std::uint32_t(a.m) - std::uint32_t(b.m)); }
+inline vint<1> operator*(vint<1> a, vint<1> b) { return std::int32_t(std::uint32_t(a.m) * std::uint32_t(b.m)); }
+inline vint<1> operator&(vint<1> a, vint<1> b) { return a.m & b.m; }
+inline vint<1> operator|(vint<1> a, vint<1> b) { return a.m | b.m; }
+inline vint<1> operator^(vint<1> a, vint<1> b) { return a.m ^ b.m; }
+inline vint<1> operator<<(vint<1> a, int n) { return std::int32_t(std::uint32_t(a.m) << n); }
+inline vint<1> operator>>(vint<1> a, int n) { return a.m >> n; } // arithmetic
+inline vint<1> srl(vint<1> a, int n) { return std::int32_t(std::uint32_t(a.m) >> n); } // logical
+inline vbool<1> operator==(vint<1> a, vint<1> b) { return a.m == b.m; }
+inline vbool<1> operator!=(vint<1> a, vint<1> b) { return a.m != b.m; }
+inline vbool<1> operator<(vint<1> a, vint<1> b) { return a.m < b.m; }
+inline vbool<1> operator>(vint<1> a, vint<1> b) { return a.m > b.m; }
+inline vint<1> select(vbool<1> m, vint<1> t, vint<1> f) { return m.m ? t : f; }
+inline vint<1> min(vint<1> a, vint<1> b) { return a.m < b.m ? a : b; }
+inline vint<1> max(vint<1> a, vint<1> b) { return a.m > b.m ? a : b; }
+
+template<> struct vfloat<1> {
+    float m;
+    vfloat() = default;
+    vfloat(float v) : m(v) {}
+    static constexpr int size = 1;
+    static vfloat load(const float* p) { return *p; }
+    void store(float* p) const { *p = m; }
+};
+inline vfloat<1> operator+(vfloat<1> a, vfloat<1> b) { return a.m + b.m; }
+inline vfloat<1> operator-(vfloat<1> a, vfloat<1> b) { return a.m - b.m; }
+inline vfloat<1> operator*(vfloat<1> a, vfloat<1> b) { return a.m * b.m; }
+inline vfloat<1> operator/(vfloat<1> a, vfloat<1> b) { return a.m / b.m; }
+inline vfloat<1> operator-(vfloat<1> a) { return -a.m; }
+inline vbool<1> operator<(vfloat<1> a, vfloat<1> b) { return a.m < b.m; }
+inline vbool<1> operator<=(vfloat<1> a, vfloat<1> b) { return a.m <= b.m; }
+inline vbool<1> operator>(vfloat<1> a, vfloat<1> b) { return a.m > b.m; }
+inline vbool<1> operator>=(vfloat<1> a, vfloat<1> b) { return a.m >= b.m; }
+inline vbool<1> operator==(vfloat<1> a, vfloat<1> b) { return a.m == b.m; }
+inline vbool<1> operator!=(vfloat<1> a, vfloat<1> b) { return a.m != b.m; }
+inline vfloat<1> select(vbool<1> m, vfloat<1> t, vfloat<1> f) { return m.m ? t : f; }
+inline vfloat<1> min(vfloat<1> a, vfloat<1> b) { return a.m < b.m ? a : b; }
+inline vfloat<1> max(vfloat<1> a, vfloat<1> b) { return a.m > b.m ? a : b; }
+// No FMA at baseline: a b + c with two roundings.
+inline vfloat<1> madd(vfloat<1> a, vfloat<1> b, vfloat<1> c) { return a.m * b.m + c.m; }
+inline vfloat<1> nmadd(vfloat<1> a, vfloat<1> b, vfloat<1> c) { return c.m - a.m * b.m; } // c - a b
+inline vfloat<1> sqrt(vfloat<1> a) { return std::sqrt(a.m); }
+inline vfloat<1> rsqrt(vfloat<1> a) { return 1.0f / std::sqrt(a.m); }
+inline vfloat<1> rcp(vfloat<1> a) { return 1.0f / a.m; }
+inline vfloat<1> abs(vfloat<1> a) { return std::fabs(a.m); }
+inline vfloat<1> floor(vfloat<1> a) { return std::floor(a.m); }
+inline vfloat<1> round(vfloat<1> a) { return std::nearbyint(a.m); } // to nearest even
+inline vfloat<1> toFloat(vint<1> a) { return float(a.m); }
+inline vint<1> toInt(vfloat<1> a) { return std::int32_t(a.m); } // truncates; in range only
+inline vint<1> asInt(vfloat<1> a) { std::int32_t i; __builtin_memcpy(&i, &a.m, 4); return i; }
+inline vfloat<1> asFloat(vint<1> a) { float f; __builtin_memcpy(&f, &a.m, 4); return f; }
+
+// Masked memory access: lanes outside the mask are neither read nor written
+// (loads give 0 there).
+inline vfloat<1> maskedLoad(vbool<1> m, const float* p) { return m.m ? *p : 0.0f; }
+inline vint<1> maskedLoad(vbool<1> m, const std::uint32_t* p) { return m.m ? std::int32_t(*p) : 0; }
+inline void maskedStore(vbool<1> m, float* p, vfloat<1> v) { if (m.m) *p = v.m; }
+inline void maskedStore(vbool<1> m, std::uint32_t* p, vint<1> v) { if (m.m) *p = std::uint32_t(v.m); }
+
+} // namespace phongrast::scalar

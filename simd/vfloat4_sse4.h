@@ -1,0 +1,151 @@
+// W = 4 on SSE4.1: vbool<4>, vint<4>, vfloat<4> in namespace phongrast::sse4.
+// Conventions: see simd/vtypes.h. Masks are all-ones/all-zeros float lanes.
+//
+// Precision: rsqrt and rcp start from RSQRTPS / RCPPS (relative error
+// <= 1.5 2^-12) and take one Newton-Raphson step, which squares the error:
+// about 3.4 2^-24 plus the step's own rounding, below 2^-21 relative.
+#pragma once
+
+#ifndef __SSE4_1__
+#error "simd/vfloat4_sse4.h needs -msse4.1: include it only from *.sse4.cpp files"
+#endif
+#ifdef PHONGRAST_ISA_NAMESPACE
+#error "one ISA header per translation unit"
+#endif
+#define PHONGRAST_ISA_NAMESPACE sse4
+#include "simd/vtypes.h"
+
+#include <smmintrin.h>
+
+#include <cstdint>
+
+namespace phongrast::sse4 {
+
+template<> struct vbool<4> {
+    __m128 m;
+    vbool() = default;
+    explicit vbool(__m128 v) : m(v) {}
+    vbool(bool b) : m(_mm_castsi128_ps(_mm_set1_epi32(b ? -1 : 0))) {}
+    static constexpr int size = 4;
+};
+inline vbool<4> operator&(vbool<4> a, vbool<4> b) { return vbool<4>(_mm_and_ps(a.m, b.m)); }
+inline vbool<4> operator|(vbool<4> a, vbool<4> b) { return vbool<4>(_mm_or_ps(a.m, b.m)); }
+inline vbool<4> operator^(vbool<4> a, vbool<4> b) { return vbool<4>(_mm_xor_ps(a.m, b.m)); }
+inline vbool<4> operator!(vbool<4> a) { return vbool<4>(_mm_xor_ps(a.m, vbool<4>(true).m)); }
+inline vbool<4> andnot(vbool<4> a, vbool<4> b) { return vbool<4>(_mm_andnot_ps(a.m, b.m)); } // !a & b
+inline unsigned bits(vbool<4> a) { return unsigned(_mm_movemask_ps(a.m)); } // lane i -> bit i
+inline bool any(vbool<4> a) { return bits(a) != 0; }
+inline bool none(vbool<4> a) { return bits(a) == 0; }
+inline bool all(vbool<4> a) { return bits(a) == 0xfu; }
+inline int popcount(vbool<4> a) { return __builtin_popcount(bits(a)); }
+inline vbool<4> firstLanes(int n) // lanes [0, n)
+{
+    return vbool<4>(_mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(n), _mm_set_epi32(3, 2, 1, 0))));
+}
+
+template<> struct vint<4> {
+    __m128i m;
+    vint() = default;
+    explicit vint(__m128i v) : m(v) {}
+    vint(std::int32_t v) : m(_mm_set1_epi32(v)) {}
+    static constexpr int size = 4;
+    static vint load(const std::int32_t* p) { return vint(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))); }
+    static vint load(const std::uint32_t* p) { return vint(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))); }
+    static vint iota() { return vint(_mm_set_epi32(3, 2, 1, 0)); }
+    void store(std::int32_t* p) const { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), m); }
+    void store(std::uint32_t* p) const { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), m); }
+};
+inline vint<4> operator+(vint<4> a, vint<4> b) { return vint<4>(_mm_add_epi32(a.m, b.m)); }
+inline vint<4> operator-(vint<4> a, vint<4> b) { return vint<4>(_mm_sub_epi32(a.m, b.m)); }
+inline vint<4> operator*(vint<4> a, vint<4> b) { return vint<4>(_mm_mullo_epi32(a.m, b.m)); }
+inline vint<4> operator&(vint<4> a, vint<4> b) { return vint<4>(_mm_and_si128(a.m, b.m)); }
+inline vint<4> operator|(vint<4> a, vint<4> b) { return vint<4>(_mm_or_si128(a.m, b.m)); }
+inline vint<4> operator^(vint<4> a, vint<4> b) { return vint<4>(_mm_xor_si128(a.m, b.m)); }
+inline vint<4> operator<<(vint<4> a, int n) { return vint<4>(_mm_slli_epi32(a.m, n)); }
+inline vint<4> operator>>(vint<4> a, int n) { return vint<4>(_mm_srai_epi32(a.m, n)); } // arithmetic
+inline vint<4> srl(vint<4> a, int n) { return vint<4>(_mm_srli_epi32(a.m, n)); }        // logical
+inline vbool<4> operator==(vint<4> a, vint<4> b) { return vbool<4>(_mm_castsi128_ps(_mm_cmpeq_epi32(a.m, b.m))); }
+inline vbool<4> operator!=(vint<4> a, vint<4> b) { return !(a == b); }
+inline vbool<4> operator<(vint<4> a, vint<4> b) { return vbool<4>(_mm_castsi128_ps(_mm_cmplt_epi32(a.m, b.m))); }
+inline vbool<4> operator>(vint<4> a, vint<4> b) { return vbool<4>(_mm_castsi128_ps(_mm_cmpgt_epi32(a.m, b.m))); }
+inline vint<4> select(vbool<4> m, vint<4> t, vint<4> f)
+{
+    return vint<4>(_mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(f.m), _mm_castsi128_ps(t.m), m.m)));
+}
+inline vint<4> min(vint<4> a, vint<4> b) { return vint<4>(_mm_min_epi32(a.m, b.m)); }
+inline vint<4> max(vint<4> a, vint<4> b) { return vint<4>(_mm_max_epi32(a.m, b.m)); }
+
+template<> struct vfloat<4> {
+    __m128 m;
+    vfloat() = default;
+    explicit vfloat(__m128 v) : m(v) {}
+    vfloat(float v) : m(_mm_set1_ps(v)) {}
+    static constexpr int size = 4;
+    static vfloat load(const float* p) { return vfloat(_mm_loadu_ps(p)); }
+    void store(float* p) const { _mm_storeu_ps(p, m); }
+};
+inline vfloat<4> operator+(vfloat<4> a, vfloat<4> b) { return vfloat<4>(_mm_add_ps(a.m, b.m)); }
+inline vfloat<4> operator-(vfloat<4> a, vfloat<4> b) { return vfloat<4>(_mm_sub_ps(a.m, b.m)); }
+inline vfloat<4> operator*(vfloat<4> a, vfloat<4> b) { return vfloat<4>(_mm_mul_ps(a.m, b.m)); }
+inline vfloat<4> operator/(vfloat<4> a, vfloat<4> b) { return vfloat<4>(_mm_div_ps(a.m, b.m)); }
+inline vfloat<4> operator-(vfloat<4> a) { return vfloat<4>(_mm_xor_ps(a.m, _mm_set1_ps(-0.0f))); }
+inline vbool<4> operator<(vfloat<4> a, vfloat<4> b) { return vbool<4>(_mm_cmplt_ps(a.m, b.m)); }
+inline vbool<4> operator<=(vfloat<4> a, vfloat<4> b) { return vbool<4>(_mm_cmple_ps(a.m, b.m)); }
+inline vbool<4> operator>(vfloat<4> a, vfloat<4> b) { return vbool<4>(_mm_cmpgt_ps(a.m, b.m)); }
+inline vbool<4> operator>=(vfloat<4> a, vfloat<4> b) { return vbool<4>(_mm_cmpge_ps(a.m, b.m)); }
+inline vbool<4> operator==(vfloat<4> a, vfloat<4> b) { return vbool<4>(_mm_cmpeq_ps(a.m, b.m)); }
+inline vbool<4> operator!=(vfloat<4> a, vfloat<4> b) { return vbool<4>(_mm_cmpneq_ps(a.m, b.m)); }
+inline vfloat<4> select(vbool<4> m, vfloat<4> t, vfloat<4> f) { return vfloat<4>(_mm_blendv_ps(f.m, t.m, m.m)); }
+inline vfloat<4> min(vfloat<4> a, vfloat<4> b) { return vfloat<4>(_mm_min_ps(a.m, b.m)); }
+inline vfloat<4> max(vfloat<4> a, vfloat<4> b) { return vfloat<4>(_mm_max_ps(a.m, b.m)); }
+// SSE4.1 has no FMA: a b + c with two roundings.
+inline vfloat<4> madd(vfloat<4> a, vfloat<4> b, vfloat<4> c) { return a * b + c; }
+inline vfloat<4> nmadd(vfloat<4> a, vfloat<4> b, vfloat<4> c) { return c - a * b; } // c - a b
+inline vfloat<4> sqrt(vfloat<4> a) { return vfloat<4>(_mm_sqrt_ps(a.m)); }
+inline vfloat<4> rsqrt(vfloat<4> a)
+{
+    const vfloat<4> r(_mm_rsqrt_ps(a.m));
+    return r * (vfloat<4>(1.5f) - vfloat<4>(0.5f) * a * r * r); // one Newton-Raphson step
+}
+inline vfloat<4> rcp(vfloat<4> a)
+{
+    const vfloat<4> r(_mm_rcp_ps(a.m));
+    return r * (vfloat<4>(2.0f) - a * r); // one Newton-Raphson step
+}
+inline vfloat<4> abs(vfloat<4> a) { return vfloat<4>(_mm_andnot_ps(_mm_set1_ps(-0.0f), a.m)); }
+inline vfloat<4> floor(vfloat<4> a) { return vfloat<4>(_mm_floor_ps(a.m)); }
+inline vfloat<4> round(vfloat<4> a) { return vfloat<4>(_mm_round_ps(a.m, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC)); }
+inline vfloat<4> toFloat(vint<4> a) { return vfloat<4>(_mm_cvtepi32_ps(a.m)); }
+inline vint<4> toInt(vfloat<4> a) { return vint<4>(_mm_cvttps_epi32(a.m)); } // truncates
+inline vint<4> asInt(vfloat<4> a) { return vint<4>(_mm_castps_si128(a.m)); }
+inline vfloat<4> asFloat(vint<4> a) { return vfloat<4>(_mm_castsi128_ps(a.m)); }
+
+// Masked memory access: lanes outside the mask are neither read nor written
+// (loads give 0 there). SSE has no masked load; MASKMOVDQU is a slow
+// non-temporal store, so both go lane by lane.
+inline vfloat<4> maskedLoad(vbool<4> m, const float* p)
+{
+    alignas(16) float v[4] = {0, 0, 0, 0};
+    for (unsigned b = bits(m); b; b &= b - 1) v[__builtin_ctz(b)] = p[__builtin_ctz(b)];
+    return vfloat<4>::load(v);
+}
+inline vint<4> maskedLoad(vbool<4> m, const std::uint32_t* p)
+{
+    alignas(16) std::uint32_t v[4] = {0, 0, 0, 0};
+    for (unsigned b = bits(m); b; b &= b - 1) v[__builtin_ctz(b)] = p[__builtin_ctz(b)];
+    return vint<4>::load(v);
+}
+inline void maskedStore(vbool<4> m, float* p, vfloat<4> v)
+{
+    alignas(16) float s[4];
+    v.store(s);
+    for (unsigned b = bits(m); b; b &= b - 1) p[__builtin_ctz(b)] = s[__builtin_ctz(b)];
+}
+inline void maskedStore(vbool<4> m, std::uint32_t* p, vint<4> v)
+{
+    alignas(16) std::uint32_t s[4];
+    v.store(s);
+    for (unsigned b = bits(m); b; b &= b - 1) p[__builtin_ctz(b)] = s[__builtin_ctz(b)];
+}
+
+} // namespace phongrast::sse4

@@ -1,0 +1,135 @@
+// W = 8 on AVX2 with FMA: vbool<8>, vint<8>, vfloat<8> in namespace
+// phongrast::avx2. Conventions: see simd/vtypes.h. Masks are
+// all-ones/all-zeros float lanes.
+//
+// Precision: rsqrt and rcp start from VRSQRTPS / VRCPPS (relative error
+// <= 1.5 2^-12) and take one Newton-Raphson step: below 2^-21 relative.
+#pragma once
+
+#if !defined(__AVX2__) || !defined(__FMA__)
+#error "simd/vfloat8_avx2.h needs -mavx2 -mfma: include it only from *.avx2.cpp files"
+#endif
+#ifdef PHONGRAST_ISA_NAMESPACE
+#error "one ISA header per translation unit"
+#endif
+#define PHONGRAST_ISA_NAMESPACE avx2
+#include "simd/vtypes.h"
+
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace phongrast::avx2 {
+
+template<> struct vbool<8> {
+    __m256 m;
+    vbool() = default;
+    explicit vbool(__m256 v) : m(v) {}
+    vbool(bool b) : m(_mm256_castsi256_ps(_mm256_set1_epi32(b ? -1 : 0))) {}
+    static constexpr int size = 8;
+};
+inline vbool<8> operator&(vbool<8> a, vbool<8> b) { return vbool<8>(_mm256_and_ps(a.m, b.m)); }
+inline vbool<8> operator|(vbool<8> a, vbool<8> b) { return vbool<8>(_mm256_or_ps(a.m, b.m)); }
+inline vbool<8> operator^(vbool<8> a, vbool<8> b) { return vbool<8>(_mm256_xor_ps(a.m, b.m)); }
+inline vbool<8> operator!(vbool<8> a) { return vbool<8>(_mm256_xor_ps(a.m, vbool<8>(true).m)); }
+inline vbool<8> andnot(vbool<8> a, vbool<8> b) { return vbool<8>(_mm256_andnot_ps(a.m, b.m)); } // !a & b
+inline unsigned bits(vbool<8> a) { return unsigned(_mm256_movemask_ps(a.m)); } // lane i -> bit i
+inline bool any(vbool<8> a) { return !_mm256_testz_ps(a.m, a.m); }
+inline bool none(vbool<8> a) { return _mm256_testz_ps(a.m, a.m); }
+inline bool all(vbool<8> a) { return bits(a) == 0xffu; }
+inline int popcount(vbool<8> a) { return __builtin_popcount(bits(a)); }
+inline vbool<8> firstLanes(int n) // lanes [0, n)
+{
+    return vbool<8>(_mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0))));
+}
+
+template<> struct vint<8> {
+    __m256i m;
+    vint() = default;
+    explicit vint(__m256i v) : m(v) {}
+    vint(std::int32_t v) : m(_mm256_set1_epi32(v)) {}
+    static constexpr int size = 8;
+    static vint load(const std::int32_t* p) { return vint(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p))); }
+    static vint load(const std::uint32_t* p) { return vint(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p))); }
+    static vint iota() { return vint(_mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0)); }
+    void store(std::int32_t* p) const { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), m); }
+    void store(std::uint32_t* p) const { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), m); }
+};
+inline vint<8> operator+(vint<8> a, vint<8> b) { return vint<8>(_mm256_add_epi32(a.m, b.m)); }
+inline vint<8> operator-(vint<8> a, vint<8> b) { return vint<8>(_mm256_sub_epi32(a.m, b.m)); }
+inline vint<8> operator*(vint<8> a, vint<8> b) { return vint<8>(_mm256_mullo_epi32(a.m, b.m)); }
+inline vint<8> operator&(vint<8> a, vint<8> b) { return vint<8>(_mm256_and_si256(a.m, b.m)); }
+inline vint<8> operator|(vint<8> a, vint<8> b) { return vint<8>(_mm256_or_si256(a.m, b.m)); }
+inline vint<8> operator^(vint<8> a, vint<8> b) { return vint<8>(_mm256_xor_si256(a.m, b.m)); }
+inline vint<8> operator<<(vint<8> a, int n) { return vint<8>(_mm256_slli_epi32(a.m, n)); }
+inline vint<8> operator>>(vint<8> a, int n) { return vint<8>(_mm256_srai_epi32(a.m, n)); } // arithmetic
+inline vint<8> srl(vint<8> a, int n) { return vint<8>(_mm256_srli_epi32(a.m, n)); }        // logical
+inline vbool<8> operator==(vint<8> a, vint<8> b) { return vbool<8>(_mm256_castsi256_ps(_mm256_cmpeq_epi32(a.m, b.m))); }
+inline vbool<8> operator!=(vint<8> a, vint<8> b) { return !(a == b); }
+inline vbool<8> operator>(vint<8> a, vint<8> b) { return vbool<8>(_mm256_castsi256_ps(_mm256_cmpgt_epi32(a.m, b.m))); }
+inline vbool<8> operator<(vint<8> a, vint<8> b) { return b > a; }
+inline vint<8> select(vbool<8> m, vint<8> t, vint<8> f)
+{
+    return vint<8>(_mm256_castps_si256(_mm256_blendv_ps(_mm256_castsi256_ps(f.m), _mm256_castsi256_ps(t.m), m.m)));
+}
+inline vint<8> min(vint<8> a, vint<8> b) { return vint<8>(_mm256_min_epi32(a.m, b.m)); }
+inline vint<8> max(vint<8> a, vint<8> b) { return vint<8>(_mm256_max_epi32(a.m, b.m)); }
+
+template<> struct vfloat<8> {
+    __m256 m;
+    vfloat() = default;
+    explicit vfloat(__m256 v) : m(v) {}
+    vfloat(float v) : m(_mm256_set1_ps(v)) {}
+    static constexpr int size = 8;
+    static vfloat load(const float* p) { return vfloat(_mm256_loadu_ps(p)); }
+    void store(float* p) const { _mm256_storeu_ps(p, m); }
+};
+inline vfloat<8> operator+(vfloat<8> a, vfloat<8> b) { return vfloat<8>(_mm256_add_ps(a.m, b.m)); }
+inline vfloat<8> operator-(vfloat<8> a, vfloat<8> b) { return vfloat<8>(_mm256_sub_ps(a.m, b.m)); }
+inline vfloat<8> operator*(vfloat<8> a, vfloat<8> b) { return vfloat<8>(_mm256_mul_ps(a.m, b.m)); }
+inline vfloat<8> operator/(vfloat<8> a, vfloat<8> b) { return vfloat<8>(_mm256_div_ps(a.m, b.m)); }
+inline vfloat<8> operator-(vfloat<8> a) { return vfloat<8>(_mm256_xor_ps(a.m, _mm256_set1_ps(-0.0f))); }
+inline vbool<8> operator<(vfloat<8> a, vfloat<8> b) { return vbool<8>(_mm256_cmp_ps(a.m, b.m, _CMP_LT_OQ)); }
+inline vbool<8> operator<=(vfloat<8> a, vfloat<8> b) { return vbool<8>(_mm256_cmp_ps(a.m, b.m, _CMP_LE_OQ)); }
+inline vbool<8> operator>(vfloat<8> a, vfloat<8> b) { return vbool<8>(_mm256_cmp_ps(a.m, b.m, _CMP_GT_OQ)); }
+inline vbool<8> operator>=(vfloat<8> a, vfloat<8> b) { return vbool<8>(_mm256_cmp_ps(a.m, b.m, _CMP_GE_OQ)); }
+inline vbool<8> operator==(vfloat<8> a, vfloat<8> b) { return vbool<8>(_mm256_cmp_ps(a.m, b.m, _CMP_EQ_OQ)); }
+inline vbool<8> operator!=(vfloat<8> a, vfloat<8> b) { return vbool<8>(_mm256_cmp_ps(a.m, b.m, _CMP_NEQ_UQ)); }
+inline vfloat<8> select(vbool<8> m, vfloat<8> t, vfloat<8> f) { return vfloat<8>(_mm256_blendv_ps(f.m, t.m, m.m)); }
+inline vfloat<8> min(vfloat<8> a, vfloat<8> b) { return vfloat<8>(_mm256_min_ps(a.m, b.m)); }
+inline vfloat<8> max(vfloat<8> a, vfloat<8> b) { return vfloat<8>(_mm256_max_ps(a.m, b.m)); }
+inline vfloat<8> madd(vfloat<8> a, vfloat<8> b, vfloat<8> c) { return vfloat<8>(_mm256_fmadd_ps(a.m, b.m, c.m)); }
+inline vfloat<8> nmadd(vfloat<8> a, vfloat<8> b, vfloat<8> c) { return vfloat<8>(_mm256_fnmadd_ps(a.m, b.m, c.m)); } // c - a b
+inline vfloat<8> sqrt(vfloat<8> a) { return vfloat<8>(_mm256_sqrt_ps(a.m)); }
+inline vfloat<8> rsqrt(vfloat<8> a)
+{
+    const vfloat<8> r(_mm256_rsqrt_ps(a.m));
+    return r * nmadd(vfloat<8>(0.5f) * a, r * r, vfloat<8>(1.5f)); // one Newton-Raphson step
+}
+inline vfloat<8> rcp(vfloat<8> a)
+{
+    const vfloat<8> r(_mm256_rcp_ps(a.m));
+    return r * nmadd(a, r, vfloat<8>(2.0f)); // one Newton-Raphson step
+}
+inline vfloat<8> abs(vfloat<8> a) { return vfloat<8>(_mm256_andnot_ps(_mm256_set1_ps(-0.0f), a.m)); }
+inline vfloat<8> floor(vfloat<8> a) { return vfloat<8>(_mm256_floor_ps(a.m)); }
+inline vfloat<8> round(vfloat<8> a) { return vfloat<8>(_mm256_round_ps(a.m, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC)); }
+inline vfloat<8> toFloat(vint<8> a) { return vfloat<8>(_mm256_cvtepi32_ps(a.m)); }
+inline vint<8> toInt(vfloat<8> a) { return vint<8>(_mm256_cvttps_epi32(a.m)); } // truncates
+inline vint<8> asInt(vfloat<8> a) { return vint<8>(_mm256_castps_si256(a.m)); }
+inline vfloat<8> asFloat(vint<8> a) { return vfloat<8>(_mm256_castsi256_ps(a.m)); }
+
+// Masked memory access (VMASKMOVPS): lanes outside the mask are neither read
+// nor written and do not fault; loads give 0 there.
+inline vfloat<8> maskedLoad(vbool<8> m, const float* p) { return vfloat<8>(_mm256_maskload_ps(p, _mm256_castps_si256(m.m))); }
+inline vint<8> maskedLoad(vbool<8> m, const std::uint32_t* p)
+{
+    return vint<8>(_mm256_maskload_epi32(reinterpret_cast<const int*>(p), _mm256_castps_si256(m.m)));
+}
+inline void maskedStore(vbool<8> m, float* p, vfloat<8> v) { _mm256_maskstore_ps(p, _mm256_castps_si256(m.m), v.m); }
+inline void maskedStore(vbool<8> m, std::uint32_t* p, vint<8> v)
+{
+    _mm256_maskstore_epi32(reinterpret_cast<int*>(p), _mm256_castps_si256(m.m), v.m);
+}
+
+} // namespace phongrast::avx2

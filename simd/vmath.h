@@ -1,0 +1,106 @@
+// Math written once over the width W, on the types of the ISA header included
+// before it (it opens that ISA's namespace): 3-vectors of lanes, and the fast
+// logarithm, exponential and power used by the specular term.
+//
+// Error bounds (tested in tests/test_simd_ops.cpp against double precision):
+// - fastLog(x), x normal and > 0: Cephes logf polynomial on the mantissa in
+//   [sqrt(1/2), sqrt(2)): absolute error <= 2^-22 |ln x| + 2^-24, i.e. a few
+//   ulp.
+// - fastExp(y), y in [-87.3, 88]: Cephes expf, relative error <= 2^-22.
+//   Below -87.3 the result is flushed to 0 (true value < 1.2e-38).
+// - fastPow(x, n) = exp(n ln x) for x in [0, 1] and n >= 0: with
+//   t = n |ln x|, the result e^-t carries a relative error of about
+//   t 2^-22 + 2^-22, so the absolute error is at most
+//   max_t e^-t (t + 1) 2^-22 = 2^-22 ~ 2.4e-7 independent of n (up to the
+//   rounding of n ln x, included in the test). The tested bound is 5e-7
+//   absolute for n up to 1000, far below the 1/255 colour tolerance even
+//   with ks Ip = 16. x = 0 gives 0 (like std::pow).
+#pragma once
+
+#ifndef PHONGRAST_ISA_NAMESPACE
+#error "include an ISA header (simd/vfloat*_*.h) before simd/vmath.h"
+#endif
+
+#include <cstdint>
+
+namespace phongrast::PHONGRAST_ISA_NAMESPACE {
+
+template<int W> struct vvec3 {
+    vfloat<W> x, y, z;
+};
+template<int W> inline vvec3<W> operator+(const vvec3<W>& a, const vvec3<W>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template<int W> inline vvec3<W> operator-(const vvec3<W>& a, const vvec3<W>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template<int W> inline vvec3<W> operator*(const vvec3<W>& a, vfloat<W> s) { return {a.x * s, a.y * s, a.z * s}; }
+template<int W> inline vfloat<W> dot(const vvec3<W>& a, const vvec3<W>& b) { return madd(a.x, b.x, madd(a.y, b.y, a.z * b.z)); }
+template<int W> inline vvec3<W> select(vbool<W> m, const vvec3<W>& t, const vvec3<W>& f)
+{
+    return {select(m, t.x, f.x), select(m, t.y, f.y), select(m, t.z, f.z)};
+}
+// b0 a0 + b1 a1 + b2 a2 for three per-vertex scalars a (broadcast).
+template<int W> inline vfloat<W> interpolate(vfloat<W> b0, vfloat<W> b1, vfloat<W> b2, float a0, float a1, float a2)
+{
+    return madd(b0, vfloat<W>(a0), madd(b1, vfloat<W>(a1), b2 * vfloat<W>(a2)));
+}
+
+// Natural logarithm for normal x > 0 (Cephes logf).
+template<int W> inline vfloat<W> fastLog(vfloat<W> x)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    const I bitsX = asInt(x);
+    I e = srl(bitsX, 23) - I(127);
+    F m = asFloat((bitsX & I(0x007fffff)) | I(0x3f800000)); // mantissa in [1, 2)
+    const vbool<W> high = m > F(1.41421356f);               // move to [sqrt(1/2), sqrt(2))
+    m = select(high, m * F(0.5f), m);
+    e = select(high, e + I(1), e);
+    const F fe = toFloat(e);
+    const F t = m - F(1.0f); // exact (Sterbenz)
+    const F z = t * t;
+    F p(7.0376836292e-2f);
+    p = madd(p, t, F(-1.1514610310e-1f));
+    p = madd(p, t, F(1.1676998740e-1f));
+    p = madd(p, t, F(-1.2420140846e-1f));
+    p = madd(p, t, F(1.4249322787e-1f));
+    p = madd(p, t, F(-1.6668057665e-1f));
+    p = madd(p, t, F(2.0000714765e-1f));
+    p = madd(p, t, F(-2.4999993993e-1f));
+    p = madd(p, t, F(3.3333331174e-1f));
+    F y = p * t * z;
+    y = madd(fe, F(-2.12194440e-4f), y); // ln 2 split in two for the exponent
+    y = nmadd(F(0.5f), z, y);
+    return madd(fe, F(0.693359375f), t + y);
+}
+
+// e^y (Cephes expf); 0 below -87.3, clamped above 88.
+template<int W> inline vfloat<W> fastExp(vfloat<W> y)
+{
+    using F = vfloat<W>;
+    const vbool<W> tiny = y < F(-87.3f);
+    const F x0 = min(max(y, F(-87.3f)), F(88.0f));
+    const F k = round(x0 * F(1.44269504088896341f)); // y = k ln 2 + r, |r| <= ln 2 / 2
+    F r = nmadd(k, F(0.693359375f), x0);
+    r = nmadd(k, F(-2.12194440e-4f), r);
+    const F z = r * r;
+    F p(1.9875691500e-4f);
+    p = madd(p, r, F(1.3981999507e-3f));
+    p = madd(p, r, F(8.3334519073e-3f));
+    p = madd(p, r, F(4.1665795894e-2f));
+    p = madd(p, r, F(1.6666665459e-1f));
+    p = madd(p, r, F(5.0000001201e-1f));
+    const F e = madd(p, z, r) + F(1.0f);
+    const F scale = asFloat((toInt(k) + vint<W>(127)) << 23); // 2^k, k in [-126, 127]
+    return select(tiny, F(0.0f), e * scale);
+}
+
+// x^n for x in [0, ~1] (a clamped cosine) and n >= 0; 0 for x <= 0.
+template<int W> inline vfloat<W> fastPow(vfloat<W> x, float n)
+{
+    using F = vfloat<W>;
+    // Below the smallest normal float the result is below 1.2e-38 for n >= 1
+    // (and fastLog needs a normal argument).
+    const vbool<W> positive = x >= F(1.17549435e-38f);
+    const F safe = select(positive, x, F(1.0f));
+    return select(positive, fastExp(F(n) * fastLog(safe)), F(0.0f));
+}
+
+} // namespace phongrast::PHONGRAST_ISA_NAMESPACE
