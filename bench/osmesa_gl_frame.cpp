@@ -1,0 +1,100 @@
+#include "bench/osmesa_gl_frame.h"
+
+#include "phongrast/error.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace phongrast::bench {
+
+GlFrame::GlFrame(const OsMesaContext& context, const FrameContext& frame) : context_(context), frame_(frame)
+{
+    const GlFunctions& gl = context.gl();
+    glm::mat4 clipFromEye = frame.clipFromEye;
+    if (context.clipControl()) {
+        gl.clipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    } else {
+        clipFromEye = glm::perspectiveRH_NO(glm::radians(frame.camera.fovyDegrees),
+                                            float(context.width()) / float(context.height()),
+                                            frame.camera.near, frame.camera.far);
+    }
+    for (const MeshFrame& m : frame.meshes) {
+        const Mesh& mesh = *m.mesh;
+        if (mesh.triangles.empty()) continue;
+        if (mesh.triangles.size() * 3 > std::size_t(0x7fffffff))
+            throw Error("llvmpipe bench: mesh '" + mesh.name + "' has too many triangles for one draw");
+        auto& program = programs_[int(m.shading)];
+        if (!program)
+            program = std::make_unique<ShadingProgram>(gl, m.shading, int(frame.lights.points.size()),
+                                                       int(frame.lights.directionals.size()));
+        GlMesh g;
+        g.frame = &m;
+        g.program = program.get();
+        // Phongrast's own clipFromObject where the depth conventions agree,
+        // so both renderers transform with bit-identical matrices.
+        g.clipFromObject = context.clipControl() ? m.clipFromObject : clipFromEye * m.eyeFromObject;
+        g.indexCount = GLsizei(mesh.triangles.size() * 3);
+        gl.genVertexArrays(1, &g.vertexArray);
+        gl.bindVertexArray(g.vertexArray);
+        gl.genBuffers(1, &g.positions);
+        gl.bindBuffer(GL_ARRAY_BUFFER, g.positions);
+        gl.bufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.positions.size() * sizeof(glm::vec3)),
+                      mesh.positions.data(), GL_STATIC_DRAW);
+        gl.enableVertexAttribArray(0);
+        gl.vertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        gl.genBuffers(1, &g.normals);
+        gl.bindBuffer(GL_ARRAY_BUFFER, g.normals);
+        gl.bufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.normals.size() * sizeof(glm::vec3)),
+                      mesh.normals.data(), GL_STATIC_DRAW);
+        gl.enableVertexAttribArray(1);
+        gl.vertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        gl.genBuffers(1, &g.indices);
+        gl.bindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
+        gl.bufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.triangles.size() * sizeof(glm::uvec3)),
+                      mesh.triangles.data(), GL_STATIC_DRAW);
+        meshes_.push_back(g);
+    }
+    gl.bindVertexArray(0);
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glClearColor(frame.background.x, frame.background.y, frame.background.z, 1.0f);
+    glClearDepth(1.0);
+    checkGl("uploading the frame");
+}
+
+GlFrame::~GlFrame()
+{
+    const GlFunctions& gl = context_.gl();
+    for (GlMesh& g : meshes_) {
+        gl.deleteBuffers(1, &g.positions);
+        gl.deleteBuffers(1, &g.normals);
+        gl.deleteBuffers(1, &g.indices);
+        gl.deleteVertexArrays(1, &g.vertexArray);
+    }
+}
+
+void GlFrame::draw() const
+{
+    const GlFunctions& gl = context_.gl();
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (const GlMesh& g : meshes_) {
+        g.program->use();
+        g.program->setLights(frame_.lights);
+        g.program->setMaterial(g.frame->mesh->material);
+        g.program->setMatrices(g.frame->eyeFromObject, g.clipFromObject, g.frame->normalToEye);
+        gl.bindVertexArray(g.vertexArray);
+        glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+    gl.bindVertexArray(0);
+}
+
+const char* GlFrame::depthConvention() const
+{
+    return context_.clipControl() ? "glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE), perspectiveRH_ZO"
+                                  : "perspectiveRH_NO";
+}
+
+} // namespace phongrast::bench

@@ -1,0 +1,333 @@
+// phongrast_bench_llvmpipe: the frames of BENCH_SCENES.md's benchmark set
+// drawn by Mesa's llvmpipe (through OSMesa) and by phongrast, timed the same
+// way, with phongrast's speed-up over llvmpipe per scene and shading.
+//
+// Timing: every frame is clear + draw + glFinish for llvmpipe (static vertex
+// and index buffers uploaded once, programs compiled and JIT-warmed in the
+// warm-up frames) and one render() call for phongrast, which includes
+// resolving the frame. Each result is the median of --frames frames after
+// --warmup frames. See docs/LLVMPIPE.md.
+#include "bench/osmesa_gl.h"
+#include "bench/osmesa_gl_frame.h"
+#include "bench/osmesa_phongrast.h"
+#include "frame/frame_context.h"
+#include "io/image_io.h"
+#include "phongrast/error.h"
+#include "scene/load_scene.h"
+#include "scene/procedural.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sched.h>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace phongrast::bench {
+namespace {
+
+const char* kDefaultMesh = "/usr/share/assimp/models/PLY/Wuson.ply";
+
+struct Options {
+    int width = 1920, height = 1080;
+    int threads = 0; // 0: nproc
+    int frames = 5, warmup = 1;
+    std::vector<std::string> scenes{"sphere:1000000", "sphere:10000", "quads:16", kDefaultMesh};
+    std::vector<Shading> shadings{Shading::Flat, Shading::Gouraud, Shading::Phong};
+    PhongrastPath path = PhongrastPath::Renderer;
+    std::string dumpDir, jsonPath;
+};
+
+struct Result {
+    std::string scene;
+    std::uint64_t triangles;
+    Shading shading;
+    double llvmpipeMs, phongrastMs;
+    double differingFraction; // pixels with a channel more than 2 units apart
+    double anyDifference;     // pixels with any channel different at all
+};
+
+const char* shadingName(Shading s)
+{
+    switch (s) {
+    case Shading::Flat: return "flat";
+    case Shading::Gouraud: return "gouraud";
+    case Shading::Phong: return "phong";
+    }
+    return "?";
+}
+
+void usage()
+{
+    std::cout <<
+        "usage: phongrast_bench_llvmpipe [options]\n"
+        "  --threads N      llvmpipe (LP_NUM_THREADS) and phongrast threads (default: nproc)\n"
+        "  --frames N       timed frames per scene and shading, median reported (default 5)\n"
+        "  --warmup N       untimed frames first (default 1)\n"
+        "  --size WxH       image size (default 1920x1080)\n"
+        "  --scenes LIST    comma-separated: sphere:N, torus:N, quads:K or mesh files\n"
+        "                   (default sphere:1000000,sphere:10000,quads:16," << kDefaultMesh << ")\n"
+        "  --shadings LIST  comma-separated flat, gouraud, phong (default all three)\n"
+        "  --reference      compare with phongrast's scalar reference instead of its Renderer\n"
+        "  --dump DIR       write llvmpipe_*.png and phongrast_*.png of every frame\n"
+        "  --json FILE      also write the results as JSON\n";
+}
+
+int parseInt(const std::string& flag, const std::string& value, int lo, int hi)
+{
+    std::size_t used = 0;
+    long v = 0;
+    try {
+        v = std::stol(value, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != value.size() || v < lo || v > hi)
+        throw Error(flag + ": expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                    "], got '" + value + "'");
+    return int(v);
+}
+
+std::vector<std::string> splitList(const std::string& s)
+{
+    std::vector<std::string> parts;
+    std::stringstream in(s);
+    for (std::string item; std::getline(in, item, ',');)
+        if (!item.empty()) parts.push_back(item);
+    return parts;
+}
+
+Options parseOptions(int argc, char** argv)
+{
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string flag = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw Error(flag + ": missing value");
+            return argv[++i];
+        };
+        if (flag == "--help" || flag == "-h") {
+            usage();
+            std::exit(0);
+        } else if (flag == "--threads") {
+            o.threads = parseInt(flag, value(), 1, 1024);
+        } else if (flag == "--frames") {
+            o.frames = parseInt(flag, value(), 1, 100000);
+        } else if (flag == "--warmup") {
+            o.warmup = parseInt(flag, value(), 0, 100000);
+        } else if (flag == "--size") {
+            const std::string v = value();
+            const std::size_t x = v.find('x');
+            if (x == std::string::npos) throw Error("--size: expected WxH, got '" + v + "'");
+            o.width = parseInt(flag, v.substr(0, x), 1, kMaxImageSide);
+            o.height = parseInt(flag, v.substr(x + 1), 1, kMaxImageSide);
+        } else if (flag == "--scenes") {
+            o.scenes = splitList(value());
+        } else if (flag == "--shadings") {
+            o.shadings.clear();
+            for (const std::string& s : splitList(value())) {
+                if (s == "flat") o.shadings.push_back(Shading::Flat);
+                else if (s == "gouraud") o.shadings.push_back(Shading::Gouraud);
+                else if (s == "phong") o.shadings.push_back(Shading::Phong);
+                else throw Error("--shadings: unknown shading '" + s + "' (flat, gouraud, phong)");
+            }
+        } else if (flag == "--reference") {
+            o.path = PhongrastPath::Reference;
+        } else if (flag == "--dump") {
+            o.dumpDir = value();
+        } else if (flag == "--json") {
+            o.jsonPath = value();
+        } else {
+            throw Error("unknown option '" + flag + "' (see --help)");
+        }
+    }
+    if (o.scenes.empty() || o.shadings.empty()) throw Error("nothing to run: empty --scenes or --shadings");
+    return o;
+}
+
+// What `nproc` prints: the CPUs in this process's affinity mask.
+int nproc()
+{
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) != 0) return 1;
+    return std::max(1, CPU_COUNT(&set));
+}
+
+// nullopt (with a message) when the scene is a mesh file that is missing here
+// or that the loader rejects.
+std::optional<Scene> loadBenchScene(const std::string& name, int width, int height)
+{
+    if (std::optional<Scene> procedural = makeProceduralScene(name, width, height)) return procedural;
+    if (!std::filesystem::exists(name)) {
+        std::printf("skipping %s: file not found\n", name.c_str());
+        return std::nullopt;
+    }
+    // A mesh the loader rejects costs the run one scene, not the whole table.
+    try {
+        Scene scene;
+        scene.meshes = loadMeshFile(name);
+        return scene;
+    } catch (const Error& e) {
+        std::printf("skipping %s: %s\n", name.c_str(), e.what());
+        return std::nullopt;
+    }
+}
+
+std::string fileStem(const std::string& scene)
+{
+    std::string s = std::filesystem::path(scene).stem().string();
+    std::replace(s.begin(), s.end(), ':', '_');
+    return s;
+}
+
+double medianMs(int warmup, int frames, const std::function<void()>& frame)
+{
+    for (int i = 0; i < warmup; ++i) frame();
+    std::vector<double> ms;
+    for (int i = 0; i < frames; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        frame();
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    const std::size_t n = ms.size();
+    return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+}
+
+// Fraction of pixels where some 8-bit channel differs by more than tolerance units.
+double differingFraction(const std::vector<std::uint8_t>& gl, const Framebuffer& fb, int tolerance)
+{
+    std::size_t differing = 0;
+    const std::size_t pixels = std::size_t(fb.width) * std::size_t(fb.height);
+    for (std::size_t p = 0; p < pixels; ++p) {
+        bool differs = false;
+        for (int c = 0; c < 3; ++c)
+            differs = differs || std::abs(int(gl[3 * p + c]) - int(toByte(fb.color[3 * p + c]))) > tolerance;
+        differing += differs;
+    }
+    return double(differing) / double(pixels);
+}
+
+Framebuffer framebufferFromBytes(const std::vector<std::uint8_t>& rgb, int width, int height)
+{
+    Framebuffer fb;
+    fb.resize(width, height);
+    fb.clear(glm::vec3(0.0f));
+    for (std::size_t i = 0; i < rgb.size(); ++i) fb.color[i] = float(rgb[i]) / 255.0f;
+    return fb;
+}
+
+void printTable(const std::vector<Result>& results, const std::string& phongrastName)
+{
+    std::printf("\n%-16s %10s %-8s %12s %12s %9s %9s %10s\n", "scene", "triangles", "shading", "llvmpipe ms",
+                "phongrast ms", "llvm fps", "speed-up", "differ >2");
+    for (const Result& r : results)
+        std::printf("%-16s %10llu %-8s %12.2f %12.2f %9.1f %8.2fx %9.3f%%\n", r.scene.c_str(),
+                    static_cast<unsigned long long>(r.triangles), shadingName(r.shading), r.llvmpipeMs,
+                    r.phongrastMs, 1000.0 / r.llvmpipeMs, r.llvmpipeMs / r.phongrastMs,
+                    100.0 * r.differingFraction);
+    std::printf("speed-up = llvmpipe time / phongrast time; phongrast = %s\n", phongrastName.c_str());
+}
+
+int run(const Options& o)
+{
+    const int threads = o.threads > 0 ? o.threads : nproc();
+    OsMesaContext context(o.width, o.height, threads);
+    PhongrastSide phongrast(o.path, o.width, o.height, threads);
+    std::printf("llvmpipe:  %s, GL %s, GLSL %s, LP_NUM_THREADS=%d (%d llvmpipe threads running)\n",
+                context.renderer().c_str(), context.version().c_str(), context.glslVersion().c_str(), threads,
+                countLlvmpipeThreads());
+    std::printf("phongrast: %s\n", phongrast.description().c_str());
+    std::printf("frames: %dx%d, median of %d after %d warm-up; nproc = %d\n", o.width, o.height, o.frames,
+                o.warmup, nproc());
+    if (o.path == PhongrastPath::Reference)
+        std::printf("note: comparing with the scalar reference, not the tiled Renderer\n");
+    if (!o.dumpDir.empty()) std::filesystem::create_directories(o.dumpDir);
+
+    std::vector<Result> results;
+    for (const std::string& name : o.scenes) {
+        const std::optional<Scene> scene = loadBenchScene(name, o.width, o.height);
+        if (!scene) continue;
+        for (Shading shading : o.shadings) {
+            RenderOptions options;
+            options.width = o.width;
+            options.height = o.height;
+            options.shading = shading;
+            FrameContext frame;
+            makeFrameContext(*scene, options, frame);
+            std::uint64_t triangles = 0;
+            for (const MeshFrame& m : frame.meshes) triangles += m.mesh->triangles.size();
+
+            const GlFrame gl(context, frame);
+            const double llvmpipeMs = medianMs(o.warmup, o.frames, [&] {
+                gl.draw();
+                glFinish();
+            });
+            checkGl("drawing");
+            const std::vector<std::uint8_t> image = context.readColor();
+
+            Framebuffer fb;
+            const double phongrastMs = medianMs(o.warmup, o.frames, [&] { phongrast.render(*scene, shading, fb); });
+
+            const std::string shown = std::filesystem::path(name).filename().string();
+            const Result r{shown, triangles, shading, llvmpipeMs, phongrastMs,
+                           differingFraction(image, fb, 2), differingFraction(image, fb, 0)};
+            results.push_back(r);
+            std::printf("%-16s %-8s llvmpipe %9.2f ms  phongrast %9.2f ms  %6.2fx  differ >2: %.3f%%, >0: %.3f%%\n",
+                        r.scene.c_str(), shadingName(shading), llvmpipeMs, phongrastMs, llvmpipeMs / phongrastMs,
+                        100.0 * r.differingFraction, 100.0 * r.anyDifference);
+            std::fflush(stdout);
+            if (!o.dumpDir.empty()) {
+                const std::string stem = fileStem(name) + "_" + shadingName(shading) + ".png";
+                writeColorImage(framebufferFromBytes(image, o.width, o.height), o.dumpDir + "/llvmpipe_" + stem);
+                writeColorImage(fb, o.dumpDir + "/phongrast_" + stem);
+            }
+        }
+    }
+    printTable(results, phongrast.description());
+
+    if (!o.jsonPath.empty()) {
+        nlohmann::json j;
+        j["llvmpipe"] = {{"renderer", context.renderer()}, {"version", context.version()},
+                         {"depth", context.clipControl() ? "clip control" : "perspectiveRH_NO"}};
+        j["phongrast"] = phongrast.description();
+        j["threads"] = threads;
+        j["nproc"] = nproc();
+        j["width"] = o.width;
+        j["height"] = o.height;
+        j["frames"] = o.frames;
+        j["warmup"] = o.warmup;
+        for (const Result& r : results)
+            j["results"].push_back({{"scene", r.scene}, {"triangles", r.triangles},
+                                    {"shading", shadingName(r.shading)}, {"llvmpipe_ms", r.llvmpipeMs},
+                                    {"phongrast_ms", r.phongrastMs}, {"speedup", r.llvmpipeMs / r.phongrastMs},
+                                    {"differing_fraction", r.differingFraction},
+                                    {"any_difference_fraction", r.anyDifference}});
+        std::ofstream out(o.jsonPath);
+        out << j.dump(2) << "\n";
+        if (!out) throw Error(o.jsonPath + ": cannot write");
+    }
+    return 0;
+}
+
+} // namespace
+} // namespace phongrast::bench
+
+int main(int argc, char** argv)
+{
+    try {
+        return phongrast::bench::run(phongrast::bench::parseOptions(argc, argv));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "phongrast_bench_llvmpipe: %s\n", e.what());
+        return 1;
+    }
+}
