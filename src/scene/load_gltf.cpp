@@ -1,0 +1,314 @@
+// glTF 2.0 (.gltf with external or embedded buffers, .glb) through tinygltf.
+//
+// What is read: the default scene (or scene 0, or, with no scenes at all,
+// every root node) walked through its node hierarchy; each triangle primitive
+// (mode 4, indexed or not) becomes one Mesh with the node's world matrix
+// (TRS as T * R * S, or "matrix") as Mesh.model. POSITION and NORMAL must be
+// float VEC3 (the core glTF rule); indices are unsigned byte/short/int.
+// Points, lines, strips and fans are skipped. Textures are not decoded.
+//
+// Material mapping (docs/SCENE_FORMAT.md): kd = baseColorFactor.rgb,
+// ka = 0.1 kd, ks = 0.5 grey, n = 32, ke = emissiveFactor; a primitive
+// without a material gets the quick-look material.
+//
+// Every accessor is checked against its buffer view and buffer before it is
+// read, so a corrupt file is an Error, never an out-of-bounds read.
+#include "phongrast/error.h"
+#include "scene/load_scene.h"
+#include "scene/quick_look.h"
+#include "scene/text_reader.h"
+
+#include <tiny_gltf.h>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+namespace phongrast {
+namespace {
+
+// Images are not used; skipping them avoids decoding textures (and failing on
+// ones stb_image cannot read).
+bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*)
+{
+    return true;
+}
+
+class GltfReader {
+public:
+    explicit GltfReader(const std::string& path) : path_(path) {}
+
+    std::vector<Mesh> read()
+    {
+        load();
+        const std::vector<int> roots = rootNodes();
+        std::vector<bool> onPath(model_.nodes.size(), false);
+        for (int n : roots) visit(n, glm::mat4(1.0f), onPath);
+        std::size_t triangles = 0;
+        for (const Mesh& m : meshes_) triangles += m.triangles.size();
+        if (triangles == 0) throw Error(path_ + ": no triangle primitives in the scene");
+        return std::move(meshes_);
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& what) const { throw Error(path_ + ": " + what); }
+
+    void load()
+    {
+        // tinygltf reads the file itself; check it is there first so that the
+        // message is the same as for the other formats.
+        checkReadable();
+        tinygltf::TinyGLTF loader;
+        loader.SetImageLoader(ignoreImage, nullptr);
+        std::string err, warn;
+        const bool binary = lowerExtension(path_) == ".glb";
+        const bool ok = binary ? loader.LoadBinaryFromFile(&model_, &err, &warn, path_)
+                               : loader.LoadASCIIFromFile(&model_, &err, &warn, path_);
+        if (!ok || !err.empty()) {
+            while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+            fail("cannot load glTF: " + (err.empty() ? std::string("unknown error") : err));
+        }
+    }
+
+    void checkReadable() const
+    {
+        std::FILE* f = std::fopen(path_.c_str(), "rb");
+        if (!f) fail(std::string("cannot open: ") + std::strerror(errno));
+        std::fclose(f);
+    }
+
+    std::vector<int> rootNodes() const
+    {
+        if (!model_.scenes.empty()) {
+            int s = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+            if (std::size_t(s) >= model_.scenes.size()) fail("default scene " + std::to_string(s) + " does not exist");
+            return model_.scenes[std::size_t(s)].nodes;
+        }
+        // No scenes: draw every node that is nobody's child.
+        std::vector<bool> isChild(model_.nodes.size(), false);
+        for (const tinygltf::Node& n : model_.nodes)
+            for (int c : n.children)
+                if (c >= 0 && std::size_t(c) < isChild.size()) isChild[std::size_t(c)] = true;
+        std::vector<int> roots;
+        for (std::size_t i = 0; i < isChild.size(); ++i)
+            if (!isChild[i]) roots.push_back(int(i));
+        return roots;
+    }
+
+    glm::mat4 localMatrix(const tinygltf::Node& node, int index) const
+    {
+        const std::string where = "node " + std::to_string(index) + ": ";
+        if (!node.matrix.empty()) {
+            if (node.matrix.size() != 16) fail(where + "matrix needs 16 numbers");
+            glm::mat4 m;
+            for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = float(node.matrix[std::size_t(i)]); // column-major
+            return m;
+        }
+        glm::mat4 m(1.0f);
+        if (!node.translation.empty()) {
+            if (node.translation.size() != 3) fail(where + "translation needs 3 numbers");
+            m[3] = glm::vec4(float(node.translation[0]), float(node.translation[1]), float(node.translation[2]), 1.0f);
+        }
+        if (!node.rotation.empty()) {
+            if (node.rotation.size() != 4) fail(where + "rotation needs 4 numbers (a quaternion x, y, z, w)");
+            const glm::quat q(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
+                              float(node.rotation[2]));
+            const float len = glm::length(q);
+            if (!(len > 0.0f) || !std::isfinite(len)) fail(where + "rotation quaternion is zero or not finite");
+            m = m * glm::mat4_cast(q / len);
+        }
+        if (!node.scale.empty()) {
+            if (node.scale.size() != 3) fail(where + "scale needs 3 numbers");
+            m = m * glm::mat4(glm::vec4(float(node.scale[0]), 0, 0, 0), glm::vec4(0, float(node.scale[1]), 0, 0),
+                              glm::vec4(0, 0, float(node.scale[2]), 0), glm::vec4(0, 0, 0, 1));
+        }
+        for (int i = 0; i < 16; ++i)
+            if (!std::isfinite(glm::value_ptr(m)[i])) fail(where + "transform is not finite");
+        return m;
+    }
+
+    void visit(int index, const glm::mat4& parent, std::vector<bool>& onPath)
+    {
+        if (index < 0 || std::size_t(index) >= model_.nodes.size()) fail("node " + std::to_string(index) + " does not exist");
+        if (onPath[std::size_t(index)]) fail("node " + std::to_string(index) + " is its own ancestor (cyclic hierarchy)");
+        onPath[std::size_t(index)] = true;
+        const tinygltf::Node& node = model_.nodes[std::size_t(index)];
+        const glm::mat4 world = parent * localMatrix(node, index);
+        if (node.mesh >= 0) {
+            if (std::size_t(node.mesh) >= model_.meshes.size())
+                fail("node " + std::to_string(index) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
+            addMesh(node.mesh, world);
+        }
+        for (int c : node.children) visit(c, world, onPath);
+        onPath[std::size_t(index)] = false;
+    }
+
+    // ---- accessors ------------------------------------------------------
+
+    struct View {
+        const unsigned char* data = nullptr;
+        std::size_t stride = 0, count = 0;
+    };
+
+    // Checks that every element of accessor a lies inside its buffer view and
+    // buffer, and that it has the expected type.
+    View accessorView(int a, int type, const std::string& what) const
+    {
+        if (a < 0 || std::size_t(a) >= model_.accessors.size()) fail(what + ": accessor " + std::to_string(a) + " does not exist");
+        const tinygltf::Accessor& acc = model_.accessors[std::size_t(a)];
+        const std::string where = what + " (accessor " + std::to_string(a) + ")";
+        if (acc.type != type) fail(where + ": wrong accessor type " + std::to_string(acc.type));
+        if (acc.sparse.isSparse) fail(where + ": sparse accessors are not supported");
+        if (acc.bufferView < 0 || std::size_t(acc.bufferView) >= model_.bufferViews.size())
+            fail(where + ": has no valid bufferView");
+        const tinygltf::BufferView& bv = model_.bufferViews[std::size_t(acc.bufferView)];
+        if (bv.buffer < 0 || std::size_t(bv.buffer) >= model_.buffers.size())
+            fail(where + ": buffer view " + std::to_string(acc.bufferView) + " has no valid buffer");
+        const std::vector<unsigned char>& buffer = model_.buffers[std::size_t(bv.buffer)].data;
+        const int componentSize = tinygltf::GetComponentSizeInBytes(std::uint32_t(acc.componentType));
+        const int components = tinygltf::GetNumComponentsInType(std::uint32_t(acc.type));
+        if (componentSize <= 0 || components <= 0) fail(where + ": bad component type " + std::to_string(acc.componentType));
+        const std::size_t elementSize = std::size_t(componentSize) * std::size_t(components);
+        const std::size_t stride = bv.byteStride == 0 ? elementSize : bv.byteStride;
+        // glTF limits byteStride to 4 .. 252; the bound also keeps the size
+        // arithmetic below from overflowing.
+        if (stride < elementSize || stride > 252)
+            fail(where + ": byteStride " + std::to_string(stride) + " is outside " + std::to_string(elementSize) + " .. 252");
+        if (acc.count > kMaxLoadedVertices * 3) fail(where + ": count " + std::to_string(acc.count) + " is beyond the limit");
+        if (bv.byteOffset > buffer.size() || bv.byteLength > buffer.size() - bv.byteOffset)
+            fail(where + ": buffer view " + std::to_string(acc.bufferView) + " (bytes " + std::to_string(bv.byteOffset) +
+                 " + " + std::to_string(bv.byteLength) + ") lies outside its buffer of " + std::to_string(buffer.size()) +
+                 " bytes");
+        if (acc.byteOffset > bv.byteLength)
+            fail(where + ": byteOffset " + std::to_string(acc.byteOffset) + " lies outside buffer view " +
+                 std::to_string(acc.bufferView) + " of " + std::to_string(bv.byteLength) + " bytes");
+        if (acc.count > 0) {
+            // No overflow: count, stride and the offset are bounded above.
+            const std::size_t last = acc.byteOffset + (acc.count - 1) * stride + elementSize;
+            if (last > bv.byteLength)
+                fail(where + ": " + std::to_string(acc.count) + " elements from byte " + std::to_string(acc.byteOffset) +
+                     " need " + std::to_string(last) + " bytes, buffer view " + std::to_string(acc.bufferView) + " has " +
+                     std::to_string(bv.byteLength));
+        }
+        return {buffer.data() + bv.byteOffset + acc.byteOffset, stride, acc.count};
+    }
+
+    std::vector<glm::vec3> readVec3(int a, const std::string& what) const
+    {
+        const View v = accessorView(a, TINYGLTF_TYPE_VEC3, what);
+        if (model_.accessors[std::size_t(a)].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+            fail(what + " (accessor " + std::to_string(a) + "): components must be float");
+        std::vector<glm::vec3> out(v.count);
+        for (std::size_t i = 0; i < v.count; ++i) {
+            std::memcpy(&out[i], v.data + i * v.stride, sizeof(glm::vec3));
+            if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z))
+                fail(what + " (accessor " + std::to_string(a) + "): element " + std::to_string(i) + " is not finite");
+        }
+        return out;
+    }
+
+    std::vector<std::uint32_t> readIndices(int a, const std::string& what) const
+    {
+        const View v = accessorView(a, TINYGLTF_TYPE_SCALAR, what);
+        const int ct = model_.accessors[std::size_t(a)].componentType;
+        std::vector<std::uint32_t> out(v.count);
+        for (std::size_t i = 0; i < v.count; ++i) {
+            const unsigned char* p = v.data + i * v.stride;
+            if (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) out[i] = *p;
+            else if (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+                std::uint16_t s;
+                std::memcpy(&s, p, 2);
+                out[i] = s;
+            } else if (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) std::memcpy(&out[i], p, 4);
+            else fail(what + " (accessor " + std::to_string(a) + "): indices must be unsigned byte, short or int");
+        }
+        return out;
+    }
+
+    // ---- meshes ---------------------------------------------------------
+
+    Material material(int index) const
+    {
+        if (index < 0) return quickLookMaterial();
+        if (std::size_t(index) >= model_.materials.size()) fail("material " + std::to_string(index) + " does not exist");
+        const tinygltf::Material& m = model_.materials[std::size_t(index)];
+        Material out = quickLookMaterial();
+        const std::vector<double>& base = m.pbrMetallicRoughness.baseColorFactor;
+        if (base.size() >= 3) out.kd = glm::vec3(float(base[0]), float(base[1]), float(base[2]));
+        out.ka = 0.1f * out.kd;
+        out.ks = glm::vec3(0.5f);
+        out.n = 32.0f;
+        if (m.emissiveFactor.size() == 3)
+            out.ke = glm::vec3(float(m.emissiveFactor[0]), float(m.emissiveFactor[1]), float(m.emissiveFactor[2]));
+        const glm::vec3 coefficients[] = {out.ke, out.kd};
+        for (const glm::vec3& c : coefficients)
+            if (!std::isfinite(c.x + c.y + c.z) || glm::any(glm::lessThan(c, glm::vec3(0.0f))))
+                fail("material " + std::to_string(index) + ": colour factors must be finite and >= 0");
+        return out;
+    }
+
+    void addMesh(int meshIndex, const glm::mat4& world)
+    {
+        const tinygltf::Mesh& gm = model_.meshes[std::size_t(meshIndex)];
+        const std::string meshName = gm.name.empty() ? "mesh " + std::to_string(meshIndex) : gm.name;
+        for (std::size_t pi = 0; pi < gm.primitives.size(); ++pi) {
+            const tinygltf::Primitive& prim = gm.primitives[pi];
+            if (prim.mode != TINYGLTF_MODE_TRIANGLES) continue;
+            const std::string where = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(pi);
+            const auto pos = prim.attributes.find("POSITION");
+            if (pos == prim.attributes.end()) fail(where + ": no POSITION attribute");
+            Mesh mesh;
+            mesh.name = fileNameOf(path_) + ": " + meshName;
+            if (gm.primitives.size() > 1) mesh.name.append("#").append(std::to_string(pi));
+            mesh.model = world;
+            mesh.material = material(prim.material);
+            mesh.positions = readVec3(pos->second, where + " POSITION");
+            if (mesh.positions.size() > kMaxLoadedVertices) fail(where + ": too many vertices");
+            if (const auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end()) {
+                mesh.normals = readVec3(nrm->second, where + " NORMAL");
+                if (mesh.normals.size() != mesh.positions.size())
+                    fail(where + ": " + std::to_string(mesh.normals.size()) + " normals for " +
+                         std::to_string(mesh.positions.size()) + " positions");
+                for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
+                    const float len = glm::length(mesh.normals[i]);
+                    if (!(len > 0.0f)) fail(where + " NORMAL: element " + std::to_string(i) + " is zero");
+                    mesh.normals[i] /= len;
+                }
+            }
+            std::vector<std::uint32_t> indices;
+            if (prim.indices >= 0) indices = readIndices(prim.indices, where + " indices");
+            else {
+                indices.resize(mesh.positions.size());
+                for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = std::uint32_t(i);
+            }
+            if (indices.size() % 3 != 0)
+                fail(where + ": " + std::to_string(indices.size()) + " indices is not a multiple of 3");
+            if (indices.size() / 3 > kMaxLoadedTriangles) fail(where + ": too many triangles");
+            mesh.triangles.reserve(indices.size() / 3);
+            for (std::size_t i = 0; i < indices.size(); i += 3) {
+                for (std::size_t k = 0; k < 3; ++k)
+                    if (indices[i + k] >= mesh.positions.size())
+                        fail(where + " indices: index " + std::to_string(indices[i + k]) + " at position " +
+                             std::to_string(i + k) + " is out of range (" + std::to_string(mesh.positions.size()) +
+                             " vertices)");
+                mesh.triangles.push_back({indices[i], indices[i + 1], indices[i + 2]});
+            }
+            meshes_.push_back(std::move(mesh));
+        }
+    }
+
+    const std::string& path_;
+    tinygltf::Model model_;
+    std::vector<Mesh> meshes_;
+};
+
+} // namespace
+
+std::vector<Mesh> loadGltf(const std::string& path) { return GltfReader(path).read(); }
+
+} // namespace phongrast

@@ -1,0 +1,349 @@
+// JSON scene files (docs/SCENE_FORMAT.md is the definition). Every value is
+// checked where it is read and errors name the JSON path:
+// "scene.json: meshes[2].material.kd: expected a number or 3 numbers".
+// Unknown keys are errors, so a typo never silently falls back to a default.
+#include "phongrast/error.h"
+#include "scene/load_scene.h"
+#include "scene/procedural.h"
+#include "scene/quick_look.h"
+#include "scene/text_reader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+
+namespace phongrast {
+namespace {
+
+using Json = nlohmann::json;
+
+class SceneReader {
+public:
+    SceneReader(const std::string& path, int width, int height) : path_(path), width_(width), height_(height) {}
+
+    Scene read()
+    {
+        const Json root = parse();
+        requireObject(root, "scene");
+        checkKeys(root, "", {"camera", "lights", "background", "meshes"});
+        Scene scene;
+        const auto meshes = root.find("meshes");
+        if (meshes == root.end()) fail("scene", "missing key \"meshes\"");
+        if (!meshes->is_array() || meshes->empty()) fail("meshes", "expected a non-empty array of meshes");
+        for (std::size_t i = 0; i < meshes->size(); ++i) readMesh((*meshes)[i], "meshes[" + std::to_string(i) + "]", scene);
+        if (const auto bg = root.find("background"); bg != root.end()) {
+            scene.background = colour(*bg, "background");
+        }
+        if (const auto lights = root.find("lights"); lights != root.end()) scene.lighting = readLights(*lights, "lights");
+        if (const auto camera = root.find("camera"); camera != root.end()) scene.camera = readCamera(*camera, "camera", scene);
+        return scene;
+    }
+
+private:
+    // ---- errors and checked access ----------------------------------------
+
+    [[noreturn]] void fail(const std::string& where, const std::string& what) const
+    {
+        throw Error(path_ + ": " + where + ": " + what);
+    }
+
+    static std::string child(const std::string& parent, const std::string& key)
+    {
+        return parent.empty() ? key : parent + "." + key;
+    }
+
+    Json parse() const
+    {
+        const std::string text = readWholeFile(path_);
+        try {
+            return Json::parse(text);
+        } catch (const Json::parse_error& e) {
+            // nlohmann's message carries line and column; the byte is its offset.
+            throw Error(path_ + ": byte " + std::to_string(e.byte) + ": " + e.what());
+        } catch (const Json::exception& e) {
+            throw Error(path_ + ": " + e.what());
+        }
+    }
+
+    void requireObject(const Json& j, const std::string& where) const
+    {
+        if (!j.is_object()) fail(where, std::string("expected an object, got ") + j.type_name());
+    }
+
+    void checkKeys(const Json& j, const std::string& where, std::initializer_list<const char*> allowed) const
+    {
+        for (const auto& [key, value] : j.items()) {
+            if (std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) continue;
+            std::string list;
+            for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+            fail(child(where, key), "unknown key (expected one of: " + list + ")");
+        }
+    }
+
+    float number(const Json& j, const std::string& where) const
+    {
+        if (!j.is_number()) fail(where, std::string("expected a number, got ") + j.type_name());
+        const double v = j.get<double>();
+        if (!std::isfinite(v) || std::abs(v) > 3.0e38) fail(where, "number is not finite in single precision");
+        return float(v);
+    }
+
+    glm::vec3 vec3(const Json& j, const std::string& where) const
+    {
+        if (!j.is_array() || j.size() != 3) fail(where, "expected 3 numbers");
+        return {number(j[0], where + "[0]"), number(j[1], where + "[1]"), number(j[2], where + "[2]")};
+    }
+
+    // A number means grey (all three channels equal).
+    glm::vec3 colour(const Json& j, const std::string& where) const
+    {
+        if (j.is_number()) return glm::vec3(number(j, where));
+        if (!j.is_array() || j.size() != 3) fail(where, "expected a number or 3 numbers");
+        return vec3(j, where);
+    }
+
+    glm::vec3 nonNegativeColour(const Json& j, const std::string& where) const
+    {
+        const glm::vec3 c = colour(j, where);
+        if (glm::any(glm::lessThan(c, glm::vec3(0.0f)))) fail(where, "must not be negative");
+        return c;
+    }
+
+    std::string string(const Json& j, const std::string& where) const
+    {
+        if (!j.is_string()) fail(where, std::string("expected a string, got ") + j.type_name());
+        return j.get<std::string>();
+    }
+
+    Space space(const Json& j, const std::string& where) const
+    {
+        const std::string s = string(j, where);
+        if (s == "world") return Space::World;
+        if (s == "eye") return Space::Eye;
+        fail(where, "expected \"world\" or \"eye\", got \"" + s + "\"");
+    }
+
+    // ---- meshes -------------------------------------------------------------
+
+    void readMesh(const Json& j, const std::string& where, Scene& scene)
+    {
+        requireObject(j, where);
+        checkKeys(j, where, {"source", "name", "transform", "matrix", "material", "shading", "crease"});
+        const auto src = j.find("source");
+        if (src == j.end()) fail(where, "missing key \"source\"");
+        const std::string source = string(*src, child(where, "source"));
+        std::vector<Mesh> meshes = loadSource(source, child(where, "source"));
+
+        if (j.contains("transform") && j.contains("matrix")) fail(where, "give either \"transform\" or \"matrix\", not both");
+        glm::mat4 model(1.0f);
+        if (const auto t = j.find("transform"); t != j.end()) model = transform(*t, child(where, "transform"));
+        if (const auto m = j.find("matrix"); m != j.end()) model = matrix(*m, child(where, "matrix"));
+
+        std::optional<std::string> name;
+        if (const auto n = j.find("name"); n != j.end()) name = string(*n, child(where, "name"));
+        std::optional<Shading> shading;
+        if (const auto s = j.find("shading"); s != j.end()) {
+            const std::string value = string(*s, child(where, "shading"));
+            if (value == "flat") shading = Shading::Flat;
+            else if (value == "gouraud") shading = Shading::Gouraud;
+            else if (value == "phong") shading = Shading::Phong;
+            else fail(child(where, "shading"), "expected \"flat\", \"gouraud\" or \"phong\", got \"" + value + "\"");
+        }
+        std::optional<float> crease;
+        if (const auto c = j.find("crease"); c != j.end()) {
+            crease = number(*c, child(where, "crease"));
+            if (*crease < 0.0f || *crease > 180.0f) fail(child(where, "crease"), "must be in [0, 180] degrees");
+        }
+        const Json* material = j.contains("material") ? &j["material"] : nullptr;
+        if (material) {
+            requireObject(*material, child(where, "material"));
+            checkKeys(*material, child(where, "material"), {"ke", "ka", "kd", "ks", "n"});
+        }
+
+        for (std::size_t i = 0; i < meshes.size(); ++i) {
+            Mesh& mesh = meshes[i];
+            mesh.model = model * mesh.model;
+            if (name) mesh.name = meshes.size() == 1 ? *name : *name + "#" + std::to_string(i);
+            if (shading) mesh.shading = *shading;
+            if (crease) mesh.creaseDegrees = *crease;
+            if (material) applyMaterial(*material, child(where, "material"), mesh.material);
+            scene.meshes.push_back(std::move(mesh));
+        }
+    }
+
+    std::vector<Mesh> loadSource(const std::string& source, const std::string& where) const
+    {
+        try {
+            if (std::optional<Scene> p = makeProceduralScene(source, width_, height_)) return std::move(p->meshes);
+        } catch (const Error& e) {
+            fail(where, e.what());
+        }
+        std::filesystem::path file(source);
+        if (file.is_relative()) file = std::filesystem::path(path_).parent_path() / file;
+        const std::string ext = lowerExtension(source);
+        if (ext != ".obj" && ext != ".ply" && ext != ".gltf" && ext != ".glb")
+            fail(where, "\"" + source + "\" is neither a procedural mesh (sphere:N, torus:N, quads:K) nor a .obj, " +
+                            ".ply, .gltf or .glb file");
+        try {
+            return loadMeshFile(file.string());
+        } catch (const Error& e) {
+            fail(where, e.what());
+        }
+    }
+
+    glm::mat4 matrix(const Json& j, const std::string& where) const
+    {
+        if (!j.is_array() || j.size() != 16) fail(where, "expected 16 numbers (column-major)");
+        glm::mat4 m;
+        for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = number(j[std::size_t(i)], where + "[" + std::to_string(i) + "]");
+        if (std::abs(glm::determinant(glm::mat3(m))) < 1e-30f) fail(where, "matrix is singular");
+        return m;
+    }
+
+    // model = translate * rotate * scale.
+    glm::mat4 transform(const Json& j, const std::string& where) const
+    {
+        requireObject(j, where);
+        checkKeys(j, where, {"translate", "rotate", "scale"});
+        glm::mat4 m(1.0f);
+        if (const auto t = j.find("translate"); t != j.end()) m = glm::translate(m, vec3(*t, child(where, "translate")));
+        if (const auto r = j.find("rotate"); r != j.end()) m = m * rotation(*r, child(where, "rotate"));
+        if (const auto s = j.find("scale"); s != j.end()) {
+            const glm::vec3 scale = colour(*s, child(where, "scale")); // a number scales uniformly
+            if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f) fail(child(where, "scale"), "must not be zero");
+            m = glm::scale(m, scale);
+        }
+        return m;
+    }
+
+    // {"axis": [x, y, z], "degrees": a} or {"euler": [x, y, z]} in degrees,
+    // applied about X first, then Y, then Z (R = Rz Ry Rx).
+    glm::mat4 rotation(const Json& j, const std::string& where) const
+    {
+        requireObject(j, where);
+        checkKeys(j, where, {"axis", "degrees", "euler"});
+        if (const auto e = j.find("euler"); e != j.end()) {
+            if (j.contains("axis") || j.contains("degrees")) fail(where, "give either \"euler\" or \"axis\" and \"degrees\"");
+            const glm::vec3 a = glm::radians(vec3(*e, child(where, "euler")));
+            return glm::rotate(glm::mat4(1.0f), a.z, {0, 0, 1}) * glm::rotate(glm::mat4(1.0f), a.y, {0, 1, 0}) *
+                   glm::rotate(glm::mat4(1.0f), a.x, {1, 0, 0});
+        }
+        const auto axis = j.find("axis");
+        const auto degrees = j.find("degrees");
+        if (axis == j.end() || degrees == j.end()) fail(where, "expected \"axis\" and \"degrees\", or \"euler\"");
+        const glm::vec3 a = vec3(*axis, child(where, "axis"));
+        if (glm::length(a) == 0.0f) fail(child(where, "axis"), "must not be zero");
+        return glm::rotate(glm::mat4(1.0f), glm::radians(number(*degrees, child(where, "degrees"))), glm::normalize(a));
+    }
+
+    void applyMaterial(const Json& j, const std::string& where, Material& m) const
+    {
+        if (const auto v = j.find("ke"); v != j.end()) m.ke = nonNegativeColour(*v, child(where, "ke"));
+        if (const auto v = j.find("ka"); v != j.end()) m.ka = nonNegativeColour(*v, child(where, "ka"));
+        if (const auto v = j.find("kd"); v != j.end()) m.kd = nonNegativeColour(*v, child(where, "kd"));
+        if (const auto v = j.find("ks"); v != j.end()) m.ks = nonNegativeColour(*v, child(where, "ks"));
+        if (const auto v = j.find("n"); v != j.end()) {
+            m.n = number(*v, child(where, "n"));
+            if (m.n < 1.0f || m.n > 1e6f) fail(child(where, "n"), "must be in [1, 1e6]");
+        }
+    }
+
+    // ---- lights and camera --------------------------------------------------
+
+    Lighting readLights(const Json& j, const std::string& where) const
+    {
+        requireObject(j, where);
+        checkKeys(j, where, {"ambient", "point", "directional"});
+        Lighting l;
+        if (const auto a = j.find("ambient"); a != j.end()) l.ambient = nonNegativeColour(*a, child(where, "ambient"));
+        if (const auto p = j.find("point"); p != j.end()) {
+            if (!p->is_array()) fail(child(where, "point"), "expected an array of point lights");
+            for (std::size_t i = 0; i < p->size(); ++i) {
+                const std::string w = child(where, "point") + "[" + std::to_string(i) + "]";
+                const Json& e = (*p)[i];
+                requireObject(e, w);
+                checkKeys(e, w, {"position", "intensity", "c1", "c2", "c3", "space"});
+                PointLight light;
+                if (!e.contains("position")) fail(w, "missing key \"position\"");
+                light.position = vec3(e["position"], child(w, "position"));
+                if (e.contains("intensity")) light.intensity = nonNegativeColour(e["intensity"], child(w, "intensity"));
+                float* c[] = {&light.c1, &light.c2, &light.c3};
+                const char* names[] = {"c1", "c2", "c3"};
+                for (int k = 0; k < 3; ++k)
+                    if (e.contains(names[k])) {
+                        *c[k] = number(e[names[k]], child(w, names[k]));
+                        if (*c[k] < 0.0f) fail(child(w, names[k]), "must not be negative");
+                    }
+                if (light.c1 + light.c2 + light.c3 <= 0.0f) fail(w, "c1, c2 and c3 are all zero");
+                if (e.contains("space")) light.space = space(e["space"], child(w, "space"));
+                l.points.push_back(light);
+            }
+        }
+        if (const auto d = j.find("directional"); d != j.end()) {
+            if (!d->is_array()) fail(child(where, "directional"), "expected an array of directional lights");
+            for (std::size_t i = 0; i < d->size(); ++i) {
+                const std::string w = child(where, "directional") + "[" + std::to_string(i) + "]";
+                const Json& e = (*d)[i];
+                requireObject(e, w);
+                checkKeys(e, w, {"direction", "intensity", "space"});
+                DirectionalLight light;
+                if (!e.contains("direction")) fail(w, "missing key \"direction\"");
+                light.towardsLight = vec3(e["direction"], child(w, "direction"));
+                if (glm::length(light.towardsLight) == 0.0f) fail(child(w, "direction"), "must not be zero");
+                light.towardsLight = glm::normalize(light.towardsLight);
+                if (e.contains("intensity")) light.intensity = nonNegativeColour(e["intensity"], child(w, "intensity"));
+                if (e.contains("space")) light.space = space(e["space"], child(w, "space"));
+                l.directionals.push_back(light);
+            }
+        }
+        return l;
+    }
+
+    // near and far, when not given, enclose the scene's bounding sphere.
+    Camera readCamera(const Json& j, const std::string& where, const Scene& scene) const
+    {
+        requireObject(j, where);
+        checkKeys(j, where, {"eye", "target", "up", "fovy", "near", "far"});
+        Camera c;
+        if (!j.contains("eye")) fail(where, "missing key \"eye\"");
+        if (!j.contains("target")) fail(where, "missing key \"target\"");
+        c.eye = vec3(j["eye"], child(where, "eye"));
+        c.target = vec3(j["target"], child(where, "target"));
+        if (c.eye == c.target) fail(where, "eye and target are the same point");
+        if (j.contains("up")) c.up = vec3(j["up"], child(where, "up"));
+        const glm::vec3 forward = c.target - c.eye;
+        if (glm::length(glm::cross(forward, c.up)) <= 1e-6f * glm::length(forward) * glm::length(c.up))
+            fail(child(where, "up"), "is zero or parallel to the view direction");
+        if (j.contains("fovy")) {
+            c.fovyDegrees = number(j["fovy"], child(where, "fovy"));
+            if (!(c.fovyDegrees > 0.0f && c.fovyDegrees < 180.0f)) fail(child(where, "fovy"), "must be in (0, 180) degrees");
+        }
+        const glm::vec4 sphere = boundingSphere(scene);
+        const float distance = glm::length(glm::vec3(sphere) - c.eye);
+        c.far = distance + 1.01f * sphere.w;
+        c.near = std::max(distance - 1.01f * sphere.w, 0.01f * sphere.w);
+        if (j.contains("near")) {
+            c.near = number(j["near"], child(where, "near"));
+            if (!(c.near > 0.0f)) fail(child(where, "near"), "must be positive");
+        }
+        if (j.contains("far")) c.far = number(j["far"], child(where, "far"));
+        if (!(c.far > c.near)) fail(where, "far (" + std::to_string(c.far) + ") must be greater than near (" + std::to_string(c.near) + ")");
+        return c;
+    }
+
+    const std::string& path_;
+    int width_, height_;
+};
+
+} // namespace
+
+Scene loadSceneJson(const std::string& path, int width, int height) { return SceneReader(path, width, height).read(); }
+
+} // namespace phongrast

@@ -1,0 +1,127 @@
+#include "scene/text_reader.h"
+
+#include "phongrast/error.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+namespace phongrast {
+namespace {
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v' || c == '\n'; }
+
+} // namespace
+
+std::string readWholeFile(const std::string& path)
+{
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path + ": cannot open: " + std::strerror(errno));
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    if (size < 0) throw Error(path + ": cannot determine the file size");
+    if (std::uintmax_t(size) > kMaxFileBytes)
+        throw Error(path + ": file is " + std::to_string(size) + " bytes, more than the limit of " +
+                    std::to_string(kMaxFileBytes));
+    in.seekg(0, std::ios::beg);
+    std::string bytes(std::size_t(size), '\0');
+    if (size > 0 && !in.read(bytes.data(), size)) throw Error(path + ": read error");
+    return bytes;
+}
+
+std::string fileNameOf(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+std::string lowerExtension(const std::string& path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+void throwLineError(const std::string& path, std::size_t line, const std::string& what)
+{
+    throw Error(path + ":" + std::to_string(line) + ": " + what);
+}
+
+void throwByteError(const std::string& path, std::uintmax_t offset, const std::string& what)
+{
+    throw Error(path + ": byte " + std::to_string(offset) + ": " + what);
+}
+
+bool LineCursor::next(std::string_view& out)
+{
+    if (pos_ >= text_.size()) return false;
+    const std::size_t end = text_.find('\n', pos_);
+    const std::size_t stop = end == std::string_view::npos ? text_.size() : end;
+    out = text_.substr(pos_, stop - pos_);
+    if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
+    pos_ = end == std::string_view::npos ? text_.size() : end + 1;
+    ++line_;
+    return true;
+}
+
+bool TokenCursor::next(std::string_view& out)
+{
+    std::size_t i = 0;
+    while (i < rest_.size() && isSpace(rest_[i])) ++i;
+    if (i == rest_.size()) {
+        rest_ = {};
+        return false;
+    }
+    std::size_t j = i;
+    while (j < rest_.size() && !isSpace(rest_[j])) ++j;
+    out = rest_.substr(i, j - i);
+    rest_ = rest_.substr(j);
+    return true;
+}
+
+bool TokenCursor::empty() const
+{
+    return std::all_of(rest_.begin(), rest_.end(), isSpace);
+}
+
+std::string_view trimSpace(std::string_view s)
+{
+    while (!s.empty() && isSpace(s.front())) s.remove_prefix(1);
+    while (!s.empty() && isSpace(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+std::string printable(std::string_view text)
+{
+    static const char* hex = "0123456789abcdef";
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (i == 40) return out + "...";
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c >= 0x20 && c < 0x7f) out += char(c);
+        else out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    }
+    return out;
+}
+
+bool parseDouble(std::string_view token, double& value)
+{
+    // from_chars does not take a leading '+', which some exporters write.
+    if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
+    if (token.empty()) return false;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    return ec == std::errc() && end == token.data() + token.size();
+}
+
+bool parseInteger(std::string_view token, long long& value)
+{
+    if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
+    if (token.empty()) return false;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    return ec == std::errc() && end == token.data() + token.size();
+}
+
+} // namespace phongrast

@@ -1,0 +1,80 @@
+// What the mesh and scene loaders share: reading a whole file under a size
+// limit, walking it line by line, splitting and parsing numbers exactly, and
+// the hard limits that keep absurd input from exhausting memory.
+//
+// Conventions:
+// - Lines count from 1; byte offsets count from 0 at the start of the file.
+// - Error messages read "path:LINE: what" for text and "path: byte N: what"
+//   for binary data (see lineError / byteError), so every loader reports
+//   positions the same way.
+// - Number parsing is locale-independent (std::from_chars) and rejects
+//   trailing garbage; "nan" and "inf" parse, so callers check finiteness where
+//   a value is used.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace phongrast {
+
+// Hard limits for every loader. 100M vertices are 1.2 GB of positions alone;
+// anything beyond is a corrupt count or a file this renderer cannot hold.
+constexpr std::size_t kMaxLoadedVertices = 100'000'000;
+constexpr std::size_t kMaxLoadedTriangles = 100'000'000;
+// A file beyond 4 GiB is not read at all (text files of 100M vertices are
+// about this size).
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(4) << 30;
+
+// The whole file as bytes. Throws Error "path: cannot open ..." or "path: file
+// is larger than ..." .
+std::string readWholeFile(const std::string& path);
+
+// The last component of path ("models/a.obj" -> "a.obj").
+std::string fileNameOf(const std::string& path);
+// The extension in lower case including the dot (".PLY" -> ".ply"), or "".
+std::string lowerExtension(const std::string& path);
+
+[[noreturn]] void throwLineError(const std::string& path, std::size_t line, const std::string& what);
+[[noreturn]] void throwByteError(const std::string& path, std::uintmax_t offset, const std::string& what);
+
+// Lines of a text buffer without their "\n" or "\r\n".
+class LineCursor {
+public:
+    explicit LineCursor(std::string_view text, std::size_t firstOffset = 0) : text_(text), pos_(firstOffset) {}
+
+    // Next line into out; false at the end of the text.
+    bool next(std::string_view& out);
+    std::size_t lineNumber() const { return line_; } // of the line last returned
+    std::size_t offset() const { return pos_; }     // where the next line starts
+
+private:
+    std::string_view text_;
+    std::size_t pos_ = 0;
+    std::size_t line_ = 0;
+};
+
+// Whitespace-separated tokens of one line.
+class TokenCursor {
+public:
+    explicit TokenCursor(std::string_view line) : rest_(line) {}
+    // Next token into out; false when the line has no more.
+    bool next(std::string_view& out);
+    bool empty() const; // only whitespace left
+
+private:
+    std::string_view rest_;
+};
+
+std::string_view trimSpace(std::string_view s);
+
+// text made safe for an error message: at most 40 characters, bytes outside
+// printable ASCII as \xNN (binary garbage, UTF-16 files).
+std::string printable(std::string_view text);
+
+// Exact parses of a whole token; false on anything else (garbage, overflow).
+bool parseDouble(std::string_view token, double& value);
+bool parseInteger(std::string_view token, long long& value);
+
+} // namespace phongrast
