@@ -1,4 +1,139 @@
+// `phongrast pick SCENE --at X,Y [--at X,Y ...] [--rect X0,Y0,X1,Y1] [--size WxH] [--threads N]`:
+// what the pixels of a WxH image of SCENE show, as JSON on stdout.
+//
+// Coordinates are those of phongrast/pick.h: pixels from the top-left, a pick
+// at (X, Y) samples image point (X + 1/2, Y + 1/2), i.e. pixel (X, Y)'s centre
+// for whole numbers; fractions are allowed. The rectangle is half-open,
+// [X0, X1) x [Y0, Y1), and reports the objects it shows with their pixel
+// counts.
+#include "cli/arguments.h"
 #include "cli/commands.h"
+
+#include "phongrast/error.h"
+#include "phongrast/pick.h"
+#include "phongrast/render.h"
+#include "scene/load_scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
 namespace phongrast::cli {
-int runPick(const std::vector<std::string>&) { throw UsageError("pick: not built yet"); }
+namespace {
+
+struct PickJob {
+    std::string scene;
+    PickOptions options;
+    std::vector<glm::vec2> points;
+    std::optional<std::array<int, 4>> rect;
+};
+
+std::array<int, 4> parseRect(const std::string& option, const std::string& text)
+{
+    const std::vector<double> v = parseNumbers(option, text, 4);
+    std::array<int, 4> r{};
+    for (int i = 0; i < 4; ++i) {
+        if (v[i] != std::floor(v[i]) || std::abs(v[i]) > double(kMaxImageSide))
+            throw UsageError(option + ": '" + text + "' needs four whole pixel coordinates X0,Y0,X1,Y1");
+        r[i] = int(v[i]);
+    }
+    return r;
 }
+
+PickJob parseJob(const std::vector<std::string>& args)
+{
+    PickJob job;
+    ArgumentCursor cursor(args);
+    while (!cursor.done()) {
+        const std::string arg = cursor.next();
+        if (arg == "--at") {
+            const std::vector<double> xy = parseNumbers(arg, cursor.value(arg), 2);
+            job.points.emplace_back(float(xy[0]), float(xy[1]));
+        } else if (arg == "--rect") {
+            if (job.rect) throw UsageError("--rect: only one rectangle per call");
+            job.rect = parseRect(arg, cursor.value(arg));
+        } else if (arg == "--size") {
+            const auto [w, h] = parseSize(arg, cursor.value(arg), 1, kMaxImageSide);
+            job.options.width = w;
+            job.options.height = h;
+        } else if (arg == "--threads") {
+            job.options.threads = parseInt(arg, cursor.value(arg), 0, 4096);
+        } else if (!arg.empty() && arg[0] == '-') {
+            throw UsageError("pick: unknown option '" + arg + "'");
+        } else if (job.scene.empty()) {
+            job.scene = arg;
+        } else {
+            throw UsageError("pick: more than one scene ('" + job.scene + "' and '" + arg + "')");
+        }
+    }
+    if (job.scene.empty()) throw UsageError("pick: no SCENE given");
+    if (job.points.empty() && !job.rect) throw UsageError("pick: nothing to pick (give --at X,Y or --rect X0,Y0,X1,Y1)");
+    return job;
+}
+
+nlohmann::json vec(const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+
+nlohmann::json hitJson(const std::optional<PickHit>& hit, const Scene& scene)
+{
+    if (!hit) return nullptr;
+    nlohmann::json j;
+    j["object"] = hit->objectId;
+    if (!scene.meshes[hit->objectId].name.empty()) j["name"] = scene.meshes[hit->objectId].name;
+    j["triangle"] = hit->triangleId;
+    j["barycentric"] = vec(hit->barycentric);
+    j["world"] = vec(hit->worldPosition);
+    j["eye"] = vec(hit->eyePosition);
+    j["normal"] = vec(hit->worldNormal);
+    j["eyeNormal"] = vec(hit->eyeNormal);
+    j["distance"] = hit->distance;
+    j["depth"] = hit->depth;
+    return j;
+}
+
+} // namespace
+
+int runPick(const std::vector<std::string>& args)
+{
+    const PickJob job = parseJob(args);
+    const Scene scene = loadScene(job.scene, job.options.width, job.options.height);
+    const Picker picker(scene, job.options);
+
+    nlohmann::json out;
+    out["scene"] = job.scene;
+    out["width"] = job.options.width;
+    out["height"] = job.options.height;
+    out["packetWidth"] = picker.packetWidth();
+    if (!job.points.empty()) {
+        const std::vector<std::optional<PickHit>> hits = picker.pickMany(job.points);
+        nlohmann::json picks = nlohmann::json::array();
+        for (std::size_t i = 0; i < hits.size(); ++i)
+            picks.push_back({{"x", job.points[i].x}, {"y", job.points[i].y}, {"hit", hitJson(hits[i], scene)}});
+        out["picks"] = std::move(picks);
+    }
+    if (job.rect) {
+        const auto [x0, y0, x1, y1] = *job.rect;
+        const RectPick rect = picker.pickRect(x0, y0, x1, y1);
+        nlohmann::json objects = nlohmann::json::array();
+        std::uint64_t hitPixels = 0;
+        for (std::size_t i = 0; i < rect.objects.size(); ++i) {
+            nlohmann::json o{{"object", rect.objects[i]}, {"pixels", rect.objectPixels[i]}};
+            if (!scene.meshes[rect.objects[i]].name.empty()) o["name"] = scene.meshes[rect.objects[i]].name;
+            objects.push_back(std::move(o));
+            hitPixels += rect.objectPixels[i];
+        }
+        out["rect"] = {{"x0", x0}, {"y0", y0}, {"x1", x1}, {"y1", y1},
+                       {"pixels", std::uint64_t(x1 - x0) * std::uint64_t(y1 - y0)},
+                       {"pixelsHit", hitPixels}, {"objects", std::move(objects)}};
+    }
+    const std::string text = out.dump(2);
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    std::fputc('\n', stdout);
+    return 0;
+}
+
+} // namespace phongrast::cli
