@@ -61,13 +61,24 @@ foreach(isa sse4 avx2 avx512)
   set_source_files_properties(${isa_sources} PROPERTIES COMPILE_OPTIONS "${PHONGRAST_ISA_FLAGS_${isa}}")
 endforeach()
 
-add_library(phongrast STATIC ${PHONGRAST_SOURCES})
-add_library(phongrast::phongrast ALIAS phongrast)
-target_include_directories(phongrast PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-                                            $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(phongrast PUBLIC glm::glm TBB::tbb PRIVATE phongrast_flags embree PkgConfig::OIIO
+# phongrast_core: everything but image files. phongrast (= phongrast::phongrast)
+# adds image I/O through OpenImageIO. The benchmarks link only the core: OIIO
+# drags in dozens of shared libraries (one of them, libhwy, executes rdtscp at
+# load time, which valgrind cannot run), and a benchmark needs none of them.
+set(PHONGRAST_IO_SOURCES ${PHONGRAST_SOURCES})
+list(FILTER PHONGRAST_IO_SOURCES INCLUDE REGEX "/src/io/")
+list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/io/")
+
+add_library(phongrast_core STATIC ${PHONGRAST_SOURCES})
+target_include_directories(phongrast_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                 $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(phongrast_core PUBLIC glm::glm TBB::tbb PRIVATE phongrast_flags embree
                       nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
-target_compile_definitions(phongrast PUBLIC GLM_FORCE_XYZW_ONLY)
+target_compile_definitions(phongrast_core PUBLIC GLM_FORCE_XYZW_ONLY)
+
+add_library(phongrast STATIC ${PHONGRAST_IO_SOURCES})
+add_library(phongrast::phongrast ALIAS phongrast)
+target_link_libraries(phongrast PUBLIC phongrast_core PRIVATE phongrast_flags PkgConfig::OIIO)
 
 file(GLOB PHONGRAST_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(phongrast_cli ${PHONGRAST_CLI_SOURCES})
@@ -97,7 +108,7 @@ if(PHONGRAST_BENCH)
   if(PHONGRAST_BENCH_SOURCES)
     add_executable(phongrast_bench ${PHONGRAST_BENCH_SOURCES})
     # main() comes from benchmark_main: no bench file defines one.
-    target_link_libraries(phongrast_bench PRIVATE phongrast phongrast_flags benchmark::benchmark benchmark::benchmark_main)
+    target_link_libraries(phongrast_bench PRIVATE phongrast_core phongrast_flags benchmark::benchmark benchmark::benchmark_main)
   endif()
   # Mesa llvmpipe comparison, only where Debian's OSMesa is installed.
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
