@@ -94,7 +94,11 @@ void pickPackets(benchmark::State& state, const std::string& name, int width, in
     Picker& picker = *fixture(name, threads).picker;
     if (!usePacketWidth(state, picker, width)) return;
     const std::vector<glm::vec2>& p = points();
-    for (auto _ : state) benchmark::DoNotOptimize(picker.pickMany(p));
+    std::vector<std::optional<PickHit>> out(p.size());
+    for (auto _ : state) {
+        picker.pickMany(p, out);
+        benchmark::DoNotOptimize(out.data());
+    }
     state.SetItemsProcessed(state.iterations() * std::int64_t(p.size()));
 }
 

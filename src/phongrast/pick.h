@@ -95,6 +95,9 @@ public:
     std::optional<PickHit> pick(float x, float y) const;
     // Many picks, in ray packets across threads; results in the order given.
     std::vector<std::optional<PickHit>> pickMany(std::span<const glm::vec2> points) const;
+    // The same into out (out.size() == points.size()), for callers that reuse
+    // one buffer: a fresh vector of a million results costs its page faults.
+    void pickMany(std::span<const glm::vec2> points, std::span<std::optional<PickHit>> out) const;
     // Every pixel centre of [x0, x1) x [y0, y1), and the objects seen there.
     RectPick pickRect(int x0, int y0, int x1, int y1) const;
 

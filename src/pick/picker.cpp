@@ -48,12 +48,17 @@ std::string describePoint(float x, float y)
     return s.str();
 }
 
-// Pick coordinates must name a point of the image (see pick.h).
+// Pick coordinates must name a point of the image (see pick.h); false for NaN.
+bool insideImage(float x, float y, int width, int height)
+{
+    return x >= -0.5f && x < float(width) - 0.5f && y >= -0.5f && y < float(height) - 0.5f;
+}
+
 void checkPoint(float x, float y, int width, int height, const char* prefix)
 {
     if (!std::isfinite(x) || !std::isfinite(y))
         throw Error(std::string(prefix) + "coordinate " + describePoint(x, y) + " is not a finite number");
-    if (!(x >= -0.5f && x < float(width) - 0.5f && y >= -0.5f && y < float(height) - 0.5f))
+    if (!insideImage(x, y, width, height))
         throw Error(std::string(prefix) + describePoint(x, y) + " is outside the " + std::to_string(width) + "x" +
                     std::to_string(height) + " image (x in [-0.5, " + std::to_string(width) +
                     " - 0.5), y in [-0.5, " + std::to_string(height) + " - 0.5))");
@@ -128,13 +133,24 @@ std::optional<PickHit> Picker::pick(float x, float y) const
 
 std::vector<std::optional<PickHit>> Picker::pickMany(std::span<const glm::vec2> points) const
 {
-    const Impl& m = *impl_;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const std::string prefix = "pick " + std::to_string(i) + " of " + std::to_string(points.size()) + ": ";
-        checkPoint(points[i].x, points[i].y, m.options.width, m.options.height, prefix.c_str());
-    }
-    const PickView view = m.view();
     std::vector<std::optional<PickHit>> out(points.size());
+    pickMany(points, out);
+    return out;
+}
+
+void Picker::pickMany(std::span<const glm::vec2> points, std::span<std::optional<PickHit>> out) const
+{
+    const Impl& m = *impl_;
+    if (out.size() != points.size())
+        throw Error("pickMany: " + std::to_string(out.size()) + " result slots for " + std::to_string(points.size()) +
+                    " points");
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (!insideImage(points[i].x, points[i].y, m.options.width, m.options.height)) {
+            // Only now build the message: a string per point would cost more than its ray.
+            const std::string prefix = "pick " + std::to_string(i) + " of " + std::to_string(points.size()) + ": ";
+            checkPoint(points[i].x, points[i].y, m.options.width, m.options.height, prefix.c_str());
+        }
+    const PickView view = m.view();
     const std::size_t w = std::size_t(m.packetWidth);
     const std::size_t packets = (points.size() + w - 1) / w;
     m.arena.execute([&] {
@@ -146,7 +162,6 @@ std::vector<std::optional<PickHit>> Picker::pickMany(std::span<const glm::vec2> 
             }
         });
     });
-    return out;
 }
 
 RectPick Picker::pickRect(int x0, int y0, int x1, int y1) const
