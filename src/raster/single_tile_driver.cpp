@@ -1,0 +1,101 @@
+#include "raster/single_tile_driver.h"
+
+#include <algorithm>
+
+namespace phongrast {
+
+void prepareSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
+                       SingleTileFrame& f, int tileWidth, int tileHeight)
+{
+    makeFrameContext(scene, options, f.frame);
+    f.vertices.assign(f.frame.meshes.size(), {});
+    f.clipped.clear();
+    f.triangles.clear();
+    f.params.clear();
+    f.assembly = {};
+    for (std::size_t m = 0; m < f.frame.meshes.size(); ++m) {
+        const MeshFrame& mesh = f.frame.meshes[m];
+        f.vertices[m].resize(mesh.mesh->positions.size());
+        kernels.transformVertices(mesh, f.frame.lights, 0, f.vertices[m].size(), f.vertices[m].data());
+        f.params.push_back({&mesh.mesh->material, &f.frame.lights, mesh.shading});
+    }
+    RasterTriangle made[kMaxRasterTrianglesPerTriangle];
+    std::vector<std::uint8_t> outcodes;
+    for (std::size_t m = 0; m < f.frame.meshes.size(); ++m) {
+        const MeshFrame& mesh = f.frame.meshes[m];
+        outcodes.resize(f.vertices[m].size());
+        computeOutcodes(f.frame, f.vertices[m].data(), f.vertices[m].size(), outcodes.data());
+        const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
+        for (std::uint32_t t = 0; t < count; ++t) {
+            const int n =
+                assembleTriangle(f.frame, mesh, f.vertices[m], outcodes.data(), t, f.clipped, made, f.assembly);
+            f.triangles.insert(f.triangles.end(), made, made + n);
+        }
+    }
+    f.tileWidth = tileWidth > 0 ? std::min(tileWidth, options.width) : options.width;
+    f.tileHeight = tileHeight > 0 ? std::min(tileHeight, options.height) : options.height;
+    f.stride = (f.tileWidth + 15) / 16 * 16;
+    f.tilesX = (options.width + f.tileWidth - 1) / f.tileWidth;
+    f.tilesY = (options.height + f.tileHeight - 1) / f.tileHeight;
+    f.bins.assign(std::size_t(f.tilesX) * std::size_t(f.tilesY), {});
+    for (std::uint32_t i = 0; i < std::uint32_t(f.triangles.size()); ++i) {
+        const RasterTriangle& t = f.triangles[i];
+        for (int ty = t.minY / f.tileHeight; ty <= t.maxY / f.tileHeight; ++ty)
+            for (int tx = t.minX / f.tileWidth; tx <= t.maxX / f.tileWidth; ++tx)
+                f.bins[std::size_t(ty) * std::size_t(f.tilesX) + std::size_t(tx)].push_back(i);
+    }
+    const std::size_t size = std::size_t(f.stride) * std::size_t(f.tileHeight);
+    for (std::vector<float>* plane : {&f.depth, &f.red, &f.green, &f.blue}) plane->resize(size);
+    f.slot.resize(size);
+}
+
+TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, KernelPath path, Framebuffer& out)
+{
+    const int width = f.frame.viewport.width, height = f.frame.viewport.height;
+    if (out.width != width || out.height != height) out.resize(width, height);
+    TileCounters counters;
+    for (int ty = 0; ty < f.tilesY; ++ty) {
+        for (int tx = 0; tx < f.tilesX; ++tx) {
+            const int x0 = tx * f.tileWidth, y0 = ty * f.tileHeight;
+            const std::vector<std::uint32_t>& bin = f.bins[std::size_t(ty) * std::size_t(f.tilesX) + std::size_t(tx)];
+            TileBuffers tile{x0, y0, std::min(f.tileWidth, width - x0), std::min(f.tileHeight, height - y0), f.stride,
+                             f.depth.data(), f.slot.data(), f.red.data(), f.green.data(), f.blue.data()};
+            std::fill(f.depth.begin(), f.depth.end(), 1.0f);
+            std::fill(f.slot.begin(), f.slot.end(), 0u);
+            std::fill(f.red.begin(), f.red.end(), f.frame.background.x);
+            std::fill(f.green.begin(), f.green.end(), f.frame.background.y);
+            std::fill(f.blue.begin(), f.blue.end(), f.frame.background.z);
+            if (path == KernelPath::Forward) {
+                for (std::uint32_t i : bin)
+                    kernels.rasterizeAndShade(f.triangles[i], f.params[f.triangles[i].objectId], i + 1, tile, counters);
+            } else {
+                for (std::uint32_t i : bin) kernels.rasterizeVisibility(f.triangles[i], i + 1, tile, counters);
+                for (std::uint32_t i : bin)
+                    kernels.shadeVisible(f.triangles[i], f.params[f.triangles[i].objectId], i + 1, tile, counters);
+            }
+            for (int y = 0; y < tile.height; ++y)
+                for (int x = 0; x < tile.width; ++x) {
+                    const std::size_t s = std::size_t(y) * std::size_t(f.stride) + std::size_t(x);
+                    const std::size_t p = out.index(x0 + x, y0 + y);
+                    out.depth[p] = f.depth[s];
+                    out.color[3 * p + 0] = f.red[s];
+                    out.color[3 * p + 1] = f.green[s];
+                    out.color[3 * p + 2] = f.blue[s];
+                    const std::uint32_t slot = f.slot[s];
+                    out.triangleId[p] = slot ? f.triangles[slot - 1].triangleId + 1 : 0;
+                    out.objectId[p] = slot ? f.triangles[slot - 1].objectId + 1 : 0;
+                }
+        }
+    }
+    return counters;
+}
+
+TileCounters renderSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
+                              KernelPath path, Framebuffer& out, int tileWidth, int tileHeight)
+{
+    SingleTileFrame frame;
+    prepareSingleTile(scene, options, kernels, frame, tileWidth, tileHeight);
+    return drawSingleTile(frame, kernels, path, out);
+}
+
+} // namespace phongrast

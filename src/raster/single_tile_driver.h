@@ -1,0 +1,49 @@
+// A minimal driver of the kernels, without the tiled renderer: the vertex
+// stage through the kernel table, primitive assembly of every triangle in
+// order, then the kernels on tiles of a chosen size (by default one tile
+// covering the whole image), either forward (rasterizeAndShade) or deferred
+// (rasterizeVisibility for all triangles, then shadeVisible). Used by the
+// kernel equivalence tests and benchmarks to compare every width with the
+// reference; one thread, triangles binned to tiles by their pixel boxes, in
+// submission order.
+#pragma once
+
+#include "frame/frame_context.h"
+#include "geometry/primitive_assembly.h"
+#include "raster/kernel_table.h"
+
+#include <deque>
+#include <vector>
+
+namespace phongrast {
+
+enum class KernelPath { Forward, Deferred };
+
+struct SingleTileFrame {
+    FrameContext frame;
+    std::vector<std::vector<ClipVertex>> vertices; // per mesh
+    std::deque<ClipVertex> clipped;                // the clipper's new vertices
+    std::vector<RasterTriangle> triangles;         // slot k + 1 <-> triangles[k]
+    std::vector<ShadeParams> params;               // per mesh
+    AssemblyCounters assembly;
+    int tileWidth = 0, tileHeight = 0, stride = 0;
+    std::vector<float> depth, red, green, blue;   // one tile
+    std::vector<std::uint32_t> slot;
+    int tilesX = 0, tilesY = 0;
+    std::vector<std::vector<std::uint32_t>> bins; // per tile: indices into triangles, in order
+};
+
+// Resolves the frame, runs the vertex stage with `kernels` and assembles all
+// triangles. tileWidth/Height 0 = the whole image. `scene` must outlive frame.
+void prepareSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
+                       SingleTileFrame& frame, int tileWidth = 0, int tileHeight = 0);
+
+// Clears and draws every tile and writes it into out (resized); returns the
+// kernels' counters.
+TileCounters drawSingleTile(SingleTileFrame& frame, const KernelTable& kernels, KernelPath path, Framebuffer& out);
+
+// Both steps.
+TileCounters renderSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
+                              KernelPath path, Framebuffer& out, int tileWidth = 0, int tileHeight = 0);
+
+} // namespace phongrast

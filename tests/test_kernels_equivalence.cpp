@@ -1,0 +1,201 @@
+// Every kernel width against the scalar reference (renderReference), through
+// the single-tile driver (raster/single_tile_driver.h) on both paths —
+// forward (rasterizeAndShade) and visibility + deferred (rasterizeVisibility,
+// then shadeVisible) — and through the tiled Renderer.
+//
+// Stated bounds: covered pixels and triangle/object ids identical; depth
+// identical (bound 0: every kernel computes depthAt()'s float operations);
+// colour within 1 unit of 8 bits per channel (io/image_io.h toByte). An
+// instruction set this machine lacks is reported as skipped.
+#include "framebuffer_compare.h"
+#include "random_soup.h"
+
+#include "geometry/vertex_stage.h"
+#include "phongrast/renderer.h"
+#include "raster/single_tile_driver.h"
+#include "scene/load_scene.h"
+#include "scene/procedural.h"
+#include "shade/phong_lighting.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+using namespace phongrast;
+using phongrast::testing::randomSoup;
+using phongrast::testing::sameImage;
+
+namespace {
+
+constexpr Shading kShadings[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+const char* shadingName(Shading s) { return s == Shading::Flat ? "flat" : s == Shading::Gouraud ? "gouraud" : "phong"; }
+
+class KernelEquivalence : public ::testing::TestWithParam<Isa> {
+protected:
+    void SetUp() override
+    {
+        if (!isaSupported(GetParam()))
+            GTEST_SKIP() << isaName(GetParam()) << " is not supported by this CPU/OS (CPUID/XGETBV): not tested here";
+    }
+    const KernelTable& kernels() const { return kernelTable(GetParam()); }
+
+    // Reference vs both kernel paths, every shading; tileW/H 0 = one tile.
+    void compareAllShadings(const Scene& scene, RenderOptions options, const std::string& what, int tileW = 0,
+                            int tileH = 0)
+    {
+        for (Shading s : kShadings) {
+            options.shading = s;
+            Framebuffer ref, fast;
+            FrameStats stats;
+            renderReference(scene, options, ref, &stats);
+            for (KernelPath path : {KernelPath::Forward, KernelPath::Deferred}) {
+                const TileCounters c = renderSingleTile(scene, options, kernels(), path, fast, tileW, tileH);
+                const char* pathName = path == KernelPath::Forward ? "forward" : "deferred";
+                EXPECT_TRUE(sameImage(ref, fast, 1)) << what << ", " << shadingName(s) << ", " << pathName;
+                EXPECT_EQ(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
+                if (path == KernelPath::Forward)
+                    EXPECT_EQ(c.pixelsShaded, stats.pixelsShaded) << what << ", " << shadingName(s);
+            }
+        }
+    }
+};
+
+RenderOptions smallImage(int w, int h)
+{
+    RenderOptions o;
+    o.width = w;
+    o.height = h;
+    o.threads = 1;
+    return o;
+}
+
+// Size classes in NDC units: sub-pixel, a few pixels, tens of pixels, large,
+// and larger than the screen (clipped against the guard band and near plane).
+TEST_P(KernelEquivalence, RandomSoupsBySizeClass)
+{
+    const RenderOptions o = smallImage(160, 120);
+    const struct { float size; int count; } classes[] = {{0.004f, 1500}, {0.03f, 600}, {0.15f, 200}, {0.6f, 40}, {3.0f, 12}};
+    unsigned seed = 100;
+    for (const auto& c : classes) {
+        const Scene soup = randomSoup(seed++, c.count, c.size, o.width, o.height);
+        compareAllShadings(soup, o, "soup size " + std::to_string(c.size));
+    }
+}
+
+TEST_P(KernelEquivalence, RandomSoupOnSmallTilesWithOddImageSize)
+{
+    // Tile origins away from 0 and tiles narrower than a block or a vector.
+    const RenderOptions o = smallImage(101, 67);
+    const Scene soup = randomSoup(7, 150, 0.2f, o.width, o.height);
+    compareAllShadings(soup, o, "soup on 24x20 tiles", 24, 20);
+    compareAllShadings(soup, o, "soup on 5x3 tiles", 5, 3);
+}
+
+TEST_P(KernelEquivalence, ProceduralScenesOfTheBenchmarkSet)
+{
+    for (const char* name : {"sphere:10000", "sphere:300", "torus:2000", "quads:16", "quads:1"}) {
+        const RenderOptions o = smallImage(192, 108);
+        const Scene scene = *makeProceduralScene(name, o.width, o.height);
+        compareAllShadings(scene, o, name);
+    }
+}
+
+TEST_P(KernelEquivalence, LinearInterpolationAndCulling)
+{
+    RenderOptions o = smallImage(128, 96);
+    o.interpolation = Interpolation::Linear;
+    o.cull = Cull::Back;
+    compareAllShadings(*makeProceduralScene("torus:800", o.width, o.height), o, "torus linear, back culled");
+}
+
+// Four point lights (one right at the surface, so fatt clamps to 1; one with
+// a strong quadratic falloff), two directionals, coloured material, high n.
+TEST_P(KernelEquivalence, SeveralLightsAndHighExponent)
+{
+    const RenderOptions o = smallImage(160, 120);
+    Scene scene = *makeProceduralScene("sphere:3000", o.width, o.height);
+    Material& m = scene.meshes[0].material;
+    m.ke = {0.05f, 0.0f, 0.02f};
+    m.ka = {0.2f, 0.3f, 0.1f};
+    m.kd = {0.6f, 0.4f, 0.8f};
+    m.ks = {0.9f, 0.8f, 0.7f};
+    for (float n : {1.0f, 7.5f, 200.0f, 800.0f}) {
+        m.n = n;
+        Lighting l;
+        l.ambient = {0.1f, 0.2f, 0.3f};
+        l.points.push_back({{0.0f, 0.0f, 1.0f}, {0.8f, 0.8f, 0.6f}, 0.2f, 0.0f, 0.0f, Space::World});   // fatt clamps
+        l.points.push_back({{2.0f, 2.0f, 2.0f}, {1.0f, 0.5f, 0.2f}, 1.0f, 0.3f, 0.1f, Space::World});
+        l.points.push_back({{-3.0f, 0.5f, 1.0f}, {0.2f, 0.4f, 1.0f}, 0.0f, 0.0f, 0.5f, Space::World}); // quadratic
+        l.points.push_back({{0.5f, -2.0f, 3.0f}, {0.3f, 0.3f, 0.3f}, 1.0f, 0.0f, 0.0f, Space::Eye});
+        l.directionals.push_back({{-1.0f, 1.0f, 1.0f}, {0.25f, 0.3f, 0.45f}, Space::Eye});
+        l.directionals.push_back({{0.3f, -0.2f, 1.0f}, {0.4f, 0.2f, 0.1f}, Space::World});
+        scene.lighting = l;
+        compareAllShadings(scene, o, "six lights, n = " + std::to_string(n));
+    }
+}
+
+TEST_P(KernelEquivalence, RealMeshFile)
+{
+    const std::string path = "/usr/share/assimp/models/PLY/Wuson.ply";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not installed (Debian package assimp-testmodels)";
+    Scene scene;
+    scene.meshes = loadMeshFile(path);
+    ASSERT_FALSE(scene.meshes.empty());
+    compareAllShadings(scene, smallImage(200, 150), "Wuson.ply");
+}
+
+TEST_P(KernelEquivalence, ThroughTheTiledRenderer)
+{
+    for (const char* name : {"quads:16", "sphere:10000"}) {
+        RenderOptions o = smallImage(200, 120);
+        o.isa = GetParam();
+        const Scene scene = *makeProceduralScene(name, o.width, o.height);
+        for (Shading s : kShadings) {
+            o.shading = s;
+            Framebuffer ref, fast;
+            renderReference(scene, o, ref);
+            Renderer renderer(o);
+            ASSERT_EQ(renderer.isa(), GetParam());
+            FrameStats stats;
+            renderer.render(scene, fast, &stats);
+            EXPECT_EQ(stats.isa, isaName(GetParam()));
+            EXPECT_TRUE(sameImage(ref, fast, 1)) << name << ", " << shadingName(s);
+        }
+    }
+}
+
+// The vertex stage: clip and eye positions and normals bit-identical to
+// transformVertex (clip coordinates decide coverage and depth), Gouraud
+// colours within 1e-5 of the scalar lighting.
+TEST_P(KernelEquivalence, VertexStageMatchesTheScalarOne)
+{
+    const RenderOptions o = smallImage(64, 64);
+    Scene scene = *makeProceduralScene("torus:500", o.width, o.height);
+    scene.meshes[0].model = glm::mat4(0.9f, 0.1f, -0.2f, 0.0f, -0.1f, 1.1f, 0.3f, 0.0f, 0.2f, -0.3f, 0.8f, 0.0f, 0.1f,
+                                      -0.2f, 0.3f, 1.0f);
+    for (Shading s : kShadings) {
+        RenderOptions so = o;
+        so.shading = s;
+        FrameContext frame;
+        makeFrameContext(scene, so, frame);
+        const MeshFrame& mesh = frame.meshes[0];
+        std::vector<ClipVertex> expected, actual(mesh.mesh->positions.size());
+        runVertexStage(mesh, frame.lights, expected);
+        // Odd ranges: tails shorter than W.
+        const std::size_t n = actual.size(), cuts[] = {0, 3, 20, 21, n - 5, n};
+        for (int c = 0; c + 1 < 6; ++c) kernels().transformVertices(mesh, frame.lights, cuts[c], cuts[c + 1], actual.data());
+        for (std::size_t i = 0; i < n; ++i) {
+            ASSERT_EQ(0, std::memcmp(&expected[i].clip, &actual[i].clip, sizeof(glm::vec4))) << "clip of vertex " << i;
+            ASSERT_EQ(0, std::memcmp(&expected[i].eyePos, &actual[i].eyePos, sizeof(glm::vec3))) << "eye of " << i;
+            ASSERT_EQ(0, std::memcmp(&expected[i].eyeNormal, &actual[i].eyeNormal, sizeof(glm::vec3))) << "normal of " << i;
+            for (int k = 0; k < 3; ++k) ASSERT_NEAR(expected[i].color[k], actual[i].color[k], 1e-5f) << "colour of " << i;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllIsas, KernelEquivalence, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
+                         [](const ::testing::TestParamInfo<Isa>& i) { return std::string(isaName(i.param)); });
+
+} // namespace

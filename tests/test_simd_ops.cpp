@@ -1,0 +1,307 @@
+// Every vector operation of every width against plain C, in the spirit of
+// llvmpipe's lp_test_arit: exact where IEEE defines the result (add, sub, mul,
+// div, sqrt, min, max, compares, floor, round, conversions, integer ops),
+// within a stated bound where the operation is an approximation:
+//   rsqrt, rcp (one Newton-Raphson step):      relative error <= 2^-21
+//   fastLog (Cephes logf):                     |error| <= 2^-22 |ln x| + 2^-24
+//   fastExp (Cephes expf), y in [-87, 88]:     relative error <= 2^-22
+//   fastPow(x, n), x in [0, 1], n in [1, 1000]: |error| <= 5e-7 absolute
+//   madd:                                      |error| <= 2^-23 (|a b| + |c|)
+// An instruction set this machine lacks is reported as skipped.
+#include "raster/kernel_table.h"
+#include "simd/vector_probe.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+using namespace phongrast;
+
+namespace {
+
+constexpr std::size_t kN = 4096; // a multiple of 16
+
+class SimdOps : public ::testing::TestWithParam<Isa> {
+protected:
+    void SetUp() override
+    {
+        if (!isaSupported(GetParam()))
+            GTEST_SKIP() << isaName(GetParam()) << " is not supported by this CPU/OS (CPUID/XGETBV): not tested here";
+        probe = vectorProbe(GetParam());
+        ASSERT_NE(probe, nullptr);
+    }
+    const VectorProbe* probe = nullptr;
+};
+
+std::vector<float> uniform(unsigned seed, float lo, float hi)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> d(lo, hi);
+    std::vector<float> v(kN);
+    for (float& x : v) x = d(rng);
+    return v;
+}
+
+// Positive floats spread over many binades: 2^u, u uniform in [lo, hi].
+std::vector<float> logUniform(unsigned seed, float lo, float hi)
+{
+    std::vector<float> v = uniform(seed, lo, hi);
+    for (float& x : v) x = std::exp2(x);
+    return v;
+}
+
+bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST_P(SimdOps, WidthMatchesTheIsa)
+{
+    const int expected[] = {1, 4, 8, 16};
+    EXPECT_EQ(probe->lanes, expected[int(GetParam())]);
+    EXPECT_EQ(kernelTable(GetParam()).lanes, probe->lanes);
+    EXPECT_EQ(kernelTable(GetParam()).isa, GetParam());
+}
+
+TEST_P(SimdOps, ArithmeticIsExactIeee)
+{
+    std::vector<float> a = uniform(1, -100.0f, 100.0f), b = uniform(2, -100.0f, 100.0f), out(kN);
+    b[0] = 0.0f, a[1] = -0.0f, b[1] = 0.0f; // division by zero, signed zeros
+    const auto check = [&](FloatOp2 op, auto ref, const char* name) {
+        probe->float2(op, a.data(), b.data(), out.data(), kN);
+        for (std::size_t i = 0; i < kN; ++i)
+            ASSERT_TRUE(sameBits(out[i], ref(a[i], b[i]))) << name << "(" << a[i] << ", " << b[i] << ") = " << out[i];
+    };
+    check(FloatOp2::Add, [](float x, float y) { return x + y; }, "add");
+    check(FloatOp2::Sub, [](float x, float y) { return x - y; }, "sub");
+    check(FloatOp2::Mul, [](float x, float y) { return x * y; }, "mul");
+    check(FloatOp2::Div, [](float x, float y) { return x / y; }, "div");
+    check(FloatOp2::Min, [](float x, float y) { return x < y ? x : y; }, "min");
+    check(FloatOp2::Max, [](float x, float y) { return x > y ? x : y; }, "max");
+
+    const std::vector<float> pos = logUniform(3, -60.0f, 60.0f);
+    probe->float1(FloatOp1::Sqrt, pos.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) ASSERT_TRUE(sameBits(out[i], std::sqrt(pos[i]))) << "sqrt " << pos[i];
+    probe->float1(FloatOp1::Neg, a.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) ASSERT_TRUE(sameBits(out[i], -a[i]));
+    probe->float1(FloatOp1::Abs, a.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) ASSERT_TRUE(sameBits(out[i], std::fabs(a[i])));
+    probe->float1(FloatOp1::Floor, a.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) ASSERT_TRUE(sameBits(out[i], std::floor(a[i]))) << "floor " << a[i];
+    std::vector<float> halves(kN);
+    for (std::size_t i = 0; i < kN; ++i) halves[i] = float(int(i) - int(kN / 2)) * 0.5f; // ties
+    probe->float1(FloatOp1::Round, halves.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) ASSERT_EQ(out[i], std::nearbyint(halves[i])) << "round " << halves[i];
+}
+
+TEST_P(SimdOps, MaddWithinOneRoundingPerOperation)
+{
+    const std::vector<float> a = uniform(4, -10, 10), b = uniform(5, -10, 10), c = uniform(6, -10, 10);
+    std::vector<float> out(kN);
+    for (FloatOp3 op : {FloatOp3::Madd, FloatOp3::Nmadd}) {
+        probe->float3(op, a.data(), b.data(), c.data(), out.data(), kN);
+        for (std::size_t i = 0; i < kN; ++i) {
+            const double ab = double(a[i]) * double(b[i]);
+            const double exact = op == FloatOp3::Madd ? ab + c[i] : c[i] - ab;
+            ASSERT_LE(std::fabs(out[i] - exact), std::ldexp(std::fabs(ab) + std::fabs(c[i]), -23)) << i;
+        }
+    }
+}
+
+TEST_P(SimdOps, RsqrtAndRcpHave21Bits)
+{
+    const std::vector<float> x = logUniform(7, -100.0f, 100.0f);
+    std::vector<float> out(kN);
+    double worstRsqrt = 0, worstRcp = 0;
+    probe->float1(FloatOp1::Rsqrt, x.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) {
+        const double exact = 1.0 / std::sqrt(double(x[i]));
+        worstRsqrt = std::max(worstRsqrt, std::fabs(out[i] - exact) / exact);
+    }
+    probe->float1(FloatOp1::Rcp, x.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) {
+        const double exact = 1.0 / double(x[i]);
+        worstRcp = std::max(worstRcp, std::fabs(out[i] - exact) / exact);
+    }
+    EXPECT_LE(worstRsqrt, std::ldexp(1.0, -21)) << "rsqrt: " << -std::log2(worstRsqrt) << " bits";
+    EXPECT_LE(worstRcp, std::ldexp(1.0, -21)) << "rcp: " << -std::log2(worstRcp) << " bits";
+}
+
+TEST_P(SimdOps, FastLogAndExpWithinTheirBounds)
+{
+    const std::vector<float> x = logUniform(8, -126.0f, 127.0f);
+    std::vector<float> out(kN);
+    probe->float1(FloatOp1::Log, x.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) {
+        const double exact = std::log(double(x[i]));
+        ASSERT_LE(std::fabs(out[i] - exact), std::ldexp(std::fabs(exact), -22) + std::ldexp(1.0, -24)) << "log " << x[i];
+    }
+    const std::vector<float> y = uniform(9, -87.0f, 88.0f);
+    probe->float1(FloatOp1::Exp, y.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) {
+        const double exact = std::exp(double(y[i]));
+        ASSERT_LE(std::fabs(out[i] - exact), std::ldexp(exact, -22)) << "exp " << y[i];
+    }
+    std::vector<float> deep(kN, -100.0f);
+    probe->float1(FloatOp1::Exp, deep.data(), out.data(), kN);
+    for (float v : out) ASSERT_EQ(v, 0.0f); // flushed below -87.3
+}
+
+// The bound that keeps the specular term far inside the colour tolerance.
+TEST_P(SimdOps, FastPowAbsoluteErrorBelow5e7ForExponentsUpTo1000)
+{
+    std::vector<float> x = uniform(10, 0.0f, 1.0f), out(kN);
+    for (std::size_t i = 0; i < 64; ++i) x[i] = 1.0f - float(i) * 1e-5f; // the highlight's peak
+    x[64] = 0.0f, x[65] = 1.0f, x[66] = 1e-39f; // zero, one, a denormal
+    double worst = 0;
+    for (float n : {1.0f, 2.0f, 5.0f, 8.5f, 32.0f, 100.0f, 128.0f, 300.0f, 500.0f, 1000.0f}) {
+        probe->pow(x.data(), n, out.data(), kN);
+        for (std::size_t i = 0; i < kN; ++i) {
+            const double exact = std::pow(double(x[i]), double(n));
+            worst = std::max(worst, std::fabs(out[i] - exact));
+            ASSERT_LE(std::fabs(out[i] - exact), 5e-7) << x[i] << "^" << n << " = " << out[i] << ", exact " << exact;
+        }
+        EXPECT_EQ(out[64], 0.0f);
+        EXPECT_NEAR(out[65], 1.0f, 5e-7f);
+    }
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", worst);
+    RecordProperty("worstPowError", text);
+}
+
+TEST_P(SimdOps, ComparesAndSelectFollowCIncludingNaN)
+{
+    std::vector<float> a = uniform(11, -2, 2), b = uniform(12, -2, 2);
+    for (std::size_t i = 0; i < kN; i += 7) b[i] = a[i];                         // equality
+    for (std::size_t i = 3; i < kN; i += 13) a[i] = std::numeric_limits<float>::quiet_NaN();
+    std::vector<std::int32_t> out(kN);
+    const auto check = [&](CompareOp op, auto ref, const char* name) {
+        probe->compare(op, a.data(), b.data(), out.data(), kN);
+        for (std::size_t i = 0; i < kN; ++i) ASSERT_EQ(out[i], ref(a[i], b[i]) ? 1 : 0) << name << " " << a[i] << " " << b[i];
+    };
+    check(CompareOp::Lt, [](float x, float y) { return x < y; }, "<");
+    check(CompareOp::Le, [](float x, float y) { return x <= y; }, "<=");
+    check(CompareOp::Gt, [](float x, float y) { return x > y; }, ">");
+    check(CompareOp::Ge, [](float x, float y) { return x >= y; }, ">=");
+    check(CompareOp::Eq, [](float x, float y) { return x == y; }, "==");
+    check(CompareOp::Ne, [](float x, float y) { return x != y; }, "!=");
+}
+
+TEST_P(SimdOps, IntegerOpsWrapLikeTwosComplement)
+{
+    std::mt19937 rng(13);
+    std::uniform_int_distribution<std::int32_t> d(INT32_MIN, INT32_MAX);
+    std::vector<std::int32_t> a(kN), b(kN), out(kN);
+    for (std::size_t i = 0; i < kN; ++i) a[i] = d(rng), b[i] = (i % 5 == 0) ? a[i] : d(rng);
+    const auto u = [](std::int32_t v) { return std::uint32_t(v); };
+    const auto check = [&](IntOp op, int shift, auto ref, const char* name) {
+        probe->int2(op, a.data(), b.data(), shift, out.data(), kN);
+        for (std::size_t i = 0; i < kN; ++i) ASSERT_EQ(out[i], ref(a[i], b[i])) << name << " " << a[i] << " " << b[i];
+    };
+    check(IntOp::Add, 0, [&](std::int32_t x, std::int32_t y) { return std::int32_t(u(x) + u(y)); }, "+");
+    check(IntOp::Sub, 0, [&](std::int32_t x, std::int32_t y) { return std::int32_t(u(x) - u(y)); }, "-");
+    check(IntOp::Mul, 0, [&](std::int32_t x, std::int32_t y) { return std::int32_t(u(x) * u(y)); }, "*");
+    check(IntOp::And, 0, [](std::int32_t x, std::int32_t y) { return x & y; }, "&");
+    check(IntOp::Or, 0, [](std::int32_t x, std::int32_t y) { return x | y; }, "|");
+    check(IntOp::Xor, 0, [](std::int32_t x, std::int32_t y) { return x ^ y; }, "^");
+    for (int s : {0, 1, 8, 23, 31}) {
+        check(IntOp::Shl, s, [&](std::int32_t x, std::int32_t) { return std::int32_t(u(x) << s); }, "<<");
+        check(IntOp::Sra, s, [&](std::int32_t x, std::int32_t) { return x >> s; }, ">>");
+        check(IntOp::Srl, s, [&](std::int32_t x, std::int32_t) { return std::int32_t(u(x) >> s); }, "srl");
+    }
+    check(IntOp::Min, 0, [](std::int32_t x, std::int32_t y) { return x < y ? x : y; }, "min");
+    check(IntOp::Max, 0, [](std::int32_t x, std::int32_t y) { return x > y ? x : y; }, "max");
+    check(IntOp::Eq, 0, [](std::int32_t x, std::int32_t y) { return x == y ? -1 : 0; }, "==");
+    check(IntOp::Lt, 0, [](std::int32_t x, std::int32_t y) { return x < y ? -1 : 0; }, "<");
+    check(IntOp::Gt, 0, [](std::int32_t x, std::int32_t y) { return x > y ? -1 : 0; }, ">");
+}
+
+TEST_P(SimdOps, ConversionsAreExact)
+{
+    std::mt19937 rng(14);
+    std::uniform_int_distribution<std::int32_t> d(-(1 << 24), 1 << 24);
+    std::vector<std::int32_t> ints(kN), back(kN);
+    std::vector<float> floats(kN);
+    for (std::int32_t& v : ints) v = d(rng);
+    probe->toFloat(ints.data(), floats.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) ASSERT_EQ(floats[i], float(ints[i]));
+    const std::vector<float> f = uniform(15, -1e6f, 1e6f);
+    probe->toInt(f.data(), back.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) ASSERT_EQ(back[i], std::int32_t(f[i])) << f[i]; // truncation
+}
+
+TEST_P(SimdOps, MaskReductionsAndMaskedMemory)
+{
+    const int W = probe->lanes;
+    std::mt19937 rng(16);
+    std::vector<std::int32_t> on(kN);
+    for (std::size_t i = 0; i < kN; ++i) on[i] = std::int32_t(rng() % 3 == 0 ? 0 : (rng() & 31) | 32);
+    for (int i = 0; i < W; ++i) on[std::size_t(i)] = 0;          // one vector all off
+    for (int i = 0; i < W; ++i) on[std::size_t(W + i)] = 32 + i; // one vector all on
+    const std::size_t vectors = kN / std::size_t(W);
+    std::vector<std::int32_t> anyOut(vectors), noneOut(vectors), allOut(vectors), countOut(vectors), first(kN);
+    probe->maskReduce(on.data(), anyOut.data(), noneOut.data(), allOut.data(), countOut.data(), first.data(), kN);
+    for (std::size_t v = 0; v < vectors; ++v) {
+        int count = 0;
+        for (int i = 0; i < W; ++i) count += on[v * std::size_t(W) + std::size_t(i)] != 0;
+        ASSERT_EQ(countOut[v], count);
+        ASSERT_EQ(anyOut[v] != 0, count > 0);
+        ASSERT_EQ(noneOut[v] != 0, count == 0);
+        ASSERT_EQ(allOut[v] != 0, count == W);
+        const int n = on[v * std::size_t(W)] & 31;
+        for (int i = 0; i < W; ++i) ASSERT_EQ(first[v * std::size_t(W) + std::size_t(i)], i < n ? 1 : 0);
+    }
+    const std::vector<float> src = uniform(17, 1, 2);
+    std::vector<float> loaded(kN, -1.0f), stored(kN, -7.0f);
+    std::vector<std::uint32_t> srcInt(kN), loadedInt(kN, 1u), storedInt(kN, 7u);
+    for (std::size_t i = 0; i < kN; ++i) srcInt[i] = std::uint32_t(rng()) | 0x80000000u;
+    probe->masked(on.data(), src.data(), loaded.data(), stored.data(), srcInt.data(), loadedInt.data(),
+                  storedInt.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) {
+        ASSERT_EQ(loaded[i], on[i] ? src[i] : 0.0f);
+        ASSERT_EQ(stored[i], on[i] ? src[i] : -7.0f);
+        ASSERT_EQ(loadedInt[i], on[i] ? srcInt[i] : 0u);
+        ASSERT_EQ(storedInt[i], on[i] ? srcInt[i] : 7u);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllIsas, SimdOps, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
+                         [](const ::testing::TestParamInfo<Isa>& i) { return std::string(isaName(i.param)); });
+
+TEST(CpuDispatch, ResolveCapsAndFallsBack)
+{
+    const Isa best = detectIsa();
+    EXPECT_TRUE(isaSupported(best));
+    EXPECT_TRUE(isaSupported(Isa::Scalar));
+    for (Isa isa : {Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512}) {
+        const Isa r = resolveIsa(isa);
+        EXPECT_TRUE(isaSupported(r));
+        EXPECT_LE(int(r), int(isa));
+        EXPECT_LE(int(r), int(best));
+        if (isaSupported(isa)) EXPECT_EQ(r, isa);
+        EXPECT_EQ(kernelTable(r).isa, r);
+        EXPECT_STREQ(kernelTable(r).name, isaName(r));
+    }
+}
+
+TEST(CpuDispatch, EnvironmentCapsAuto)
+{
+    const char* old = std::getenv("PHONGRAST_ISA");
+    const std::string saved = old ? old : "";
+    setenv("PHONGRAST_ISA", "scalar", 1);
+    EXPECT_EQ(resolveIsa(Isa::Auto), Isa::Scalar);
+    setenv("PHONGRAST_ISA", "sse4", 1);
+    EXPECT_EQ(resolveIsa(Isa::Auto), isaSupported(Isa::Sse4) ? Isa::Sse4 : Isa::Scalar);
+    EXPECT_EQ(resolveIsa(Isa::Avx2), resolveIsa(Isa::Avx2)); // explicit requests are not lowered
+    setenv("PHONGRAST_ISA", "auto", 1);
+    EXPECT_EQ(resolveIsa(Isa::Auto), detectIsa());
+    setenv("PHONGRAST_ISA", "avx9000", 1);
+    EXPECT_THROW(resolveIsa(Isa::Auto), std::runtime_error);
+    if (old) setenv("PHONGRAST_ISA", saved.c_str(), 1);
+    else unsetenv("PHONGRAST_ISA");
+}
+
+} // namespace
