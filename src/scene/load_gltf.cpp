@@ -2,10 +2,10 @@
 //
 // What is read: the default scene (or scene 0, or, with no scenes at all,
 // every root node) walked through its node hierarchy; each triangle primitive
-// (mode 4, indexed or not) becomes one Mesh with the node's world matrix
+// (triangles, strip or fan; indexed or not) becomes one Mesh with the node's world matrix
 // (TRS as T * R * S, or "matrix") as Mesh.model. POSITION and NORMAL must be
 // float VEC3 (the core glTF rule); indices are unsigned byte/short/int.
-// Points, lines, strips and fans are skipped. Textures are not decoded.
+// Points and lines are skipped. Textures are not decoded.
 //
 // Material mapping (docs/SCENE_FORMAT.md): kd = baseColorFactor.rgb,
 // ka = 0.1 kd, ks = 0.5 grey, n = 32, ke = emissiveFactor; a primitive
@@ -252,13 +252,38 @@ private:
         return out;
     }
 
+    // Triangles of a list, strip or fan, with the winding rules of the glTF
+    // specification (3.7.2.1): strip triangle i is (i, i + 1 + i % 2,
+    // i + 2 - i % 2), fan triangle i is (i + 1, i + 2, 0).
+    std::vector<glm::uvec3> assemble(int mode, const std::vector<std::uint32_t>& v, const std::string& where) const
+    {
+        std::vector<glm::uvec3> out;
+        if (mode == TINYGLTF_MODE_TRIANGLES) {
+            if (v.size() % 3 != 0) fail(where + ": " + std::to_string(v.size()) + " indices is not a multiple of 3");
+            out.reserve(v.size() / 3);
+            for (std::size_t i = 0; i < v.size(); i += 3) out.push_back({v[i], v[i + 1], v[i + 2]});
+            return out;
+        }
+        if (v.size() < 3) return out;
+        out.reserve(v.size() - 2);
+        for (std::size_t i = 0; i + 2 < v.size(); ++i) {
+            if (mode == TINYGLTF_MODE_TRIANGLE_STRIP)
+                out.push_back({v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
+            else
+                out.push_back({v[i + 1], v[i + 2], v[0]});
+        }
+        return out;
+    }
+
     void addMesh(int meshIndex, const glm::mat4& world)
     {
         const tinygltf::Mesh& gm = model_.meshes[std::size_t(meshIndex)];
         const std::string meshName = gm.name.empty() ? "mesh " + std::to_string(meshIndex) : gm.name;
         for (std::size_t pi = 0; pi < gm.primitives.size(); ++pi) {
             const tinygltf::Primitive& prim = gm.primitives[pi];
-            if (prim.mode != TINYGLTF_MODE_TRIANGLES) continue;
+            const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode; // absent means triangles
+            if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
+                continue;
             const std::string where = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(pi);
             const auto pos = prim.attributes.find("POSITION");
             if (pos == prim.attributes.end()) fail(where + ": no POSITION attribute");
@@ -286,18 +311,12 @@ private:
                 indices.resize(mesh.positions.size());
                 for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = std::uint32_t(i);
             }
-            if (indices.size() % 3 != 0)
-                fail(where + ": " + std::to_string(indices.size()) + " indices is not a multiple of 3");
-            if (indices.size() / 3 > kMaxLoadedTriangles) fail(where + ": too many triangles");
-            mesh.triangles.reserve(indices.size() / 3);
-            for (std::size_t i = 0; i < indices.size(); i += 3) {
-                for (std::size_t k = 0; k < 3; ++k)
-                    if (indices[i + k] >= mesh.positions.size())
-                        fail(where + " indices: index " + std::to_string(indices[i + k]) + " at position " +
-                             std::to_string(i + k) + " is out of range (" + std::to_string(mesh.positions.size()) +
-                             " vertices)");
-                mesh.triangles.push_back({indices[i], indices[i + 1], indices[i + 2]});
-            }
+            for (std::size_t i = 0; i < indices.size(); ++i)
+                if (indices[i] >= mesh.positions.size())
+                    fail(where + " indices: index " + std::to_string(indices[i]) + " at position " + std::to_string(i) +
+                         " is out of range (" + std::to_string(mesh.positions.size()) + " vertices)");
+            mesh.triangles = assemble(mode, indices, where);
+            if (mesh.triangles.size() > kMaxLoadedTriangles) fail(where + ": too many triangles");
             meshes_.push_back(std::move(mesh));
         }
     }

@@ -13,6 +13,7 @@
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -197,8 +198,7 @@ private:
         return -1;
     }
 
-    // Finds x y z (nx ny nz) and the face index list; checks the data can be as
-    // large as the header says before anything is allocated.
+    // Finds x y z (nx ny nz) and the face index list, and reserves memory.
     void checkLayout()
     {
         for (std::size_t i = 0; i < elements_.size(); ++i) {
@@ -239,30 +239,27 @@ private:
         if (vertexElement_ < 0) throwLineError(path_, dataLine_, "header declares no element vertex");
         if (faceElement_ < 0) throw Error(path_ + ": no faces (point clouds are not drawn)");
 
-        // Smallest possible size of all data: binary values have fixed sizes,
-        // lists at least their count; an ASCII value takes at least one
-        // character and one separator. Lists of face indices need 3 entries.
+        // Counts from the header are only trusted as far as the file can hold
+        // them: an element takes at least its fixed-size values (binary) or
+        // one character and a separator per value (ASCII), and a face list at
+        // least 3 indices. Memory is reserved for no more elements than that;
+        // a count beyond it then fails where the data runs out, with its line
+        // or byte offset.
         const std::uint64_t available = bytes_.size() - dataOffset_;
-        long double needed = 0;
-        for (std::size_t i = 0; i < elements_.size(); ++i) {
-            const Element& e = elements_[i];
+        const auto plausible = [&](int index) {
+            const Element& e = elements_[std::size_t(index)];
             std::uint64_t perElement = 0;
             for (std::size_t k = 0; k < e.properties.size(); ++k) {
                 const Property& p = e.properties[k];
-                const bool faceList = int(i) == faceElement_ && int(k) == faceList_;
+                const bool faceList = index == faceElement_ && int(k) == faceList_;
                 if (format_ == Format::Ascii) perElement += faceList ? 8 : 2;
                 else perElement += p.isList ? sizeOf(p.countType) + (faceList ? 3 * sizeOf(p.type) : 0) : sizeOf(p.type);
             }
-            needed += (long double)e.count * (long double)perElement;
-        }
-        if (format_ == Format::Ascii) needed -= 1; // the last value needs no separator
-        if (needed > (long double)available)
-            throwLineError(path_, dataLine_, "the header's element counts need at least " +
-                                                 std::to_string((unsigned long long)needed) + " bytes of data, the file has " +
-                                                 std::to_string(available));
-        mesh_.positions.reserve(std::size_t(elements_[std::size_t(vertexElement_)].count));
-        if (layout_.hasNormals()) mesh_.normals.reserve(std::size_t(elements_[std::size_t(vertexElement_)].count));
-        mesh_.triangles.reserve(std::size_t(elements_[std::size_t(faceElement_)].count));
+            return std::size_t(std::min<std::uint64_t>(e.count, (available + 1) / std::max<std::uint64_t>(perElement, 1)));
+        };
+        mesh_.positions.reserve(plausible(vertexElement_));
+        if (layout_.hasNormals()) mesh_.normals.reserve(plausible(vertexElement_));
+        mesh_.triangles.reserve(plausible(faceElement_));
     }
 
     // ---- values shared by both encodings -----------------------------------
