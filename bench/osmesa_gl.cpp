@@ -46,6 +46,7 @@ void loadFunctions(GlFunctions& gl)
     load(gl.useProgram, "glUseProgram");
     load(gl.getUniformLocation, "glGetUniformLocation");
     load(gl.uniform1f, "glUniform1f");
+    load(gl.uniform1i, "glUniform1i");
     load(gl.uniform3fv, "glUniform3fv");
     load(gl.uniformMatrix3fv, "glUniformMatrix3fv");
     load(gl.uniformMatrix4fv, "glUniformMatrix4fv");
@@ -59,6 +60,7 @@ void loadFunctions(GlFunctions& gl)
     load(gl.renderbufferStorage, "glRenderbufferStorage");
     load(gl.deleteRenderbuffers, "glDeleteRenderbuffers");
     load(gl.getStringi, "glGetStringi");
+    load(gl.provokingVertex, "glProvokingVertex");
     load(gl.clipControl, "glClipControl", false);
 }
 

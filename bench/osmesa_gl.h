@@ -49,6 +49,7 @@ struct GlFunctions {
     PFNGLUSEPROGRAMPROC useProgram;
     PFNGLGETUNIFORMLOCATIONPROC getUniformLocation;
     PFNGLUNIFORM1FPROC uniform1f;
+    PFNGLUNIFORM1IPROC uniform1i;
     PFNGLUNIFORM3FVPROC uniform3fv;
     PFNGLUNIFORMMATRIX3FVPROC uniformMatrix3fv;
     PFNGLUNIFORMMATRIX4FVPROC uniformMatrix4fv;
@@ -62,6 +63,7 @@ struct GlFunctions {
     PFNGLRENDERBUFFERSTORAGEPROC renderbufferStorage;
     PFNGLDELETERENDERBUFFERSPROC deleteRenderbuffers;
     PFNGLGETSTRINGIPROC getStringi;
+    PFNGLPROVOKINGVERTEXPROC provokingVertex;
     PFNGLCLIPCONTROLPROC clipControl; // null when neither GL 4.5 nor ARB_clip_control
 };
 

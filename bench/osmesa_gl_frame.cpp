@@ -6,7 +6,35 @@
 
 namespace phongrast::bench {
 
-GlFrame::GlFrame(const OsMesaContext& context, const FrameContext& frame) : context_(context), frame_(frame)
+namespace {
+
+// FlatMethod::Vertex: the mesh's vertices (a, b unused, c = position), then
+// one provoking vertex per triangle at its last corner carrying a, b, c; the
+// triangles become (a, b, provoking).
+struct ProvokingMesh {
+    std::vector<glm::vec3> corners; // 3 per vertex
+    std::vector<glm::uvec3> triangles;
+};
+
+ProvokingMesh provokingMesh(const Mesh& mesh)
+{
+    ProvokingMesh out;
+    out.corners.reserve((mesh.positions.size() + mesh.triangles.size()) * 3);
+    for (const glm::vec3& p : mesh.positions) out.corners.insert(out.corners.end(), {p, p, p});
+    const std::uint32_t first = std::uint32_t(mesh.positions.size());
+    out.triangles.reserve(mesh.triangles.size());
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const glm::uvec3 i = mesh.triangles[t];
+        out.corners.insert(out.corners.end(), {mesh.positions[i.x], mesh.positions[i.y], mesh.positions[i.z]});
+        out.triangles.push_back({i.x, i.y, first + std::uint32_t(t)});
+    }
+    return out;
+}
+
+} // namespace
+
+GlFrame::GlFrame(const OsMesaContext& context, const FrameContext& frame, FlatMethod flat)
+    : context_(context), frame_(frame)
 {
     const GlFunctions& gl = context.gl();
     glm::mat4 clipFromEye = frame.clipFromEye;
@@ -24,7 +52,7 @@ GlFrame::GlFrame(const OsMesaContext& context, const FrameContext& frame) : cont
             throw Error("llvmpipe bench: mesh '" + mesh.name + "' has too many triangles for one draw");
         auto& program = programs_[int(m.shading)];
         if (!program)
-            program = std::make_unique<ShadingProgram>(gl, m.shading, int(frame.lights.points.size()),
+            program = std::make_unique<ShadingProgram>(gl, m.shading, flat, int(frame.lights.points.size()),
                                                        int(frame.lights.directionals.size()));
         GlMesh g;
         g.frame = &m;
@@ -35,6 +63,27 @@ GlFrame::GlFrame(const OsMesaContext& context, const FrameContext& frame) : cont
         g.indexCount = GLsizei(mesh.triangles.size() * 3);
         gl.genVertexArrays(1, &g.vertexArray);
         gl.bindVertexArray(g.vertexArray);
+        if (m.shading == Shading::Flat && flat == FlatMethod::Vertex) {
+            if (mesh.positions.size() + mesh.triangles.size() > std::size_t(0x7fffffff))
+                throw Error("llvmpipe bench: mesh '" + mesh.name + "' has too many vertices for one draw");
+            const ProvokingMesh p = provokingMesh(mesh);
+            g.firstProvoking = GLint(mesh.positions.size());
+            gl.genBuffers(1, &g.positions);
+            gl.bindBuffer(GL_ARRAY_BUFFER, g.positions);
+            gl.bufferData(GL_ARRAY_BUFFER, GLsizeiptr(p.corners.size() * sizeof(glm::vec3)), p.corners.data(),
+                          GL_STATIC_DRAW);
+            for (GLuint k = 0; k < 3; ++k) {
+                gl.enableVertexAttribArray(k);
+                gl.vertexAttribPointer(k, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(glm::vec3),
+                                       reinterpret_cast<const void*>(k * sizeof(glm::vec3)));
+            }
+            gl.genBuffers(1, &g.indices);
+            gl.bindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
+            gl.bufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(p.triangles.size() * sizeof(glm::uvec3)),
+                          p.triangles.data(), GL_STATIC_DRAW);
+            meshes_.push_back(g);
+            continue;
+        }
         gl.genBuffers(1, &g.positions);
         gl.bindBuffer(GL_ARRAY_BUFFER, g.positions);
         gl.bufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.positions.size() * sizeof(glm::vec3)),
@@ -55,6 +104,7 @@ GlFrame::GlFrame(const OsMesaContext& context, const FrameContext& frame) : cont
     }
     gl.bindVertexArray(0);
 
+    gl.provokingVertex(GL_LAST_VERTEX_CONVENTION); // GL's default, relied on by FlatMethod::Vertex
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -70,7 +120,7 @@ GlFrame::~GlFrame()
     const GlFunctions& gl = context_.gl();
     for (GlMesh& g : meshes_) {
         gl.deleteBuffers(1, &g.positions);
-        gl.deleteBuffers(1, &g.normals);
+        if (g.normals) gl.deleteBuffers(1, &g.normals);
         gl.deleteBuffers(1, &g.indices);
         gl.deleteVertexArrays(1, &g.vertexArray);
     }
@@ -85,6 +135,7 @@ void GlFrame::draw() const
         g.program->setLights(frame_.lights);
         g.program->setMaterial(g.frame->mesh->material);
         g.program->setMatrices(g.frame->eyeFromObject, g.clipFromObject, g.frame->normalToEye);
+        g.program->setFirstProvoking(g.firstProvoking);
         gl.bindVertexArray(g.vertexArray);
         glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
     }

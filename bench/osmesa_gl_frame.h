@@ -26,7 +26,8 @@ namespace phongrast::bench {
 class GlFrame {
 public:
     // frame must outlive this object (its meshes are referenced, not copied).
-    GlFrame(const OsMesaContext& context, const FrameContext& frame);
+    // flat: how flat-shaded meshes are drawn (see osmesa_shaders.h).
+    GlFrame(const OsMesaContext& context, const FrameContext& frame, FlatMethod flat);
     ~GlFrame();
     GlFrame(const GlFrame&) = delete;
     GlFrame& operator=(const GlFrame&) = delete;
@@ -40,6 +41,7 @@ private:
     struct GlMesh {
         GLuint vertexArray = 0, positions = 0, normals = 0, indices = 0;
         GLsizei indexCount = 0;
+        GLint firstProvoking = 0; // FlatMethod::Vertex: the per-triangle vertices start here
         glm::mat4 clipFromObject;
         const MeshFrame* frame;
         const ShadingProgram* program;

@@ -43,6 +43,7 @@ struct Options {
     std::vector<std::string> scenes{"sphere:1000000", "sphere:10000", "quads:16", kDefaultMesh};
     std::vector<Shading> shadings{Shading::Flat, Shading::Gouraud, Shading::Phong};
     PhongrastPath path = PhongrastPath::Renderer;
+    FlatMethod flat = FlatMethod::Vertex;
     std::string dumpDir, jsonPath;
 };
 
@@ -76,6 +77,8 @@ void usage()
         "  --scenes LIST    comma-separated: sphere:N, torus:N, quads:K or mesh files\n"
         "                   (default sphere:1000000,sphere:10000,quads:16," << kDefaultMesh << ")\n"
         "  --shadings LIST  comma-separated flat, gouraud, phong (default all three)\n"
+        "  --flat-method M  how llvmpipe draws flat: vertex (a provoking vertex per triangle\n"
+        "                   lights it, default) or geometry (a geometry shader)\n"
         "  --reference      compare with phongrast's scalar reference instead of its Renderer\n"
         "  --dump DIR       write llvmpipe_*.png and phongrast_*.png of every frame\n"
         "  --json FILE      also write the results as JSON\n";
@@ -139,6 +142,11 @@ Options parseOptions(int argc, char** argv)
                 else if (s == "phong") o.shadings.push_back(Shading::Phong);
                 else throw Error("--shadings: unknown shading '" + s + "' (flat, gouraud, phong)");
             }
+        } else if (flag == "--flat-method") {
+            const std::string m = value();
+            if (m == "vertex") o.flat = FlatMethod::Vertex;
+            else if (m == "geometry") o.flat = FlatMethod::Geometry;
+            else throw Error("--flat-method: expected vertex or geometry, got '" + m + "'");
         } else if (flag == "--reference") {
             o.path = PhongrastPath::Reference;
         } else if (flag == "--dump") {
@@ -267,7 +275,7 @@ int run(const Options& o)
             std::uint64_t triangles = 0;
             for (const MeshFrame& m : frame.meshes) triangles += m.mesh->triangles.size();
 
-            const GlFrame gl(context, frame);
+            const GlFrame gl(context, frame, o.flat);
             const double llvmpipeMs = medianMs(o.warmup, o.frames, [&] {
                 gl.draw();
                 glFinish();

@@ -74,6 +74,31 @@ vec3 eyeNormal()
 }
 )";
 
+const char* kFlatCornersVertex = R"(
+in vec3 cornerA;
+in vec3 cornerB;
+in vec3 cornerC; // this vertex's own position
+uniform mat4 eyeFromObject;
+uniform mat4 clipFromObject;
+uniform int firstProvoking;
+flat out vec3 fColor;
+void main()
+{
+    fColor = vec3(0.0);
+    // The shared vertices come first, so whole SIMD batches skip the lighting.
+    if (gl_VertexID >= firstProvoking) {
+        vec3 a = (eyeFromObject * vec4(cornerA, 1.0)).xyz;
+        vec3 b = (eyeFromObject * vec4(cornerB, 1.0)).xyz;
+        vec3 c = (eyeFromObject * vec4(cornerC, 1.0)).xyz;
+        vec3 n = cross(b - a, c - a);
+        float len = length(n);
+        vec3 N = len > 0.0 ? n / len : vec3(0.0, 0.0, 1.0);
+        fColor = shadePoint((a + b + c) / 3.0, N);
+    }
+    gl_Position = clipFromObject * vec4(cornerC, 1.0);
+}
+)";
+
 const char* kFlatVertex = R"(
 out vec3 vEyePos;
 void main()
@@ -192,7 +217,8 @@ GLuint compile(const GlFunctions& gl, GLenum stage, const std::string& header,
 
 } // namespace
 
-ShadingProgram::ShadingProgram(const GlFunctions& gl, Shading shading, int pointLights, int directionalLights)
+ShadingProgram::ShadingProgram(const GlFunctions& gl, Shading shading, FlatMethod flat, int pointLights,
+                               int directionalLights)
     : gl_(gl), pointLights_(pointLights), directionalLights_(directionalLights)
 {
     const std::string header = "#version 330 core\n#define POINT_LIGHTS " + std::to_string(pointLights) +
@@ -200,6 +226,11 @@ ShadingProgram::ShadingProgram(const GlFunctions& gl, Shading shading, int point
     std::vector<GLuint> shaders;
     switch (shading) {
     case Shading::Flat:
+        if (flat == FlatMethod::Vertex) {
+            shaders.push_back(compile(gl, GL_VERTEX_SHADER, header, {kLighting, kFlatCornersVertex}, "flat vertex shader"));
+            shaders.push_back(compile(gl, GL_FRAGMENT_SHADER, header, {kFlatFragment}, "flat fragment shader"));
+            break;
+        }
         shaders.push_back(compile(gl, GL_VERTEX_SHADER, header, {kTransform, kFlatVertex}, "flat vertex shader"));
         shaders.push_back(compile(gl, GL_GEOMETRY_SHADER, header, {kLighting, kFlatGeometry}, "flat geometry shader"));
         shaders.push_back(compile(gl, GL_FRAGMENT_SHADER, header, {kFlatFragment}, "flat fragment shader"));
@@ -217,6 +248,9 @@ ShadingProgram::ShadingProgram(const GlFunctions& gl, Shading shading, int point
     for (GLuint s : shaders) gl.attachShader(program_, s);
     gl.bindAttribLocation(program_, 0, "position");
     gl.bindAttribLocation(program_, 1, "normal");
+    gl.bindAttribLocation(program_, 0, "cornerA");
+    gl.bindAttribLocation(program_, 1, "cornerB");
+    gl.bindAttribLocation(program_, 2, "cornerC");
     gl.bindFragDataLocation(program_, 0, "fragColor");
     gl.linkProgram(program_);
     for (GLuint s : shaders) gl.deleteShader(s); // freed with the program
@@ -256,6 +290,8 @@ void ShadingProgram::setLights(const EyeLights& lights) const
         gl_.uniform3fv(location(element("directionalIntensity", j).c_str()), 1, glm::value_ptr(d.intensity));
     }
 }
+
+void ShadingProgram::setFirstProvoking(GLint first) const { gl_.uniform1i(location("firstProvoking"), first); }
 
 void ShadingProgram::setMaterial(const Material& m) const
 {
