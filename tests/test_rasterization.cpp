@@ -104,6 +104,8 @@ struct GridCase {
     bool integerJitter;
 };
 
+void PrintTo(const GridCase& c, std::ostream* os) { *os << c.name; }
+
 class GridTiling : public ::testing::TestWithParam<GridCase> {};
 
 TEST_P(GridTiling, CoversEveryPixelOfTheRectangleExactlyOnce)
