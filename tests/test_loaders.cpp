@@ -11,6 +11,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -453,4 +454,55 @@ TEST(LoadScene, ProceduralNamesAndMeshFiles)
     EXPECT_TRUE(mentions(errorOf([] { loadScene("model.stl", 64, 48); }), {"'model.stl'", "neither"}));
     EXPECT_TRUE(mentions(errorOf([] { loadMeshFile("model.stl"); }), {"model.stl: unknown mesh file type '.stl'"}));
     EXPECT_TRUE(mentions(errorOf([] { loadScene("missing.ply", 64, 48); }), {"missing.ply: cannot open"}));
+}
+
+// ---- robustness -------------------------------------------------------------
+
+// A prefix of a valid file either loads or throws Error (never crashes,
+// hangs or throws something else); a short prefix must not load.
+TEST(LoadRobustness, EveryTruncationIsAnErrorOrALoad)
+{
+    for (const char* name : {"tetra_le.ply", "tetra_be.ply", "tetra_ascii.ply", "split_normals.obj", "hierarchy.gltf"}) {
+        const std::string bytes = readBytes(dataPath(name));
+        const std::string ext = std::filesystem::path(name).extension().string();
+        // About 60 cuts per file (each load writes a file; the test stays fast).
+        const std::size_t step = std::max<std::size_t>(1, bytes.size() / 60);
+        for (std::size_t n = 0; n < bytes.size(); n += step) {
+            const std::string path = writeTemp(std::string("prefix") + ext, bytes.substr(0, n));
+            try {
+                loadMeshFile(path);
+                // An OBJ cut between statements is a smaller valid OBJ; any
+                // other file may only lose trailing whitespace.
+                const bool onlySpaceCut = bytes.find_first_not_of(" \n", n) == std::string::npos;
+                EXPECT_TRUE(ext == ".obj" || onlySpaceCut) << name << " cut to " << n << " bytes loaded";
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+            } catch (const std::exception& e) {
+                ADD_FAILURE() << name << " cut to " << n << " bytes: " << e.what();
+            }
+        }
+    }
+}
+
+// Bytes of the binary data changed at random (fixed seed) give a mesh whose
+// indices are in range and values finite, or an Error.
+TEST(LoadRobustness, CorruptBinaryPlyIsAnErrorOrAValidMesh)
+{
+    const std::string good = readBytes(dataPath("tetra_le.ply"));
+    const std::size_t data = good.find("end_header\n") + 11;
+    std::uint32_t state = 12345;
+    const auto random = [&state] { return state = state * 1664525u + 1013904223u; };
+    for (int trial = 0; trial < 150; ++trial) {
+        std::string bad = good;
+        for (int k = 0; k < 3; ++k) bad[data + random() % (bad.size() - data)] = char(random() >> 24);
+        const std::string path = writeTemp("corrupt.ply", bad);
+        try {
+            const Mesh m = loadPly(path);
+            for (const glm::uvec3& t : m.triangles)
+                for (int c = 0; c < 3; ++c) ASSERT_LT(t[c], m.positions.size());
+            for (const glm::vec3& p : m.positions) ASSERT_TRUE(std::isfinite(p.x + p.y + p.z));
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(path + ": byte "), std::string::npos) << e.what();
+        }
+    }
 }

@@ -40,8 +40,9 @@ bool isIgnoredStatement(std::string_view k)
 
 struct Corner {
     std::uint32_t position;
-    std::int64_t normal; // -1: none
+    std::int32_t normal; // -1: none
 };
+static_assert(kMaxLoadedVertices < std::size_t(INT32_MAX), "normal indices are stored in 32 bits");
 
 class ObjParser {
 public:
@@ -144,7 +145,7 @@ private:
             if (vt.empty()) fail("bad face corner '" + printable(token) + "'"); // "v//"
             return c;
         }
-        c.normal = resolveIndex(vn, normals_.size(), "normal");
+        c.normal = std::int32_t(resolveIndex(vn, normals_.size(), "normal"));
         return c;
     }
 
@@ -181,10 +182,10 @@ private:
         // further (position, normal) pair becomes a new vertex at the end.
         // Positions no face uses get +Z (they are never drawn).
         mesh.positions = positions_;
-        std::vector<std::int64_t> normalOf(positions_.size(), -1);
+        std::vector<std::int32_t> normalOf(positions_.size(), -1);
         std::unordered_map<std::uint64_t, std::uint32_t> split;
         const auto vertexFor = [&](const Corner& c) -> std::uint32_t {
-            std::int64_t& n = normalOf[c.position];
+            std::int32_t& n = normalOf[c.position];
             if (n < 0) n = c.normal;
             if (n == c.normal) return c.position;
             const std::uint64_t key = (std::uint64_t(c.position) << 32) | std::uint64_t(c.normal);
@@ -201,7 +202,7 @@ private:
         for (std::size_t i = 0; i < corners_.size(); i += 3)
             mesh.triangles.push_back({vertexFor(corners_[i]), vertexFor(corners_[i + 1]), vertexFor(corners_[i + 2])});
         mesh.normals.reserve(mesh.positions.size());
-        for (std::int64_t n : normalOf) mesh.normals.push_back(n < 0 ? glm::vec3(0, 0, 1) : normals_[std::size_t(n)]);
+        for (std::int32_t n : normalOf) mesh.normals.push_back(n < 0 ? glm::vec3(0, 0, 1) : normals_[std::size_t(n)]);
         for (std::uint32_t n : splitNormals_) mesh.normals.push_back(normals_[n]);
         return mesh;
     }

@@ -65,8 +65,10 @@ private:
         try {
             return Json::parse(text);
         } catch (const Json::parse_error& e) {
-            // nlohmann's message carries line and column; the byte is its offset.
-            throw Error(path_ + ": byte " + std::to_string(e.byte) + ": " + e.what());
+            // nlohmann counts the bytes read, the offending one included; we
+            // report its 0-based offset like the other loaders. The message
+            // keeps nlohmann's line and column.
+            throw Error(path_ + ": byte " + std::to_string(e.byte > 0 ? e.byte - 1 : 0) + ": " + e.what());
         } catch (const Json::exception& e) {
             throw Error(path_ + ": " + e.what());
         }

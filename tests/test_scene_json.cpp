@@ -1,0 +1,271 @@
+// JSON scene files (docs/SCENE_FORMAT.md): the examples and a test scene load
+// with the values written in them; malformed scenes throw phongrast::Error
+// naming the file and the byte offset (syntax) or the JSON path (content).
+#include "phongrast/error.h"
+#include "scene/load_scene.h"
+#include "scene/quick_look.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <initializer_list>
+#include <string>
+
+using namespace phongrast;
+
+namespace {
+
+std::string sourcePath(const std::string& name) { return std::string(PHONGRAST_SOURCE_DIR) + "/" + name; }
+
+// Scene files written next to tests/data's meshes would touch the source
+// tree; these go to the temporary directory and name meshes by absolute path.
+std::string writeTemp(const std::string& name, const std::string& text)
+{
+    const std::string path = ::testing::TempDir() + "phongrast_scene_" + name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+std::string errorOf(const std::function<void()>& f)
+{
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "threw a non-phongrast exception: " << e.what();
+        return {};
+    }
+    ADD_FAILURE() << "no Error thrown";
+    return {};
+}
+
+::testing::AssertionResult mentions(const std::string& message, std::initializer_list<std::string> parts)
+{
+    for (const std::string& p : parts)
+        if (message.find(p) == std::string::npos)
+            return ::testing::AssertionFailure() << "message \"" << message << "\" lacks \"" << p << "\"";
+    return ::testing::AssertionSuccess();
+}
+
+void expectNear(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5f)
+{
+    EXPECT_NEAR(a.x, b.x, eps);
+    EXPECT_NEAR(a.y, b.y, eps);
+    EXPECT_NEAR(a.z, b.z, eps);
+}
+
+} // namespace
+
+TEST(SceneJson, ExampleWithSeveralMeshesAndLights)
+{
+    const Scene s = loadSceneJson(sourcePath("examples/three_objects.json"), 320, 240);
+    ASSERT_EQ(s.meshes.size(), 4u);
+    ASSERT_TRUE(s.camera.has_value());
+    EXPECT_EQ(s.camera->eye, glm::vec3(0, 1.6f, 5.5f));
+    EXPECT_EQ(s.camera->fovyDegrees, 40.0f);
+    EXPECT_EQ(s.background, glm::vec3(0.02f, 0.02f, 0.04f));
+
+    ASSERT_TRUE(s.lighting.has_value());
+    const Lighting& l = *s.lighting;
+    EXPECT_EQ(l.ambient, glm::vec3(0.15f));
+    ASSERT_EQ(l.points.size(), 2u);
+    EXPECT_EQ(l.points[0].position, glm::vec3(3, 4, 3));
+    EXPECT_EQ(l.points[0].c2, 0.02f);
+    EXPECT_EQ(l.points[0].space, Space::World);
+    EXPECT_EQ(l.points[1].intensity, glm::vec3(0.35f));
+    EXPECT_EQ(l.points[1].space, Space::Eye);
+    EXPECT_EQ(l.points[1].c1, 1.0f); // defaults
+    EXPECT_EQ(l.points[1].c3, 0.0f);
+    ASSERT_EQ(l.directionals.size(), 2u);
+    expectNear(l.directionals[0].towardsLight, glm::normalize(glm::vec3(-1, 0.5f, 0.2f)));
+    EXPECT_EQ(l.directionals[1].space, Space::Eye);
+
+    const Mesh& red = s.meshes[0];
+    EXPECT_EQ(red.name, "red sphere");
+    EXPECT_EQ(red.shading, Shading::Phong);
+    EXPECT_EQ(red.material.kd, glm::vec3(0.8f, 0.1f, 0.1f));
+    EXPECT_EQ(red.material.ks, glm::vec3(0.6f));
+    EXPECT_EQ(red.material.ke, glm::vec3(0.0f)); // not given: the quick-look value
+    EXPECT_EQ(red.material.n, 64.0f);
+    expectNear(glm::vec3(red.model * glm::vec4(1, 0, 0, 1)), {-1.6f + 0.8f, 0, 0});
+
+    const Mesh& torus = s.meshes[1]; // 30 degrees about +Z after scaling by 0.7
+    EXPECT_EQ(torus.shading, Shading::Gouraud);
+    expectNear(glm::vec3(torus.model * glm::vec4(1, 0, 0, 0)),
+               0.7f * glm::vec3(std::cos(glm::radians(30.0f)), std::sin(glm::radians(30.0f)), 0));
+
+    const Mesh& faceted = s.meshes[2]; // euler [0, 45, 0]: +X turns towards -Z
+    EXPECT_EQ(faceted.shading, Shading::Flat);
+    const float h = std::sqrt(0.5f);
+    expectNear(glm::vec3(faceted.model * glm::vec4(1, 0, 0, 0)), 0.5f * glm::vec3(h, 0, -h));
+
+    const Mesh& floor = s.meshes[3]; // matrix, column-major
+    EXPECT_EQ(floor.name, "floor");
+    EXPECT_EQ(floor.model[3], glm::vec4(0, -0.9f, 0, 1));
+    EXPECT_EQ(floor.model[0], glm::vec4(4, 0, 0, 0));
+    EXPECT_EQ(floor.triangles.size(), 2u);
+    EXPECT_EQ(floor.normals.size(), 4u);
+}
+
+TEST(SceneJson, WusonExample)
+{
+    if (!std::filesystem::exists("/usr/share/assimp/models/PLY/Wuson.ply"))
+        GTEST_SKIP() << "Wuson.ply is absent (Debian package assimp-testmodels)";
+    const Scene s = loadScene(sourcePath("examples/wuson.json"), 64, 48);
+    ASSERT_EQ(s.meshes.size(), 2u);
+    EXPECT_EQ(s.meshes[0].triangles.size(), 3732u);
+    EXPECT_EQ(s.meshes[1].name, "ground");
+}
+
+TEST(SceneJson, FileSourcesRelativeToTheSceneAndDefaults)
+{
+    const Scene s = loadSceneJson(sourcePath("tests/data/scene_with_files.json"), 64, 48);
+    ASSERT_EQ(s.meshes.size(), 5u); // obj, 3 glTF primitives, ply
+    EXPECT_FALSE(s.camera.has_value());
+    ASSERT_TRUE(s.lighting.has_value()); // "lights": {} means no lights at all
+    EXPECT_TRUE(s.lighting->points.empty());
+    EXPECT_TRUE(s.lighting->directionals.empty());
+    EXPECT_EQ(s.lighting->ambient, glm::vec3(0.0f));
+    EXPECT_EQ(s.background, glm::vec3(0.0f));
+
+    EXPECT_EQ(s.meshes[0].name, "quad_and_triangle.obj");
+    EXPECT_EQ(s.meshes[0].shading, Shading::Flat);
+    EXPECT_EQ(s.meshes[0].creaseDegrees, 10.0f);
+    EXPECT_EQ(s.meshes[1].name, "tree#0");
+    EXPECT_EQ(s.meshes[3].name, "tree#2");
+    // The scene's transform sits above the glTF node matrices.
+    const glm::mat4 expected = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -10)) *
+                               glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3)) * glm::scale(glm::mat4(1.0f), glm::vec3(2));
+    EXPECT_EQ(s.meshes[1].model, expected);
+    // Material keys replace the source's coefficients one by one.
+    EXPECT_EQ(s.meshes[1].material.kd, glm::vec3(0.5f, 0.25f, 1.0f));
+    EXPECT_EQ(s.meshes[1].material.ks, glm::vec3(0.25f, 0.5f, 0.75f));
+    EXPECT_EQ(s.meshes[2].material.ks, glm::vec3(0.25f, 0.5f, 0.75f));
+    EXPECT_EQ(s.meshes[4].name, "tetra_be.ply");
+    EXPECT_EQ(s.meshes[4].shading, Shading::Gouraud);
+    EXPECT_EQ(s.meshes[4].triangles.size(), 4u);
+}
+
+TEST(SceneJson, CameraNearAndFarAreFittedWhenAbsent)
+{
+    // The unit sphere seen from distance 5: far = 5 + 1.01, near = 5 - 1.01.
+    const std::string path = writeTemp("fit.json", R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+        "meshes": [{"source": "sphere:1000"}]})");
+    const Scene s = loadSceneJson(path, 64, 48);
+    ASSERT_TRUE(s.camera.has_value());
+    EXPECT_NEAR(s.camera->far, 6.01f, 1e-4f);
+    EXPECT_NEAR(s.camera->near, 3.99f, 1e-4f);
+    EXPECT_EQ(s.camera->up, glm::vec3(0, 1, 0));
+    EXPECT_EQ(s.camera->fovyDegrees, 45.0f);
+    EXPECT_FALSE(s.lighting.has_value()); // quick-look lighting
+}
+
+TEST(SceneJson, UpperCaseExtensionGoesThroughLoadScene)
+{
+    const std::string path = writeTemp("UPPER.JSON", R"({"meshes": [{"source": "torus:100"}]})");
+    const Scene s = loadScene(path, 64, 48);
+    ASSERT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.meshes[0].name, "torus:100");
+}
+
+TEST(SceneJson, SyntaxErrorsGiveTheByteOffset)
+{
+    const std::string path = writeTemp("syntax.json", "{\n  \"meshes\": [\n    {\"source\": \"sphere:10\",}\n  ]\n}\n");
+    const std::string message = errorOf([&] { loadSceneJson(path, 64, 48); });
+    // The stray '}' is at 0-based byte 43 (line 3, column 28).
+    EXPECT_TRUE(mentions(message, {path + ": byte 43: ", "parse error at line 3, column 28"}));
+
+    const std::string empty = writeTemp("empty.json", "");
+    EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(empty, 64, 48); }), {empty + ": byte 0: "}));
+    const std::string missing = sourcePath("tests/data/no_such_scene.json");
+    EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(missing, 64, 48); }), {missing + ": cannot open"}));
+}
+
+TEST(SceneJson, ContentErrorsNameTheJsonPath)
+{
+    const std::string obj = sourcePath("tests/data/quad_and_triangle.obj");
+    struct Case {
+        const char* name;
+        std::string text;
+        std::string what;
+    };
+    const Case cases[] = {
+        {"array.json", "[1, 2]", "scene: expected an object, got array"},
+        {"no_meshes.json", "{}", "scene: missing key \"meshes\""},
+        {"empty_meshes.json", R"({"meshes": []})", "meshes: expected a non-empty array"},
+        {"top_key.json", R"({"mesh": [], "meshes": [{"source": "sphere:10"}]})",
+         "mesh: unknown key (expected one of: camera, lights, background, meshes)"},
+        {"material_key.json", R"({"meshes": [{"source": "sphere:10"}, {"source": "sphere:10", "material": {"kdd": 1}}]})",
+         "meshes[1].material.kdd: unknown key"},
+        {"kd_count.json", R"({"meshes": [{"source": "sphere:10"}, {"source": "sphere:10"},
+            {"source": "sphere:10", "material": {"kd": [1, 2]}}]})",
+         "meshes[2].material.kd: expected a number or 3 numbers"},
+        {"kd_type.json", R"({"meshes": [{"source": "sphere:10", "material": {"kd": [1, "a", 2]}}]})",
+         "meshes[0].material.kd[1]: expected a number, got string"},
+        {"kd_negative.json", R"({"meshes": [{"source": "sphere:10", "material": {"kd": -1}}]})",
+         "meshes[0].material.kd: must not be negative"},
+        {"n.json", R"({"meshes": [{"source": "sphere:10", "material": {"n": 0.5}}]})", "meshes[0].material.n: must be in [1, 1e6]"},
+        {"huge.json", R"({"meshes": [{"source": "sphere:10", "material": {"ks": 1e39}}]})",
+         "meshes[0].material.ks: number is not finite in single precision"},
+        {"shading.json", R"({"meshes": [{"source": "sphere:10", "shading": "smooth"}]})",
+         "meshes[0].shading: expected \"flat\", \"gouraud\" or \"phong\", got \"smooth\""},
+        {"shading_type.json", R"({"meshes": [{"source": "sphere:10", "shading": 2}]})",
+         "meshes[0].shading: expected a string, got number"},
+        {"crease.json", R"({"meshes": [{"source": "sphere:10", "crease": 200}]})", "meshes[0].crease: must be in [0, 180]"},
+        {"no_source.json", R"({"meshes": [{"name": "x"}]})", "meshes[0]: missing key \"source\""},
+        {"missing_file.json", R"({"meshes": [{"source": "no_such_mesh.ply"}]})",
+         "meshes[0].source: " + ::testing::TempDir() + "no_such_mesh.ply: cannot open"},
+        {"bad_mesh.json", R"({"meshes": [{"source": ")" + sourcePath("tests/data/bad_index.obj") + R"("}]})",
+         "meshes[0].source: " + sourcePath("tests/data/bad_index.obj") + ":5: vertex index 4 is out of range"},
+        {"kind.json", R"({"meshes": [{"source": "model.stl"}]})", "meshes[0].source: \"model.stl\" is neither"},
+        {"procedural.json", R"({"meshes": [{"source": "sphere:-3"}]})", "meshes[0].source: "},
+        {"both.json", R"({"meshes": [{"source": ")" + obj + R"(", "transform": {}, "matrix": []}]})",
+         "meshes[0]: give either \"transform\" or \"matrix\""},
+        {"matrix.json", R"({"meshes": [{"source": "sphere:10", "matrix": [1, 0, 0]}]})",
+         "meshes[0].matrix: expected 16 numbers"},
+        {"singular.json", R"({"meshes": [{"source": "sphere:10", "matrix": [1,0,0,0, 0,0,0,0, 0,0,1,0, 0,0,0,1]}]})",
+         "meshes[0].matrix: matrix is singular"},
+        {"scale.json", R"({"meshes": [{"source": "sphere:10", "transform": {"scale": [1, 0, 1]}}]})",
+         "meshes[0].transform.scale: must not be zero"},
+        {"rotate.json", R"({"meshes": [{"source": "sphere:10", "transform": {"rotate": {"axis": [0, 0, 0], "degrees": 5}}}]})",
+         "meshes[0].transform.rotate.axis: must not be zero"},
+        {"rotate_key.json", R"({"meshes": [{"source": "sphere:10", "transform": {"rotate": {"angle": 5}}}]})",
+         "meshes[0].transform.rotate.angle: unknown key"},
+        {"space.json", R"({"lights": {"point": [{"position": [0, 0, 0], "space": "world2"}]}, "meshes": [{"source": "sphere:10"}]})",
+         "lights.point[0].space: expected \"world\" or \"eye\", got \"world2\""},
+        {"position.json", R"({"lights": {"point": [{"intensity": 1}]}, "meshes": [{"source": "sphere:10"}]})",
+         "lights.point[0]: missing key \"position\""},
+        {"direction.json", R"({"lights": {"directional": [{"direction": [0, 0, 0]}]}, "meshes": [{"source": "sphere:10"}]})",
+         "lights.directional[0].direction: must not be zero"},
+        {"atten.json", R"({"lights": {"point": [{"position": [0, 0, 0], "c1": 0}]}, "meshes": [{"source": "sphere:10"}]})",
+         "lights.point[0]: c1, c2 and c3 are all zero"},
+        {"lights_type.json", R"({"lights": {"point": {}}, "meshes": [{"source": "sphere:10"}]})",
+         "lights.point: expected an array of point lights"},
+        {"camera.json", R"({"camera": {"eye": [0, 0, 1]}, "meshes": [{"source": "sphere:10"}]})",
+         "camera: missing key \"target\""},
+        {"camera_up.json", R"({"camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "up": [0, 0, 2]}, "meshes": [{"source": "sphere:10"}]})",
+         "camera.up: is zero or parallel to the view direction"},
+        {"camera_far.json", R"({"camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "near": 2, "far": 1}, "meshes": [{"source": "sphere:10"}]})",
+         "camera: far (1.000000) must be greater than near (2.000000)"},
+        {"fovy.json", R"({"camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "fovy": 180}, "meshes": [{"source": "sphere:10"}]})",
+         "camera.fovy: must be in (0, 180) degrees"},
+        {"background.json", R"({"background": "black", "meshes": [{"source": "sphere:10"}]})",
+         "background: expected a number or 3 numbers"},
+    };
+    for (const Case& c : cases) {
+        const std::string path = writeTemp(c.name, c.text);
+        EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48); }), {path + ": " + c.what})) << c.name;
+    }
+}
+
+TEST(SceneJson, NumberOverflowIsAnError)
+{
+    // JSON itself cannot say NaN; a literal beyond double range is refused by the parser.
+    const std::string path = writeTemp("overflow.json", R"({"background": 1e400, "meshes": [{"source": "sphere:10"}]})");
+    EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48); }), {path + ": ", "1e400"}));
+}
