@@ -12,6 +12,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -41,6 +42,10 @@ struct Renderer::Impl {
     Isa isa = Isa::Scalar;
     int threads = 1;
     std::unique_ptr<tbb::task_arena> arena;
+    // oneTBB caps its worker pool at the machine's concurrency; more threads
+    // than CPUs (oversubscription, e.g. to test scheduling) need the cap raised
+    // for as long as this renderer lives.
+    std::unique_ptr<tbb::global_control> parallelism;
     FrameContext frame;
     std::vector<std::vector<ClipVertex>> vertices; // per mesh
     std::vector<std::vector<std::uint8_t>> outcodes; // per mesh, per vertex
@@ -52,6 +57,10 @@ struct Renderer::Impl {
         options = o;
         isa = resolveIsa(o.isa);
         threads = o.threads > 0 ? o.threads : availableCpus();
+        arena.reset();
+        parallelism.reset();
+        if (threads > tbb::this_task_arena::max_concurrency())
+            parallelism = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
         arena = std::make_unique<tbb::task_arena>(threads);
     }
 
