@@ -115,6 +115,7 @@ if(PHONGRAST_BENCH)
   file(GLOB PHONGRAST_OSMESA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/osmesa_*.cpp)
   if(OSMESA_FOUND AND PHONGRAST_OSMESA_SOURCES)
     add_executable(phongrast_bench_llvmpipe ${PHONGRAST_OSMESA_SOURCES})
-    target_link_libraries(phongrast_bench_llvmpipe PRIVATE phongrast phongrast_flags PkgConfig::OSMESA)
+    target_link_libraries(phongrast_bench_llvmpipe PRIVATE phongrast phongrast_flags PkgConfig::OSMESA
+                          nlohmann_json::nlohmann_json)
   endif()
 endif()

@@ -88,6 +88,11 @@ RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const 
 
 int runJob(const Scene& scene, const RenderJob& job)
 {
+    // Refuse unwritable outputs before rendering, so that either every
+    // requested file is written or none is.
+    checkImageOutput(job.output, ImageKind::Color);
+    if (!job.depthOutput.empty()) checkImageOutput(job.depthOutput, ImageKind::Depth);
+    if (!job.idOutput.empty()) checkImageOutput(job.idOutput, ImageKind::Ids);
     Framebuffer fb;
     FrameStats stats;
     std::vector<double> ms;

@@ -52,7 +52,23 @@ void writeAtomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO:
     }
 }
 
+void requireIdFormat(const std::string& path)
+{
+    const std::string ext = lowerExtension(path);
+    if (ext != ".tif" && ext != ".tiff" && ext != ".exr")
+        throw Error(path + ": id images need 32-bit integers: use .tif, .tiff or .exr");
+}
+
 } // namespace
+
+void checkImageOutput(const std::string& path, ImageKind kind)
+{
+    if (kind == ImageKind::Ids) requireIdFormat(path);
+    if (!OIIO::ImageOutput::create(path)) throw Error(path + ": cannot write this image format (" + OIIO::geterror() + ")");
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent))
+        throw Error(path + ": the directory " + parent.string() + " does not exist");
+}
 
 void writeColorImage(const Framebuffer& fb, const std::string& path)
 {
@@ -86,9 +102,7 @@ void writeDepthImage(const Framebuffer& fb, const std::string& path)
 
 void writeIdImage(const Framebuffer& fb, const std::string& path)
 {
-    const std::string ext = lowerExtension(path);
-    if (ext != ".tif" && ext != ".tiff" && ext != ".exr")
-        throw Error(path + ": id images need 32-bit integers: use .tif, .tiff or .exr");
+    requireIdFormat(path);
     std::vector<std::uint32_t> ids(2 * fb.triangleId.size());
     for (std::size_t i = 0; i < fb.triangleId.size(); ++i) {
         ids[2 * i] = fb.triangleId[i];

@@ -19,6 +19,12 @@ void writeDepthImage(const Framebuffer& fb, const std::string& path);
 // background). Needs a format with 32-bit integers: .tif, .tiff or .exr.
 void writeIdImage(const Framebuffer& fb, const std::string& path);
 
+enum class ImageKind { Color, Depth, Ids };
+// Throws Error when `path` cannot be written as that kind of image (unknown
+// format, ids in a format without 32-bit integers, missing directory), so a
+// caller can refuse before it spends time rendering, and write all or nothing.
+void checkImageOutput(const std::string& path, ImageKind kind);
+
 // The 8-bit value of one channel: uint8(clamp(c, 0, 1) 255 + 0.5).
 inline unsigned char toByte(float c)
 {

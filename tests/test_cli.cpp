@@ -1,0 +1,193 @@
+// The command line end to end: the no-argument demo, render with its
+// outputs, and clear errors with non-zero exits for bad input.
+#include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+    int exitCode;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p)
+{
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        dir = fs::temp_directory_path() /
+              ("phongrast-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    // Runs the CLI in the test's directory with no stdin.
+    CliRun run(const std::string& args)
+    {
+        const std::string cmd = "cd '" + dir.string() + "' && '" PHONGRAST_CLI_PATH "' " + args +
+                                " > stdout.txt 2> stderr.txt < /dev/null";
+        const int status = std::system(cmd.c_str());
+        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout.txt"), slurp(dir / "stderr.txt")};
+    }
+
+    fs::path dir;
+};
+
+struct ImageInfo {
+    int width = 0, height = 0, channels = 0;
+    OIIO::TypeDesc format;
+};
+
+ImageInfo readSpec(const fs::path& p)
+{
+    auto in = OIIO::ImageInput::open(p.string());
+    if (!in) return {};
+    const OIIO::ImageSpec& s = in->spec();
+    return {s.width, s.height, s.nchannels, s.format};
+}
+
+} // namespace
+
+TEST_F(Cli, NoArgumentsRendersTheDemoAndSaysWhere)
+{
+    const CliRun r = run("");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("phongrast-demo.png"), std::string::npos) << r.out;
+    const ImageInfo info = readSpec(dir / "phongrast-demo.png");
+    EXPECT_EQ(info.width, 1920);
+    EXPECT_EQ(info.height, 1080);
+    EXPECT_EQ(info.channels, 3);
+}
+
+TEST_F(Cli, RenderWritesColourDepthAndIds)
+{
+    const CliRun r = run("render sphere:500 --size 64x48 --shading gouraud -o c.png --depth d.exr --ids ids.tif");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const ImageInfo c = readSpec(dir / "c.png"), d = readSpec(dir / "d.exr"), ids = readSpec(dir / "ids.tif");
+    EXPECT_EQ(c.width, 64);
+    EXPECT_EQ(c.height, 48);
+    EXPECT_EQ(d.channels, 1);
+    EXPECT_EQ(d.format, OIIO::TypeDesc::FLOAT);
+    EXPECT_EQ(ids.channels, 2);
+    EXPECT_EQ(ids.format, OIIO::TypeDesc::UINT32);
+    // The centre pixel is on the sphere, the corner is background.
+    auto in = OIIO::ImageInput::open((dir / "ids.tif").string());
+    ASSERT_TRUE(in);
+    std::vector<std::uint32_t> px(64 * 48 * 2);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 2, OIIO::TypeDesc::UINT32, px.data()));
+    EXPECT_GT(px[2 * (24 * 64 + 32)], 0u);
+    EXPECT_EQ(px[2 * (24 * 64 + 32) + 1], 1u); // object id 0 + 1
+    EXPECT_EQ(px[0], 0u);
+}
+
+TEST_F(Cli, ReferenceAndFastPathWriteTheSameEightBitImage)
+{
+    ASSERT_EQ(run("render torus:800 --size 80x60 -o fast.png").exitCode, 0);
+    ASSERT_EQ(run("render torus:800 --size 80x60 -o ref.png --reference").exitCode, 0);
+    auto a = OIIO::ImageInput::open((dir / "fast.png").string()), b = OIIO::ImageInput::open((dir / "ref.png").string());
+    ASSERT_TRUE(a && b);
+    std::vector<unsigned char> pa(80 * 60 * 3), pb(80 * 60 * 3);
+    ASSERT_TRUE(a->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pa.data()));
+    ASSERT_TRUE(b->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pb.data()));
+    for (std::size_t i = 0; i < pa.size(); ++i) ASSERT_LE(std::abs(int(pa[i]) - int(pb[i])), 1) << "byte " << i;
+}
+
+TEST_F(Cli, FramesAndStats)
+{
+    const CliRun r = run("render quads:4 --size 64x64 --frames 3 --threads 2 --stats=json -o q.png");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("frames: 3  median"), std::string::npos) << r.out;
+    const std::string json = r.out.substr(r.out.find('{'));
+    const nlohmann::json j = nlohmann::json::parse(json);
+    EXPECT_EQ(j["triangles"]["in"], 8);
+    EXPECT_EQ(j["threads"], 2);
+    EXPECT_GT(j["pixels"]["shaded"].get<int>(), 0);
+    const CliRun text = run("render quads:4 --size 64x64 --stats -o q.png");
+    EXPECT_NE(text.out.find("triangles in   8"), std::string::npos) << text.out;
+}
+
+TEST_F(Cli, HelpIsThereForANewcomer)
+{
+    const CliRun r = run("--help");
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_NE(r.out.find("phongrast render SCENE"), std::string::npos);
+    EXPECT_NE(r.out.find("--shading flat|gouraud|phong"), std::string::npos);
+    EXPECT_EQ(run("render --help").exitCode, 0);
+}
+
+TEST_F(Cli, BadArgumentsAreUsageErrors)
+{
+    for (const char* args : {"render", "render sphere:10 --size 0x10", "render sphere:10 --size 20000x10",
+                             "render sphere:10 --size abc", "render sphere:10 --shading glossy",
+                             "render sphere:10 --frobnicate", "render sphere:10 --threads -1",
+                             "render sphere:10 --tile 12x12", "render sphere:10 --isa neon", "frobnicate"}) {
+        const CliRun r = run(args);
+        EXPECT_EQ(r.exitCode, 2) << args;
+        EXPECT_NE(r.err.find("phongrast:"), std::string::npos) << args << ": " << r.err;
+    }
+}
+
+TEST_F(Cli, BadInputIsAClearErrorAndLeavesNoFile)
+{
+    {
+        const CliRun r = run("render missing.obj -o out.png");
+        EXPECT_EQ(r.exitCode, 1);
+        EXPECT_NE(r.err.find("missing.obj"), std::string::npos) << r.err;
+    }
+    {
+        std::ofstream(dir / "bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n";
+        const CliRun r = run("render bad.obj -o out.png");
+        EXPECT_EQ(r.exitCode, 1);
+        EXPECT_NE(r.err.find("bad.obj:4"), std::string::npos) << r.err;
+    }
+    {
+        std::ofstream(dir / "bad.json") << "{\"meshes\": [ {\"source\": \"sphere:10\"} ";
+        const CliRun r = run("render bad.json -o out.png");
+        EXPECT_EQ(r.exitCode, 1);
+        EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+    }
+    {
+        const CliRun r = run("render sphere:abc -o out.png");
+        EXPECT_EQ(r.exitCode, 1);
+        EXPECT_NE(r.err.find("sphere:abc"), std::string::npos) << r.err;
+    }
+    {
+        const CliRun r = run("render sphere:10 --size 16x16 -o out.png --ids ids.png");
+        EXPECT_EQ(r.exitCode, 1);
+        EXPECT_NE(r.err.find(".tif"), std::string::npos) << r.err;
+    }
+    {
+        const CliRun r = run("render sphere:10 --size 16x16 -o out.unknownformat");
+        EXPECT_EQ(r.exitCode, 1);
+        EXPECT_FALSE(fs::exists(dir / "out.unknownformat"));
+    }
+    {
+        const CliRun r = run("render sphere:10 --size 16x16 -o no/such/dir/out.png");
+        EXPECT_EQ(r.exitCode, 1);
+        EXPECT_NE(r.err.find("no/such/dir/out.png"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+    // No temporary files left behind either.
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
