@@ -2,10 +2,13 @@
 //
 // What is read: the default scene (or scene 0, or, with no scenes at all,
 // every root node) walked through its node hierarchy; each triangle primitive
-// (triangles, strip or fan; indexed or not) becomes one Mesh with the node's world matrix
-// (TRS as T * R * S, or "matrix") as Mesh.model. POSITION and NORMAL must be
+// (list, strip or fan; indexed or not) becomes one Mesh with the node's world
+// matrix (T * R * S, or "matrix") as Mesh.model. POSITION and NORMAL must be
 // float VEC3 (the core glTF rule); indices are unsigned byte/short/int.
 // Points and lines are skipped. Textures are not decoded.
+//
+// Errors read "file: what", naming the glTF object (mesh, primitive,
+// accessor, node); tinygltf's own parse errors are passed on.
 //
 // Material mapping (docs/SCENE_FORMAT.md): kd = baseColorFactor.rgb,
 // ka = 0.1 kd, ks = 0.5 grey, n = 32, ke = emissiveFactor; a primitive

@@ -1,7 +1,17 @@
 // Loading what `phongrast render SCENE` names: a JSON scene file, a mesh file
-// or a procedural scene. Every loader validates what it reads and throws
-// Error naming the file and the line (text formats) or byte offset (binary
-// formats) of the first problem.
+// or a procedural scene (docs/SCENE_FORMAT.md describes all of them).
+//
+// Every loader validates what it reads and throws Error naming the file and
+// the place of the first problem:
+//   text (OBJ, PLY header, ASCII PLY)  "file:LINE: what"
+//   binary PLY data                    "file: byte N: what" (N counts from 0)
+//   JSON syntax                        "file: byte N: <nlohmann message with line, column>"
+//   JSON content                       "file: meshes[2].material.kd: what"
+//   glTF                               "file: mesh 0 primitive 1 indices: what"
+// Meshes keep the file's triangle order and counter-clockwise winding, are
+// named after the file and get the quick-look material unless the file has
+// its own (glTF). Counts in a file never drive an allocation beyond what the
+// file's size can hold; at most 100M vertices and triangles per mesh.
 #pragma once
 
 #include "phongrast/scene.h"
@@ -12,8 +22,9 @@
 namespace phongrast {
 
 // SCENE is "sphere:N", "torus:N", "quads:K", a .json scene file, or a mesh
-// file (.obj, .ply, .gltf, .glb). width and height are the image size
-// (quads:K depends on the aspect).
+// file (.obj, .ply, .gltf, .glb; extensions in any case). width and height
+// are the image size (quads:K depends on the aspect). A mesh file gives a
+// scene without camera and lights, so the quick-look ones apply.
 Scene loadScene(const std::string& scene, int width, int height);
 
 // A mesh file, by extension. glTF files may hold several meshes (node
