@@ -1,0 +1,174 @@
+// Vertex normals for meshes without any (scene/vertex_normals.h): angle-
+// weighted averages of the face normals around a vertex, split at creases.
+#include "scene/procedural.h"
+#include "scene/vertex_normals.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <tuple>
+
+using namespace phongrast;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double angleDegrees(const glm::vec3& a, const glm::vec3& b)
+{
+    const double c = glm::dot(glm::dvec3(glm::normalize(a)), glm::dvec3(glm::normalize(b)));
+    return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / kPi;
+}
+
+// The unit cube [-1, 1]^3 as 8 shared corners and 12 outward triangles.
+Mesh cube()
+{
+    Mesh m;
+    m.name = "cube";
+    for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f});
+    const unsigned quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& q : quads) {
+        m.triangles.push_back({q[0], q[1], q[2]});
+        m.triangles.push_back({q[0], q[2], q[3]});
+    }
+    return m;
+}
+
+glm::vec3 faceNormal(const Mesh& m, const glm::uvec3& t)
+{
+    return glm::normalize(glm::cross(m.positions[t.y] - m.positions[t.x], m.positions[t.z] - m.positions[t.x]));
+}
+
+} // namespace
+
+TEST(Normals, CubeTrianglesFaceOutwards)
+{
+    const Mesh m = cube();
+    for (const glm::uvec3& t : m.triangles) {
+        const glm::vec3 centroid = (m.positions[t.x] + m.positions[t.y] + m.positions[t.z]) / 3.0f;
+        ASSERT_GT(glm::dot(faceNormal(m, t), centroid), 0.0f);
+    }
+}
+
+// sphere:N's own normals are exact (normal = position), so dropping them and
+// averaging shows the averaging error directly. Angle-weighted averaging on a
+// UV sphere with R = 51 rings is within 0.1 degree of the true normal
+// everywhere, poles included (measured: 0.040 degree at worst, 0.013 mean).
+TEST(Normals, AveragedNormalsOfAFineSphereAreCloseToTheTrueOnes)
+{
+    Mesh m = makeSphere(10000);
+    const std::size_t vertices = m.positions.size(), triangles = m.triangles.size();
+    m.normals.clear();
+    computeVertexNormals(m, 45.0f); // neighbouring faces differ by about 3.5 degrees: all smooth
+    EXPECT_EQ(m.positions.size(), vertices); // nothing split
+    ASSERT_EQ(m.triangles.size(), triangles);
+    ASSERT_EQ(m.normals.size(), m.positions.size());
+    double worst = 0.0, sum = 0.0;
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+        EXPECT_NEAR(glm::length(m.normals[i]), 1.0f, 1e-6f);
+        const double a = angleDegrees(m.normals[i], m.positions[i]);
+        worst = std::max(worst, a);
+        sum += a;
+    }
+    EXPECT_LT(worst, 0.1) << "worst normal error in degrees";
+    EXPECT_LT(sum / double(m.positions.size()), 0.02) << "mean normal error in degrees";
+}
+
+TEST(Normals, TriangleOrderAndPositionsAreKept)
+{
+    const Mesh original = makeSphere(500);
+    Mesh m = original;
+    m.normals.clear();
+    computeVertexNormals(m, 0.0f); // face normals: every corner its own vertex where faces differ
+    ASSERT_EQ(m.triangles.size(), original.triangles.size());
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            ASSERT_EQ(m.positions[m.triangles[t][k]], original.positions[original.triangles[t][k]]) << "triangle " << t;
+}
+
+TEST(Normals, CubeWithCrease30KeepsItsFaceNormals)
+{
+    Mesh m = cube();
+    computeVertexNormals(m, 30.0f);
+    EXPECT_EQ(m.positions.size(), 24u); // 6 faces x 4 corners
+    ASSERT_EQ(m.normals.size(), 24u);
+    for (const glm::uvec3& t : m.triangles)
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(m.normals[t[k]], faceNormal(m, t)) << "vertex " << t[k];
+}
+
+TEST(Normals, CubeWithCrease0GivesFaceNormals)
+{
+    Mesh m = cube();
+    computeVertexNormals(m, 0.0f);
+    // The two triangles of a face are exactly coplanar and share their corners.
+    EXPECT_EQ(m.positions.size(), 24u);
+    for (const glm::uvec3& t : m.triangles)
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(m.normals[t[k]], faceNormal(m, t));
+}
+
+TEST(Normals, CubeWithCrease180AveragesAlongTheDiagonals)
+{
+    Mesh m = cube();
+    computeVertexNormals(m, 180.0f);
+    EXPECT_EQ(m.positions.size(), 8u);
+    // Every corner meets three faces at 90 degrees each (one or two triangles
+    // of a face, their angles summing to 90), so the average is the diagonal.
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+        const glm::vec3 diagonal = glm::normalize(m.positions[i]);
+        EXPECT_NEAR(m.normals[i].x, diagonal.x, 1e-6f) << "vertex " << i;
+        EXPECT_NEAR(m.normals[i].y, diagonal.y, 1e-6f) << "vertex " << i;
+        EXPECT_NEAR(m.normals[i].z, diagonal.z, 1e-6f) << "vertex " << i;
+    }
+}
+
+// A cube given as 24 separate corners (as files often store it): welded by
+// position before averaging, so the crease angle still decides.
+TEST(Normals, RepeatedPositionsAreWelded)
+{
+    const Mesh shared = cube();
+    Mesh m;
+    for (const glm::uvec3& t : shared.triangles) {
+        const unsigned base = unsigned(m.positions.size());
+        for (int k = 0; k < 3; ++k) m.positions.push_back(shared.positions[t[k]]);
+        m.triangles.push_back({base, base + 1, base + 2});
+    }
+    Mesh smooth = m;
+    computeVertexNormals(smooth, 180.0f);
+    EXPECT_EQ(smooth.positions.size(), 8u);
+    for (std::size_t i = 0; i < smooth.positions.size(); ++i)
+        EXPECT_LT(angleDegrees(smooth.normals[i], smooth.positions[i]), 1e-4);
+    computeVertexNormals(m, 30.0f);
+    EXPECT_EQ(m.positions.size(), 24u);
+}
+
+// Crease angles between the faces' dihedral angles decide per edge: a
+// "roof" of two quads meeting at 40 degrees stays sharp with crease 30 and
+// turns smooth with crease 50.
+TEST(Normals, CreaseAngleDecidesPerEdge)
+{
+    Mesh m;
+    const double half = 20.0 * kPi / 180.0; // each side tilted 20 degrees: 40 between the normals
+    const float s = float(std::sin(half)), c = float(std::cos(half));
+    // Ridge along X at the origin; slopes going down to +Z and -Z.
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, -s, c}, {1, -s, c}, {0, -s, -c}, {1, -s, -c}};
+    m.triangles = {{0, 2, 3}, {0, 3, 1}, {0, 1, 5}, {0, 5, 4}};
+    Mesh sharp = m, smooth = m;
+    computeVertexNormals(sharp, 30.0f);
+    computeVertexNormals(smooth, 50.0f);
+    EXPECT_EQ(sharp.positions.size(), 8u);  // the two ridge vertices split
+    EXPECT_EQ(smooth.positions.size(), 6u);
+    std::set<std::tuple<float, float, float>> ridge;
+    for (std::size_t i = 0; i < smooth.positions.size(); ++i)
+        if (smooth.positions[i].y == 0.0f) {
+            EXPECT_NEAR(smooth.normals[i].y, 1.0f, 1e-6f); // straight up, between the slopes
+            EXPECT_NEAR(smooth.normals[i].z, 0.0f, 1e-6f);
+        }
+    for (std::size_t i = 0; i < sharp.positions.size(); ++i)
+        if (sharp.positions[i].y == 0.0f) {
+            EXPECT_NEAR(std::abs(sharp.normals[i].z), s, 1e-6f); // one slope's own normal
+            ridge.insert({sharp.normals[i].x, sharp.normals[i].y, sharp.normals[i].z});
+        }
+    EXPECT_EQ(ridge.size(), 2u);
+}
