@@ -32,24 +32,29 @@ constexpr int kEdgeTestTileCount = 4;
 void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& vertices, const std::uint8_t* outcodes,
                  const TileGrid& grid, TriangleBatch& batch)
 {
-    batch.triangles.clear();
+    batch.triangleCount = 0;
     batch.clippedVertices.clear();
     batch.binStart.clear();
     batch.binEntries.clear();
     batch.counters = {};
-    RasterTriangle made[kMaxRasterTrianglesPerTriangle];
+    // Set up in place: the storage only grows (never shrinks, never
+    // value-initialises again), so no triangle is copied or zeroed.
+    const std::size_t want = std::size_t(batch.endTriangle - batch.firstTriangle) + kMaxRasterTrianglesPerTriangle;
+    if (batch.triangles.size() < want) batch.triangles.resize(want);
     for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle; ++t) {
-        const int n = assembleTriangle(frame, *batch.mesh, vertices, outcodes, t, batch.clippedVertices, made, batch.counters);
-        batch.triangles.insert(batch.triangles.end(), made, made + n);
+        if (batch.triangles.size() < batch.triangleCount + kMaxRasterTrianglesPerTriangle)
+            batch.triangles.resize(2 * batch.triangles.size());
+        batch.triangleCount += std::uint32_t(assembleTriangle(frame, *batch.mesh, vertices, outcodes, t, batch.clippedVertices,
+                                                              batch.triangles.data() + batch.triangleCount, batch.counters));
     }
-    if (batch.triangles.empty()) return;
+    if (batch.triangleCount == 0) return;
 
     // (tile, triangle) pairs, then a counting sort by tile that keeps the
     // triangles of each tile in submission order.
     thread_local std::vector<std::uint32_t> pairTile, pairTriangle;
     pairTile.clear();
     pairTriangle.clear();
-    for (std::uint32_t i = 0; i < batch.triangles.size(); ++i) {
+    for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
         const RasterTriangle& r = batch.triangles[i];
         const int tx0 = r.minX / grid.tileWidth, tx1 = r.maxX / grid.tileWidth;
         const int ty0 = r.minY / grid.tileHeight, ty1 = r.maxY / grid.tileHeight;

@@ -21,7 +21,10 @@ struct TriangleBatch {
     const MeshFrame* mesh = nullptr;
     std::uint32_t firstTriangle = 0, endTriangle = 0; // mesh triangle range
 
+    // triangles[0 .. triangleCount) are this frame's; the vector is only
+    // storage (it may be longer, left over from earlier frames).
     std::vector<RasterTriangle> triangles;
+    std::uint32_t triangleCount = 0;
     std::deque<ClipVertex> clippedVertices; // new vertices made by the clipper
     // Bins in compressed-row form: the triangles overlapping tile k are
     // triangles[binEntries[binStart[k] .. binStart[k + 1])]. binStart is empty
