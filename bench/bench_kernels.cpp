@@ -1,6 +1,6 @@
 // The per-ISA kernels on BENCH_SCENES.md's benchmark set, one thread,
 // 1920x1080: ISA x shading x scene, forward path (rasterizeAndShade) and
-// deferred path (rasterizeVisibility then shadeVisible), through the
+// deferred path (rasterizeVisibility then shadeTile), through the
 // single-tile driver (raster/single_tile_driver.h) on 128x128 tiles with the
 // triangles binned by their boxes. Timed per iteration: clearing the tiles,
 // the kernels and writing the tiles out; the vertex stage and triangle set-up

@@ -96,8 +96,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     const std::size_t count = s.triangles.size();
     if (perPixelArea > kDeferredOverdraw * double(b.width) * double(b.height)) {
         for (std::size_t i = 0; i < count; ++i) k.rasterizeVisibility(*s.triangles[i], std::uint32_t(i + 1), b, counters);
-        for (std::size_t i = 0; i < count; ++i)
-            k.shadeVisible(*s.triangles[i], *s.params[i], std::uint32_t(i + 1), b, counters);
+        k.shadeTile(s.triangles.data(), s.params.data(), b, counters);
     } else {
         for (std::size_t i = 0; i < count; ++i)
             k.rasterizeAndShade(*s.triangles[i], *s.params[i], std::uint32_t(i + 1), b, counters);

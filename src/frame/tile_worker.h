@@ -4,7 +4,7 @@
 // Visibility first, lighting after: all surfaces are opaque, so a tile with
 // overdraw of per-pixel lit triangles first resolves depth and the winning
 // triangle of every pixel (rasterizeVisibility), then lights each visible
-// pixel once (shadeVisible). A tile whose triangles barely overlap, or whose
+// pixel once (shadeTile). A tile whose triangles barely overlap, or whose
 // lighting is cheap (flat, Gouraud), is drawn in one forward pass instead,
 // which saves the second walk over the triangles.
 #pragma once

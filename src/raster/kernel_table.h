@@ -52,10 +52,11 @@ struct KernelTable {
     // Visibility pass: coverage and depth test "less"; writes depth and slot.
     void (*rasterizeVisibility)(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile,
                                 TileCounters& counters);
-    // Deferred lighting: colours every pixel of t's box inside the tile whose
-    // slot equals `slot` (those are exactly the pixels t won).
-    void (*shadeVisible)(const RasterTriangle& t, const ShadeParams& params, std::uint32_t slot,
-                         TileBuffers& tile, TileCounters& counters);
+    // Deferred lighting of the whole tile after the visibility pass: colours
+    // every pixel whose slot is not 0 as bySlot[slot - 1] with
+    // paramsBySlot[slot - 1] (those are exactly the pixels each triangle won).
+    void (*shadeTile)(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot,
+                      TileBuffers& tile, TileCounters& counters);
     // Forward path: coverage, depth, lighting and all writes in one pass.
     void (*rasterizeAndShade)(const RasterTriangle& t, const ShadeParams& params, std::uint32_t slot,
                               TileBuffers& tile, TileCounters& counters);

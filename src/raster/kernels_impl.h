@@ -68,11 +68,6 @@ inline bool clipToTile(const RasterTriangle& t, const TileBuffers& tile, TileSpa
     return s.x0 <= s.x1 && s.y0 <= s.y1;
 }
 
-template<int W> inline vfloat<W> planeAt(const Plane& q, vfloat<W> dx, vfloat<W> dy)
-{
-    return madd(vfloat<W>(q.b), dy, madd(vfloat<W>(q.a), dx, vfloat<W>(q.c)));
-}
-
 // Offsets from the box origin of the W pixels of the vector at tile-local (x, y).
 template<int W> inline vfloat<W> offsetX(const RasterTriangle& t, const TileBuffers& tile, int x)
 {
@@ -88,36 +83,145 @@ template<int W> inline vfloat<W> depthLanes(const RasterTriangle& t, vfloat<W> d
     return select(z > F(1.0f), F(1.0f), z);
 }
 
+// What the lighting of W pixels reads from their triangles, one lane per
+// pixel: broadcast from one triangle, or gathered lane by lane from several
+// (deferred shading of a tile). The same operations run on either, so a
+// pixel's colour does not depend on which of the two fed it.
+template<int W> struct VPlane {
+    vfloat<W> a, b, c;
+};
+
+template<int W> inline vfloat<W> planeAt(const VPlane<W>& q, vfloat<W> dx, vfloat<W> dy)
+{
+    return madd(q.b, dy, madd(q.a, dx, q.c));
+}
+
+template<int W> inline vfloat<W> interpolate(vfloat<W> b0, vfloat<W> b1, vfloat<W> b2, vfloat<W> a0, vfloat<W> a1,
+                                             vfloat<W> a2)
+{
+    return madd(b0, a0, madd(b1, a1, b2 * a2));
+}
+
+template<int W> struct ShadeInputs {
+    vfloat<W> dx, dy;                  // offsets from the triangle's box origin
+    VPlane<W> invW, bary1, bary2;      // not for Flat
+    vvec3<W> attribute[2][3];          // Gouraud: [0][v] colour; Phong: [0][v] eye position, [1][v] normal
+    vvec3<W> flatOrGeometric;          // Flat: the colour; Phong: the geometric normal
+};
+
+// Colour of W pixels from their inputs.
+template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const ShadeParams& p)
+{
+    using F = vfloat<W>;
+    if constexpr (S == Shading::Flat) {
+        return in.flatOrGeometric;
+    } else {
+        const F rw = rcp(planeAt(in.invW, in.dx, in.dy));
+        const F b1 = planeAt(in.bary1, in.dx, in.dy) * rw;
+        const F b2 = planeAt(in.bary2, in.dx, in.dy) * rw;
+        const F b0 = F(1.0f) - b1 - b2;
+        const auto lerp3 = [&](const vvec3<W>* a) -> vvec3<W> {
+            return {interpolate(b0, b1, b2, a[0].x, a[1].x, a[2].x), interpolate(b0, b1, b2, a[0].y, a[1].y, a[2].y),
+                    interpolate(b0, b1, b2, a[0].z, a[1].z, a[2].z)};
+        };
+        if constexpr (S == Shading::Gouraud) {
+            return lerp3(in.attribute[0]);
+        } else {
+            const vvec3<W> P = lerp3(in.attribute[0]);
+            const vvec3<W> n = lerp3(in.attribute[1]);
+            const F len2 = dot(n, n);
+            const vbool<W> hasLength = len2 > F(0.0f);
+            const F inv = rsqrt(select(hasLength, len2, F(1.0f)));
+            const vvec3<W> N = select(hasLength, n * inv, in.flatOrGeometric);
+            return shadePoints(*p.material, *p.lights, P, N);
+        }
+    }
+}
+
+template<int W> inline vvec3<W> broadcast(const glm::vec3& v)
+{
+    return {vfloat<W>(v.x), vfloat<W>(v.y), vfloat<W>(v.z)};
+}
+template<int W> inline VPlane<W> broadcast(const Plane& q) { return {vfloat<W>(q.a), vfloat<W>(q.b), vfloat<W>(q.c)}; }
+
 // Colour of W pixels of t at offsets (dx, dy) from its box origin.
 template<Shading S, int W>
 inline vvec3<W> shadeLanes(const RasterTriangle& t, const ShadeParams& p, vfloat<W> dx, vfloat<W> dy)
 {
-    using F = vfloat<W>;
+    ShadeInputs<W> in;
+    in.dx = dx;
+    in.dy = dy;
     if constexpr (S == Shading::Flat) {
-        return {F(t.flatColor.x), F(t.flatColor.y), F(t.flatColor.z)};
+        in.flatOrGeometric = broadcast<W>(t.flatColor);
     } else {
-        const F rw = rcp(planeAt(t.invW, dx, dy));
-        const F b1 = planeAt(t.bary1, dx, dy) * rw;
-        const F b2 = planeAt(t.bary2, dx, dy) * rw;
-        const F b0 = F(1.0f) - b1 - b2;
-        const auto lerp3 = [&](glm::vec3 ClipVertex::*member) -> vvec3<W> {
-            const glm::vec3 &a0 = t.vertex[0]->*member, &a1 = t.vertex[1]->*member, &a2 = t.vertex[2]->*member;
-            return {interpolate(b0, b1, b2, a0.x, a1.x, a2.x), interpolate(b0, b1, b2, a0.y, a1.y, a2.y),
-                    interpolate(b0, b1, b2, a0.z, a1.z, a2.z)};
-        };
-        if constexpr (S == Shading::Gouraud) {
-            return lerp3(&ClipVertex::color);
-        } else {
-            const vvec3<W> P = lerp3(&ClipVertex::eyePos);
-            const vvec3<W> n = lerp3(&ClipVertex::eyeNormal);
-            const F len2 = dot(n, n);
-            const vbool<W> hasLength = len2 > F(0.0f);
-            const F inv = rsqrt(select(hasLength, len2, F(1.0f)));
-            const vvec3<W> geometric = {F(t.geometricNormal.x), F(t.geometricNormal.y), F(t.geometricNormal.z)};
-            const vvec3<W> N = select(hasLength, n * inv, geometric);
-            return shadePoints(*p.material, *p.lights, P, N);
+        in.invW = broadcast<W>(t.invW);
+        in.bary1 = broadcast<W>(t.bary1);
+        in.bary2 = broadcast<W>(t.bary2);
+        for (int v = 0; v < 3; ++v) {
+            if constexpr (S == Shading::Gouraud) {
+                in.attribute[0][v] = broadcast<W>(t.vertex[v]->color);
+            } else {
+                in.attribute[0][v] = broadcast<W>(t.vertex[v]->eyePos);
+                in.attribute[1][v] = broadcast<W>(t.vertex[v]->eyeNormal);
+            }
         }
+        if constexpr (S == Shading::Phong) in.flatOrGeometric = broadcast<W>(t.geometricNormal);
     }
+    return shadeInputs<S, W>(in, p);
+}
+
+// Colour of W pixels, lane k of triangle tri[k], at image pixel (px[k], py).
+// The inputs are transposed lane by lane through a small table (the ISA
+// headers have no gather; a scalar transpose of ~30 floats per lane is far
+// cheaper than one lighting call per triangle and row).
+template<Shading S, int W>
+inline vvec3<W> shadeGathered(const RasterTriangle* const* tri, const ShadeParams& p, vint<W> px, int py)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    ShadeInputs<W> in;
+    if constexpr (S == Shading::Flat) {
+        alignas(64) float g[3][W];
+        for (int k = 0; k < W; ++k) {
+            const glm::vec3& c = tri[k]->flatColor;
+            g[0][k] = c.x, g[1][k] = c.y, g[2][k] = c.z;
+        }
+        in.flatOrGeometric = {F::load(g[0]), F::load(g[1]), F::load(g[2])};
+    } else {
+        constexpr int kAttributes = S == Shading::Gouraud ? 9 : 18;
+        constexpr int kFields = 9 + kAttributes + (S == Shading::Phong ? 3 : 0);
+        alignas(64) float g[kFields][W];
+        alignas(64) std::int32_t origin[2][W];
+        for (int k = 0; k < W; ++k) {
+            const RasterTriangle& t = *tri[k];
+            origin[0][k] = t.minX, origin[1][k] = t.minY;
+            g[0][k] = t.invW.a, g[1][k] = t.invW.b, g[2][k] = t.invW.c;
+            g[3][k] = t.bary1.a, g[4][k] = t.bary1.b, g[5][k] = t.bary1.c;
+            g[6][k] = t.bary2.a, g[7][k] = t.bary2.b, g[8][k] = t.bary2.c;
+            for (int v = 0; v < 3; ++v) {
+                const ClipVertex& cv = *t.vertex[v];
+                const glm::vec3& a0 = S == Shading::Gouraud ? cv.color : cv.eyePos;
+                g[9 + 3 * v][k] = a0.x, g[10 + 3 * v][k] = a0.y, g[11 + 3 * v][k] = a0.z;
+                if constexpr (S == Shading::Phong)
+                    g[18 + 3 * v][k] = cv.eyeNormal.x, g[19 + 3 * v][k] = cv.eyeNormal.y, g[20 + 3 * v][k] = cv.eyeNormal.z;
+            }
+            if constexpr (S == Shading::Phong)
+                g[27][k] = t.geometricNormal.x, g[28][k] = t.geometricNormal.y, g[29][k] = t.geometricNormal.z;
+        }
+        // Exact integer offsets, converted like offsetX: the same floats as shadeLanes.
+        in.dx = toFloat(px - I::load(origin[0]));
+        in.dy = toFloat(I(py) - I::load(origin[1]));
+        in.invW = {F::load(g[0]), F::load(g[1]), F::load(g[2])};
+        in.bary1 = {F::load(g[3]), F::load(g[4]), F::load(g[5])};
+        in.bary2 = {F::load(g[6]), F::load(g[7]), F::load(g[8])};
+        for (int v = 0; v < 3; ++v) {
+            in.attribute[0][v] = {F::load(g[9 + 3 * v]), F::load(g[10 + 3 * v]), F::load(g[11 + 3 * v])};
+            if constexpr (S == Shading::Phong)
+                in.attribute[1][v] = {F::load(g[18 + 3 * v]), F::load(g[19 + 3 * v]), F::load(g[20 + 3 * v])};
+        }
+        if constexpr (S == Shading::Phong) in.flatOrGeometric = {F::load(g[27]), F::load(g[28]), F::load(g[29])};
+    }
+    return shadeInputs<S, W>(in, p);
 }
 
 template<int W> inline void storeColor(const TileBuffers& tile, std::size_t o, vbool<W> m, const vvec3<W>& c)
@@ -236,28 +340,6 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     });
 }
 
-template<Shading S, int W>
-void shadeVisibleAs(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
-                    TileCounters& counters)
-{
-    using I = vint<W>;
-    TileSpan s;
-    if (!clipToTile(t, tile, s)) return;
-    // Only t holds its slot, and only inside its box: no span mask needed.
-    const I slotLanes{std::int32_t(slot)};
-    const int xStart = s.x0 & ~(W - 1);
-    for (int y = s.y0; y <= s.y1; ++y) {
-        const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
-        const vfloat<W> dy(float(tile.y0 + y - t.minY));
-        for (int x = xStart; x <= s.x1; x += W) {
-            const vbool<W> won = I::load(tile.slot + row + std::size_t(x)) == slotLanes;
-            if (none(won)) continue;
-            storeColor<W>(tile, row + std::size_t(x), won, shadeLanes<S, W>(t, p, offsetX<W>(t, tile, x), dy));
-            counters.pixelsShaded += std::uint64_t(popcount(won));
-        }
-    }
-}
-
 template<int W>
 void rasterizeAndShade(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
                        TileCounters& counters)
@@ -270,13 +352,80 @@ void rasterizeAndShade(const RasterTriangle& t, const ShadeParams& p, std::uint3
 }
 
 template<int W>
-void shadeVisible(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
-                  TileCounters& counters)
+inline vvec3<W> shadeOne(const RasterTriangle& t, const ShadeParams& p, vfloat<W> dx, vfloat<W> dy)
 {
     switch (p.shading) {
-    case Shading::Flat: return shadeVisibleAs<Shading::Flat, W>(t, p, slot, tile, counters);
-    case Shading::Gouraud: return shadeVisibleAs<Shading::Gouraud, W>(t, p, slot, tile, counters);
-    case Shading::Phong: return shadeVisibleAs<Shading::Phong, W>(t, p, slot, tile, counters);
+    case Shading::Flat: return shadeLanes<Shading::Flat, W>(t, p, dx, dy);
+    case Shading::Gouraud: return shadeLanes<Shading::Gouraud, W>(t, p, dx, dy);
+    case Shading::Phong: break;
+    }
+    return shadeLanes<Shading::Phong, W>(t, p, dx, dy);
+}
+
+template<int W>
+inline vvec3<W> shadeMany(const RasterTriangle* const* tri, const ShadeParams& p, vint<W> px, int py)
+{
+    switch (p.shading) {
+    case Shading::Flat: return shadeGathered<Shading::Flat, W>(tri, p, px, py);
+    case Shading::Gouraud: return shadeGathered<Shading::Gouraud, W>(tri, p, px, py);
+    case Shading::Phong: break;
+    }
+    return shadeGathered<Shading::Phong, W>(tri, p, px, py);
+}
+
+// Deferred lighting of a whole tile, one vector of W pixels at a time: a
+// vector whose pixels all belong to one triangle is lit from that triangle's
+// broadcast data; otherwise its lanes gather their own triangles' data, and
+// lanes are lit together per distinct ShadeParams (material and shading).
+template<int W>
+void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot, TileBuffers& tile,
+               TileCounters& counters)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    using B = vbool<W>;
+    alignas(64) std::int32_t laneBit[W];
+    for (int k = 0; k < W; ++k) laneBit[k] = std::int32_t(1u << k);
+    const I laneBits = I::load(laneBit);
+    for (int y = 0; y < tile.height; ++y) {
+        const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+        for (int x = 0; x < tile.width; x += W) {
+            const std::size_t o = row + std::size_t(x);
+            const I slots = I::load(tile.slot + o);
+            const B active = slots != I(0);
+            if (none(active)) continue;
+            const unsigned activeBits = bits(active);
+            alignas(64) std::uint32_t slot[W];
+            slots.store(slot);
+            const std::uint32_t s0 = slot[__builtin_ctz(activeBits)];
+            counters.pixelsShaded += std::uint64_t(popcount(active));
+            if (none(active & (slots != I(std::int32_t(s0))))) {
+                const RasterTriangle& t = *bySlot[s0 - 1];
+                storeColor<W>(tile, o, active,
+                              shadeOne<W>(t, *paramsBySlot[s0 - 1], offsetX<W>(t, tile, x),
+                                          F(float(tile.y0 + y - t.minY))));
+                continue;
+            }
+            const RasterTriangle* tri[W];
+            const ShadeParams* params[W];
+            for (int k = 0; k < W; ++k) {
+                const std::uint32_t sk = slot[k] ? slot[k] : s0; // idle lanes repeat a real triangle
+                tri[k] = bySlot[sk - 1];
+                params[k] = paramsBySlot[sk - 1];
+            }
+            const I px = I(tile.x0 + x) + I::iota();
+            unsigned todo = activeBits;
+            while (todo) {
+                const ShadeParams* p = params[__builtin_ctz(todo)];
+                unsigned group = 0;
+                for (int k = 0; k < W; ++k)
+                    if (params[k] == p) group |= 1u << k;
+                group &= todo;
+                const B mask = (I(std::int32_t(group)) & laneBits) != I(0);
+                storeColor<W>(tile, o, mask, shadeMany<W>(tri, *p, px, tile.y0 + y));
+                todo &= ~group;
+            }
+        }
     }
 }
 
@@ -337,7 +486,7 @@ void transformVertices(const MeshFrame& mesh, const EyeLights& lights, std::size
 
 template<int W> constexpr KernelTable makeKernelTable(Isa isa, const char* name)
 {
-    return {isa, name, W, &rasterizeVisibility<W>, &shadeVisible<W>, &rasterizeAndShade<W>, &transformVertices<W>};
+    return {isa, name, W, &rasterizeVisibility<W>, &shadeTile<W>, &rasterizeAndShade<W>, &transformVertices<W>};
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE

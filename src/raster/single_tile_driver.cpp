@@ -44,6 +44,12 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
             for (int tx = t.minX / f.tileWidth; tx <= t.maxX / f.tileWidth; ++tx)
                 f.bins[std::size_t(ty) * std::size_t(f.tilesX) + std::size_t(tx)].push_back(i);
     }
+    f.bySlot.resize(f.triangles.size());
+    f.paramsBySlot.resize(f.triangles.size());
+    for (std::size_t i = 0; i < f.triangles.size(); ++i) {
+        f.bySlot[i] = &f.triangles[i];
+        f.paramsBySlot[i] = &f.params[f.triangles[i].objectId];
+    }
     const std::size_t size = std::size_t(f.stride) * std::size_t(f.tileHeight);
     for (std::vector<float>* plane : {&f.depth, &f.red, &f.green, &f.blue}) plane->resize(size);
     f.slot.resize(size);
@@ -70,8 +76,7 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
                     kernels.rasterizeAndShade(f.triangles[i], f.params[f.triangles[i].objectId], i + 1, tile, counters);
             } else {
                 for (std::uint32_t i : bin) kernels.rasterizeVisibility(f.triangles[i], i + 1, tile, counters);
-                for (std::uint32_t i : bin)
-                    kernels.shadeVisible(f.triangles[i], f.params[f.triangles[i].objectId], i + 1, tile, counters);
+                kernels.shadeTile(f.bySlot.data(), f.paramsBySlot.data(), tile, counters);
             }
             for (int y = 0; y < tile.height; ++y)
                 for (int x = 0; x < tile.width; ++x) {

@@ -2,7 +2,7 @@
 // stage through the kernel table, primitive assembly of every triangle in
 // order, then the kernels on tiles of a chosen size (by default one tile
 // covering the whole image), either forward (rasterizeAndShade) or deferred
-// (rasterizeVisibility for all triangles, then shadeVisible). Used by the
+// (rasterizeVisibility for all triangles, then shadeTile). Used by the
 // kernel equivalence tests and benchmarks to compare every width with the
 // reference; one thread, triangles binned to tiles by their pixel boxes, in
 // submission order.
@@ -25,6 +25,8 @@ struct SingleTileFrame {
     std::deque<ClipVertex> clipped;                // the clipper's new vertices
     std::vector<RasterTriangle> triangles;         // slot k + 1 <-> triangles[k]
     std::vector<ShadeParams> params;               // per mesh
+    std::vector<const RasterTriangle*> bySlot;     // &triangles[k] (shadeTile's look-up)
+    std::vector<const ShadeParams*> paramsBySlot;  // &params[triangles[k].objectId]
     AssemblyCounters assembly;
     int tileWidth = 0, tileHeight = 0, stride = 0;
     std::vector<float> depth, red, green, blue;   // one tile
