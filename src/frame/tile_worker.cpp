@@ -69,6 +69,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     b.red = s.red.data();
     b.green = s.green.data();
     b.blue = s.blue.data();
+    b.depthBounds = true;
 
     // Gather the tile's triangles in submission order and weigh the lighting work.
     s.triangles.clear();
