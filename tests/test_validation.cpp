@@ -64,7 +64,7 @@ TEST(Validation, AGoodSceneIsAccepted)
 
 TEST(Validation, BadImageSizes)
 {
-    for (const auto [w, h] : {std::pair{0, 32}, {32, 0}, {-1, 32}, {32, -5}, {kMaxImageSide + 1, 32}, {32, 100000}}) {
+    for (const auto& [w, h] : {std::pair{0, 32}, {32, 0}, {-1, 32}, {32, -5}, {kMaxImageSide + 1, 32}, {32, 100000}}) {
         SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
         expectError(goodScene(), test::smallOptions(w, h), {"image size", std::to_string(w) + "x" + std::to_string(h)});
     }
