@@ -83,6 +83,27 @@ template<int W> inline vfloat<W> depthLanes(const RasterTriangle& t, vfloat<W> d
     return select(z > F(1.0f), F(1.0f), z);
 }
 
+// The same for a whole triangle, its coefficients broadcast once into locals
+// (stores to the tile's float planes could alias the triangle's floats, so
+// reading them through t would reload them for every vector).
+template<int W> struct DepthLanes {
+    vfloat<W> a, b, c;
+    int offsetX, offsetY; // tile origin - box origin
+    DepthLanes(const RasterTriangle& t, const TileBuffers& tile)
+        : a(t.depth.a), b(t.depth.b), c(t.depth.c), offsetX(tile.x0 - t.minX), offsetY(tile.y0 - t.minY)
+    {
+    }
+    vfloat<W> dx(int x) const { return toFloat(vint<W>(offsetX + x) + vint<W>::iota()); }
+    float dy(int y) const { return float(offsetY + y); }
+    vfloat<W> at(vfloat<W> dx, float dy) const
+    {
+        using F = vfloat<W>;
+        F z = (c + a * dx) + b * F(dy);
+        z = select(z < F(0.0f), F(0.0f), z);
+        return select(z > F(1.0f), F(1.0f), z);
+    }
+};
+
 // What the lighting of W pixels reads from their triangles, one lane per
 // pixel: broadcast from one triangle, or gathered lane by lane from several
 // (deferred shading of a tile). The same operations run on either, so a
@@ -259,6 +280,7 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
         blockStepY[i] = t.stepY[i] * kSubpixelScale * BH;
     }
     const I lanes = I::iota();
+    std::uint64_t covered = 0; // a local: stores to the tile's planes cannot alias it
     for (int by = s.y0; by <= s.y1; by += BH) {
         const int rows = imin(BH, s.y1 - by + 1);
         std::int64_t e[3] = {eRow[0], eRow[1], eRow[2]};
@@ -288,13 +310,14 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
                         for (int i = 0; i < 3; ++i)
                             cov &= (laneS[i] + I(sx[i] * c + sy[i] * j)) > I(threshold[i]);
                     if (none(cov)) continue;
-                    counters.pixelsCovered += std::uint64_t(popcount(cov));
+                    covered += unsigned(popcount(cov));
                     visit(x, y, cov);
                 }
             }
         }
         for (int i = 0; i < 3; ++i) eRow[i] += blockStepY[i];
     }
+    counters.pixelsCovered += covered;
 }
 
 // Early depth reject ("hi-z" from the tile's own depth buffer): true when no
@@ -348,14 +371,18 @@ void rasterizeVisibility(const RasterTriangle& t, std::uint32_t slot, TileBuffer
     TileSpan s;
     if (!clipToTile(t, tile, s) || (tile.depthBounds && hiddenInTile<W>(t, tile, s))) return;
     const I slotLanes{std::int32_t(slot)};
+    const DepthLanes<W> depth(t, tile);
+    float* const depthPlane = tile.depth;
+    std::uint32_t* const slotPlane = tile.slot;
+    const std::size_t stride = std::size_t(tile.stride);
     walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
-        const std::size_t o = std::size_t(y) * std::size_t(tile.stride) + std::size_t(x);
-        const F z = depthLanes<W>(t, offsetX<W>(t, tile, x), float(tile.y0 + y - t.minY));
-        const F old = F::load(tile.depth + o);
+        const std::size_t o = std::size_t(y) * stride + std::size_t(x);
+        const F z = depth.at(depth.dx(x), depth.dy(y));
+        const F old = F::load(depthPlane + o);
         const vbool<W> pass = cov & (z < old);
         if (none(pass)) return;
-        select(pass, z, old).store(tile.depth + o);
-        select(pass, slotLanes, I::load(tile.slot + o)).store(tile.slot + o);
+        select(pass, z, old).store(depthPlane + o);
+        select(pass, slotLanes, I::load(slotPlane + o)).store(slotPlane + o);
     });
 }
 
@@ -368,11 +395,12 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     TileSpan s;
     if (!clipToTile(t, tile, s) || (tile.depthBounds && hiddenInTile<W>(t, tile, s))) return;
     const I slotLanes{std::int32_t(slot)};
+    const DepthLanes<W> depth(t, tile);
     walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
         const std::size_t o = std::size_t(y) * std::size_t(tile.stride) + std::size_t(x);
-        const F dx = offsetX<W>(t, tile, x);
-        const float dy = float(tile.y0 + y - t.minY);
-        const F z = depthLanes<W>(t, dx, dy);
+        const F dx = depth.dx(x);
+        const float dy = depth.dy(y);
+        const F z = depth.at(dx, dy);
         const F old = F::load(tile.depth + o);
         const vbool<W> pass = cov & (z < old);
         if (none(pass)) return;
