@@ -165,13 +165,10 @@ template<int W> inline vvec3<W> broadcast(const glm::vec3& v)
 }
 template<int W> inline VPlane<W> broadcast(const Plane& q) { return {vfloat<W>(q.a), vfloat<W>(q.b), vfloat<W>(q.c)}; }
 
-// Colour of W pixels of t at offsets (dx, dy) from its box origin.
-template<Shading S, int W>
-inline vvec3<W> shadeLanes(const RasterTriangle& t, const ShadeParams& p, vfloat<W> dx, vfloat<W> dy)
+// t's lighting inputs broadcast to every lane (dx, dy left for the caller).
+template<Shading S, int W> inline ShadeInputs<W> broadcastInputs(const RasterTriangle& t)
 {
     ShadeInputs<W> in;
-    in.dx = dx;
-    in.dy = dy;
     if constexpr (S == Shading::Flat) {
         in.flatOrGeometric = broadcast<W>(t.flatColor);
     } else {
@@ -188,6 +185,16 @@ inline vvec3<W> shadeLanes(const RasterTriangle& t, const ShadeParams& p, vfloat
         }
         if constexpr (S == Shading::Phong) in.flatOrGeometric = broadcast<W>(t.geometricNormal);
     }
+    return in;
+}
+
+// Colour of W pixels of t at offsets (dx, dy) from its box origin.
+template<Shading S, int W>
+inline vvec3<W> shadeLanes(const RasterTriangle& t, const ShadeParams& p, vfloat<W> dx, vfloat<W> dy)
+{
+    ShadeInputs<W> in = broadcastInputs<S, W>(t);
+    in.dx = dx;
+    in.dy = dy;
     return shadeInputs<S, W>(in, p);
 }
 
@@ -396,6 +403,8 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     if (!clipToTile(t, tile, s) || (tile.depthBounds && hiddenInTile<W>(t, tile, s))) return;
     const I slotLanes{std::int32_t(slot)};
     const DepthLanes<W> depth(t, tile);
+    ShadeInputs<W> in = broadcastInputs<S, W>(t); // once per triangle, not per vector
+    std::uint64_t shaded = 0;
     walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
         const std::size_t o = std::size_t(y) * std::size_t(tile.stride) + std::size_t(x);
         const F dx = depth.dx(x);
@@ -406,9 +415,12 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         if (none(pass)) return;
         select(pass, z, old).store(tile.depth + o);
         select(pass, slotLanes, I::load(tile.slot + o)).store(tile.slot + o);
-        storeColor<W>(tile, o, pass, shadeLanes<S, W>(t, p, dx, F(dy)));
-        counters.pixelsShaded += std::uint64_t(popcount(pass));
+        in.dx = dx;
+        in.dy = F(dy);
+        storeColor<W>(tile, o, pass, shadeInputs<S, W>(in, p));
+        shaded += std::uint64_t(popcount(pass));
     });
+    counters.pixelsShaded += shaded;
 }
 
 template<int W>
