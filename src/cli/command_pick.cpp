@@ -76,12 +76,12 @@ PickJob parseJob(const std::vector<std::string>& args)
     return job;
 }
 
-nlohmann::json vec(const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+nlohmann::ordered_json vec(const glm::vec3& v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); }
 
-nlohmann::json hitJson(const std::optional<PickHit>& hit, const Scene& scene)
+nlohmann::ordered_json hitJson(const std::optional<PickHit>& hit, const Scene& scene)
 {
     if (!hit) return nullptr;
-    nlohmann::json j;
+    nlohmann::ordered_json j;
     j["object"] = hit->objectId;
     if (!scene.meshes[hit->objectId].name.empty()) j["name"] = scene.meshes[hit->objectId].name;
     j["triangle"] = hit->triangleId;
@@ -103,14 +103,14 @@ int runPick(const std::vector<std::string>& args)
     const Scene scene = loadScene(job.scene, job.options.width, job.options.height);
     const Picker picker(scene, job.options);
 
-    nlohmann::json out;
+    nlohmann::ordered_json out;
     out["scene"] = job.scene;
     out["width"] = job.options.width;
     out["height"] = job.options.height;
     out["packetWidth"] = picker.packetWidth();
     if (!job.points.empty()) {
         const std::vector<std::optional<PickHit>> hits = picker.pickMany(job.points);
-        nlohmann::json picks = nlohmann::json::array();
+        nlohmann::ordered_json picks = nlohmann::ordered_json::array();
         for (std::size_t i = 0; i < hits.size(); ++i)
             picks.push_back({{"x", job.points[i].x}, {"y", job.points[i].y}, {"hit", hitJson(hits[i], scene)}});
         out["picks"] = std::move(picks);
@@ -118,10 +118,10 @@ int runPick(const std::vector<std::string>& args)
     if (job.rect) {
         const auto [x0, y0, x1, y1] = *job.rect;
         const RectPick rect = picker.pickRect(x0, y0, x1, y1);
-        nlohmann::json objects = nlohmann::json::array();
+        nlohmann::ordered_json objects = nlohmann::ordered_json::array();
         std::uint64_t hitPixels = 0;
         for (std::size_t i = 0; i < rect.objects.size(); ++i) {
-            nlohmann::json o{{"object", rect.objects[i]}, {"pixels", rect.objectPixels[i]}};
+            nlohmann::ordered_json o{{"object", rect.objects[i]}, {"pixels", rect.objectPixels[i]}};
             if (!scene.meshes[rect.objects[i]].name.empty()) o["name"] = scene.meshes[rect.objects[i]].name;
             objects.push_back(std::move(o));
             hitPixels += rect.objectPixels[i];

@@ -71,7 +71,7 @@ struct RectPick {
 
 // An Embree scene mirroring a phongrast Scene. Each mesh is one Embree
 // triangle geometry in its own object-space BVH, placed in the world by an
-// instance carrying the mesh's model matrix (see src/pick/embree_scene.h for
+// instance carrying the mesh's model matrix (see src/pick/pick_scene.h for
 // why). The Picker copies what it needs, so the Scene may change or go away
 // after construction and update.
 class Picker {

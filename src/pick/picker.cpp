@@ -59,9 +59,12 @@ void checkPoint(float x, float y, int width, int height, const char* prefix)
     if (!std::isfinite(x) || !std::isfinite(y))
         throw Error(std::string(prefix) + "coordinate " + describePoint(x, y) + " is not a finite number");
     if (!insideImage(x, y, width, height))
-        throw Error(std::string(prefix) + describePoint(x, y) + " is outside the " + std::to_string(width) + "x" +
-                    std::to_string(height) + " image (x in [-0.5, " + std::to_string(width) +
-                    " - 0.5), y in [-0.5, " + std::to_string(height) + " - 0.5))");
+    {
+        std::ostringstream s;
+        s << prefix << describePoint(x, y) << " is outside the " << width << "x" << height << " image (x in [-0.5, "
+          << width - 0.5 << "), y in [-0.5, " << height - 0.5 << "))";
+        throw Error(s.str());
+    }
 }
 
 // Packet footprint on screen for rectangles: square-ish blocks keep the rays
