@@ -10,6 +10,11 @@ namespace {
 // over (sum of their box areas in the tile / tile area), i.e. once overdraw
 // would otherwise light hidden pixels.
 constexpr float kDeferredOverdraw = 1.5f;
+// Box area counts by how much its lighting costs next to the visibility
+// pass: Gouraud interpolation and a flat colour are cheaper than Phong, but
+// at the 16 layers of quads:16 deferred still wins for them (callgrind,
+// avx2: Gouraud forward 417 M instr/frame vs deferred about 300 M).
+float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.5f : 0.25f; }
 
 void clearTile(TileBuffers& b, TileScratch& s, const glm::vec3& background)
 {
@@ -23,24 +28,32 @@ void clearTile(TileBuffers& b, TileScratch& s, const glm::vec3& background)
 
 void writeTile(const TileBuffers& b, const TileScratch& s, Framebuffer& fb)
 {
+    const std::size_t width = std::size_t(b.width);
     for (int y = 0; y < b.height; ++y) {
         const std::size_t row = std::size_t(y) * std::size_t(b.stride);
-        std::size_t p = fb.index(b.x0, b.y0 + y);
-        for (int x = 0; x < b.width; ++x, ++p) {
-            const std::size_t i = row + std::size_t(x);
-            fb.color[3 * p + 0] = s.red[i];
-            fb.color[3 * p + 1] = s.green[i];
-            fb.color[3 * p + 2] = s.blue[i];
-            fb.depth[p] = s.depth[i];
-            const std::uint32_t slot = s.slot[i];
-            if (slot == 0) {
-                fb.triangleId[p] = 0;
-                fb.objectId[p] = 0;
-            } else {
-                const RasterTriangle* t = s.triangles[slot - 1];
-                fb.triangleId[p] = t->triangleId + 1;
-                fb.objectId[p] = t->objectId + 1;
+        const std::size_t p0 = fb.index(b.x0, b.y0 + y);
+        std::copy_n(s.depth.data() + row, width, fb.depth.data() + p0);
+        const float *red = s.red.data() + row, *green = s.green.data() + row, *blue = s.blue.data() + row;
+        float* color = fb.color.data() + 3 * p0;
+        for (std::size_t x = 0; x < width; ++x) {
+            color[3 * x + 0] = red[x];
+            color[3 * x + 1] = green[x];
+            color[3 * x + 2] = blue[x];
+        }
+        // Neighbouring pixels mostly share a triangle: look its ids up once per run.
+        const std::uint32_t* slot = s.slot.data() + row;
+        std::uint32_t* triangleId = fb.triangleId.data() + p0;
+        std::uint32_t* objectId = fb.objectId.data() + p0;
+        std::uint32_t lastSlot = 0, lastTriangle = 0, lastObject = 0;
+        for (std::size_t x = 0; x < width; ++x) {
+            if (slot[x] != lastSlot) {
+                lastSlot = slot[x];
+                const RasterTriangle* t = lastSlot ? s.triangles[lastSlot - 1] : nullptr;
+                lastTriangle = t ? t->triangleId + 1 : 0;
+                lastObject = t ? t->objectId + 1 : 0;
             }
+            triangleId[x] = lastTriangle;
+            objectId[x] = lastObject;
         }
     }
 }
@@ -85,11 +98,9 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
             const RasterTriangle& t = batch.triangles[entry[k]];
             s.triangles.push_back(&t);
             s.params.push_back(params);
-            if (params->shading == Shading::Phong) {
-                const int w = std::min(t.maxX, b.x0 + b.width - 1) - std::max(t.minX, b.x0) + 1;
-                const int h = std::min(t.maxY, b.y0 + b.height - 1) - std::max(t.minY, b.y0) + 1;
-                perPixelArea += double(w) * double(h);
-            }
+            const int w = std::min(t.maxX, b.x0 + b.width - 1) - std::max(t.minX, b.x0) + 1;
+            const int h = std::min(t.maxY, b.y0 + b.height - 1) - std::max(t.minY, b.y0) + 1;
+            perPixelArea += double(lightingWeight(params->shading)) * double(w) * double(h);
         }
     }
     clearTile(b, s, job.background);
