@@ -8,7 +8,7 @@ Usage:
   phongrast                       render the built-in demo scene to phongrast-demo.png
   phongrast demo [options]        the same, with render options
   phongrast render SCENE [options]
-  phongrast pick SCENE --at X,Y [--at X,Y ...] [--rect X0,Y0,X1,Y1] [--size WxH]
+  phongrast pick SCENE --at X,Y [--at X,Y ...] [--rect X0,Y0,X1,Y1] [--size WxH] [--threads N]
 
 SCENE is one of
   sphere:N  torus:N  quads:K      the procedural benchmark scenes (BENCH_SCENES.md)
@@ -32,10 +32,16 @@ Render options:
   --linear              screen-space (not perspective-correct) interpolation
   -h, --help            this text
 
+Pick options (JSON on stdout):
+  --at X,Y              pick pixel (X, Y) through its centre; fractions allowed
+  --rect X0,Y0,X1,Y1    every pixel of [X0,X1) x [Y0,Y1): the objects seen and their pixel counts
+  --size WxH            the image the coordinates refer to (default 1920x1080)
+
 Examples:
   phongrast render sphere:10000 --shading phong -o sphere.png
   phongrast render /usr/share/assimp/models/PLY/Wuson.ply --size 800x600 --stats
   phongrast render quads:16 --frames 20 --threads 2
+  phongrast pick sphere:10000 --at 960,540 --rect 900,500,1020,580
 )";
 
 } // namespace phongrast::cli

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "phongrast/error.h"
+#include "phongrast/pick.h"
 #include "phongrast/render.h"
 #include "phongrast/renderer.h"
 #include "phongrast/scene.h"
