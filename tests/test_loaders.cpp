@@ -3,6 +3,8 @@
 // phongrast::Error naming the file and the line (text) or byte offset
 // (binary) of the problem. Small files live in tests/data; variations of
 // them are written to the test's temporary directory.
+#include "error_matchers.h"
+
 #include "phongrast/error.h"
 #include "scene/load_scene.h"
 #include "scene/quick_look.h"
@@ -21,6 +23,8 @@
 #include <string>
 
 using namespace phongrast;
+using phongrast::testing::errorOf;
+using phongrast::testing::mentions;
 
 namespace {
 
@@ -37,29 +41,6 @@ std::string readBytes(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// The message of the Error that f throws ("" and a failure if none).
-std::string errorOf(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "threw a non-phongrast exception: " << e.what();
-        return {};
-    }
-    ADD_FAILURE() << "no Error thrown";
-    return {};
-}
-
-::testing::AssertionResult mentions(const std::string& message, std::initializer_list<std::string> parts)
-{
-    for (const std::string& p : parts)
-        if (message.find(p) == std::string::npos)
-            return ::testing::AssertionFailure() << "message \"" << message << "\" lacks \"" << p << "\"";
-    return ::testing::AssertionSuccess();
 }
 
 void expectMaterial(const Material& m, const Material& expected)

@@ -1,6 +1,8 @@
 // JSON scene files (docs/SCENE_FORMAT.md): the examples and a test scene load
 // with the values written in them; malformed scenes throw phongrast::Error
 // naming the file and the byte offset (syntax) or the JSON path (content).
+#include "error_matchers.h"
+
 #include "phongrast/error.h"
 #include "scene/load_scene.h"
 #include "scene/quick_look.h"
@@ -16,6 +18,8 @@
 #include <string>
 
 using namespace phongrast;
+using phongrast::testing::errorOf;
+using phongrast::testing::mentions;
 
 namespace {
 
@@ -28,28 +32,6 @@ std::string writeTemp(const std::string& name, const std::string& text)
     const std::string path = ::testing::TempDir() + "phongrast_scene_" + name;
     std::ofstream(path, std::ios::binary) << text;
     return path;
-}
-
-std::string errorOf(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "threw a non-phongrast exception: " << e.what();
-        return {};
-    }
-    ADD_FAILURE() << "no Error thrown";
-    return {};
-}
-
-::testing::AssertionResult mentions(const std::string& message, std::initializer_list<std::string> parts)
-{
-    for (const std::string& p : parts)
-        if (message.find(p) == std::string::npos)
-            return ::testing::AssertionFailure() << "message \"" << message << "\" lacks \"" << p << "\"";
-    return ::testing::AssertionSuccess();
 }
 
 void expectNear(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5f)
