@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sched.h>
+
 #include <string>
 
 using namespace phongrast;
@@ -177,3 +179,23 @@ TEST_P(TiledRendererIsa, MatchesTheReference)
 
 INSTANTIATE_TEST_SUITE_P(AllIsas, TiledRendererIsa, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isaName(info.param)); });
+
+TEST(TiledRenderer, DefaultThreadCountFollowsTheAffinityMask)
+{
+    cpu_set_t saved;
+    ASSERT_EQ(sched_getaffinity(0, sizeof saved, &saved), 0);
+    const int all = availableCpus();
+    EXPECT_GE(all, 1);
+    EXPECT_LE(all, CPU_COUNT(&saved));
+    // Pin this thread to one CPU: the default becomes one worker.
+    int first = 0;
+    while (!CPU_ISSET(first, &saved)) ++first;
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(first, &one);
+    ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+    EXPECT_EQ(availableCpus(), 1);
+    EXPECT_EQ(Renderer(RenderOptions{}).threads(), 1);
+    ASSERT_EQ(sched_setaffinity(0, sizeof saved, &saved), 0);
+    EXPECT_EQ(Renderer(RenderOptions{}).threads(), all);
+}
