@@ -54,10 +54,21 @@ void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& verti
     thread_local std::vector<std::uint32_t> pairTile, pairTriangle;
     pairTile.clear();
     pairTriangle.clear();
+    // Tile of a pixel coordinate: a shift for power-of-two tiles (the
+    // default), else a division.
+    const auto shiftOf = [](int size) { return (size & (size - 1)) == 0 ? __builtin_ctz(unsigned(size)) : -1; };
+    const int shiftX = shiftOf(grid.tileWidth), shiftY = shiftOf(grid.tileHeight);
+    const auto tileX = [&](int x) { return shiftX >= 0 ? x >> shiftX : x / grid.tileWidth; };
+    const auto tileY = [&](int y) { return shiftY >= 0 ? y >> shiftY : y / grid.tileHeight; };
     for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
         const RasterTriangle& r = batch.triangles[i];
-        const int tx0 = r.minX / grid.tileWidth, tx1 = r.maxX / grid.tileWidth;
-        const int ty0 = r.minY / grid.tileHeight, ty1 = r.maxY / grid.tileHeight;
+        const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
+        const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
+        if (tx0 == tx1 && ty0 == ty1) { // most triangles of a dense mesh
+            pairTile.push_back(std::uint32_t(ty0 * grid.columns + tx0));
+            pairTriangle.push_back(i);
+            continue;
+        }
         const bool testEdges = (tx1 - tx0 + 1) * (ty1 - ty0 + 1) > kEdgeTestTileCount;
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx) {
