@@ -273,6 +273,38 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
     const int xStart = s.x0 & ~(W - 1);
     const std::int64_t originX = std::int64_t(tile.x0) + xStart - t.minX;
     const std::int64_t originY = std::int64_t(tile.y0) + s.y0 - t.minY;
+    if (s.x1 - xStart < BW && s.y1 - s.y0 < BH) {
+        // The span lies in one block (most triangles of a dense mesh): no
+        // block classification. The lane test s > T - 1 holds for every
+        // case once T - 1 is clamped to int32: T - 1 >= max s (outside)
+        // clamps to at least max s, T - 1 < min s (inside) to at most T - 1.
+        I laneS[3], rowStep[3], threshold[3];
+        for (int i = 0; i < 3; ++i) {
+            const std::int64_t e = t.edgeAtOrigin[i] + t.stepX[i] * kSubpixelScale * originX +
+                                   t.stepY[i] * kSubpixelScale * originY;
+            const std::int64_t T1 = -(e >> kSubpixelBits) - 1;
+            threshold[i] = I(std::int32_t(lmax(lmin(T1, INT32_MAX), INT32_MIN)));
+            laneS[i] = I(std::int32_t(t.stepX[i])) * I::iota();
+            rowStep[i] = I(std::int32_t(t.stepY[i]));
+        }
+        std::uint64_t covered = 0;
+        for (int c = 0; c < BW && xStart + c <= s.x1; c += W) {
+            const int x = xStart + c;
+            const I px = I(x) + I::iota();
+            const B inSpan = (px > I(s.x0 - 1)) & (px < I(s.x1 + 1));
+            I e0 = laneS[0] + I(std::int32_t(t.stepX[0]) * c), e1 = laneS[1] + I(std::int32_t(t.stepX[1]) * c),
+              e2 = laneS[2] + I(std::int32_t(t.stepX[2]) * c);
+            for (int y = s.y0; y <= s.y1; ++y) {
+                const B cov = inSpan & (e0 > threshold[0]) & (e1 > threshold[1]) & (e2 > threshold[2]);
+                e0 = e0 + rowStep[0], e1 = e1 + rowStep[1], e2 = e2 + rowStep[2];
+                if (none(cov)) continue;
+                covered += unsigned(popcount(cov));
+                visit(x, y, cov);
+            }
+        }
+        counters.pixelsCovered += covered;
+        return;
+    }
     std::int32_t sx[3], sy[3];
     std::int64_t sMin[3], sMax[3], eRow[3], blockStepX[3], blockStepY[3];
     I laneS[3];
