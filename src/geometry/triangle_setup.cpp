@@ -99,8 +99,11 @@ bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex&
     const BarycentricPlanes p = barycentricPlanes(t);
     t.depth = makePlane(p, zNdc[order[0]], zNdc[order[1]], zNdc[order[2]]);
     t.invW = makePlane(p, t.invWVertex[0], t.invWVertex[1], t.invWVertex[2]);
-    t.bary1 = makePlane(p, 0.0, t.invWVertex[1], 0.0);
-    t.bary2 = makePlane(p, 0.0, 0.0, t.invWVertex[2]);
+    // makePlane(p, 0, w1, 0) and makePlane(p, 0, 0, w2) without the zero terms
+    // (the same values; at most the sign of a zero coefficient differs).
+    const auto scaled = [&](int i, double w) { return Plane{float(p.a[i] * w), float(p.b[i] * w), float(p.c[i] * w)}; };
+    t.bary1 = scaled(1, t.invWVertex[1]);
+    t.bary2 = scaled(2, t.invWVertex[2]);
     const glm::vec3 n = glm::cross(v[1]->eyePos - v[0]->eyePos, v[2]->eyePos - v[0]->eyePos);
     const float len = glm::length(n);
     t.geometricNormal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
