@@ -84,24 +84,32 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     b.blue = s.blue.data();
     b.depthBounds = true;
 
-    // Gather the tile's triangles in submission order and weigh the lighting work.
-    s.triangles.clear();
-    s.params.clear();
+    // Gather the tile's triangles in submission order and weigh the lighting
+    // work (box areas summed exactly per batch, one mesh and so one weight each).
+    std::size_t total = 0;
+    for (std::size_t bi = 0; bi < job.batchCount; ++bi) total += job.batches[bi].binSize(tile);
+    s.triangles.resize(total);
+    s.params.resize(total);
+    const RasterTriangle** triangleOut = s.triangles.data();
+    const ShadeParams** paramsOut = s.params.data();
+    const int tileX1 = b.x0 + b.width - 1, tileY1 = b.y0 + b.height - 1;
     double perPixelArea = 0.0;
-    for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
+    for (std::size_t bi = 0; bi < job.batchCount && total > 0; ++bi) {
         const TriangleBatch& batch = job.batches[bi];
         const std::uint32_t count = batch.binSize(tile);
         if (count == 0) continue;
         const ShadeParams* params = &(*job.paramsPerMesh)[batch.mesh->objectId];
         const std::uint32_t* entry = batch.binEntries.data() + batch.binStart[tile];
+        std::int64_t area = 0;
         for (std::uint32_t k = 0; k < count; ++k) {
             const RasterTriangle& t = batch.triangles[entry[k]];
-            s.triangles.push_back(&t);
-            s.params.push_back(params);
-            const int w = std::min(t.maxX, b.x0 + b.width - 1) - std::max(t.minX, b.x0) + 1;
-            const int h = std::min(t.maxY, b.y0 + b.height - 1) - std::max(t.minY, b.y0) + 1;
-            perPixelArea += double(lightingWeight(params->shading)) * double(w) * double(h);
+            *triangleOut++ = &t;
+            *paramsOut++ = params;
+            const int w = std::min(t.maxX, tileX1) - std::max(t.minX, b.x0) + 1;
+            const int h = std::min(t.maxY, tileY1) - std::max(t.minY, b.y0) + 1;
+            area += std::int64_t(w) * h;
         }
+        perPixelArea += double(lightingWeight(params->shading)) * double(area);
     }
     clearTile(b, s, job.background);
     const KernelTable& k = *job.kernels;
