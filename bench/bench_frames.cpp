@@ -41,7 +41,8 @@ Isa benchIsa()
     return Isa::Auto;
 }
 
-void frame(benchmark::State& state, const std::string& sceneName, Shading shading, int threads)
+// tile: square tile side, 0 = the default.
+void frame(benchmark::State& state, const std::string& sceneName, Shading shading, int threads, int tile)
 {
     const Scene& scene = benchScene(sceneName);
     RenderOptions o;
@@ -50,6 +51,7 @@ void frame(benchmark::State& state, const std::string& sceneName, Shading shadin
     o.shading = shading;
     o.threads = threads;
     o.isa = benchIsa();
+    if (tile > 0) o.tileWidth = o.tileHeight = tile;
     Renderer renderer(o);
     Framebuffer fb;
     FrameStats stats;
@@ -61,6 +63,11 @@ void frame(benchmark::State& state, const std::string& sceneName, Shading shadin
     state.counters["triangles/s"] = benchmark::Counter(double(stats.trianglesIn), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["pixels/s"] = benchmark::Counter(double(stats.pixelsShaded), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["threads"] = double(renderer.threads());
+    // Where the time goes (last frame): front end (vertex stage, set-up,
+    // binning) and back end (tiles), and the work done.
+    state.counters["setup_ms"] = stats.msSetup;
+    state.counters["raster_ms"] = stats.msRaster;
+    state.counters["binned"] = double(stats.trianglesBinned);
     state.SetLabel(stats.isa);
 }
 
@@ -78,7 +85,16 @@ int registerFrames()
             for (int t : threadCounts) {
                 const std::string label = scene == kWuson ? "Wuson.ply" : scene;
                 const std::string name = "Frame/" + label + "/" + shadingName(s) + "/threads:" + std::to_string(t);
-                benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t)->Unit(benchmark::kMillisecond)->UseRealTime();
+                benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t, 0)->Unit(benchmark::kMillisecond)->UseRealTime();
+            }
+    // Tile size: FrameTile/<scene>/phong/tile:N at 1 and 2 threads.
+    for (const std::string scene : {"sphere:1000000", "quads:16"})
+        for (int tile : {32, 64, 128})
+            for (int t : {1, 2}) {
+                const std::string name = "FrameTile/" + scene + "/phong/tile:" + std::to_string(tile) + "/threads:" + std::to_string(t);
+                benchmark::RegisterBenchmark(name.c_str(), frame, scene, Shading::Phong, t, tile)
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
             }
     return 0;
 }
