@@ -11,10 +11,10 @@ namespace {
 // would otherwise light hidden pixels.
 constexpr float kDeferredOverdraw = 1.5f;
 // Box area counts by how much its lighting costs next to the visibility
-// pass: Gouraud interpolation and a flat colour are cheaper than Phong, but
-// at the 16 layers of quads:16 deferred still wins for them (callgrind,
-// avx2: Gouraud forward 417 M instr/frame vs deferred about 300 M).
-float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.5f : 0.25f; }
+// pass. Callgrind, avx2: Gouraud on quads:16 (16 layers) is cheaper deferred
+// (344 M vs 506 M instr/frame), on sphere:10000 (box area about 4x the tile's)
+// forward (122 M vs 161 M): so Gouraud counts a quarter, a flat colour an eighth.
+float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.25f : 0.125f; }
 
 void clearTile(TileBuffers& b, TileScratch& s, const glm::vec3& background)
 {
