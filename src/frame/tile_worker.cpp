@@ -82,7 +82,6 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     b.red = s.red.data();
     b.green = s.green.data();
     b.blue = s.blue.data();
-    b.depthBounds = true;
 
     // Gather the tile's triangles in submission order and weigh the lighting
     // work (box areas summed exactly per batch, one mesh and so one weight each).

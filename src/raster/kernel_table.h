@@ -30,12 +30,6 @@ struct TileBuffers {
     float* red;          // colour planes, cleared to the background
     float* green;
     float* blue;
-    // Skip a small triangle whole when the tile's depths already in its span
-    // show that no pixel of it can pass (kernels_impl.h, hiddenInTile). The
-    // image is the same either way; only pixelsCovered then leaves out such
-    // triangles. Off for the single-tile driver, whose counters are compared
-    // exactly with the reference's.
-    bool depthBounds = false;
 };
 
 // What lighting a triangle needs besides its RasterTriangle.

@@ -359,56 +359,13 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
     counters.pixelsCovered += covered;
 }
 
-// Early depth reject ("hi-z" from the tile's own depth buffer): true when no
-// pixel of the span can pass the depth test "less". The depth plane is affine,
-// so over the span its exact values are at least the smallest of its values
-// at the span's corners; depthAt's float evaluation (c + a dx) + b dy differs
-// from the exact value by at most 3 * 2^-24 (|c| + |a dx| + |b dy|), at the
-// corners as at any pixel, so `bound` (the corner minimum less 2^-21 times
-// that sum) is below every pixel's computed depth, and clamping to [0, 1]
-// keeps it so for stored depths <= 1. If no stored depth of the span exceeds
-// `bound`, no pixel passes: the triangle is skipped without its edge set-up.
-// Only for spans of a few vectors (most triangles of a dense mesh): for large
-// ones the load of the span would cost more than it saves.
-inline constexpr int kHiZMaxVectors = 16;
-
-template<int W> inline bool hiddenInTile(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s)
-{
-    using F = vfloat<W>;
-    using I = vint<W>;
-    using B = vbool<W>;
-    const int xStart = s.x0 & ~(W - 1);
-    const int columns = (s.x1 - xStart) / W + 1, rows = s.y1 - s.y0 + 1;
-    if (columns * rows > kHiZMaxVectors || columns > 4) return false;
-    const Plane& q = t.depth;
-    const float dx0 = float(tile.x0 + s.x0 - t.minX), dx1 = float(tile.x0 + s.x1 - t.minX);
-    const float dy0 = float(tile.y0 + s.y0 - t.minY), dy1 = float(tile.y0 + s.y1 - t.minY);
-    const float za = q.c + q.a * (q.a < 0.0f ? dx1 : dx0);
-    const float zLow = za + q.b * (q.b < 0.0f ? dy1 : dy0);
-    const float scale = (q.c < 0.0f ? -q.c : q.c) + (q.a < 0.0f ? -q.a : q.a) * dx1 + (q.b < 0.0f ? -q.b : q.b) * dy1;
-    const float bound = zLow - 0x1p-21f * scale;
-    if (!(bound > 0.0f)) return false; // also NaN or infinite coefficients
-    B inSpan[4];
-    for (int c = 0; c < columns; ++c) {
-        const I px = I(xStart + c * W) + I::iota();
-        inSpan[c] = (px > I(s.x0 - 1)) & (px < I(s.x1 + 1));
-    }
-    const F b(bound);
-    for (int y = s.y0; y <= s.y1; ++y) {
-        const float* row = tile.depth + std::size_t(y) * std::size_t(tile.stride) + std::size_t(xStart);
-        for (int c = 0; c < columns; ++c)
-            if (any(inSpan[c] & (F::load(row + c * W) > b))) return false;
-    }
-    return true;
-}
-
 template<int W>
 void rasterizeVisibility(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile, TileCounters& counters)
 {
     using F = vfloat<W>;
     using I = vint<W>;
     TileSpan s;
-    if (!clipToTile(t, tile, s) || (tile.depthBounds && hiddenInTile<W>(t, tile, s))) return;
+    if (!clipToTile(t, tile, s)) return;
     const I slotLanes{std::int32_t(slot)};
     const DepthLanes<W> depth(t, tile);
     float* const depthPlane = tile.depth;
@@ -432,7 +389,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     using F = vfloat<W>;
     using I = vint<W>;
     TileSpan s;
-    if (!clipToTile(t, tile, s) || (tile.depthBounds && hiddenInTile<W>(t, tile, s))) return;
+    if (!clipToTile(t, tile, s)) return;
     const I slotLanes{std::int32_t(slot)};
     const DepthLanes<W> depth(t, tile);
     ShadeInputs<W> in = broadcastInputs<S, W>(t); // once per triangle, not per vector
