@@ -1,7 +1,7 @@
 // Every kernel width against the scalar reference (renderReference), through
 // the single-tile driver (raster/single_tile_driver.h) on both paths —
 // forward (rasterizeAndShade) and visibility + deferred (rasterizeVisibility,
-// then shadeVisible) — and through the tiled Renderer.
+// then shadeTile) — and through the tiled Renderer.
 //
 // Stated bounds: covered pixels and triangle/object ids identical; depth
 // identical (bound 0: every kernel computes depthAt()'s float operations);

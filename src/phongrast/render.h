@@ -42,7 +42,12 @@ struct RenderOptions {
     Interpolation interpolation = Interpolation::Perspective;
     Isa isa = Isa::Auto;
     int threads = 0;      // 0: every CPU this process may use
-    int tileWidth = 64;   // fast path only
+    // Screen tile of the fast path. 64x64: its five planes (depth, slot, RGB;
+    // 80 KB) stay in L2 while the tile is worked, and a 1080p frame has 510
+    // tiles, enough to keep 16+ workers busy with stealing. 128x128 measured
+    // ~9% faster on sphere:1000000 on this 2-core machine but leaves only 135
+    // tiles, too coarse a grain for many-core machines.
+    int tileWidth = 64;
     int tileHeight = 64;
 };
 
