@@ -97,8 +97,10 @@ if(PHONGRAST_TESTS)
     PHONGRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PHONGRAST_CLI_PATH="$<TARGET_FILE:phongrast_cli>")
   add_dependencies(phongrast_tests phongrast_cli)
+  # A GTEST_SKIP (e.g. an instruction set this CPU lacks) shows as skipped in
+  # ctest, never as a silent pass.
   gtest_discover_tests(phongrast_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 600)
+                       PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endif()
 
 if(PHONGRAST_BENCH)
