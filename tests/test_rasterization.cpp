@@ -140,6 +140,20 @@ INSTANTIATE_TEST_SUITE_P(
         return s;
     });
 
+// A fan of `spokes` triangles around centre c with rim points at `radius`,
+// the first spoke at angle a0 (radians).
+static void makeFan(glm::dvec2 c, double radius, int spokes, double a0, std::vector<glm::dvec2>& points,
+                    std::vector<glm::uvec3>& triangles)
+{
+    points = {c};
+    triangles.clear();
+    for (int k = 0; k < spokes; ++k) {
+        const double a = a0 + 2.0 * kPi * k / spokes;
+        points.push_back(c + radius * glm::dvec2(std::cos(a), std::sin(a)));
+        triangles.push_back({0u, unsigned(1 + k), unsigned(1 + (k + 1) % spokes)});
+    }
+}
+
 // A fan around a centre point, rotated in steps from 0 to 90 degrees (as the
 // conformance suites do). With the rim far outside the image the fan covers
 // the whole image: each pixel exactly once.
@@ -149,14 +163,9 @@ TEST(Rasterization, RotatedFanCoversTheImageExactlyOnce)
     const glm::dvec2 centres[] = {{20.5, 18.5}, {20.0 + 37.0 / 256, 17.3}};
     for (const glm::dvec2 c : centres)
         for (int step = 0; step <= 16; ++step) {
-            const double a0 = 90.0 * step / 16.0 * kPi / 180.0;
-            std::vector<glm::dvec2> points = {c};
+            std::vector<glm::dvec2> points;
             std::vector<glm::uvec3> triangles;
-            for (int k = 0; k < spokes; ++k) {
-                const double a = a0 + 2.0 * kPi * k / spokes;
-                points.push_back(c + 300.0 * glm::dvec2(std::cos(a), std::sin(a)));
-                triangles.push_back({0u, unsigned(1 + k), unsigned(1 + (k + 1) % spokes)});
-            }
+            makeFan(c, 300.0, spokes, 90.0 * step / 16.0 * kPi / 180.0, points, triangles);
             const std::vector<int> got = countsOf(points, triangles, w, h);
             const std::vector<int> want(got.size(), 1);
             ASSERT_EQ(got, want) << "centre " << c.x << "," << c.y << " rotated " << 90.0 * step / 16.0
@@ -172,14 +181,9 @@ TEST(Rasterization, RotatedSmallFanHasNoHoleAndNoOverlap)
     constexpr int w = 40, h = 40, spokes = 9;
     const glm::dvec2 c(19.5 + 11.0 / 256, 20.5);
     for (int step = 0; step <= 16; ++step) {
-        const double a0 = 90.0 * step / 16.0 * kPi / 180.0;
-        std::vector<glm::dvec2> points = {c};
+        std::vector<glm::dvec2> points;
         std::vector<glm::uvec3> triangles;
-        for (int k = 0; k < spokes; ++k) {
-            const double a = a0 + 2.0 * kPi * k / spokes;
-            points.push_back(c + 15.3 * glm::dvec2(std::cos(a), std::sin(a)));
-            triangles.push_back({0u, unsigned(1 + k), unsigned(1 + (k + 1) % spokes)});
-        }
+        makeFan(c, 15.3, spokes, 90.0 * step / 16.0 * kPi / 180.0, points, triangles);
         const std::vector<int> got = countsOf(points, triangles, w, h);
         int checked = 0;
         for (int y = 0; y < h; ++y)
