@@ -2,6 +2,7 @@
 // other thread counts and tile sizes.
 #include "framebuffer_compare.h"
 #include "random_soup.h"
+#include "reference_test_util.h"
 
 #include "phongrast/renderer.h"
 #include "raster/kernel_table.h"
@@ -30,19 +31,11 @@ Framebuffer renderFast(const Scene& scene, RenderOptions o)
     return fb;
 }
 
-Framebuffer renderRef(const Scene& scene, const RenderOptions& o)
-{
-    Framebuffer fb;
-    renderReference(scene, o, fb);
-    return fb;
-}
+Framebuffer renderRef(const Scene& scene, const RenderOptions& o) { return phongrast::test::render(scene, o); }
 
 RenderOptions options(int w, int h, Shading s, int threads)
 {
-    RenderOptions o;
-    o.width = w;
-    o.height = h;
-    o.shading = s;
+    RenderOptions o = phongrast::test::smallOptions(w, h, s);
     o.threads = threads;
     return o;
 }
