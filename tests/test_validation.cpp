@@ -3,12 +3,15 @@
 // drawn — through validateScene and through renderReference alike.
 #include "phongrast/error.h"
 #include "reference_test_util.h"
+#include "scene/quick_look.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
+#include <random>
 
 using namespace phongrast;
 
@@ -167,4 +170,132 @@ TEST(Validation, BadLights)
     s = goodScene();
     s.background.z = kNaN;
     expectError(s, o, {"background"});
+}
+
+// validateScene checks positions, normals and indices in blocks of 1024 with a
+// quick pass first; these put the bad element past the first block, several
+// in one block, and good values the quick pass cannot tell from bad ones.
+namespace {
+
+Scene bigScene(std::size_t vertices)
+{
+    Mesh m;
+    m.name = "big";
+    for (std::size_t i = 0; i < vertices; ++i) {
+        const float a = float(i) * 0.01f;
+        m.positions.push_back({std::cos(a), std::sin(a), float(i % 7) - 3.0f});
+        m.normals.push_back(glm::vec3(0.0f, 0.0f, 1.0f)); // zero components: never sure in the quick pass
+    }
+    for (std::uint32_t i = 0; i + 2 < vertices; ++i) m.triangles.push_back({i, i + 1, std::uint32_t(vertices - 1)});
+    Scene s;
+    s.meshes.push_back(std::move(m));
+    return s;
+}
+
+void expectBigError(const std::function<void(Mesh&)>& spoil, const std::vector<std::string>& fragments)
+{
+    Scene s = bigScene(3000);
+    spoil(s.meshes[0]);
+    try {
+        validateScene(s, test::smallOptions(8, 8));
+        ADD_FAILURE() << "accepted; expected: " << fragments[0];
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        for (const std::string& f : fragments) EXPECT_NE(what.find(f), std::string::npos) << "'" << what << "' lacks '" << f << "'";
+    }
+}
+
+} // namespace
+
+TEST(Validation, BigMeshesAreCheckedBlockByBlock)
+{
+    EXPECT_NO_THROW(validateScene(bigScene(3000), test::smallOptions(8, 8))); // indices up to n - 1
+    EXPECT_NO_THROW(validateScene(bigScene(1024), test::smallOptions(8, 8)));
+    expectBigError([](Mesh& m) { m.positions[2500].z = kNaN; }, {"mesh 0 'big': position 2500 is not finite"});
+    expectBigError([](Mesh& m) { m.positions[1030].y = kInf, m.positions[1029].x = -kInf, m.positions[2000].x = kNaN; },
+                   {"position 1029 is"});
+    expectBigError([](Mesh& m) { m.normals[2999] = glm::vec3(0.0f); }, {"normal 2999 is not"});
+    expectBigError([](Mesh& m) { m.normals[1500].z = kInf, m.normals[1700] = glm::vec3(0.0f); }, {"normal 1500 is not"});
+    expectBigError([](Mesh& m) { m.triangles[2100].y = 3000; }, {"triangle 2100 uses vertex 3000 of 3000"});
+    expectBigError([](Mesh& m) { m.triangles[1100].z = 0x80000000u, m.triangles[1200].x = 5000; },
+                   {"triangle 1100 uses vertex 2147483648 of 3000"});
+    expectBigError([](Mesh& m) { m.positions.resize(1024), m.normals.resize(1024); }, {"triangle 0 uses vertex 2999 of 1024"});
+}
+
+TEST(Validation, TinyNormalsAreZeroOnlyWhenTheirSquaredLengthIs)
+{
+    // 1e-20^2 = 1e-40 is a denormal (glm::length > 0); 1e-30^2 rounds to 0.
+    Scene s = bigScene(2000);
+    s.meshes[0].normals[1800] = {1e-20f, 0.0f, -0.0f};
+    s.meshes[0].normals[1801] = {0.0f, -1e-30f, 1e-20f};
+    EXPECT_NO_THROW(validateScene(s, test::smallOptions(8, 8)));
+    s.meshes[0].normals[1802] = {1e-30f, -1e-30f, 0.0f};
+    expectError(s, test::smallOptions(8, 8), {"normal 1802", "non-zero"});
+}
+
+// boundingSphere takes four vertices at a time in SIMD lanes and skips the
+// multiply for an identity model matrix; its result must be the plain
+// glm loop's, bit for bit (the quick-look camera comes from it).
+namespace {
+
+glm::vec4 plainBoundingSphere(const Scene& scene)
+{
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const Mesh& mesh : scene.meshes)
+        for (const glm::vec3& p : mesh.positions) {
+            const glm::vec3 w = glm::vec3(mesh.model * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+    if (lo.x > hi.x) return {0.0f, 0.0f, 0.0f, 1.0f};
+    const glm::vec3 c = 0.5f * (lo + hi);
+    float r2 = 0.0f;
+    for (const Mesh& mesh : scene.meshes)
+        for (const glm::vec3& p : mesh.positions) {
+            const glm::vec3 d = glm::vec3(mesh.model * glm::vec4(p, 1.0f)) - c;
+            r2 = std::max(r2, glm::dot(d, d));
+        }
+    const float r = std::sqrt(r2);
+    return {c, r > 0.0f ? r : 1.0f};
+}
+
+} // namespace
+
+TEST(QuickLook, BoundingSphereIsThePlainLoopsBitForBit)
+{
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> coordinate(-3.0f, 3.0f);
+    const float odd[] = {0.0f, -0.0f, kInf, -kInf, kNaN, 1e30f, -1e30f, 1e-40f};
+    for (int trial = 0; trial < 400; ++trial) {
+        Scene s;
+        const int kind = trial % 6; // plain, many zeros, odd values, an axis all zero with NaNs
+        for (int mi = 0; mi < 1 + trial % 3; ++mi) {
+            Mesh m;
+            const int n = trial % 5 == 0 ? 1500 + int(rng() % 1000) : int(rng() % 40);
+            for (int i = 0; i < n; ++i) {
+                glm::vec3 p(coordinate(rng), coordinate(rng), coordinate(rng));
+                for (int k = 0; k < 3; ++k) {
+                    if (kind == 1 && rng() % 3 == 0) p[k] = rng() % 2 ? 0.0f : -0.0f;
+                    if (kind == 2 && rng() % 40 == 0) p[k] = odd[rng() % 8];
+                    if (kind >= 3 && k == 1) p[k] = rng() % 2 ? 0.0f : -0.0f;
+                    if (kind == 4 && k == 1 && rng() % 4 == 0) p[k] = kNaN;
+                }
+                m.positions.push_back(p);
+            }
+            switch (rng() % 4) {
+            case 0: break; // identity
+            case 1:
+                for (int c = 0; c < 4; ++c)
+                    for (int r = 0; r < 4; ++r) m.model[c][r] = coordinate(rng);
+                break;
+            case 2: m.model[3] = glm::vec4(coordinate(rng), 0.0f, coordinate(rng), 1.0f); break;
+            case 3: m.model[3][1] = -0.0f; break; // equal to the identity, but not bit for bit
+            }
+            s.meshes.push_back(std::move(m));
+        }
+        const glm::vec4 expected = plainBoundingSphere(s), got = boundingSphere(s);
+        EXPECT_EQ(std::memcmp(&expected, &got, sizeof got), 0)
+            << "trial " << trial << ": (" << expected.x << ", " << expected.y << ", " << expected.z << ", " << expected.w
+            << ") vs (" << got.x << ", " << got.y << ", " << got.z << ", " << got.w << ")";
+    }
 }

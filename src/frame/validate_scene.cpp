@@ -3,7 +3,11 @@
 #include "phongrast/error.h"
 #include "phongrast/render.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -11,6 +15,81 @@ namespace phongrast {
 namespace {
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// The per-element checks run every frame over every vertex and index, so they
+// go block by block: a branch-free pass over the block (GCC vectorises these
+// integer OR reductions) that can only pass when no element in it is bad, and
+// only where it does not pass, the plain element-by-element test, which finds
+// the same first bad element and so gives the same message.
+constexpr std::size_t kBlock = 1024;
+
+// The first i < n with bad(i), where blockGood(first, count) is true only if
+// none of the count elements from first is bad.
+template <class BlockGood, class Bad>
+std::optional<std::size_t> firstBad(std::size_t n, const BlockGood& blockGood, const Bad& bad)
+{
+    for (std::size_t first = 0; first < n; first += kBlock) {
+        const std::size_t count = std::min(kBlock, n - first);
+        if (blockGood(first, count)) continue;
+        for (std::size_t i = first; i < first + count; ++i)
+            if (bad(i)) return i;
+    }
+    return std::nullopt;
+}
+
+// Element w of v[0 .. n) seen as 3n packed 32-bit words (glm's vec3 and uvec3
+// are three packed members, as glm::value_ptr assumes): flat loops over words
+// vectorise, loops over x, y, z do not.
+template <class Vec3>
+std::uint32_t word(const Vec3* v, std::size_t w)
+{
+    std::uint32_t u;
+    std::memcpy(&u, reinterpret_cast<const unsigned char*>(v) + 4 * w, sizeof u);
+    return u;
+}
+
+// Bit 31 is set for inf and NaN: |bits| + 2^23 carries into it exactly when
+// the exponent is all ones.
+std::uint32_t nonFiniteBit(std::uint32_t bits) { return (bits & 0x7fffffffu) + 0x00800000u; }
+
+// Bit 31 is set for |f| < 2^-63 (|bits| below 0x20000000): a wide margin over
+// the |f| <= 2^-75 whose square rounds to 0. A normal with one component
+// above it has x^2 + y^2 + z^2 > 0.
+std::uint32_t tinyBit(std::uint32_t bits) { return (bits & 0x7fffffffu) - 0x20000000u; }
+
+bool allFinite(const glm::vec3* v, std::size_t n)
+{
+    std::uint32_t acc = 0;
+    for (std::size_t w = 0; w < 3 * n; ++w) acc |= nonFiniteBit(word(v, w));
+    return (acc >> 31) == 0;
+}
+
+// Finite and non-zero, for sure when no component is tiny; else per vertex,
+// with the squared length glm::length takes the root of.
+bool allFiniteNonZero(const glm::vec3* v, std::size_t n)
+{
+    std::uint32_t acc = 0;
+    for (std::size_t w = 0; w < 3 * n; ++w) acc |= nonFiniteBit(word(v, w)) | tinyBit(word(v, w));
+    if ((acc >> 31) == 0) return true;
+    if (!allFinite(v, n)) return false;
+    std::uint32_t zero = 0;
+    for (std::size_t i = 0; i < n; ++i) zero |= glm::dot(v[i], v[i]) == 0.0f;
+    return zero == 0;
+}
+
+// Every index < n for sure when their OR is (no index exceeds their OR); else
+// compared one by one.
+bool allBelow(const glm::uvec3* t, std::size_t count, std::size_t n)
+{
+    std::uint32_t any = 0;
+    for (std::size_t w = 0; w < 3 * count; ++w) any |= word(t, w);
+    if (any < n) return true;
+    if (n > 0xffffffffu) return true; // above every uint32
+    const std::uint32_t limit = std::uint32_t(n);
+    std::uint32_t over = 0;
+    for (std::size_t w = 0; w < 3 * count; ++w) over |= word(t, w) >= limit;
+    return over == 0;
+}
 
 std::string meshLabel(const Mesh& mesh, std::size_t index)
 {
@@ -53,22 +132,35 @@ void validateScene(const Scene& scene, const RenderOptions& o)
     for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
         const Mesh& mesh = scene.meshes[mi];
         const std::string where = meshLabel(mesh, mi);
-        for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-            if (!finite(mesh.positions[i])) throw Error(where + ": position " + std::to_string(i) + " is not finite");
+        const glm::vec3* positions = mesh.positions.data();
+        if (const auto i = firstBad(
+                mesh.positions.size(), [&](std::size_t first, std::size_t n) { return allFinite(positions + first, n); },
+                [&](std::size_t i) { return !finite(positions[i]); }))
+            throw Error(where + ": position " + std::to_string(*i) + " is not finite");
         if (!mesh.normals.empty()) {
             if (mesh.normals.size() != mesh.positions.size())
                 throw Error(where + ": " + std::to_string(mesh.normals.size()) + " normals for " +
                             std::to_string(mesh.positions.size()) + " positions");
-            for (std::size_t i = 0; i < mesh.normals.size(); ++i)
-                if (!finite(mesh.normals[i]) || glm::length(mesh.normals[i]) == 0.0f)
-                    throw Error(where + ": normal " + std::to_string(i) + " is not a finite non-zero vector");
+            const glm::vec3* normals = mesh.normals.data();
+            if (const auto i = firstBad(
+                    mesh.normals.size(),
+                    [&](std::size_t first, std::size_t n) { return allFiniteNonZero(normals + first, n); },
+                    [&](std::size_t i) { return !finite(normals[i]) || glm::length(normals[i]) == 0.0f; }))
+                throw Error(where + ": normal " + std::to_string(*i) + " is not a finite non-zero vector");
         }
-        for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        const glm::uvec3* triangles = mesh.triangles.data();
+        const std::size_t vertexCount = mesh.positions.size();
+        const auto badVertex = [&](std::size_t t) {
             for (int k = 0; k < 3; ++k)
-                if (mesh.triangles[t][k] >= mesh.positions.size())
-                    throw Error(where + ": triangle " + std::to_string(t) + " uses vertex " +
-                                std::to_string(mesh.triangles[t][k]) + " of " +
-                                std::to_string(mesh.positions.size()));
+                if (triangles[t][k] >= vertexCount) return k;
+            return -1;
+        };
+        if (const auto t = firstBad(
+                mesh.triangles.size(),
+                [&](std::size_t first, std::size_t n) { return allBelow(triangles + first, n, vertexCount); },
+                [&](std::size_t t) { return badVertex(t) >= 0; }))
+            throw Error(where + ": triangle " + std::to_string(*t) + " uses vertex " +
+                        std::to_string(triangles[*t][badVertex(*t)]) + " of " + std::to_string(vertexCount));
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 4; ++r)
                 if (!std::isfinite(mesh.model[c][r])) throw Error(where + ": model matrix is not finite");
