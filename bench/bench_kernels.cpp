@@ -77,8 +77,9 @@ void vertices(benchmark::State& state, const std::string& sceneName, Shading sha
     makeFrameContext(kernelScene(sceneName), benchOptions(shading), frame);
     const MeshFrame& mesh = frame.meshes[0];
     std::vector<ClipVertex> out(mesh.mesh->positions.size());
+    std::vector<ScreenVertex> screen(out.size());
     for (auto _ : state) {
-        table.transformVertices(mesh, frame.lights, 0, out.size(), out.data());
+        table.transformVertices(frame, mesh, 0, out.size(), out.data(), screen.data());
         benchmark::DoNotOptimize(out.data());
     }
     state.counters["vertices/s"] = benchmark::Counter(double(out.size()), benchmark::Counter::kIsIterationInvariantRate);

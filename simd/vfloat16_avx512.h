@@ -127,4 +127,22 @@ inline vint<16> maskedLoad(vbool<16> m, const std::uint32_t* p) { return vint<16
 inline void maskedStore(vbool<16> m, float* p, vfloat<16> v) { _mm512_mask_storeu_ps(p, m.m, v.m); }
 inline void maskedStore(vbool<16> m, std::uint32_t* p, vint<16> v) { _mm512_mask_storeu_epi32(p, m.m, v.m); }
 
+// Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
+// computes the same values one triangle at a time): N = size lanes, loaded
+// from int32 or float (exact conversions) and stored rounded to float. No
+// FMA: every product and sum is rounded on its own, as in the scalar code.
+struct vdouble {
+    __m512d m;
+    vdouble() = default;
+    explicit vdouble(__m512d v) : m(v) {}
+    vdouble(double v) : m(_mm512_set1_pd(v)) {}
+    static constexpr int size = 8;
+    static vdouble load(const std::int32_t* p) { return vdouble(_mm512_cvtepi32_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)))); }
+    static vdouble load(const float* p) { return vdouble(_mm512_cvtps_pd(_mm256_loadu_ps(p))); }
+    void storeFloat(float* p) const { _mm256_storeu_ps(p, _mm512_cvtpd_ps(m)); }
+};
+inline vdouble operator+(vdouble a, vdouble b) { return vdouble(_mm512_add_pd(a.m, b.m)); }
+inline vdouble operator*(vdouble a, vdouble b) { return vdouble(_mm512_mul_pd(a.m, b.m)); }
+inline vdouble operator/(vdouble a, vdouble b) { return vdouble(_mm512_div_pd(a.m, b.m)); }
+
 } // namespace phongrast::avx512

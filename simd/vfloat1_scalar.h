@@ -111,4 +111,21 @@ inline vint<1> maskedLoad(vbool<1> m, const std::uint32_t* p) { return m.m ? std
 inline void maskedStore(vbool<1> m, float* p, vfloat<1> v) { if (m.m) *p = v.m; }
 inline void maskedStore(vbool<1> m, std::uint32_t* p, vint<1> v) { if (m.m) *p = std::uint32_t(v.m); }
 
+// Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
+// computes the same values one triangle at a time): N = size lanes, loaded
+// from int32 or float (exact conversions) and stored rounded to float. No
+// FMA: every product and sum is rounded on its own, as in the scalar code.
+struct vdouble {
+    double m;
+    vdouble() = default;
+    vdouble(double v) : m(v) {}
+    static constexpr int size = 1;
+    static vdouble load(const std::int32_t* p) { return double(*p); }
+    static vdouble load(const float* p) { return double(*p); }
+    void storeFloat(float* p) const { *p = float(m); }
+};
+inline vdouble operator+(vdouble a, vdouble b) { return a.m + b.m; }
+inline vdouble operator*(vdouble a, vdouble b) { return a.m * b.m; }
+inline vdouble operator/(vdouble a, vdouble b) { return a.m / b.m; }
+
 } // namespace phongrast::scalar

@@ -148,4 +148,22 @@ inline void maskedStore(vbool<4> m, std::uint32_t* p, vint<4> v)
     for (unsigned b = bits(m); b; b &= b - 1) p[__builtin_ctz(b)] = s[__builtin_ctz(b)];
 }
 
+// Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
+// computes the same values one triangle at a time): N = size lanes, loaded
+// from int32 or float (exact conversions) and stored rounded to float. No
+// FMA: every product and sum is rounded on its own, as in the scalar code.
+struct vdouble {
+    __m128d m;
+    vdouble() = default;
+    explicit vdouble(__m128d v) : m(v) {}
+    vdouble(double v) : m(_mm_set1_pd(v)) {}
+    static constexpr int size = 2;
+    static vdouble load(const std::int32_t* p) { return vdouble(_mm_cvtepi32_pd(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)))); }
+    static vdouble load(const float* p) { return vdouble(_mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(p))))); }
+    void storeFloat(float* p) const { _mm_store_sd(reinterpret_cast<double*>(p), _mm_castps_pd(_mm_cvtpd_ps(m))); }
+};
+inline vdouble operator+(vdouble a, vdouble b) { return vdouble(_mm_add_pd(a.m, b.m)); }
+inline vdouble operator*(vdouble a, vdouble b) { return vdouble(_mm_mul_pd(a.m, b.m)); }
+inline vdouble operator/(vdouble a, vdouble b) { return vdouble(_mm_div_pd(a.m, b.m)); }
+
 } // namespace phongrast::sse4

@@ -132,4 +132,22 @@ inline void maskedStore(vbool<8> m, std::uint32_t* p, vint<8> v)
     _mm256_maskstore_epi32(reinterpret_cast<int*>(p), _mm256_castps_si256(m.m), v.m);
 }
 
+// Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
+// computes the same values one triangle at a time): N = size lanes, loaded
+// from int32 or float (exact conversions) and stored rounded to float. No
+// FMA: every product and sum is rounded on its own, as in the scalar code.
+struct vdouble {
+    __m256d m;
+    vdouble() = default;
+    explicit vdouble(__m256d v) : m(v) {}
+    vdouble(double v) : m(_mm256_set1_pd(v)) {}
+    static constexpr int size = 4;
+    static vdouble load(const std::int32_t* p) { return vdouble(_mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)))); }
+    static vdouble load(const float* p) { return vdouble(_mm256_cvtps_pd(_mm_loadu_ps(p))); }
+    void storeFloat(float* p) const { _mm_storeu_ps(p, _mm256_cvtpd_ps(m)); }
+};
+inline vdouble operator+(vdouble a, vdouble b) { return vdouble(_mm256_add_pd(a.m, b.m)); }
+inline vdouble operator*(vdouble a, vdouble b) { return vdouble(_mm256_mul_pd(a.m, b.m)); }
+inline vdouble operator/(vdouble a, vdouble b) { return vdouble(_mm256_div_pd(a.m, b.m)); }
+
 } // namespace phongrast::avx2

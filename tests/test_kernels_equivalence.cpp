@@ -15,10 +15,12 @@
 #include "raster/single_tile_driver.h"
 #include "scene/load_scene.h"
 #include "scene/procedural.h"
+#include "scene/quick_look.h"
 #include "shade/phong_lighting.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -175,6 +177,17 @@ TEST_P(KernelEquivalence, VertexStageMatchesTheScalarOne)
     Scene scene = *makeProceduralScene("torus:500", o.width, o.height);
     scene.meshes[0].model = glm::mat4(0.9f, 0.1f, -0.2f, 0.0f, -0.1f, 1.1f, 0.3f, 0.0f, 0.2f, -0.3f, 0.8f, 0.0f, 0.1f,
                                       -0.2f, 0.3f, 1.0f);
+    // Vertices no triangle uses, whose projections go wild: huge, at the
+    // eye (w about 0), behind it, overflowing to inf. The projection must
+    // still match projectVertex bit for bit (snapping clamps NaN too; a NaN
+    // depth only has to stay NaN). The camera stays fitted to the torus.
+    scene.quickLookSphere = boundingSphere(scene);
+    const std::size_t torusVertices = scene.meshes[0].positions.size();
+    for (const glm::vec3 p : {glm::vec3(1e30f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 2.6131259f), glm::vec3(0.3f, -0.2f, 5.0f),
+                              glm::vec3(-1e20f, 3e19f, 1.0f), glm::vec3(3.4e38f, 3.4e38f, 0.0f)}) {
+        scene.meshes[0].positions.push_back(p);
+        scene.meshes[0].normals.push_back({0.0f, 1.0f, 0.0f});
+    }
     for (Shading s : kShadings) {
         RenderOptions so = o;
         so.shading = s;
@@ -182,15 +195,24 @@ TEST_P(KernelEquivalence, VertexStageMatchesTheScalarOne)
         makeFrameContext(scene, so, frame);
         const MeshFrame& mesh = frame.meshes[0];
         std::vector<ClipVertex> expected, actual(mesh.mesh->positions.size());
+        std::vector<ScreenVertex> screen(actual.size());
         runVertexStage(mesh, frame.lights, expected);
         // Odd ranges: tails shorter than W.
         const std::size_t n = actual.size(), cuts[] = {0, 3, 20, 21, n - 5, n};
-        for (int c = 0; c + 1 < 6; ++c) kernels().transformVertices(mesh, frame.lights, cuts[c], cuts[c + 1], actual.data());
+        for (int c = 0; c + 1 < 6; ++c)
+            kernels().transformVertices(frame, mesh, cuts[c], cuts[c + 1], actual.data(), screen.data());
         for (std::size_t i = 0; i < n; ++i) {
+            const ScreenVertex want = projectVertex(expected[i].clip, frame.viewport);
+            ASSERT_EQ(want.x, screen[i].x) << "screen x of vertex " << i;
+            ASSERT_EQ(want.y, screen[i].y) << "screen y of vertex " << i;
+            const auto same = [](float a, float b) { return std::isnan(a) ? std::isnan(b) : std::memcmp(&a, &b, sizeof a) == 0; };
+            ASSERT_TRUE(same(want.z, screen[i].z)) << "screen z of vertex " << i << ": " << want.z << " vs " << screen[i].z;
+            ASSERT_TRUE(same(want.invW, screen[i].invW)) << "1/w of vertex " << i;
             ASSERT_EQ(0, std::memcmp(&expected[i].clip, &actual[i].clip, sizeof(glm::vec4))) << "clip of vertex " << i;
             ASSERT_EQ(0, std::memcmp(&expected[i].eyePos, &actual[i].eyePos, sizeof(glm::vec3))) << "eye of " << i;
             ASSERT_EQ(0, std::memcmp(&expected[i].eyeNormal, &actual[i].eyeNormal, sizeof(glm::vec3))) << "normal of " << i;
-            for (int k = 0; k < 3; ++k) ASSERT_NEAR(expected[i].color[k], actual[i].color[k], 1e-5f) << "colour of " << i;
+            if (i < torusVertices) // the wild ones are lit at overflowing distances
+                for (int k = 0; k < 3; ++k) ASSERT_NEAR(expected[i].color[k], actual[i].color[k], 1e-5f) << "colour of " << i;
         }
     }
 }

@@ -11,9 +11,9 @@ namespace {
 // [x0, x1] x [y0, y1]: negative means the whole box is outside that edge.
 std::int64_t maxEdgeOver(const RasterTriangle& t, int i, int x0, int y0, int x1, int y1)
 {
-    const std::int64_t x = t.stepX[i] > 0 ? x1 : x0;
-    const std::int64_t y = t.stepY[i] > 0 ? y1 : y0;
-    return t.edgeAtOrigin[i] + t.stepX[i] * kSubpixelScale * (x - t.minX) + t.stepY[i] * kSubpixelScale * (y - t.minY);
+    const int x = t.stepX[i] > 0 ? x1 : x0;
+    const int y = t.stepY[i] > 0 ? y1 : y0;
+    return edgeAt(t, i, x - t.minX, y - t.minY);
 }
 
 bool tileOutside(const RasterTriangle& t, int x0, int y0, int x1, int y1)
@@ -29,8 +29,8 @@ constexpr int kEdgeTestTileCount = 4;
 
 } // namespace
 
-void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& vertices, const std::uint8_t* outcodes,
-                 const TileGrid& grid, TriangleBatch& batch)
+void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const std::vector<ClipVertex>& vertices,
+                 const ScreenVertex* screen, const std::uint8_t* outcodes, const TileGrid& grid, TriangleBatch& batch)
 {
     batch.triangleCount = 0;
     batch.clippedVertices.clear();
@@ -39,13 +39,17 @@ void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& verti
     batch.counters = {};
     // Set up in place: the storage only grows (never shrinks, never
     // value-initialises again), so no triangle is copied or zeroed.
-    const std::size_t want = std::size_t(batch.endTriangle - batch.firstTriangle) + kMaxRasterTrianglesPerTriangle;
+    const std::size_t want =
+        std::size_t(batch.endTriangle - batch.firstTriangle) + std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
     if (batch.triangles.size() < want) batch.triangles.resize(want);
-    for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle; ++t) {
-        if (batch.triangles.size() < batch.triangleCount + kMaxRasterTrianglesPerTriangle)
-            batch.triangles.resize(2 * batch.triangles.size());
-        batch.triangleCount += std::uint32_t(assembleTriangle(frame, *batch.mesh, vertices, outcodes, t, batch.clippedVertices,
-                                                              batch.triangles.data() + batch.triangleCount, batch.counters));
+    const SetupJob job{&frame, batch.mesh, &vertices, vertices.data(), screen, outcodes, &batch.clippedVertices, &batch.counters};
+    for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle;) {
+        const std::size_t room = batch.triangles.size() - batch.triangleCount;
+        if (room < std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle) batch.triangles.resize(2 * batch.triangles.size());
+        const SetupProgress p = kernels.setupTriangles(job, t, batch.endTriangle, batch.triangles.data() + batch.triangleCount,
+                                                       batch.triangles.size() - batch.triangleCount);
+        t = p.next;
+        batch.triangleCount += p.written;
     }
     if (batch.triangleCount == 0) return;
 

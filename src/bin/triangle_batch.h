@@ -10,6 +10,7 @@
 #include "bin/tile_grid.h"
 #include "frame/frame_context.h"
 #include "geometry/primitive_assembly.h"
+#include "raster/kernel_table.h"
 
 #include <cstdint>
 #include <deque>
@@ -36,9 +37,9 @@ struct TriangleBatch {
     std::uint32_t binSize(int tile) const { return binStart.empty() ? 0 : binStart[tile + 1] - binStart[tile]; }
 };
 
-// Sets up the batch's triangles from the mesh's transformed vertices and
-// bins them into grid. Reuses the batch's storage.
-void setupAndBin(const FrameContext& frame, const std::vector<ClipVertex>& vertices, const std::uint8_t* outcodes,
-                 const TileGrid& grid, TriangleBatch& batch);
+// Sets up the batch's triangles from the mesh's transformed and projected
+// vertices and bins them into grid. Reuses the batch's storage.
+void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const std::vector<ClipVertex>& vertices,
+                 const ScreenVertex* screen, const std::uint8_t* outcodes, const TileGrid& grid, TriangleBatch& batch);
 
 } // namespace phongrast

@@ -49,6 +49,7 @@ struct Renderer::Impl {
     FrameContext frame;
     std::vector<std::vector<ClipVertex>> vertices; // per mesh
     std::vector<std::vector<std::uint8_t>> outcodes; // per mesh, per vertex
+    std::vector<std::vector<ScreenVertex>> screen;   // per mesh, per vertex
     std::vector<TriangleBatch> batches;
     tbb::enumerable_thread_specific<TileScratch> scratch;
 
@@ -101,6 +102,7 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
     }
     vertices.resize(frame.meshes.size());
     outcodes.resize(frame.meshes.size());
+    screen.resize(frame.meshes.size());
 
     std::vector<ShadeParams> params(frame.meshes.size());
     for (std::size_t i = 0; i < frame.meshes.size(); ++i)
@@ -119,11 +121,13 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
                 const MeshFrame& mesh = frame.meshes[m];
                 vertices[m].resize(mesh.mesh->positions.size());
                 outcodes[m].resize(mesh.mesh->positions.size());
+                screen[m].resize(mesh.mesh->positions.size());
                 ClipVertex* out = vertices[m].data();
                 std::uint8_t* codes = outcodes[m].data();
+                ScreenVertex* projected = screen[m].data();
                 tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices[m].size(), kVertexChunk),
                                   [&](const tbb::blocked_range<std::size_t>& r) {
-                                      kernels.transformVertices(mesh, frame.lights, r.begin(), r.end(), out);
+                                      kernels.transformVertices(frame, mesh, r.begin(), r.end(), out, projected);
                                       computeOutcodes(frame, out + r.begin(), r.size(), codes + r.begin());
                                   });
             }
@@ -133,7 +137,7 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
                                   for (std::size_t b = r.begin(); b < r.end(); ++b) {
                                       TriangleBatch& batch = batches[b];
                                       const std::uint32_t m = batch.mesh->objectId;
-                                      setupAndBin(frame, vertices[m], outcodes[m].data(), grid, batch);
+                                      setupAndBin(frame, kernels, vertices[m], screen[m].data(), outcodes[m].data(), grid, batch);
                                   }
                               });
         });

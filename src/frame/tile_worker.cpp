@@ -14,6 +14,9 @@ constexpr float kDeferredOverdraw = 1.5f;
 // pass. Callgrind, avx2: Gouraud on quads:16 (16 layers) is cheaper deferred
 // (344 M vs 506 M instr/frame), on sphere:10000 (box area about 4x the tile's)
 // forward (122 M vs 161 M): so Gouraud counts a quarter, a flat colour an eighth.
+// Bin entries to look ahead when gathering a tile's triangles.
+constexpr std::uint32_t kPrefetchAhead = 16;
+
 float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.25f : 0.125f; }
 
 void clearTile(TileBuffers& b, TileScratch& s, const glm::vec3& background)
@@ -101,6 +104,10 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
         const std::uint32_t* entry = batch.binEntries.data() + batch.binStart[tile];
         std::int64_t area = 0;
         for (std::uint32_t k = 0; k < count; ++k) {
+            // The triangles were set up long ago (a big mesh's are far out of
+            // cache): start fetching the coverage line of those a few entries
+            // ahead, so the misses overlap instead of queueing.
+            if (k + kPrefetchAhead < count) __builtin_prefetch(&batch.triangles[entry[k + kPrefetchAhead]]);
             const RasterTriangle& t = batch.triangles[entry[k]];
             *triangleOut++ = &t;
             *paramsOut++ = params;

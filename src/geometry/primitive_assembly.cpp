@@ -10,8 +10,13 @@ void computeOutcodes(const FrameContext& frame, const ClipVertex* vertices, std:
         out[i] = isFinite(vertices[i]) ? std::uint8_t(outcode(vertices[i].clip, frame.planes)) : kNonFinite;
 }
 
-int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh,
-                     const std::vector<ClipVertex>& vertices, const std::uint8_t* outcodes, std::uint32_t t,
+void projectVertices(const FrameContext& frame, const ClipVertex* vertices, std::size_t count, ScreenVertex* out)
+{
+    for (std::size_t i = 0; i < count; ++i) out[i] = projectVertex(vertices[i].clip, frame.viewport);
+}
+
+int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh, const std::vector<ClipVertex>& vertices,
+                     const ScreenVertex* screen, const std::uint8_t* outcodes, std::uint32_t t,
                      std::deque<ClipVertex>& clipped,
                      RasterTriangle out[kMaxRasterTrianglesPerTriangle], AssemblyCounters& counters)
 {
@@ -25,6 +30,7 @@ int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh,
     const glm::vec3 flat = mesh.shading == Shading::Flat ? flatColor(mesh, frame.lights, *v[0], *v[1], *v[2])
                                                          : glm::vec3(0.0f);
     const ClipVertex* polygon[kMaxClippedVertices] = {v[0], v[1], v[2]};
+    ScreenVertex projected[kMaxClippedVertices] = {screen[index.x], screen[index.y], screen[index.z]};
     int count = 3;
     if (c0 | c1 | c2) {
         ++counters.clipped;
@@ -33,12 +39,16 @@ int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh,
         for (int i = 0; i < count; ++i) {
             clipped.push_back(result[i]);
             polygon[i] = &clipped.back();
+            projected[i] = projectVertex(result[i].clip, frame.viewport);
         }
     }
+    const bool interpolates = mesh.shading != Shading::Flat;
     int made = 0;
     for (int i = 1; i + 1 < count; ++i) {
         RasterTriangle& r = out[made];
-        if (!setupTriangle(*polygon[0], *polygon[i], *polygon[i + 1], frame.viewport, r)) continue;
+        const ClipVertex* corner[3] = {polygon[0], polygon[i], polygon[i + 1]};
+        const ScreenVertex cornerScreen[3] = {projected[0], projected[i], projected[i + 1]};
+        if (!setupTriangle(corner, cornerScreen, frame.viewport, interpolates, r)) continue;
         r.triangleId = t;
         r.objectId = mesh.objectId;
         r.flatColor = flat;

@@ -27,11 +27,16 @@ struct AssemblyCounters {
 inline constexpr std::uint8_t kNonFinite = 0xff;
 void computeOutcodes(const FrameContext& frame, const ClipVertex* vertices, std::size_t count, std::uint8_t* out);
 
+// projectVertex for each vertex (values of vertices outside the clip volume
+// are never read).
+void projectVertices(const FrameContext& frame, const ClipVertex* vertices, std::size_t count, ScreenVertex* out);
+
 // Writes the raster triangles of mesh triangle t into out; returns how many.
 // They point into `vertices` (unclipped) or into `clipped`, where the clipper's
-// new vertices are appended (a deque: its elements never move).
-int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh,
-                     const std::vector<ClipVertex>& vertices, const std::uint8_t* outcodes, std::uint32_t t,
+// new vertices are appended (a deque: its elements never move). `screen`
+// holds the vertices' projections.
+int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh, const std::vector<ClipVertex>& vertices,
+                     const ScreenVertex* screen, const std::uint8_t* outcodes, std::uint32_t t,
                      std::deque<ClipVertex>& clipped,
                      RasterTriangle out[kMaxRasterTrianglesPerTriangle], AssemblyCounters& counters);
 

@@ -19,10 +19,10 @@ struct BarycentricPlanes {
     double a[3], b[3], c[3];
 };
 
-BarycentricPlanes barycentricPlanes(const RasterTriangle& t)
+BarycentricPlanes barycentricPlanes(const RasterTriangle& t, std::int64_t area2)
 {
     BarycentricPlanes p;
-    const double inv = 1.0 / double(t.area2);
+    const double inv = 1.0 / double(area2);
     for (int i = 0; i < 3; ++i) {
         p.a[i] = double(t.stepX[i]) * kSubpixelScale * inv;
         p.b[i] = double(t.stepY[i]) * kSubpixelScale * inv;
@@ -39,22 +39,31 @@ Plane makePlane(const BarycentricPlanes& p, double v0, double v1, double v2)
 
 } // namespace
 
-bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
-                   const Viewport& vp, RasterTriangle& t)
+ScreenVertex projectVertex(const glm::vec4& c, const Viewport& vp)
+{
+    ScreenVertex s;
+    s.invW = 1.0f / c.w;
+    const float xPix = (c.x * s.invW * 0.5f + 0.5f) * float(vp.width);
+    const float yPix = (0.5f - c.y * s.invW * 0.5f) * float(vp.height);
+    s.x = snapToFixed(xPix);
+    s.y = snapToFixed(yPix);
+    s.z = c.z * s.invW;
+    return s;
+}
+
+bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2, const Viewport& vp,
+                   RasterTriangle& t)
 {
     const ClipVertex* v[3] = {&v0, &v1, &v2};
-    float invW[3], zNdc[3];
-    for (int i = 0; i < 3; ++i) {
-        const glm::vec4& c = v[i]->clip;
-        invW[i] = 1.0f / c.w;
-        const float xPix = (c.x * invW[i] * 0.5f + 0.5f) * float(vp.width);
-        const float yPix = (0.5f - c.y * invW[i] * 0.5f) * float(vp.height);
-        t.x[i] = snapToFixed(xPix);
-        t.y[i] = snapToFixed(yPix);
-        zNdc[i] = c.z * invW[i];
-    }
-    std::int64_t area2 = std::int64_t(t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) -
-                         std::int64_t(t.x[2] - t.x[0]) * (t.y[1] - t.y[0]);
+    const ScreenVertex s[3] = {projectVertex(v0.clip, vp), projectVertex(v1.clip, vp), projectVertex(v2.clip, vp)};
+    return setupTriangle(v, s, vp, true, t);
+}
+
+bool setupTriangle(const ClipVertex* const v[3], const ScreenVertex s[3], const Viewport& vp, bool interpolates,
+                   RasterTriangle& t)
+{
+    std::int32_t x[3] = {s[0].x, s[1].x, s[2].x}, y[3] = {s[0].y, s[1].y, s[2].y};
+    std::int64_t area2 = std::int64_t(x[1] - x[0]) * (y[2] - y[0]) - std::int64_t(x[2] - x[0]) * (y[1] - y[0]);
     if (area2 == 0) return false;
     // Counter-clockwise in NDC (y up) is clockwise on screen (y down): negative area.
     t.frontFacing = area2 < 0;
@@ -63,15 +72,14 @@ bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex&
     int order[3] = {0, 1, 2};
     if (area2 < 0) {
         std::swap(order[1], order[2]);
-        std::swap(t.x[1], t.x[2]);
-        std::swap(t.y[1], t.y[2]);
+        std::swap(x[1], x[2]);
+        std::swap(y[1], y[2]);
         area2 = -area2;
     }
-    t.area2 = area2;
 
     // Pixels whose centre 256 p + 128 lies within the fixed-point bounds.
-    const std::int32_t loX = std::min({t.x[0], t.x[1], t.x[2]}), hiX = std::max({t.x[0], t.x[1], t.x[2]});
-    const std::int32_t loY = std::min({t.y[0], t.y[1], t.y[2]}), hiY = std::max({t.y[0], t.y[1], t.y[2]});
+    const std::int32_t loX = std::min({x[0], x[1], x[2]}), hiX = std::max({x[0], x[1], x[2]});
+    const std::int32_t loY = std::min({y[0], y[1], y[2]}), hiY = std::max({y[0], y[1], y[2]});
     // ceil(a / 256) = floor((a + 255) / 256).
     t.minX = std::max(0, floorToPixel(loX - kHalfPixel + kSubpixelScale - 1));
     t.minY = std::max(0, floorToPixel(loY - kHalfPixel + kSubpixelScale - 1));
@@ -83,31 +91,27 @@ bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex&
     const std::int64_t originY = std::int64_t(t.minY) * kSubpixelScale + kHalfPixel;
     for (int i = 0; i < 3; ++i) {
         const int a = (i + 1) % 3, b = (i + 2) % 3;
-        const std::int64_t dx = t.x[b] - t.x[a], dy = t.y[b] - t.y[a];
+        const std::int32_t dx = x[b] - x[a], dy = y[b] - y[a];
         t.stepX[i] = -dy;
         t.stepY[i] = dx;
-        const std::int64_t e = t.stepX[i] * (originX - t.x[a]) + t.stepY[i] * (originY - t.y[a]);
+        const std::int64_t e = std::int64_t(t.stepX[i]) * (originX - x[a]) + std::int64_t(t.stepY[i]) * (originY - y[a]);
         t.bias[i] = isTopLeft(dx, dy) ? 0 : -1;
         t.edgeAtOrigin[i] = e + t.bias[i];
     }
 
+    for (int i = 0; i < 3; ++i) t.vertex[i] = v[order[i]];
+    const BarycentricPlanes p = barycentricPlanes(t, area2);
+    t.depth = makePlane(p, s[order[0]].z, s[order[1]].z, s[order[2]].z);
+    if (!interpolates) return true;
     const bool perspective = vp.interpolation == Interpolation::Perspective;
-    for (int i = 0; i < 3; ++i) {
-        t.invWVertex[i] = perspective ? invW[order[i]] : 1.0f;
-        t.vertex[i] = v[order[i]];
-    }
-    const BarycentricPlanes p = barycentricPlanes(t);
-    t.depth = makePlane(p, zNdc[order[0]], zNdc[order[1]], zNdc[order[2]]);
-    t.invW = makePlane(p, t.invWVertex[0], t.invWVertex[1], t.invWVertex[2]);
+    float invW[3];
+    for (int i = 0; i < 3; ++i) invW[i] = perspective ? s[order[i]].invW : 1.0f;
+    t.invW = makePlane(p, invW[0], invW[1], invW[2]);
     // makePlane(p, 0, w1, 0) and makePlane(p, 0, 0, w2) without the zero terms
     // (the same values; at most the sign of a zero coefficient differs).
     const auto scaled = [&](int i, double w) { return Plane{float(p.a[i] * w), float(p.b[i] * w), float(p.c[i] * w)}; };
-    t.bary1 = scaled(1, t.invWVertex[1]);
-    t.bary2 = scaled(2, t.invWVertex[2]);
-    const glm::vec3 n = glm::cross(v[1]->eyePos - v[0]->eyePos, v[2]->eyePos - v[0]->eyePos);
-    const float len = glm::length(n);
-    t.geometricNormal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
-    t.flatColor = glm::vec3(0.0f);
+    t.bary1 = scaled(1, invW[1]);
+    t.bary2 = scaled(2, invW[2]);
     return true;
 }
 

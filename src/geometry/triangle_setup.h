@@ -18,6 +18,7 @@
 #pragma once
 
 #include "geometry/clip_vertex.h"
+#include "geometry/fixed_point.h"
 #include "phongrast/render.h"
 
 #include <cstdint>
@@ -29,30 +30,44 @@ struct Plane {
     float at(float dx, float dy) const { return (c + a * dx) + b * dy; }
 };
 
-struct RasterTriangle {
-    // Fixed-point vertices, interior-positive order.
-    std::int32_t x[3], y[3];
-    // Edge i: coefficients and biased value at the centre of pixel (minX, minY).
-    std::int64_t stepX[3], stepY[3];
-    std::int64_t edgeAtOrigin[3]; // includes bias
-    std::int64_t bias[3];         // 0 for a top or left edge, -1 otherwise
-    std::int64_t area2; // E_0 + E_1 + E_2 = twice the signed area, > 0
+// Fields are grouped by the pass that reads them, one 64-byte line each:
+// coverage reads the first line, depth the start of the second, lighting the
+// rest (a million-triangle frame holds ~200 MB of these, far beyond cache, so
+// bytes per triangle are time).
+struct alignas(64) RasterTriangle {
+    // Edge i: biased value at the centre of pixel (minX, minY) and its steps
+    // per subpixel (|step| < 2^24, fixed_point.h).
+    std::int64_t edgeAtOrigin[3];
+    std::int32_t stepX[3], stepY[3];
     // Inclusive pixel bounding box, clipped to the viewport.
-    int minX, minY, maxX, maxY;
-    Plane depth;   // window depth z/w in [0, 1], clamped on use
+    std::int32_t minX, minY, maxX, maxY;
+
+    Plane depth; // window depth z/w in [0, 1], clamped on use
+    std::uint32_t triangleId; // index within its mesh
+    std::uint32_t objectId;   // mesh index
     // Perspective-correct barycentrics: b_i = plane_i / invW for i = 1, 2
-    // (b_0 = 1 - b_1 - b_2). With Interpolation::Linear, invW == 1.
+    // (b_0 = 1 - b_1 - b_2). With Interpolation::Linear, invW == 1. Not set
+    // for Shading::Flat, which interpolates nothing.
     Plane invW, bary1, bary2;
-    // The three vertices (eye position, normal, Gouraud colour), in the same
-    // order as x, y. They point into storage that outlives the triangle: the
-    // frame's vertex arrays, or the clipper's output (primitive_assembly.h).
-    const ClipVertex* vertex[3];
-    float invWVertex[3];       // 1 / w of each vertex (1 for Linear)
-    glm::vec3 flatColor;       // Shading::Flat: the triangle's one colour
-    glm::vec3 geometricNormal; // unit eye-space face normal (fallback for a zero normal)
-    std::uint32_t triangleId;  // index within its mesh
-    std::uint32_t objectId;    // mesh index
+    std::int8_t bias[3]; // 0 for a top or left edge, -1 otherwise
+    // Counter-clockwise as submitted; set-up then swapped vertices 1 and 2 so
+    // that the interior is positive.
     bool frontFacing;
+
+    // The three vertices (eye position, normal, Gouraud colour), in the
+    // interior-positive order. They point into storage that outlives the
+    // triangle: the frame's vertex arrays, or the clipper's output
+    // (primitive_assembly.h).
+    const ClipVertex* vertex[3];
+    glm::vec3 flatColor; // Shading::Flat: the triangle's one colour
+};
+
+// A vertex after projection, computed once per vertex by the vertex stage
+// (and by set-up for the clipper's new vertices): snapped subpixel position,
+// NDC depth z/w and 1/w.
+struct ScreenVertex {
+    std::int32_t x, y;
+    float z, invW;
 };
 
 struct Viewport {
@@ -61,12 +76,46 @@ struct Viewport {
     Interpolation interpolation;
 };
 
-// Projects, snaps and sets up one clipped triangle. Returns false when it is
-// culled: facing, degenerate after snapping, or covering no pixel centre of
-// the viewport's bounding box. The vertices must outlive `out` (it keeps
-// pointers to them).
+ScreenVertex projectVertex(const glm::vec4& clip, const Viewport& viewport);
+
+// Sets up one clipped triangle from its vertices and their projections.
+// Returns false when it is culled: facing, degenerate after snapping, or
+// covering no pixel centre of the viewport's bounding box. The vertices must
+// outlive `out` (it keeps pointers to them). Planes are left unset when
+// `interpolates` is false (flat shading).
+bool setupTriangle(const ClipVertex* const vertex[3], const ScreenVertex screen[3], const Viewport& viewport,
+                   bool interpolates, RasterTriangle& out);
+
+// The same, projecting the vertices itself.
 bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                    const Viewport& viewport, RasterTriangle& out);
+
+// Edge i (biased) at pixel offset (dx, dy) from the box origin, in int64.
+inline std::int64_t edgeAt(const RasterTriangle& t, int i, std::int64_t dx, std::int64_t dy)
+{
+    return t.edgeAtOrigin[i] + std::int64_t(t.stepX[i]) * kSubpixelScale * dx +
+           std::int64_t(t.stepY[i]) * kSubpixelScale * dy;
+}
+
+// Twice the triangle's area in subpixels squared (> 0): the unbiased edge
+// values sum to it at every point.
+inline std::int64_t doubleArea(const RasterTriangle& t)
+{
+    return (t.edgeAtOrigin[0] - t.bias[0]) + (t.edgeAtOrigin[1] - t.bias[1]) + (t.edgeAtOrigin[2] - t.bias[2]);
+}
+
+// Unit eye-space normal of the triangle as submitted, normalize((b - a) x
+// (c - a)), or +Z when it has no area in eye space: Phong's fallback where the
+// interpolated normal vanishes. Computed on demand (rarely needed).
+inline glm::vec3 geometricNormal(const RasterTriangle& t)
+{
+    const ClipVertex* a = t.vertex[0];
+    const ClipVertex* b = t.frontFacing ? t.vertex[2] : t.vertex[1];
+    const ClipVertex* c = t.frontFacing ? t.vertex[1] : t.vertex[2];
+    const glm::vec3 n = glm::cross(b->eyePos - a->eyePos, c->eyePos - a->eyePos);
+    const float len = glm::length(n);
+    return len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+}
 
 // Depth at a pixel, exactly as every path computes it.
 inline float depthAt(const RasterTriangle& t, int x, int y)

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "frame/frame_context.h"
+#include "geometry/primitive_assembly.h"
 #include "geometry/triangle_setup.h"
 #include "phongrast/render.h"
 
@@ -44,6 +45,25 @@ struct TileCounters {
     std::uint64_t pixelsShaded = 0;  // pixels the lighting equation (or Gouraud interpolation) ran for
 };
 
+// A run of one mesh's triangles to set up (setupTriangles): the mesh's
+// vertices after the vertex stage, and where the clipper's new vertices and
+// the counts go. Mirrors assembleTriangle's arguments.
+struct SetupJob {
+    const FrameContext* frame;
+    const MeshFrame* mesh;
+    const std::vector<ClipVertex>* vertices;
+    const ClipVertex* vertexData; // vertices->data()
+    const ScreenVertex* screen;
+    const std::uint8_t* outcodes;
+    std::deque<ClipVertex>* clipped;
+    AssemblyCounters* counters;
+};
+
+struct SetupProgress {
+    std::uint32_t next;    // first mesh triangle not yet set up
+    std::uint32_t written; // raster triangles written
+};
+
 struct KernelTable {
     Isa isa;
     const char* name; // "scalar", "sse4", "avx2", "avx512"
@@ -60,10 +80,16 @@ struct KernelTable {
     // Forward path: coverage, depth, lighting and all writes in one pass.
     void (*rasterizeAndShade)(const RasterTriangle& t, const ShadeParams& params, std::uint32_t slot,
                               TileBuffers& tile, TileCounters& counters);
+    // assembleTriangle for mesh triangles [first, end), in order, into out:
+    // the same records, byte for byte. Stops early (next < end) when fewer
+    // than lanes * kMaxRasterTrianglesPerTriangle records of room are left.
+    SetupProgress (*setupTriangles)(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
+                                    std::size_t capacity);
     // Vertex stage for vertices [begin, end) of a mesh: the same results as
-    // geometry/vertex_stage.h (lit per vertex when mesh.shading is Gouraud).
-    void (*transformVertices)(const MeshFrame& mesh, const EyeLights& lights, std::size_t begin,
-                              std::size_t end, ClipVertex* out);
+    // geometry/vertex_stage.h (lit per vertex when mesh.shading is Gouraud)
+    // and projectVertex, bit for bit.
+    void (*transformVertices)(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin,
+                              std::size_t end, ClipVertex* out, ScreenVertex* screen);
 };
 
 // The best instruction set this CPU and OS support (CPUID and XGETBV).

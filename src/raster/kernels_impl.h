@@ -37,6 +37,7 @@
 
 #include "geometry/fixed_point.h"
 #include "raster/kernel_table.h"
+#include "raster/triangle_setup_simd.h"
 #include "shade/phong_lighting_simd.h"
 #include "simd/vmath.h"
 
@@ -127,15 +128,32 @@ template<int W> struct ShadeInputs {
     vfloat<W> dx, dy;                  // offsets from the triangle's box origin
     VPlane<W> invW, bary1, bary2;      // not for Flat
     vvec3<W> attribute[2][3];          // Gouraud: [0][v] colour; Phong: [0][v] eye position, [1][v] normal
-    vvec3<W> flatOrGeometric;          // Flat: the colour; Phong: the geometric normal
+    vvec3<W> flat;                     // Flat: the colour
+    vfloat<W> orientation;             // Phong: -1 where set-up swapped vertices 1 and 2, else 1
 };
+
+// geometricNormal() of each lane's triangle from its eye positions (Phong's
+// fallback for a vanishing normal), with the same operations: glm's cross,
+// (x x + y y) + z z without FMA, sqrt and division. P are the vertices in
+// set-up order; the orientation undoes set-up's swap (an exact negation).
+template<int W> inline vvec3<W> geometricNormals(const vvec3<W> P[3], vfloat<W> orientation)
+{
+    using F = vfloat<W>;
+    const vvec3<W> a = P[1] - P[0], b = P[2] - P[0];
+    const vvec3<W> n = {(a.y * b.z - b.y * a.z) * orientation, (a.z * b.x - b.z * a.x) * orientation,
+                        (a.x * b.y - b.x * a.y) * orientation};
+    const F len = sqrt((n.x * n.x + n.y * n.y) + n.z * n.z);
+    const vbool<W> hasLength = len > F(0.0f);
+    const F safe = select(hasLength, len, F(1.0f));
+    return select(hasLength, vvec3<W>{n.x / safe, n.y / safe, n.z / safe}, vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
+}
 
 // Colour of W pixels from their inputs.
 template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const ShadeParams& p)
 {
     using F = vfloat<W>;
     if constexpr (S == Shading::Flat) {
-        return in.flatOrGeometric;
+        return in.flat;
     } else {
         const F rw = rcp(planeAt(in.invW, in.dx, in.dy));
         const F b1 = planeAt(in.bary1, in.dx, in.dy) * rw;
@@ -153,7 +171,8 @@ template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in,
             const F len2 = dot(n, n);
             const vbool<W> hasLength = len2 > F(0.0f);
             const F inv = rsqrt(select(hasLength, len2, F(1.0f)));
-            const vvec3<W> N = select(hasLength, n * inv, in.flatOrGeometric);
+            vvec3<W> N = n * inv;
+            if (!all(hasLength)) N = select(hasLength, N, geometricNormals<W>(in.attribute[0], in.orientation));
             return shadePoints(*p.material, *p.lights, P, N);
         }
     }
@@ -170,7 +189,7 @@ template<Shading S, int W> inline ShadeInputs<W> broadcastInputs(const RasterTri
 {
     ShadeInputs<W> in;
     if constexpr (S == Shading::Flat) {
-        in.flatOrGeometric = broadcast<W>(t.flatColor);
+        in.flat = broadcast<W>(t.flatColor);
     } else {
         in.invW = broadcast<W>(t.invW);
         in.bary1 = broadcast<W>(t.bary1);
@@ -183,7 +202,7 @@ template<Shading S, int W> inline ShadeInputs<W> broadcastInputs(const RasterTri
                 in.attribute[1][v] = broadcast<W>(t.vertex[v]->eyeNormal);
             }
         }
-        if constexpr (S == Shading::Phong) in.flatOrGeometric = broadcast<W>(t.geometricNormal);
+        if constexpr (S == Shading::Phong) in.orientation = vfloat<W>(t.frontFacing ? -1.0f : 1.0f);
     }
     return in;
 }
@@ -214,10 +233,10 @@ inline vvec3<W> shadeGathered(const RasterTriangle* const* tri, const ShadeParam
             const glm::vec3& c = tri[k]->flatColor;
             g[0][k] = c.x, g[1][k] = c.y, g[2][k] = c.z;
         }
-        in.flatOrGeometric = {F::load(g[0]), F::load(g[1]), F::load(g[2])};
+        in.flat = {F::load(g[0]), F::load(g[1]), F::load(g[2])};
     } else {
         constexpr int kAttributes = S == Shading::Gouraud ? 9 : 18;
-        constexpr int kFields = 9 + kAttributes + (S == Shading::Phong ? 3 : 0);
+        constexpr int kFields = 9 + kAttributes + (S == Shading::Phong ? 1 : 0);
         alignas(64) float g[kFields][W];
         alignas(64) std::int32_t origin[2][W];
         for (int k = 0; k < W; ++k) {
@@ -234,7 +253,7 @@ inline vvec3<W> shadeGathered(const RasterTriangle* const* tri, const ShadeParam
                     g[18 + 3 * v][k] = cv.eyeNormal.x, g[19 + 3 * v][k] = cv.eyeNormal.y, g[20 + 3 * v][k] = cv.eyeNormal.z;
             }
             if constexpr (S == Shading::Phong)
-                g[27][k] = t.geometricNormal.x, g[28][k] = t.geometricNormal.y, g[29][k] = t.geometricNormal.z;
+                g[27][k] = t.frontFacing ? -1.0f : 1.0f;
         }
         // Exact integer offsets, converted like offsetX: the same floats as shadeLanes.
         in.dx = toFloat(px - I::load(origin[0]));
@@ -247,7 +266,7 @@ inline vvec3<W> shadeGathered(const RasterTriangle* const* tri, const ShadeParam
             if constexpr (S == Shading::Phong)
                 in.attribute[1][v] = {F::load(g[18 + 3 * v]), F::load(g[19 + 3 * v]), F::load(g[20 + 3 * v])};
         }
-        if constexpr (S == Shading::Phong) in.flatOrGeometric = {F::load(g[27]), F::load(g[28]), F::load(g[29])};
+        if constexpr (S == Shading::Phong) in.orientation = F::load(g[27]);
     }
     return shadeInputs<S, W>(in, p);
 }
@@ -280,20 +299,18 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
         // clamps to at least max s, T - 1 < min s (inside) to at most T - 1.
         I laneS[3], rowStep[3], threshold[3];
         for (int i = 0; i < 3; ++i) {
-            const std::int64_t e = t.edgeAtOrigin[i] + t.stepX[i] * kSubpixelScale * originX +
-                                   t.stepY[i] * kSubpixelScale * originY;
+            const std::int64_t e = edgeAt(t, i, originX, originY);
             const std::int64_t T1 = -(e >> kSubpixelBits) - 1;
             threshold[i] = I(std::int32_t(lmax(lmin(T1, INT32_MAX), INT32_MIN)));
-            laneS[i] = I(std::int32_t(t.stepX[i])) * I::iota();
-            rowStep[i] = I(std::int32_t(t.stepY[i]));
+            laneS[i] = I(t.stepX[i]) * I::iota();
+            rowStep[i] = I(t.stepY[i]);
         }
         std::uint64_t covered = 0;
         for (int c = 0; c < BW && xStart + c <= s.x1; c += W) {
             const int x = xStart + c;
             const I px = I(x) + I::iota();
             const B inSpan = (px > I(s.x0 - 1)) & (px < I(s.x1 + 1));
-            I e0 = laneS[0] + I(std::int32_t(t.stepX[0]) * c), e1 = laneS[1] + I(std::int32_t(t.stepX[1]) * c),
-              e2 = laneS[2] + I(std::int32_t(t.stepX[2]) * c);
+            I e0 = laneS[0] + I(t.stepX[0] * c), e1 = laneS[1] + I(t.stepX[1] * c), e2 = laneS[2] + I(t.stepX[2] * c);
             for (int y = s.y0; y <= s.y1; ++y) {
                 const B cov = inSpan & (e0 > threshold[0]) & (e1 > threshold[1]) & (e2 > threshold[2]);
                 e0 = e0 + rowStep[0], e1 = e1 + rowStep[1], e2 = e2 + rowStep[2];
@@ -309,14 +326,14 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
     std::int64_t sMin[3], sMax[3], eRow[3], blockStepX[3], blockStepY[3];
     I laneS[3];
     for (int i = 0; i < 3; ++i) {
-        sx[i] = std::int32_t(t.stepX[i]);
-        sy[i] = std::int32_t(t.stepY[i]);
+        sx[i] = t.stepX[i];
+        sy[i] = t.stepY[i];
         sMin[i] = lmin(0, std::int64_t(sx[i]) * (BW - 1)) + lmin(0, std::int64_t(sy[i]) * (BH - 1));
         sMax[i] = lmax(0, std::int64_t(sx[i]) * (BW - 1)) + lmax(0, std::int64_t(sy[i]) * (BH - 1));
         laneS[i] = I(sx[i]) * I::iota();
-        eRow[i] = t.edgeAtOrigin[i] + t.stepX[i] * kSubpixelScale * originX + t.stepY[i] * kSubpixelScale * originY;
-        blockStepX[i] = t.stepX[i] * kSubpixelScale * BW;
-        blockStepY[i] = t.stepY[i] * kSubpixelScale * BH;
+        eRow[i] = edgeAt(t, i, originX, originY);
+        blockStepX[i] = std::int64_t(sx[i]) * kSubpixelScale * BW;
+        blockStepY[i] = std::int64_t(sy[i]) * kSubpixelScale * BH;
     }
     const I lanes = I::iota();
     std::uint64_t covered = 0; // a local: stores to the tile's planes cannot alias it
@@ -507,10 +524,13 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
 // FMA), so they are bit-identical to transformVertex: clip coordinates decide
 // coverage and depth. out[i] receives vertex i, for i in [begin, end).
 template<int W>
-void transformVertices(const MeshFrame& mesh, const EyeLights& lights, std::size_t begin, std::size_t end,
-                       ClipVertex* out)
+void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin, std::size_t end,
+                       ClipVertex* out, ScreenVertex* screen)
 {
     using F = vfloat<W>;
+    const EyeLights& lights = frame.lights;
+    const F width(float(frame.viewport.width)), height(float(frame.viewport.height));
+    const F maxFixed{float(kMaxFixed)};
     const glm::vec3* positions = mesh.mesh->positions.data();
     const glm::vec3* normals = mesh.mesh->normals.data();
     const glm::mat4& E = mesh.eyeFromObject;
@@ -531,7 +551,22 @@ void transformVertices(const MeshFrame& mesh, const EyeLights& lights, std::size
             return (F(M[0][r]) * x + F(M[1][r]) * y) + (F(M[2][r]) * z + F(M[3][r])); // w = 1
         };
         alignas(64) float res[13][W];
-        for (int r = 0; r < 4; ++r) row4(C, r).store(res[r]);
+        const F cx = row4(C, 0), cy = row4(C, 1), cz = row4(C, 2), cw = row4(C, 3);
+        cx.store(res[0]), cy.store(res[1]), cz.store(res[2]), cw.store(res[3]);
+        // projectVertex, operation by operation.
+        alignas(64) float screenZ[2][W];
+        alignas(64) std::int32_t screenXY[2][W];
+        const F invW = F(1.0f) / cw;
+        const auto snap = [&](F pixels) {
+            F s = pixels * F(float(kSubpixelScale));
+            s = select(s >= -maxFixed, s, -maxFixed); // also NaN
+            s = select(s > maxFixed, maxFixed, s);
+            return toInt(round(s)); // lrint: ties to even
+        };
+        snap((cx * invW * F(0.5f) + F(0.5f)) * width).store(screenXY[0]);
+        snap((F(0.5f) - cy * invW * F(0.5f)) * height).store(screenXY[1]);
+        (cz * invW).store(screenZ[0]);
+        invW.store(screenZ[1]);
         const vvec3<W> P = {row4(E, 0), row4(E, 1), row4(E, 2)};
         const vvec3<W> n3 = {(F(Nm[0][0]) * nx + F(Nm[1][0]) * ny) + F(Nm[2][0]) * nz,
                              (F(Nm[0][1]) * nx + F(Nm[1][1]) * ny) + F(Nm[2][1]) * nz,
@@ -552,13 +587,15 @@ void transformVertices(const MeshFrame& mesh, const EyeLights& lights, std::size
             v.eyePos = {res[4][k], res[5][k], res[6][k]};
             v.eyeNormal = {res[7][k], res[8][k], res[9][k]};
             v.color = {res[10][k], res[11][k], res[12][k]};
+            screen[i + std::size_t(k)] = {screenXY[0][k], screenXY[1][k], screenZ[0][k], screenZ[1][k]};
         }
     }
 }
 
 template<int W> constexpr KernelTable makeKernelTable(Isa isa, const char* name)
 {
-    return {isa, name, W, &rasterizeVisibility<W>, &shadeTile<W>, &rasterizeAndShade<W>, &transformVertices<W>};
+    return {isa, name, W, &rasterizeVisibility<W>, &shadeTile<W>, &rasterizeAndShade<W>, &setupTriangles<W>,
+            &transformVertices<W>};
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE

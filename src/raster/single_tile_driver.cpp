@@ -9,6 +9,7 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
 {
     makeFrameContext(scene, options, f.frame);
     f.vertices.assign(f.frame.meshes.size(), {});
+    f.screen.assign(f.frame.meshes.size(), {});
     f.clipped.clear();
     f.triangles.clear();
     f.params.clear();
@@ -16,7 +17,8 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
     for (std::size_t m = 0; m < f.frame.meshes.size(); ++m) {
         const MeshFrame& mesh = f.frame.meshes[m];
         f.vertices[m].resize(mesh.mesh->positions.size());
-        kernels.transformVertices(mesh, f.frame.lights, 0, f.vertices[m].size(), f.vertices[m].data());
+        f.screen[m].resize(mesh.mesh->positions.size());
+        kernels.transformVertices(f.frame, mesh, 0, f.vertices[m].size(), f.vertices[m].data(), f.screen[m].data());
         f.params.push_back({&mesh.mesh->material, &f.frame.lights, mesh.shading});
     }
     RasterTriangle made[kMaxRasterTrianglesPerTriangle];
@@ -28,7 +30,8 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
         const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
         for (std::uint32_t t = 0; t < count; ++t) {
             const int n =
-                assembleTriangle(f.frame, mesh, f.vertices[m], outcodes.data(), t, f.clipped, made, f.assembly);
+                assembleTriangle(f.frame, mesh, f.vertices[m], f.screen[m].data(), outcodes.data(), t, f.clipped, made,
+                                 f.assembly);
             f.triangles.insert(f.triangles.end(), made, made + n);
         }
     }

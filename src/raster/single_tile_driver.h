@@ -22,6 +22,7 @@ enum class KernelPath { Forward, Deferred };
 struct SingleTileFrame {
     FrameContext frame;
     std::vector<std::vector<ClipVertex>> vertices; // per mesh
+    std::vector<std::vector<ScreenVertex>> screen; // per mesh, projections of vertices
     std::deque<ClipVertex> clipped;                // the clipper's new vertices
     std::vector<RasterTriangle> triangles;         // slot k + 1 <-> triangles[k]
     std::vector<ShadeParams> params;               // per mesh

@@ -16,14 +16,16 @@
 namespace phongrast {
 namespace {
 
-glm::vec3 shadePixel(const RasterTriangle& t, const MeshFrame& mesh, const EyeLights& lights,
+glm::vec3 shadePixel(const RasterTriangle& t, const MeshFrame& mesh, const FrameContext& frame,
                      const std::int64_t e[3])
 {
     if (mesh.shading == Shading::Flat) return t.flatColor;
     // Unbiased edge values: the bias only decides ownership of edge pixels.
+    const bool perspective = frame.viewport.interpolation == Interpolation::Perspective;
     double lambda[3], sum = 0.0;
     for (int i = 0; i < 3; ++i) {
-        lambda[i] = double(e[i] - t.bias[i]) / double(t.area2) * t.invWVertex[i];
+        const float invW = perspective ? 1.0f / t.vertex[i]->clip.w : 1.0f;
+        lambda[i] = double(e[i] - t.bias[i]) / double(doubleArea(t)) * invW;
         sum += lambda[i];
     }
     const float b1 = float(lambda[1] / sum), b2 = float(lambda[2] / sum);
@@ -37,19 +39,19 @@ glm::vec3 shadePixel(const RasterTriangle& t, const MeshFrame& mesh, const EyeLi
     const glm::vec3 P = mix(v0.eyePos, v1.eyePos, v2.eyePos);
     const glm::vec3 n = mix(v0.eyeNormal, v1.eyeNormal, v2.eyeNormal);
     const float len = glm::length(n);
-    const glm::vec3 N = len > 0.0f ? n / len : t.geometricNormal;
-    return shadePoint(mesh.mesh->material, lights, P, N);
+    const glm::vec3 N = len > 0.0f ? n / len : geometricNormal(t);
+    return shadePoint(mesh.mesh->material, frame.lights, P, N);
 }
 
-void rasterize(const RasterTriangle& t, const MeshFrame& mesh, const EyeLights& lights,
-               Framebuffer& fb, FrameStats& stats)
+void rasterize(const RasterTriangle& t, const MeshFrame& mesh, const FrameContext& frame, Framebuffer& fb,
+               FrameStats& stats)
 {
     for (int y = t.minY; y <= t.maxY; ++y) {
         for (int x = t.minX; x <= t.maxX; ++x) {
             std::int64_t e[3];
             bool inside = true;
             for (int i = 0; i < 3; ++i) {
-                e[i] = t.edgeAtOrigin[i] + t.stepX[i] * kSubpixelScale * (x - t.minX) + t.stepY[i] * kSubpixelScale * (y - t.minY);
+                e[i] = edgeAt(t, i, x - t.minX, y - t.minY);
                 inside = inside && e[i] >= 0;
             }
             if (!inside) continue;
@@ -57,7 +59,7 @@ void rasterize(const RasterTriangle& t, const MeshFrame& mesh, const EyeLights& 
             const float z = depthAt(t, x, y);
             const std::size_t p = fb.index(x, y);
             if (!(z < fb.depth[p])) continue;
-            const glm::vec3 c = shadePixel(t, mesh, lights, e);
+            const glm::vec3 c = shadePixel(t, mesh, frame, e);
             ++stats.pixelsShaded;
             fb.depth[p] = z;
             fb.color[3 * p + 0] = c.x;
@@ -84,17 +86,21 @@ void renderReference(const Scene& scene, const RenderOptions& options, Framebuff
     AssemblyCounters counters;
     std::vector<ClipVertex> vertices;
     std::vector<std::uint8_t> outcodes;
+    std::vector<ScreenVertex> screen;
     std::deque<ClipVertex> clipped;
     RasterTriangle triangles[kMaxRasterTrianglesPerTriangle];
     for (const MeshFrame& mesh : frame.meshes) {
         runVertexStage(mesh, frame.lights, vertices);
         outcodes.resize(vertices.size());
         computeOutcodes(frame, vertices.data(), vertices.size(), outcodes.data());
+        screen.resize(vertices.size());
+        projectVertices(frame, vertices.data(), vertices.size(), screen.data());
         const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
         stats.trianglesIn += count;
         for (std::uint32_t t = 0; t < count; ++t) {
-            const int made = assembleTriangle(frame, mesh, vertices, outcodes.data(), t, clipped, triangles, counters);
-            for (int i = 0; i < made; ++i) rasterize(triangles[i], mesh, frame.lights, fb, stats);
+            const int made = assembleTriangle(frame, mesh, vertices, screen.data(), outcodes.data(), t, clipped,
+                                              triangles, counters);
+            for (int i = 0; i < made; ++i) rasterize(triangles[i], mesh, frame, fb, stats);
             clipped.clear();
         }
     }

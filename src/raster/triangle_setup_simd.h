@@ -1,0 +1,209 @@
+// Set-up of W mesh triangles at once: geometry/triangle_setup.cpp's
+// arithmetic, lane by lane, for the common case; every other triangle goes
+// through the scalar assembleTriangle. Either way the records are the same
+// bytes (tests/test_kernels_equivalence.cpp compares them).
+//
+// A lane is set up here when its triangle needs no clipping (all three
+// outcodes 0, which also means finite) and its vertices spread less than
+// kLaneSetupSpread subpixels on each axis. Then every integer fits int32:
+// the doubled area is a difference of two products of spreads (< 2^29), and
+// each edge value at the box origin is a sum of two products of a spread and
+// an offset below the spread plus a pixel (< 2^29). The planes are computed
+// in double exactly as the scalar code does (same operations, same order, no
+// FMA), so they round to the same floats.
+//
+// Output stays in submission order: lanes are written out in order, a lane
+// that needs the scalar path is handed to assembleTriangle in its place.
+#pragma once
+
+#ifndef PHONGRAST_ISA_NAMESPACE
+#error "include an ISA header (simd/vfloat*_*.h) before raster/triangle_setup_simd.h"
+#endif
+
+#include "geometry/primitive_assembly.h"
+#include "geometry/vertex_stage.h"
+#include "raster/kernel_table.h"
+
+#include <cstdint>
+
+namespace phongrast::PHONGRAST_ISA_NAMESPACE {
+
+inline constexpr std::int32_t kLaneSetupSpread = 1 << 14; // subpixels: 64 pixels
+
+template<int W>
+SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
+                             std::size_t capacity)
+{
+    using I = vint<W>;
+    using B = vbool<W>;
+    using D = vdouble;
+    const FrameContext& frame = *job.frame;
+    const MeshFrame& mesh = *job.mesh;
+    const Viewport& vp = frame.viewport;
+    const glm::uvec3* triangles = mesh.mesh->triangles.data();
+    const ClipVertex* vertices = job.vertexData;
+    const bool interpolates = mesh.shading != Shading::Flat;
+    const bool perspective = vp.interpolation == Interpolation::Perspective;
+    AssemblyCounters& counters = *job.counters;
+
+    std::size_t written = 0;
+    std::uint32_t t = first;
+    for (; t < end; t += W) {
+        if (capacity - written < std::size_t(W) * kMaxRasterTrianglesPerTriangle) break;
+        const int n = int(end - t < std::uint32_t(W) ? end - t : std::uint32_t(W));
+        if constexpr (W == 1) {
+            // No lanes to gain from; and plain int32 arithmetic on a
+            // triangle the lane path would reject could overflow.
+            written += std::size_t(assembleTriangle(frame, mesh, *job.vertices, job.screen, job.outcodes, t,
+                                                    *job.clipped, out + written, counters));
+            continue;
+        }
+        // Transpose the lanes' vertices (idle lanes repeat the first triangle).
+        alignas(64) std::int32_t vx[3][W], vy[3][W], code[W];
+        alignas(64) float vz[3][W], vw[3][W];
+        alignas(64) std::uint32_t vi[3][W];
+        for (int k = 0; k < W; ++k) {
+            const glm::uvec3 tri = triangles[t + std::uint32_t(k < n ? k : 0)];
+            const std::uint32_t corner[3] = {tri.x, tri.y, tri.z};
+            std::int32_t c = 0;
+            for (int v = 0; v < 3; ++v) {
+                const std::uint32_t i = corner[v];
+                const ScreenVertex& s = job.screen[i];
+                vi[v][k] = i;
+                vx[v][k] = s.x, vy[v][k] = s.y, vz[v][k] = s.z, vw[v][k] = s.invW;
+                c |= job.outcodes[i];
+            }
+            code[k] = c;
+        }
+        const I x0 = I::load(vx[0]), y0 = I::load(vy[0]);
+        I x1 = I::load(vx[1]), y1 = I::load(vy[1]), x2 = I::load(vx[2]), y2 = I::load(vy[2]);
+        const I loX = min(min(x0, x1), x2), hiX = max(max(x0, x1), x2);
+        const I loY = min(min(y0, y1), y2), hiY = max(max(y0, y1), y2);
+        const B small = (hiX - loX < I(kLaneSetupSpread)) & (hiY - loY < I(kLaneSetupSpread));
+        const B simple = small & (I::load(code) == I(0));
+
+        const I signedArea = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+        const B front = signedArea < I(0); // counter-clockwise in NDC
+        B drawn = simple & (signedArea != I(0));
+        if (vp.cull == Cull::Back) drawn = drawn & front;
+        if (vp.cull == Cull::Front) drawn = andnot(front, drawn);
+        // Interior-positive order: swap vertices 1 and 2 of front faces.
+        const I area = select(front, I(0) - signedArea, signedArea);
+        {
+            const I sx1 = select(front, x2, x1), sy1 = select(front, y2, y1);
+            x2 = select(front, x1, x2), y2 = select(front, y1, y2);
+            x1 = sx1, y1 = sy1;
+        }
+        const I minX = max(I(0), (loX + I(kSubpixelScale - 1 - kHalfPixel)) >> kSubpixelBits);
+        const I minY = max(I(0), (loY + I(kSubpixelScale - 1 - kHalfPixel)) >> kSubpixelBits);
+        const I maxX = min(I(vp.width - 1), (hiX - I(kHalfPixel)) >> kSubpixelBits);
+        const I maxY = min(I(vp.height - 1), (hiY - I(kHalfPixel)) >> kSubpixelBits);
+        drawn = drawn & !(minX > maxX) & !(minY > maxY);
+        const unsigned simpleBits = bits(simple), drawnBits = bits(drawn);
+
+        alignas(64) std::int32_t box[4][W], stepX[3][W], stepY[3][W], edge[3][W], bias[3][W], areaLanes[W];
+        minX.store(box[0]), minY.store(box[1]), maxX.store(box[2]), maxY.store(box[3]);
+        area.store(areaLanes);
+        if (drawnBits) {
+            const I originX = (minX << kSubpixelBits) + I(kHalfPixel), originY = (minY << kSubpixelBits) + I(kHalfPixel);
+            const I xs[3] = {x0, x1, x2}, ys[3] = {y0, y1, y2};
+            for (int i = 0; i < 3; ++i) {
+                const int a = (i + 1) % 3, b = (i + 2) % 3;
+                const I dx = xs[b] - xs[a], dy = ys[b] - ys[a];
+                const I sx = I(0) - dy, sy = dx;
+                sx.store(stepX[i]), sy.store(stepY[i]);
+                (sx * (originX - xs[a]) + sy * (originY - ys[a])).store(edge[i]); // unbiased
+                const B topLeft = ((dy == I(0)) & (dx > I(0))) | (dy < I(0));
+                select(topLeft, I(0), I(-1)).store(bias[i]);
+            }
+
+            // Planes, the scalar code's double arithmetic on D::size lanes at a time.
+            alignas(64) float z[3][W], w[3][W], plane[12][W];
+            for (int k = 0; k < W; ++k) {
+                const bool swap = (bits(front) >> k) & 1u;
+                z[0][k] = vz[0][k], z[1][k] = vz[swap ? 2 : 1][k], z[2][k] = vz[swap ? 1 : 2][k];
+                w[0][k] = perspective ? vw[0][k] : 1.0f;
+                w[1][k] = perspective ? vw[swap ? 2 : 1][k] : 1.0f;
+                w[2][k] = perspective ? vw[swap ? 1 : 2][k] : 1.0f;
+            }
+            for (int h = 0; h < W; h += D::size) {
+                const D inv = D(1.0) / D::load(areaLanes + h);
+                D a[3], b[3], c[3];
+                for (int i = 0; i < 3; ++i) {
+                    a[i] = D::load(stepX[i] + h) * D(double(kSubpixelScale)) * inv;
+                    b[i] = D::load(stepY[i] + h) * D(double(kSubpixelScale)) * inv;
+                    c[i] = D::load(edge[i] + h) * inv;
+                }
+                const auto makePlane = [&](const float (*value)[W], int row) {
+                    const D v0 = D::load(value[0] + h), v1 = D::load(value[1] + h), v2 = D::load(value[2] + h);
+                    ((a[0] * v0 + a[1] * v1) + a[2] * v2).storeFloat(plane[row] + h);
+                    ((b[0] * v0 + b[1] * v1) + b[2] * v2).storeFloat(plane[row + 1] + h);
+                    ((c[0] * v0 + c[1] * v1) + c[2] * v2).storeFloat(plane[row + 2] + h);
+                };
+                makePlane(z, 0);
+                if (interpolates) {
+                    makePlane(w, 3);
+                    for (int i = 1; i < 3; ++i) { // bary1, bary2: plane i scaled by its vertex's 1/w
+                        const D wi = D::load(w[i] + h);
+                        (a[i] * wi).storeFloat(plane[3 + 3 * i] + h);
+                        (b[i] * wi).storeFloat(plane[4 + 3 * i] + h);
+                        (c[i] * wi).storeFloat(plane[5 + 3 * i] + h);
+                    }
+                }
+            }
+
+            // Write the drawn lanes out; hand the others to the scalar path, in order.
+            for (int k = 0; k < n; ++k) {
+                const std::uint32_t bit = 1u << k;
+                if (!(simpleBits & bit)) {
+                    written += std::size_t(assembleTriangle(frame, mesh, *job.vertices, job.screen, job.outcodes,
+                                                            t + std::uint32_t(k), *job.clipped, out + written, counters));
+                    continue;
+                }
+                if (!(drawnBits & bit)) {
+                    ++counters.culled;
+                    continue;
+                }
+                RasterTriangle& r = out[written++];
+                ++counters.rasterized;
+                for (int i = 0; i < 3; ++i) {
+                    r.edgeAtOrigin[i] = std::int64_t(edge[i][k]) + bias[i][k];
+                    r.stepX[i] = stepX[i][k];
+                    r.stepY[i] = stepY[i][k];
+                    r.bias[i] = std::int8_t(bias[i][k]);
+                }
+                r.minX = box[0][k], r.minY = box[1][k], r.maxX = box[2][k], r.maxY = box[3][k];
+                r.depth = {plane[0][k], plane[1][k], plane[2][k]};
+                r.triangleId = t + std::uint32_t(k);
+                r.objectId = mesh.objectId;
+                if (interpolates) {
+                    r.invW = {plane[3][k], plane[4][k], plane[5][k]};
+                    r.bary1 = {plane[6][k], plane[7][k], plane[8][k]};
+                    r.bary2 = {plane[9][k], plane[10][k], plane[11][k]};
+                }
+                const bool swap = (bits(front) >> k) & 1u;
+                r.frontFacing = swap;
+                const ClipVertex* v0 = vertices + vi[0][k];
+                const ClipVertex* v1 = vertices + vi[1][k];
+                const ClipVertex* v2 = vertices + vi[2][k];
+                r.vertex[0] = v0;
+                r.vertex[1] = swap ? v2 : v1;
+                r.vertex[2] = swap ? v1 : v2;
+                if (interpolates) r.flatColor.x = r.flatColor.y = r.flatColor.z = 0.0f;
+                else r.flatColor = flatColor(mesh, frame.lights, *v0, *v1, *v2);
+            }
+        } else {
+            for (int k = 0; k < n; ++k) {
+                if (!((simpleBits >> k) & 1u)) {
+                    written += std::size_t(assembleTriangle(frame, mesh, *job.vertices, job.screen, job.outcodes,
+                                                            t + std::uint32_t(k), *job.clipped, out + written, counters));
+                } else {
+                    ++counters.culled;
+                }
+            }
+        }
+    }
+    return {t < end ? t : end, std::uint32_t(written)};
+}
+
+} // namespace phongrast::PHONGRAST_ISA_NAMESPACE

@@ -1,0 +1,202 @@
+// The kernels' setupTriangles (W triangles per step, raster/triangle_setup_simd.h)
+// against assembleTriangle one triangle at a time: the same raster triangles,
+// field by field and bit for bit, the same counts, for every ISA, on soups
+// that mix tiny, large, clipped, degenerate and off-screen triangles, every
+// cull mode, both interpolations and the shadings that need planes or not.
+#include "random_soup.h"
+
+#include "frame/frame_context.h"
+#include "geometry/primitive_assembly.h"
+#include "raster/kernel_table.h"
+#include "scene/procedural.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <deque>
+#include <string>
+#include <vector>
+
+using namespace phongrast;
+
+namespace {
+
+struct SetUpTriangles {
+    std::vector<RasterTriangle> triangles;
+    AssemblyCounters counters;
+    std::deque<ClipVertex> clipped;
+};
+
+bool sameBits(const void* a, const void* b, std::size_t n) { return std::memcmp(a, b, n) == 0; }
+
+// Where a vertex pointer leads: an index into the mesh's vertices, or the
+// clipped vertex itself (each path has its own clipper storage).
+::testing::AssertionResult sameVertex(const ClipVertex* a, const ClipVertex* b, const std::vector<ClipVertex>& mesh)
+{
+    const auto inMesh = [&](const ClipVertex* v) { return v >= mesh.data() && v < mesh.data() + mesh.size(); };
+    if (inMesh(a) != inMesh(b)) return ::testing::AssertionFailure() << "one vertex is a mesh vertex, the other is not";
+    if (inMesh(a)) {
+        if (a == b) return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure() << "mesh vertex " << (a - mesh.data()) << " vs " << (b - mesh.data());
+    }
+    if (sameBits(a, b, sizeof(ClipVertex))) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "clipped vertices differ";
+}
+
+void expectSameTriangle(const RasterTriangle& a, const RasterTriangle& b, bool interpolates,
+                        const std::vector<ClipVertex>& mesh, const std::string& what)
+{
+    EXPECT_TRUE(sameBits(a.edgeAtOrigin, b.edgeAtOrigin, sizeof a.edgeAtOrigin)) << what << ": edge values";
+    EXPECT_TRUE(sameBits(a.stepX, b.stepX, sizeof a.stepX)) << what << ": stepX";
+    EXPECT_TRUE(sameBits(a.stepY, b.stepY, sizeof a.stepY)) << what << ": stepY";
+    EXPECT_TRUE(sameBits(a.bias, b.bias, sizeof a.bias)) << what << ": bias";
+    EXPECT_EQ(a.minX, b.minX) << what;
+    EXPECT_EQ(a.minY, b.minY) << what;
+    EXPECT_EQ(a.maxX, b.maxX) << what;
+    EXPECT_EQ(a.maxY, b.maxY) << what;
+    EXPECT_TRUE(sameBits(&a.depth, &b.depth, sizeof a.depth)) << what << ": depth plane";
+    if (interpolates) {
+        EXPECT_TRUE(sameBits(&a.invW, &b.invW, sizeof a.invW)) << what << ": 1/w plane";
+        EXPECT_TRUE(sameBits(&a.bary1, &b.bary1, sizeof a.bary1)) << what << ": barycentric plane 1";
+        EXPECT_TRUE(sameBits(&a.bary2, &b.bary2, sizeof a.bary2)) << what << ": barycentric plane 2";
+    } else {
+        EXPECT_TRUE(sameBits(&a.flatColor, &b.flatColor, sizeof a.flatColor)) << what << ": flat colour";
+    }
+    EXPECT_EQ(a.triangleId, b.triangleId) << what;
+    EXPECT_EQ(a.objectId, b.objectId) << what;
+    EXPECT_EQ(a.frontFacing, b.frontFacing) << what;
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(sameVertex(a.vertex[i], b.vertex[i], mesh)) << what << ": vertex " << i;
+}
+
+class LaneSetup : public ::testing::TestWithParam<Isa> {
+protected:
+    void SetUp() override
+    {
+        if (!isaSupported(GetParam()))
+            GTEST_SKIP() << isaName(GetParam()) << " is not supported by this CPU/OS (CPUID/XGETBV): not tested here";
+    }
+
+    void compare(const Scene& scene, const RenderOptions& o, const std::string& what)
+    {
+        const KernelTable& kernels = kernelTable(GetParam());
+        FrameContext frame;
+        makeFrameContext(scene, o, frame);
+        for (const MeshFrame& mesh : frame.meshes) {
+            std::vector<ClipVertex> vertices(mesh.mesh->positions.size());
+            std::vector<ScreenVertex> screen(vertices.size());
+            std::vector<std::uint8_t> outcodes(vertices.size());
+            kernels.transformVertices(frame, mesh, 0, vertices.size(), vertices.data(), screen.data());
+            computeOutcodes(frame, vertices.data(), vertices.size(), outcodes.data());
+            const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
+
+            SetUpTriangles scalar;
+            RasterTriangle made[kMaxRasterTrianglesPerTriangle];
+            for (std::uint32_t t = 0; t < count; ++t) {
+                const int n = assembleTriangle(frame, mesh, vertices, screen.data(), outcodes.data(), t, scalar.clipped, made,
+                                               scalar.counters);
+                scalar.triangles.insert(scalar.triangles.end(), made, made + n);
+            }
+
+            // Lanes, in uneven runs and with little room, so that runs end in
+            // partial groups and the kernel stops early for room.
+            SetUpTriangles lanes;
+            const SetupJob job{&frame, &mesh, &vertices, vertices.data(), screen.data(), outcodes.data(), &lanes.clipped,
+                               &lanes.counters};
+            const std::size_t room = std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
+            std::vector<RasterTriangle> buffer(room + 5);
+            std::uint32_t cuts[] = {0, 1, 17, 40, count / 2, count};
+            for (int r = 1; r < 6; ++r) cuts[r] = std::min(std::max(cuts[r], cuts[r - 1]), count); // ascending
+            for (int r = 0; r + 1 < 6; ++r) {
+                const std::uint32_t first = cuts[r], end = cuts[r + 1];
+                for (std::uint32_t t = first; t < end;) {
+                    const SetupProgress p = kernels.setupTriangles(job, t, end, buffer.data(), buffer.size());
+                    ASSERT_GT(p.next, t) << what << ": no progress";
+                    lanes.triangles.insert(lanes.triangles.end(), buffer.begin(), buffer.begin() + p.written);
+                    t = p.next;
+                }
+            }
+
+            EXPECT_EQ(scalar.counters.culled, lanes.counters.culled) << what;
+            EXPECT_EQ(scalar.counters.clipped, lanes.counters.clipped) << what;
+            EXPECT_EQ(scalar.counters.rasterized, lanes.counters.rasterized) << what;
+            ASSERT_EQ(scalar.triangles.size(), lanes.triangles.size()) << what;
+            const bool interpolates = mesh.shading != Shading::Flat;
+            for (std::size_t i = 0; i < scalar.triangles.size(); ++i)
+                expectSameTriangle(scalar.triangles[i], lanes.triangles[i], interpolates, vertices,
+                                   what + ", raster triangle " + std::to_string(i));
+        }
+    }
+};
+
+RenderOptions options(int w, int h, Shading s, Cull cull = Cull::None, Interpolation i = Interpolation::Perspective)
+{
+    RenderOptions o;
+    o.width = w;
+    o.height = h;
+    o.shading = s;
+    o.cull = cull;
+    o.interpolation = i;
+    o.threads = 1;
+    return o;
+}
+
+// Sizes in NDC from sub-pixel to beyond the screen (clipped), at 160x120 and
+// 1920x1080, where the lane path's 64-pixel spread limit sits in the middle.
+TEST_P(LaneSetup, RandomSoupsMatchTheScalarSetUp)
+{
+    const float sizes[] = {0.002f, 0.02f, 0.08f, 0.3f, 1.5f};
+    for (const auto [w, h] : {std::pair{160, 120}, std::pair{1920, 1080}})
+        for (int k = 0; k < 5; ++k)
+            for (Shading s : {Shading::Flat, Shading::Phong}) {
+                const Scene scene = phongrast::testing::randomSoup(400 + unsigned(k), 203, sizes[k], w, h);
+                compare(scene, options(w, h, s),
+                        std::to_string(w) + "x" + std::to_string(h) + " size " + std::to_string(sizes[k]) +
+                            (s == Shading::Flat ? " flat" : " phong"));
+            }
+}
+
+TEST_P(LaneSetup, CullModesAndLinearInterpolation)
+{
+    const Scene scene = phongrast::testing::randomSoup(7, 301, 0.05f, 320, 240);
+    for (Cull c : {Cull::None, Cull::Back, Cull::Front})
+        for (Interpolation i : {Interpolation::Perspective, Interpolation::Linear})
+            compare(scene, options(320, 240, Shading::Gouraud, c, i),
+                    "cull " + std::to_string(int(c)) + ", interpolation " + std::to_string(int(i)));
+}
+
+TEST_P(LaneSetup, ProceduralMeshes)
+{
+    for (const char* name : {"sphere:3000", "torus:2000", "quads:5"}) {
+        const Scene scene = *makeProceduralScene(name, 640, 360);
+        compare(scene, options(640, 360, Shading::Phong), name);
+    }
+}
+
+// Degenerate (repeated and collinear vertices), edges exactly on pixel
+// centres and tile-sized neighbours, off-screen, and a straddler of the
+// near plane in one mesh.
+TEST_P(LaneSetup, DegenerateAndOffScreenTriangles)
+{
+    Scene scene = phongrast::testing::randomSoup(11, 40, 0.03f, 200, 150);
+    Mesh& m = scene.meshes[0];
+    const auto add = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+        const unsigned base = unsigned(m.positions.size());
+        for (const glm::vec3& p : {a, b, c}) {
+            m.positions.push_back(p);
+            m.normals.push_back({0.0f, 0.0f, 1.0f});
+        }
+        m.triangles.push_back({base, base + 1, base + 2});
+    };
+    add({0.1f, 0.1f, -1.0f}, {0.1f, 0.1f, -1.0f}, {0.3f, 0.2f, -1.0f});    // two equal vertices
+    add({0.0f, 0.0f, -1.0f}, {0.1f, 0.1f, -1.0f}, {0.2f, 0.2f, -1.0f});    // collinear
+    add({5.0f, 5.0f, -1.0f}, {5.1f, 5.0f, -1.0f}, {5.0f, 5.1f, -1.0f});    // off screen (outside, culled)
+    add({-0.3f, 0.0f, -1.0f}, {0.3f, 0.0f, -1.0f}, {0.0f, 0.3f, 0.5f});    // crosses the near plane
+    add({0.0f, 0.0f, -1.0f}, {0.0004f, 0.0f, -1.0f}, {0.0f, 0.0004f, -1.0f}); // between pixel centres
+    add({-0.58f, -0.2f, -1.0f}, {-0.5f, -0.2f, -1.0f}, {-0.58f, -0.1f, -1.0f}); // at the left image edge
+    compare(scene, options(200, 150, Shading::Phong), "degenerate and off-screen");
+}
+
+INSTANTIATE_TEST_SUITE_P(AllIsas, LaneSetup, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
+                         [](const ::testing::TestParamInfo<Isa>& i) { return std::string(isaName(i.param)); });
+
+} // namespace
