@@ -78,8 +78,9 @@ void vertices(benchmark::State& state, const std::string& sceneName, Shading sha
     const MeshFrame& mesh = frame.meshes[0];
     std::vector<ClipVertex> out(mesh.mesh->positions.size());
     std::vector<ScreenVertex> screen(out.size());
+    std::vector<std::uint8_t> outcodes(out.size());
     for (auto _ : state) {
-        table.transformVertices(frame, mesh, 0, out.size(), out.data(), screen.data());
+        table.transformVertices(frame, mesh, 0, out.size(), out.data(), screen.data(), outcodes.data());
         benchmark::DoNotOptimize(out.data());
     }
     state.counters["vertices/s"] = benchmark::Counter(double(out.size()), benchmark::Counter::kIsIterationInvariantRate);

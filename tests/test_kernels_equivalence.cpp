@@ -196,12 +196,15 @@ TEST_P(KernelEquivalence, VertexStageMatchesTheScalarOne)
         const MeshFrame& mesh = frame.meshes[0];
         std::vector<ClipVertex> expected, actual(mesh.mesh->positions.size());
         std::vector<ScreenVertex> screen(actual.size());
+        std::vector<std::uint8_t> outcodes(actual.size()), expectedOutcodes(actual.size());
         runVertexStage(mesh, frame.lights, expected);
+        computeOutcodes(frame, expected.data(), expected.size(), expectedOutcodes.data());
         // Odd ranges: tails shorter than W.
         const std::size_t n = actual.size(), cuts[] = {0, 3, 20, 21, n - 5, n};
         for (int c = 0; c + 1 < 6; ++c)
-            kernels().transformVertices(frame, mesh, cuts[c], cuts[c + 1], actual.data(), screen.data());
+            kernels().transformVertices(frame, mesh, cuts[c], cuts[c + 1], actual.data(), screen.data(), outcodes.data());
         for (std::size_t i = 0; i < n; ++i) {
+            ASSERT_EQ(int(expectedOutcodes[i]), int(outcodes[i])) << "outcode of vertex " << i;
             const ScreenVertex want = projectVertex(expected[i].clip, frame.viewport);
             ASSERT_EQ(want.x, screen[i].x) << "screen x of vertex " << i;
             ASSERT_EQ(want.y, screen[i].y) << "screen y of vertex " << i;

@@ -85,8 +85,7 @@ protected:
             std::vector<ClipVertex> vertices(mesh.mesh->positions.size());
             std::vector<ScreenVertex> screen(vertices.size());
             std::vector<std::uint8_t> outcodes(vertices.size());
-            kernels.transformVertices(frame, mesh, 0, vertices.size(), vertices.data(), screen.data());
-            computeOutcodes(frame, vertices.data(), vertices.size(), outcodes.data());
+            kernels.transformVertices(frame, mesh, 0, vertices.size(), vertices.data(), screen.data(), outcodes.data());
             const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
 
             SetUpTriangles scalar;

@@ -127,8 +127,7 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
                 ScreenVertex* projected = screen[m].data();
                 tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices[m].size(), kVertexChunk),
                                   [&](const tbb::blocked_range<std::size_t>& r) {
-                                      kernels.transformVertices(frame, mesh, r.begin(), r.end(), out, projected);
-                                      computeOutcodes(frame, out + r.begin(), r.size(), codes + r.begin());
+                                      kernels.transformVertices(frame, mesh, r.begin(), r.end(), out, projected, codes);
                                   });
             }
             // Set-up and binning.

@@ -86,10 +86,10 @@ struct KernelTable {
     SetupProgress (*setupTriangles)(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
                                     std::size_t capacity);
     // Vertex stage for vertices [begin, end) of a mesh: the same results as
-    // geometry/vertex_stage.h (lit per vertex when mesh.shading is Gouraud)
-    // and projectVertex, bit for bit.
+    // geometry/vertex_stage.h (lit per vertex when mesh.shading is Gouraud),
+    // projectVertex and computeOutcodes, bit for bit.
     void (*transformVertices)(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin,
-                              std::size_t end, ClipVertex* out, ScreenVertex* screen);
+                              std::size_t end, ClipVertex* out, ScreenVertex* screen, std::uint8_t* outcodes);
 };
 
 // The best instruction set this CPU and OS support (CPUID and XGETBV).

@@ -525,9 +525,11 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
 // coverage and depth. out[i] receives vertex i, for i in [begin, end).
 template<int W>
 void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin, std::size_t end,
-                       ClipVertex* out, ScreenVertex* screen)
+                       ClipVertex* out, ScreenVertex* screen, std::uint8_t* outcodes)
 {
     using F = vfloat<W>;
+    using I = vint<W>;
+    const F guardX(frame.planes.guardX), guardY(frame.planes.guardY);
     const EyeLights& lights = frame.lights;
     const F width(float(frame.viewport.width)), height(float(frame.viewport.height));
     const F maxFixed{float(kMaxFixed)};
@@ -553,6 +555,7 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
         alignas(64) float res[13][W];
         const F cx = row4(C, 0), cy = row4(C, 1), cz = row4(C, 2), cw = row4(C, 3);
         cx.store(res[0]), cy.store(res[1]), cz.store(res[2]), cw.store(res[3]);
+        const vvec3<W> P = {row4(E, 0), row4(E, 1), row4(E, 2)};
         // projectVertex, operation by operation.
         alignas(64) float screenZ[2][W];
         alignas(64) std::int32_t screenXY[2][W];
@@ -567,7 +570,16 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
         snap((F(0.5f) - cy * invW * F(0.5f)) * height).store(screenXY[1]);
         (cz * invW).store(screenZ[0]);
         invW.store(screenZ[1]);
-        const vvec3<W> P = {row4(E, 0), row4(E, 1), row4(E, 2)};
+        // computeOutcodes: outcode() plane by plane (NaN counts as outside),
+        // kNonFinite when a clip or eye coordinate is inf or NaN (x - x != 0).
+        const auto outside = [](F distance, int plane) { return select(distance >= F(0.0f), I(0), I(1 << plane)); };
+        const I code = outside(cz, 0) | outside(cw - cz, 1) | outside(cx + guardX * cw, 2) |
+                       outside(guardX * cw - cx, 3) | outside(cy + guardY * cw, 4) | outside(guardY * cw - cy, 5);
+        const auto finite = [](F v) { return (v - v) == F(0.0f); };
+        const vbool<W> allFinite = finite(cx) & finite(cy) & finite(cz) & finite(cw) & finite(P.x) & finite(P.y) &
+                                   finite(P.z);
+        alignas(64) std::int32_t codes[W];
+        select(allFinite, code, I(kNonFinite)).store(codes);
         const vvec3<W> n3 = {(F(Nm[0][0]) * nx + F(Nm[1][0]) * ny) + F(Nm[2][0]) * nz,
                              (F(Nm[0][1]) * nx + F(Nm[1][1]) * ny) + F(Nm[2][1]) * nz,
                              (F(Nm[0][2]) * nx + F(Nm[1][2]) * ny) + F(Nm[2][2]) * nz};
@@ -588,6 +600,7 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
             v.eyeNormal = {res[7][k], res[8][k], res[9][k]};
             v.color = {res[10][k], res[11][k], res[12][k]};
             screen[i + std::size_t(k)] = {screenXY[0][k], screenXY[1][k], screenZ[0][k], screenZ[1][k]};
+            outcodes[i + std::size_t(k)] = std::uint8_t(codes[k]);
         }
     }
 }

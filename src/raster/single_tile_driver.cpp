@@ -18,7 +18,9 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
         const MeshFrame& mesh = f.frame.meshes[m];
         f.vertices[m].resize(mesh.mesh->positions.size());
         f.screen[m].resize(mesh.mesh->positions.size());
-        kernels.transformVertices(f.frame, mesh, 0, f.vertices[m].size(), f.vertices[m].data(), f.screen[m].data());
+        std::vector<std::uint8_t> codes(f.vertices[m].size());
+        kernels.transformVertices(f.frame, mesh, 0, f.vertices[m].size(), f.vertices[m].data(), f.screen[m].data(),
+                                  codes.data());
         f.params.push_back({&mesh.mesh->material, &f.frame.lights, mesh.shading});
     }
     RasterTriangle made[kMaxRasterTrianglesPerTriangle];
