@@ -8,19 +8,33 @@
 //   ulp.
 // - fastExp(y), y in [-87.3, 88]: Cephes expf, relative error <= 2^-22.
 //   Below -87.3 the result is flushed to 0 (true value < 1.2e-38).
-// - fastPow(x, n) = exp(n ln x) for x in [0, 1] and n >= 0: with
-//   t = n |ln x|, the result e^-t carries a relative error of about
-//   t 2^-22 + 2^-22, so the absolute error is at most
-//   max_t e^-t (t + 1) 2^-22 = 2^-22 ~ 2.4e-7 independent of n (up to the
-//   rounding of n ln x, included in the test). The tested bound is 5e-7
-//   absolute for n up to 1000, far below the 1/255 colour tolerance even
-//   with ks Ip = 16. x = 0 gives 0 (like std::pow).
+// - fastPow(x, n) for x in [0, 1] and a uniform n >= 1 takes one of two
+//   paths, chosen once per call (PowExponent), never per lane:
+//   * n an integer in [1, kMaxSquaringExponent = 1024]: repeated squaring,
+//     floor(log2 n) squarings and popcount(n) - 1 multiplies by x (n = 32:
+//     5 multiplies, n = 1023: 18). Every multiply rounds once, and a squaring
+//     doubles the relative error it is given, so by induction on the bits the
+//     result is x^n (1 + e) with |e| <= gamma(n - 1) = (n - 1) u / (1 - (n - 1) u),
+//     u = 2^-24 (Higham, "Accuracy and Stability", section 3.1): relative
+//     error <= 6.1e-5 for n <= 1024, absolute <= 6.1e-5 as x^n <= 1. Results
+//     below the smallest normal float add at most ~1e-38 absolute.
+//   * otherwise exp(n ln x): with t = n |ln x|, e^-t carries a relative error
+//     of about t 2^-22 + 2^-22, so the absolute error is at most
+//     max_t e^-t (t + 1) 2^-22 = 2^-22 ~ 2.4e-7 independent of n (up to the
+//     rounding of n ln x, included in the test; tested bound 5e-7 for n up
+//     to 1e6).
+//   Every term of the illumination equation is >= 0, so a relative error e
+//   in one term moves the colour, clamped to [0, 1], by at most e / (1 - e)
+//   whatever ks Ip is: both paths stay far below the 1/255 tolerance.
+//   x = 0 gives 0 (like std::pow).
 #pragma once
 
 #ifndef PHONGRAST_ISA_NAMESPACE
 #error "include an ISA header (simd/vfloat*_*.h) before simd/vmath.h"
 #endif
 
+#include <bit>
+#include <cmath>
 #include <cstdint>
 
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
@@ -92,8 +106,9 @@ template<int W> inline vfloat<W> fastExp(vfloat<W> y)
     return select(tiny, F(0.0f), e * scale);
 }
 
-// x^n for x in [0, ~1] (a clamped cosine) and n >= 0; 0 for x <= 0.
-template<int W> inline vfloat<W> fastPow(vfloat<W> x, float n)
+// x^n for x in [0, ~1] (a clamped cosine) and n >= 0 as exp(n ln x); 0 for
+// x <= 0.
+template<int W> inline vfloat<W> powByExpLog(vfloat<W> x, float n)
 {
     using F = vfloat<W>;
     // Below the smallest normal float the result is below 1.2e-38 for n >= 1
@@ -102,5 +117,38 @@ template<int W> inline vfloat<W> fastPow(vfloat<W> x, float n)
     const F safe = select(positive, x, F(1.0f));
     return select(positive, fastExp(F(n) * fastLog(safe)), F(0.0f));
 }
+
+// x^n for an integer n >= 1, left to right over the bits of n. The loop runs
+// on the scalar n, the same for every lane.
+template<int W> inline vfloat<W> powBySquaring(vfloat<W> x, std::uint32_t n)
+{
+    vfloat<W> r = x;
+    for (std::uint32_t bit = std::bit_floor(n) >> 1; bit != 0; bit >>= 1) {
+        r = r * r;
+        if (n & bit) r = r * x;
+    }
+    return r;
+}
+
+// Above this, repeated squaring would lose more than the 6.1e-5 relative
+// error stated in the header (it grows like (n - 1) 2^-24).
+inline constexpr std::uint32_t kMaxSquaringExponent = 1024;
+
+// A uniform exponent sorted once, outside the lane math.
+struct PowExponent {
+    float n;
+    std::uint32_t integer; // n when n is an integer in [1, kMaxSquaringExponent], else 0
+};
+inline PowExponent powExponent(float n)
+{
+    const bool small = n >= 1.0f && n <= float(kMaxSquaringExponent) && n == std::floor(n);
+    return {n, small ? std::uint32_t(n) : 0u};
+}
+
+template<int W> inline vfloat<W> fastPow(vfloat<W> x, const PowExponent& e)
+{
+    return e.integer != 0 ? powBySquaring(x, e.integer) : powByExpLog(x, e.n);
+}
+template<int W> inline vfloat<W> fastPow(vfloat<W> x, float n) { return fastPow(x, powExponent(n)); }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE

@@ -5,7 +5,9 @@
 //   rsqrt, rcp (one Newton-Raphson step):      relative error <= 2^-21
 //   fastLog (Cephes logf):                     |error| <= 2^-22 |ln x| + 2^-24
 //   fastExp (Cephes expf), y in [-87, 88]:     relative error <= 2^-22
-//   fastPow(x, n), x in [0, 1], n in [1, 1000]: |error| <= 5e-7 absolute
+//   fastPow(x, n), x in [0, 1]:
+//     integer n in [1, 1024] (squaring):       relative error <= (n - 1) 2^-24
+//     other n in [1, 1e6] (exp(n ln x)):       |error| <= 5e-7 absolute
 //   madd:                                      |error| <= 2^-23 (|a b| + |c|)
 // An instruction set this machine lacks is reported as skipped.
 #include "raster/kernel_table.h"
@@ -150,14 +152,33 @@ TEST_P(SimdOps, FastLogAndExpWithinTheirBounds)
     for (float v : out) ASSERT_EQ(v, 0.0f); // flushed below -87.3
 }
 
-// The bound that keeps the specular term far inside the colour tolerance.
-TEST_P(SimdOps, FastPowAbsoluteErrorBelow5e7ForExponentsUpTo1000)
+// Arguments of the specular power: uniform on [0, 1], the highlight's peak
+// just below 1 (where x^n is largest and most sensitive), zero, one and a
+// denormal at [64], [65], [66].
+std::vector<float> cosines()
 {
-    std::vector<float> x = uniform(10, 0.0f, 1.0f), out(kN);
-    for (std::size_t i = 0; i < 64; ++i) x[i] = 1.0f - float(i) * 1e-5f; // the highlight's peak
-    x[64] = 0.0f, x[65] = 1.0f, x[66] = 1e-39f; // zero, one, a denormal
+    std::vector<float> x = uniform(10, 0.0f, 1.0f);
+    for (std::size_t i = 0; i < 64; ++i) x[i] = 1.0f - float(i) * 1e-5f;
+    for (std::size_t i = 0; i < 64; ++i) x[100 + i] = std::nextafter(1.0f, 0.0f) - float(i) * 0x1p-24f; // last ulps
+    x[64] = 0.0f, x[65] = 1.0f, x[66] = 1e-39f;
+    return x;
+}
+
+void recordWorst(const char* name, double worst)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", worst);
+    ::testing::Test::RecordProperty(name, text);
+}
+
+// exp(n ln x) path (n not an integer, or above kMaxSquaringExponent = 1024):
+// absolute error <= 5e-7 whatever n, see simd/vmath.h.
+TEST_P(SimdOps, FastPowByExpLogAbsoluteErrorBelow5e7)
+{
+    const std::vector<float> x = cosines();
+    std::vector<float> out(kN);
     double worst = 0;
-    for (float n : {1.0f, 2.0f, 5.0f, 8.5f, 32.0f, 100.0f, 128.0f, 300.0f, 500.0f, 1000.0f}) {
+    for (float n : {1.5f, 2.25f, 8.5f, 31.9f, 100.7f, 999.5f, 1024.5f, 1025.0f, 2000.0f, 65536.0f, 1e6f}) {
         probe->pow(x.data(), n, out.data(), kN);
         for (std::size_t i = 0; i < kN; ++i) {
             const double exact = std::pow(double(x[i]), double(n));
@@ -167,9 +188,39 @@ TEST_P(SimdOps, FastPowAbsoluteErrorBelow5e7ForExponentsUpTo1000)
         EXPECT_EQ(out[64], 0.0f);
         EXPECT_NEAR(out[65], 1.0f, 5e-7f);
     }
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", worst);
-    RecordProperty("worstPowError", text);
+    recordWorst("worstExpLogPowError", worst);
+}
+
+// Repeated squaring (integer n in [1, 1024]): x^n (1 + e) with
+// |e| <= (n - 1) 2^-24 / (1 - (n - 1) 2^-24), plus 1e-37 absolute for results
+// near the underflow threshold; so at most 6.1e-5 absolute, 1/64 of the
+// 1/255 colour tolerance.
+TEST_P(SimdOps, FastPowBySquaringRelativeErrorBelowNMinus1Ulp)
+{
+    const std::vector<float> x = cosines();
+    std::vector<float> out(kN);
+    std::vector<std::uint32_t> exponents;
+    for (std::uint32_t n = 1; n <= 64; ++n) exponents.push_back(n);
+    for (std::uint32_t n : {100u, 127u, 128u, 200u, 255u, 256u, 511u, 512u, 767u, 800u, 1000u, 1023u, 1024u})
+        exponents.push_back(n);
+    double worstAbsolute = 0, worstRelativeInUlps = 0;
+    for (std::uint32_t n : exponents) {
+        probe->pow(x.data(), float(n), out.data(), kN);
+        const double u = std::ldexp(1.0, -24), k = double(n - 1) * u;
+        const double bound = k / (1.0 - k);
+        for (std::size_t i = 0; i < kN; ++i) {
+            const double exact = std::pow(double(x[i]), double(n));
+            const double error = std::fabs(out[i] - exact);
+            worstAbsolute = std::max(worstAbsolute, error);
+            if (exact > 1e-30) worstRelativeInUlps = std::max(worstRelativeInUlps, error / exact / u);
+            ASSERT_LE(error, bound * exact + 1e-37) << x[i] << "^" << n << " = " << out[i] << ", exact " << exact;
+            ASSERT_LE(error, 6.1e-5) << x[i] << "^" << n;
+        }
+        EXPECT_EQ(out[64], 0.0f);
+        EXPECT_EQ(out[65], 1.0f); // 1^n is exact
+    }
+    recordWorst("worstSquaringPowError", worstAbsolute);
+    recordWorst("worstSquaringPowErrorUlps", worstRelativeInUlps);
 }
 
 TEST_P(SimdOps, ComparesAndSelectFollowCIncludingNaN)
@@ -281,7 +332,9 @@ TEST(CpuDispatch, ResolveCapsAndFallsBack)
         EXPECT_TRUE(isaSupported(r));
         EXPECT_LE(int(r), int(isa));
         EXPECT_LE(int(r), int(best));
-        if (isaSupported(isa)) EXPECT_EQ(r, isa);
+        if (isaSupported(isa)) {
+            EXPECT_EQ(r, isa);
+        }
         EXPECT_EQ(kernelTable(r).isa, r);
         EXPECT_STREQ(kernelTable(r).name, isaName(r));
     }
