@@ -123,7 +123,7 @@ TEST_P(KernelEquivalence, SeveralLightsAndHighExponent)
     m.ka = {0.2f, 0.3f, 0.1f};
     m.kd = {0.6f, 0.4f, 0.8f};
     m.ks = {0.9f, 0.8f, 0.7f};
-    for (float n : {1.0f, 7.5f, 200.0f, 800.0f}) {
+    for (float n : {1.0f, 7.5f, 32.0f, 200.0f, 800.0f, 1024.0f, 1025.0f}) {
         m.n = n;
         Lighting l;
         l.ambient = {0.1f, 0.2f, 0.3f};
