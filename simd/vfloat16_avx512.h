@@ -127,6 +127,17 @@ inline vint<16> maskedLoad(vbool<16> m, const std::uint32_t* p) { return vint<16
 inline void maskedStore(vbool<16> m, float* p, vfloat<16> v) { _mm512_mask_storeu_ps(p, m.m, v.m); }
 inline void maskedStore(vbool<16> m, std::uint32_t* p, vint<16> v) { _mm512_mask_storeu_epi32(p, m.m, v.m); }
 
+// Gathers: lane i reads p[index_i] (indices in elements, >= 0 and < 2^29 so
+// that the byte offset fits int32); gatherBytes reads the byte p[index_i]
+// (through a 4-byte load: p must be readable 3 bytes past the last index).
+inline vint<16> gather(const std::int32_t* p, vint<16> index) { return vint<16>(_mm512_i32gather_epi32(index.m, p, 4)); }
+inline vint<16> gather(const std::uint32_t* p, vint<16> index) { return vint<16>(_mm512_i32gather_epi32(index.m, p, 4)); }
+inline vfloat<16> gather(const float* p, vint<16> index) { return vfloat<16>(_mm512_i32gather_ps(index.m, p, 4)); }
+inline vint<16> gatherBytes(const std::uint8_t* p, vint<16> index)
+{
+    return vint<16>(_mm512_i32gather_epi32(index.m, p, 1)) & vint<16>(0xff);
+}
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

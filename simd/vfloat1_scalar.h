@@ -111,6 +111,14 @@ inline vint<1> maskedLoad(vbool<1> m, const std::uint32_t* p) { return m.m ? std
 inline void maskedStore(vbool<1> m, float* p, vfloat<1> v) { if (m.m) *p = v.m; }
 inline void maskedStore(vbool<1> m, std::uint32_t* p, vint<1> v) { if (m.m) *p = std::uint32_t(v.m); }
 
+// Gathers: lane i reads p[index_i] (indices in elements, >= 0 and < 2^29 so
+// that the byte offset fits int32); gatherBytes reads the byte p[index_i]
+// (through a 4-byte load: p must be readable 3 bytes past the last index).
+inline vint<1> gather(const std::int32_t* p, vint<1> index) { return p[index.m]; }
+inline vint<1> gather(const std::uint32_t* p, vint<1> index) { return std::int32_t(p[index.m]); }
+inline vint<1> gatherBytes(const std::uint8_t* p, vint<1> index) { return p[index.m]; }
+inline vfloat<1> gather(const float* p, vint<1> index) { return p[index.m]; }
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

@@ -148,6 +148,29 @@ inline void maskedStore(vbool<4> m, std::uint32_t* p, vint<4> v)
     for (unsigned b = bits(m); b; b &= b - 1) p[__builtin_ctz(b)] = s[__builtin_ctz(b)];
 }
 
+// Gathers: lane i reads p[index_i] (indices in elements, >= 0 and < 2^29 so
+// that the byte offset fits int32); gatherBytes reads the byte p[index_i]
+// (through a 4-byte load: p must be readable 3 bytes past the last index).
+// (SSE has no gather instruction: lane by lane.)
+template<class T> inline vint<4> gatherLanes(const T* p, vint<4> index)
+{
+    alignas(16) std::int32_t i[4], v[4];
+    index.store(i);
+    for (int k = 0; k < 4; ++k) v[k] = std::int32_t(p[i[k]]);
+    return vint<4>::load(v);
+}
+inline vint<4> gather(const std::int32_t* p, vint<4> index) { return gatherLanes(p, index); }
+inline vint<4> gather(const std::uint32_t* p, vint<4> index) { return gatherLanes(p, index); }
+inline vint<4> gatherBytes(const std::uint8_t* p, vint<4> index) { return gatherLanes(p, index); }
+inline vfloat<4> gather(const float* p, vint<4> index)
+{
+    alignas(16) std::int32_t i[4];
+    alignas(16) float v[4];
+    index.store(i);
+    for (int k = 0; k < 4; ++k) v[k] = p[i[k]];
+    return vfloat<4>::load(v);
+}
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

@@ -132,6 +132,20 @@ inline void maskedStore(vbool<8> m, std::uint32_t* p, vint<8> v)
     _mm256_maskstore_epi32(reinterpret_cast<int*>(p), _mm256_castps_si256(m.m), v.m);
 }
 
+// Gathers: lane i reads p[index_i] (indices in elements, >= 0 and < 2^29 so
+// that the byte offset fits int32); gatherBytes reads the byte p[index_i]
+// (through a 4-byte load: p must be readable 3 bytes past the last index).
+inline vint<8> gather(const std::int32_t* p, vint<8> index) { return vint<8>(_mm256_i32gather_epi32(p, index.m, 4)); }
+inline vint<8> gather(const std::uint32_t* p, vint<8> index)
+{
+    return vint<8>(_mm256_i32gather_epi32(reinterpret_cast<const int*>(p), index.m, 4));
+}
+inline vfloat<8> gather(const float* p, vint<8> index) { return vfloat<8>(_mm256_i32gather_ps(p, index.m, 4)); }
+inline vint<8> gatherBytes(const std::uint8_t* p, vint<8> index)
+{
+    return vint<8>(_mm256_i32gather_epi32(reinterpret_cast<const int*>(p), index.m, 1)) & vint<8>(0xff);
+}
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

@@ -84,7 +84,7 @@ protected:
         for (const MeshFrame& mesh : frame.meshes) {
             std::vector<ClipVertex> vertices(mesh.mesh->positions.size());
             std::vector<ScreenVertex> screen(vertices.size());
-            std::vector<std::uint8_t> outcodes(vertices.size());
+            std::vector<std::uint8_t> outcodes(vertices.size() + kOutcodePadding);
             kernels.transformVertices(frame, mesh, 0, vertices.size(), vertices.data(), screen.data(), outcodes.data());
             const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
 

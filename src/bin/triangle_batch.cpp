@@ -36,6 +36,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const st
     batch.clippedVertices.clear();
     batch.binStart.clear();
     batch.binEntries.clear();
+    batch.binArea.clear();
     batch.counters = {};
     // Set up in place: the storage only grows (never shrinks, never
     // value-initialises again), so no triangle is copied or zeroed.
@@ -58,6 +59,8 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const st
     thread_local std::vector<std::uint32_t> pairTile, pairTriangle;
     pairTile.clear();
     pairTriangle.clear();
+    batch.binArea.assign(std::size_t(grid.count()), 0);
+    std::uint64_t* binArea = batch.binArea.data();
     // Tile of a pixel coordinate: a shift for power-of-two tiles (the
     // default), else a division.
     const auto shiftOf = [](int size) { return (size & (size - 1)) == 0 ? __builtin_ctz(unsigned(size)) : -1; };
@@ -69,21 +72,23 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const st
         const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
         const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
         if (tx0 == tx1 && ty0 == ty1) { // most triangles of a dense mesh
-            pairTile.push_back(std::uint32_t(ty0 * grid.columns + tx0));
+            const std::uint32_t tile = std::uint32_t(ty0 * grid.columns + tx0);
+            pairTile.push_back(tile);
             pairTriangle.push_back(i);
+            binArea[tile] += std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1);
             continue;
         }
         const bool testEdges = (tx1 - tx0 + 1) * (ty1 - ty0 + 1) > kEdgeTestTileCount;
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx) {
-                if (testEdges) {
-                    const int x0 = std::max(tx * grid.tileWidth, r.minX), y0 = std::max(ty * grid.tileHeight, r.minY);
-                    const int x1 = std::min((tx + 1) * grid.tileWidth - 1, r.maxX);
-                    const int y1 = std::min((ty + 1) * grid.tileHeight - 1, r.maxY);
-                    if (tileOutside(r, x0, y0, x1, y1)) continue;
-                }
-                pairTile.push_back(std::uint32_t(ty * grid.columns + tx));
+                const int x0 = std::max(tx * grid.tileWidth, r.minX), y0 = std::max(ty * grid.tileHeight, r.minY);
+                const int x1 = std::min((tx + 1) * grid.tileWidth - 1, r.maxX);
+                const int y1 = std::min((ty + 1) * grid.tileHeight - 1, r.maxY);
+                if (testEdges && tileOutside(r, x0, y0, x1, y1)) continue;
+                const std::uint32_t tile = std::uint32_t(ty * grid.columns + tx);
+                pairTile.push_back(tile);
                 pairTriangle.push_back(i);
+                binArea[tile] += std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1);
             }
     }
     batch.binStart.assign(std::size_t(grid.count()) + 1, 0);

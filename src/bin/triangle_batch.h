@@ -32,6 +32,10 @@ struct TriangleBatch {
     // when the batch has no triangles.
     std::vector<std::uint32_t> binStart;
     std::vector<std::uint32_t> binEntries;
+    // Per tile: the summed areas of its triangles' boxes clipped to the tile
+    // (how much per-pixel work the tile's bin holds, for the back end's
+    // forward/deferred choice without touching the triangles again).
+    std::vector<std::uint64_t> binArea;
     AssemblyCounters counters;
 
     std::uint32_t binSize(int tile) const { return binStart.empty() ? 0 : binStart[tile + 1] - binStart[tile]; }

@@ -120,7 +120,7 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
             for (std::size_t m = 0; m < frame.meshes.size(); ++m) {
                 const MeshFrame& mesh = frame.meshes[m];
                 vertices[m].resize(mesh.mesh->positions.size());
-                outcodes[m].resize(mesh.mesh->positions.size());
+                outcodes[m].resize(mesh.mesh->positions.size() + kOutcodePadding);
                 screen[m].resize(mesh.mesh->positions.size());
                 ClipVertex* out = vertices[m].data();
                 std::uint8_t* codes = outcodes[m].data();

@@ -14,8 +14,8 @@ constexpr float kDeferredOverdraw = 1.5f;
 // pass. Callgrind, avx2: Gouraud on quads:16 (16 layers) is cheaper deferred
 // (344 M vs 506 M instr/frame), on sphere:10000 (box area about 4x the tile's)
 // forward (122 M vs 161 M): so Gouraud counts a quarter, a flat colour an eighth.
-// Bin entries to look ahead when gathering a tile's triangles.
-constexpr std::uint32_t kPrefetchAhead = 16;
+// Triangles to look ahead when rasterizing a tile's bin.
+constexpr std::size_t kPrefetchAhead = 8;
 
 float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.25f : 0.125f; }
 
@@ -94,7 +94,6 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     s.params.resize(total);
     const RasterTriangle** triangleOut = s.triangles.data();
     const ShadeParams** paramsOut = s.params.data();
-    const int tileX1 = b.x0 + b.width - 1, tileY1 = b.y0 + b.height - 1;
     double perPixelArea = 0.0;
     for (std::size_t bi = 0; bi < job.batchCount && total > 0; ++bi) {
         const TriangleBatch& batch = job.batches[bi];
@@ -102,30 +101,41 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
         if (count == 0) continue;
         const ShadeParams* params = &(*job.paramsPerMesh)[batch.mesh->objectId];
         const std::uint32_t* entry = batch.binEntries.data() + batch.binStart[tile];
-        std::int64_t area = 0;
+        const RasterTriangle* triangles = batch.triangles.data();
         for (std::uint32_t k = 0; k < count; ++k) {
-            // The triangles were set up long ago (a big mesh's are far out of
-            // cache): start fetching the coverage line of those a few entries
-            // ahead, so the misses overlap instead of queueing.
-            if (k + kPrefetchAhead < count) __builtin_prefetch(&batch.triangles[entry[k + kPrefetchAhead]]);
-            const RasterTriangle& t = batch.triangles[entry[k]];
-            *triangleOut++ = &t;
+            *triangleOut++ = triangles + entry[k];
             *paramsOut++ = params;
-            const int w = std::min(t.maxX, tileX1) - std::max(t.minX, b.x0) + 1;
-            const int h = std::min(t.maxY, tileY1) - std::max(t.minY, b.y0) + 1;
-            area += std::int64_t(w) * h;
         }
-        perPixelArea += double(lightingWeight(params->shading)) * double(area);
+        perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[tile]);
     }
     clearTile(b, s, job.background);
     const KernelTable& k = *job.kernels;
     const std::size_t count = s.triangles.size();
+    // The triangles were set up long ago (a big mesh's are far out of cache):
+    // fetch the two lines rasterization reads a few triangles ahead, so the
+    // misses overlap instead of queueing.
+    const auto prefetch = [&](std::size_t i) {
+        if (i + kPrefetchAhead < count) {
+            const char* ahead = reinterpret_cast<const char*>(s.triangles[i + kPrefetchAhead]);
+            __builtin_prefetch(ahead);
+            __builtin_prefetch(ahead + 64);
+        }
+    };
+    for (std::size_t i = 0; i < count && i < kPrefetchAhead; ++i) {
+        __builtin_prefetch(s.triangles[i]);
+        __builtin_prefetch(reinterpret_cast<const char*>(s.triangles[i]) + 64);
+    }
     if (perPixelArea > kDeferredOverdraw * double(b.width) * double(b.height)) {
-        for (std::size_t i = 0; i < count; ++i) k.rasterizeVisibility(*s.triangles[i], std::uint32_t(i + 1), b, counters);
+        for (std::size_t i = 0; i < count; ++i) {
+            prefetch(i);
+            k.rasterizeVisibility(*s.triangles[i], std::uint32_t(i + 1), b, counters);
+        }
         k.shadeTile(s.triangles.data(), s.params.data(), b, counters);
     } else {
-        for (std::size_t i = 0; i < count; ++i)
+        for (std::size_t i = 0; i < count; ++i) {
+            prefetch(i);
             k.rasterizeAndShade(*s.triangles[i], *s.params[i], std::uint32_t(i + 1), b, counters);
+        }
     }
     writeTile(b, s, *job.out);
     return count > 0;

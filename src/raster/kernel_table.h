@@ -54,10 +54,14 @@ struct SetupJob {
     const std::vector<ClipVertex>* vertices;
     const ClipVertex* vertexData; // vertices->data()
     const ScreenVertex* screen;
-    const std::uint8_t* outcodes;
+    const std::uint8_t* outcodes; // readable 3 bytes past the last vertex (kOutcodePadding)
     std::deque<ClipVertex>* clipped;
     AssemblyCounters* counters;
 };
+
+// Bytes after the last vertex's outcode that setupTriangles may read (its
+// gathers load 4 bytes per outcode).
+inline constexpr std::size_t kOutcodePadding = 3;
 
 struct SetupProgress {
     std::uint32_t next;    // first mesh triangle not yet set up

@@ -45,42 +45,49 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     const bool interpolates = mesh.shading != Shading::Flat;
     const bool perspective = vp.interpolation == Interpolation::Perspective;
     AssemblyCounters& counters = *job.counters;
+    using F = vfloat<W>;
+    // Flat views for the gathers: a uvec3 is three packed words, a
+    // ScreenVertex four (x, y, z, 1/w).
+    static_assert(sizeof(glm::uvec3) == 12 && sizeof(ScreenVertex) == 16);
+    const auto* indices = reinterpret_cast<const std::uint32_t*>(triangles);
+    const auto* screenWords = reinterpret_cast<const std::int32_t*>(job.screen);
+    const auto* screenFloats = reinterpret_cast<const float*>(job.screen);
+    const bool gatherable = mesh.mesh->positions.size() < (std::size_t(1) << 29);
 
     std::size_t written = 0;
     std::uint32_t t = first;
     for (; t < end; t += W) {
         if (capacity - written < std::size_t(W) * kMaxRasterTrianglesPerTriangle) break;
         const int n = int(end - t < std::uint32_t(W) ? end - t : std::uint32_t(W));
-        if constexpr (W == 1) {
-            // No lanes to gain from; and plain int32 arithmetic on a
-            // triangle the lane path would reject could overflow.
-            written += std::size_t(assembleTriangle(frame, mesh, *job.vertices, job.screen, job.outcodes, t,
-                                                    *job.clipped, out + written, counters));
+        if (W == 1 || !gatherable) {
+            // No lanes to gain from at W = 1 (where plain int32 arithmetic on
+            // a triangle the lane path would reject could overflow); vertex
+            // indices too large for 32-bit gather offsets.
+            for (int k = 0; k < n; ++k)
+                written += std::size_t(assembleTriangle(frame, mesh, *job.vertices, job.screen, job.outcodes,
+                                                        t + std::uint32_t(k), *job.clipped, out + written, counters));
             continue;
         }
-        // Transpose the lanes' vertices (idle lanes repeat the first triangle).
-        alignas(64) std::int32_t vx[3][W], vy[3][W], code[W];
-        alignas(64) float vz[3][W], vw[3][W];
-        alignas(64) std::uint32_t vi[3][W];
-        for (int k = 0; k < W; ++k) {
-            const glm::uvec3 tri = triangles[t + std::uint32_t(k < n ? k : 0)];
-            const std::uint32_t corner[3] = {tri.x, tri.y, tri.z};
-            std::int32_t c = 0;
-            for (int v = 0; v < 3; ++v) {
-                const std::uint32_t i = corner[v];
-                const ScreenVertex& s = job.screen[i];
-                vi[v][k] = i;
-                vx[v][k] = s.x, vy[v][k] = s.y, vz[v][k] = s.z, vw[v][k] = s.invW;
-                c |= job.outcodes[i];
-            }
-            code[k] = c;
+        // The lanes' vertices (idle lanes repeat the first triangle).
+        const I lane = I::iota();
+        const I corner0 = select(lane < I(n), lane, I(0)) * I(3);
+        I index[3], x[3], y[3], code(0);
+        F zs[3], ws[3];
+        for (int v = 0; v < 3; ++v) {
+            index[v] = gather(indices + 3 * std::size_t(t), corner0 + I(v));
+            const I field = index[v] << 2; // ScreenVertex: 4 words
+            x[v] = gather(screenWords, field);
+            y[v] = gather(screenWords, field + I(1));
+            zs[v] = gather(screenFloats, field + I(2));
+            ws[v] = perspective ? gather(screenFloats, field + I(3)) : F(1.0f);
+            code = code | gatherBytes(job.outcodes, index[v]);
         }
-        const I x0 = I::load(vx[0]), y0 = I::load(vy[0]);
-        I x1 = I::load(vx[1]), y1 = I::load(vy[1]), x2 = I::load(vx[2]), y2 = I::load(vy[2]);
+        const I x0 = x[0], y0 = y[0];
+        I x1 = x[1], y1 = y[1], x2 = x[2], y2 = y[2];
         const I loX = min(min(x0, x1), x2), hiX = max(max(x0, x1), x2);
         const I loY = min(min(y0, y1), y2), hiY = max(max(y0, y1), y2);
         const B small = (hiX - loX < I(kLaneSetupSpread)) & (hiY - loY < I(kLaneSetupSpread));
-        const B simple = small & (I::load(code) == I(0));
+        const B simple = small & (code == I(0));
 
         const I signedArea = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
         const B front = signedArea < I(0); // counter-clockwise in NDC
@@ -102,6 +109,8 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
         const unsigned simpleBits = bits(simple), drawnBits = bits(drawn);
 
         alignas(64) std::int32_t box[4][W], stepX[3][W], stepY[3][W], edge[3][W], bias[3][W], areaLanes[W];
+        alignas(64) std::uint32_t vi[3][W];
+        index[0].store(vi[0]), index[1].store(vi[1]), index[2].store(vi[2]);
         minX.store(box[0]), minY.store(box[1]), maxX.store(box[2]), maxY.store(box[3]);
         area.store(areaLanes);
         if (drawnBits) {
@@ -119,13 +128,9 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
 
             // Planes, the scalar code's double arithmetic on D::size lanes at a time.
             alignas(64) float z[3][W], w[3][W], plane[12][W];
-            for (int k = 0; k < W; ++k) {
-                const bool swap = (bits(front) >> k) & 1u;
-                z[0][k] = vz[0][k], z[1][k] = vz[swap ? 2 : 1][k], z[2][k] = vz[swap ? 1 : 2][k];
-                w[0][k] = perspective ? vw[0][k] : 1.0f;
-                w[1][k] = perspective ? vw[swap ? 2 : 1][k] : 1.0f;
-                w[2][k] = perspective ? vw[swap ? 1 : 2][k] : 1.0f;
-            }
+            zs[0].store(z[0]), ws[0].store(w[0]);
+            select(front, zs[2], zs[1]).store(z[1]), select(front, ws[2], ws[1]).store(w[1]);
+            select(front, zs[1], zs[2]).store(z[2]), select(front, ws[1], ws[2]).store(w[2]);
             for (int h = 0; h < W; h += D::size) {
                 const D inv = D(1.0) / D::load(areaLanes + h);
                 D a[3], b[3], c[3];
