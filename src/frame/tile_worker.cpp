@@ -19,17 +19,16 @@ constexpr std::size_t kPrefetchAhead = 8;
 
 float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.25f : 0.125f; }
 
-void clearTile(TileBuffers& b, TileScratch& s, const glm::vec3& background)
+// Colour planes are not cleared: a pixel's colour is read only where its
+// slot says a triangle won it (writeTile puts the background elsewhere).
+void clearTile(TileBuffers& b, TileScratch& s)
 {
     const std::size_t n = std::size_t(b.stride) * std::size_t(b.height);
     std::fill_n(s.depth.begin(), n, 1.0f);
     std::fill_n(s.slot.begin(), n, 0u);
-    std::fill_n(s.red.begin(), n, background.x);
-    std::fill_n(s.green.begin(), n, background.y);
-    std::fill_n(s.blue.begin(), n, background.z);
 }
 
-void writeTile(const TileBuffers& b, const TileScratch& s, Framebuffer& fb)
+void writeTile(const TileBuffers& b, const TileScratch& s, const glm::vec3& background, Framebuffer& fb)
 {
     const std::size_t width = std::size_t(b.width);
     for (int y = 0; y < b.height; ++y) {
@@ -38,10 +37,12 @@ void writeTile(const TileBuffers& b, const TileScratch& s, Framebuffer& fb)
         std::copy_n(s.depth.data() + row, width, fb.depth.data() + p0);
         const float *red = s.red.data() + row, *green = s.green.data() + row, *blue = s.blue.data() + row;
         float* color = fb.color.data() + 3 * p0;
+        const std::uint32_t* won = s.slot.data() + row;
         for (std::size_t x = 0; x < width; ++x) {
-            color[3 * x + 0] = red[x];
-            color[3 * x + 1] = green[x];
-            color[3 * x + 2] = blue[x];
+            const bool drawn = won[x] != 0;
+            color[3 * x + 0] = drawn ? red[x] : background.x;
+            color[3 * x + 1] = drawn ? green[x] : background.y;
+            color[3 * x + 2] = drawn ? blue[x] : background.z;
         }
         // Neighbouring pixels mostly share a triangle: look its ids up once per run.
         const std::uint32_t* slot = s.slot.data() + row;
@@ -108,7 +109,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
         }
         perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[tile]);
     }
-    clearTile(b, s, job.background);
+    clearTile(b, s);
     const KernelTable& k = *job.kernels;
     const std::size_t count = s.triangles.size();
     // The triangles were set up long ago (a big mesh's are far out of cache):
@@ -137,7 +138,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
             k.rasterizeAndShade(*s.triangles[i], *s.params[i], std::uint32_t(i + 1), b, counters);
         }
     }
-    writeTile(b, s, *job.out);
+    writeTile(b, s, job.background, *job.out);
     return count > 0;
 }
 

@@ -28,7 +28,7 @@ struct TileBuffers {
     float* depth;        // cleared to 1
     std::uint32_t* slot; // 0 = background, else the slot of the triangle that won the pixel:
                          // an identifier > 0 the caller gives each triangle, unique within the tile
-    float* red;          // colour planes, cleared to the background
+    float* red;          // colour planes, meaningful only where slot != 0
     float* green;
     float* blue;
 };
