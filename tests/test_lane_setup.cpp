@@ -60,7 +60,8 @@ void expectSameTriangle(const RasterTriangle& a, const RasterTriangle& b, bool i
         EXPECT_TRUE(sameBits(&a.bary1, &b.bary1, sizeof a.bary1)) << what << ": barycentric plane 1";
         EXPECT_TRUE(sameBits(&a.bary2, &b.bary2, sizeof a.bary2)) << what << ": barycentric plane 2";
     } else {
-        EXPECT_TRUE(sameBits(&a.flatColor, &b.flatColor, sizeof a.flatColor)) << what << ": flat colour";
+        // Lit by the SIMD lighting in the lanes: close, not bit-identical.
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(a.flatColor[c], b.flatColor[c], 1e-5f) << what << ": flat colour";
     }
     EXPECT_EQ(a.triangleId, b.triangleId) << what;
     EXPECT_EQ(a.objectId, b.objectId) << what;

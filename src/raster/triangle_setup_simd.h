@@ -12,6 +12,11 @@
 // in double exactly as the scalar code does (same operations, same order, no
 // FMA), so they round to the same floats.
 //
+// Flat shading's one colour per triangle is lit in the lanes too (the
+// SIMD lighting: within the kernels' colour tolerance of the scalar
+// flatColor, not bit-identical), from the same centroid and unit geometric
+// normal, computed with the scalar code's operations.
+//
 // Output stays in submission order: lanes are written out in order, a lane
 // that needs the scalar path is handed to assembleTriangle in its place.
 #pragma once
@@ -21,9 +26,10 @@
 #endif
 
 #include "geometry/primitive_assembly.h"
-#include "geometry/vertex_stage.h"
 #include "raster/kernel_table.h"
+#include "shade/phong_lighting_simd.h"
 
+#include <cstddef>
 #include <cstdint>
 
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
@@ -52,7 +58,10 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     const auto* indices = reinterpret_cast<const std::uint32_t*>(triangles);
     const auto* screenWords = reinterpret_cast<const std::int32_t*>(job.screen);
     const auto* screenFloats = reinterpret_cast<const float*>(job.screen);
-    const bool gatherable = mesh.mesh->positions.size() < (std::size_t(1) << 29);
+    static_assert(sizeof(ClipVertex) == 13 * sizeof(float) && offsetof(ClipVertex, eyePos) == 4 * sizeof(float));
+    const auto* vertexFloats = reinterpret_cast<const float*>(vertices);
+    // Gather offsets are int32: 13 floats per vertex.
+    const bool gatherable = mesh.mesh->positions.size() < (std::size_t(1) << 27);
 
     std::size_t written = 0;
     std::uint32_t t = first;
@@ -157,6 +166,28 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 }
             }
 
+            alignas(64) float flat[3][W];
+            if (!interpolates) {
+                // flatColor(): lit at the centroid ((a + b) + c) / 3 with the unit
+                // normal of (b - a) x (c - a), submitted vertex order.
+                vvec3<W> P[3];
+                for (int v = 0; v < 3; ++v) {
+                    const I word = index[v] * I(13) + I(4);
+                    P[v] = {gather(vertexFloats, word), gather(vertexFloats, word + I(1)), gather(vertexFloats, word + I(2))};
+                }
+                const vvec3<W> e1 = P[1] - P[0], e2 = P[2] - P[0];
+                const vvec3<W> nrm = {e1.y * e2.z - e2.y * e1.z, e1.z * e2.x - e2.z * e1.x, e1.x * e2.y - e2.x * e1.y};
+                const F len = sqrt((nrm.x * nrm.x + nrm.y * nrm.y) + nrm.z * nrm.z);
+                const B hasLength = len > F(0.0f);
+                const F safe = select(hasLength, len, F(1.0f));
+                const vvec3<W> N = select(hasLength, vvec3<W>{nrm.x / safe, nrm.y / safe, nrm.z / safe},
+                                          vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
+                const vvec3<W> sum = (P[0] + P[1]) + P[2];
+                const vvec3<W> centroid = {sum.x / F(3.0f), sum.y / F(3.0f), sum.z / F(3.0f)};
+                const vvec3<W> c = shadePoints(mesh.mesh->material, frame.lights, centroid, N);
+                c.x.store(flat[0]), c.y.store(flat[1]), c.z.store(flat[2]);
+            }
+
             // Write the drawn lanes out; hand the others to the scalar path, in order.
             for (int k = 0; k < n; ++k) {
                 const std::uint32_t bit = 1u << k;
@@ -195,7 +226,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 r.vertex[1] = swap ? v2 : v1;
                 r.vertex[2] = swap ? v1 : v2;
                 if (interpolates) r.flatColor.x = r.flatColor.y = r.flatColor.z = 0.0f;
-                else r.flatColor = flatColor(mesh, frame.lights, *v0, *v1, *v2);
+                else r.flatColor.x = flat[0][k], r.flatColor.y = flat[1][k], r.flatColor.z = flat[2][k];
             }
         } else {
             for (int k = 0; k < n; ++k) {
