@@ -96,12 +96,31 @@ template<int W> struct DepthLanes {
     }
     vfloat<W> dx(int x) const { return toFloat(vint<W>(offsetX + x) + vint<W>::iota()); }
     float dy(int y) const { return float(offsetY + y); }
-    vfloat<W> at(vfloat<W> dx, float dy) const
+    vfloat<W> at(vfloat<W> dx, float dy) const { return atRow(row(dx), dy); }
+    // The same in two steps, the first shared by the rows of one column of
+    // vectors: row(dx) = c + a dx, then (c + a dx) + b dy, clamped.
+    vfloat<W> row(vfloat<W> dx) const { return c + a * dx; }
+    vfloat<W> atRow(vfloat<W> row, float dy) const
     {
         using F = vfloat<W>;
-        F z = (c + a * dx) + b * F(dy);
+        F z = row + b * F(dy);
         z = select(z < F(0.0f), F(0.0f), z);
         return select(z > F(1.0f), F(1.0f), z);
+    }
+};
+
+// dx and the depth row of the column of vectors at tile-local x, kept while
+// consecutive visits stay in that column (walkCoverage visits a column's rows
+// in turn).
+template<int W> struct DepthColumn {
+    int x = -1;
+    vfloat<W> dx, row;
+    void moveTo(const DepthLanes<W>& depth, int column)
+    {
+        if (column == x) return;
+        x = column;
+        dx = depth.dx(column);
+        row = depth.row(dx);
     }
 };
 
@@ -388,9 +407,11 @@ void rasterizeVisibility(const RasterTriangle& t, std::uint32_t slot, TileBuffer
     float* const depthPlane = tile.depth;
     std::uint32_t* const slotPlane = tile.slot;
     const std::size_t stride = std::size_t(tile.stride);
+    DepthColumn<W> column;
     walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
         const std::size_t o = std::size_t(y) * stride + std::size_t(x);
-        const F z = depth.at(depth.dx(x), depth.dy(y));
+        column.moveTo(depth, x);
+        const F z = depth.atRow(column.row, depth.dy(y));
         const F old = F::load(depthPlane + o);
         const vbool<W> pass = cov & (z < old);
         if (none(pass)) return;
@@ -411,11 +432,13 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     const DepthLanes<W> depth(t, tile);
     ShadeInputs<W> in = broadcastInputs<S, W>(t); // once per triangle, not per vector
     std::uint64_t shaded = 0;
+    DepthColumn<W> column;
     walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
         const std::size_t o = std::size_t(y) * std::size_t(tile.stride) + std::size_t(x);
-        const F dx = depth.dx(x);
+        column.moveTo(depth, x);
+        const F dx = column.dx;
         const float dy = depth.dy(y);
-        const F z = depth.at(dx, dy);
+        const F z = depth.atRow(column.row, dy);
         const F old = F::load(tile.depth + o);
         const vbool<W> pass = cov & (z < old);
         if (none(pass)) return;
