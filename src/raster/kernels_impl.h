@@ -114,7 +114,7 @@ template<int W> struct DepthLanes {
 // in turn).
 template<int W> struct DepthColumn {
     int x = -1;
-    vfloat<W> dx, row;
+    vfloat<W> dx{0.0f}, row{0.0f};
     void moveTo(const DepthLanes<W>& depth, int column)
     {
         if (column == x) return;
