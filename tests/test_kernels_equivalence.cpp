@@ -57,8 +57,9 @@ protected:
                 const char* pathName = path == KernelPath::Forward ? "forward" : "deferred";
                 EXPECT_TRUE(sameImage(ref, fast, 1)) << what << ", " << shadingName(s) << ", " << pathName;
                 EXPECT_EQ(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
-                if (path == KernelPath::Forward)
+                if (path == KernelPath::Forward) {
                     EXPECT_EQ(c.pixelsShaded, stats.pixelsShaded) << what << ", " << shadingName(s);
+                }
             }
         }
     }
@@ -214,8 +215,9 @@ TEST_P(KernelEquivalence, VertexStageMatchesTheScalarOne)
             ASSERT_EQ(0, std::memcmp(&expected[i].clip, &actual[i].clip, sizeof(glm::vec4))) << "clip of vertex " << i;
             ASSERT_EQ(0, std::memcmp(&expected[i].eyePos, &actual[i].eyePos, sizeof(glm::vec3))) << "eye of " << i;
             ASSERT_EQ(0, std::memcmp(&expected[i].eyeNormal, &actual[i].eyeNormal, sizeof(glm::vec3))) << "normal of " << i;
-            if (i < torusVertices) // the wild ones are lit at overflowing distances
+            if (i < torusVertices) { // the wild ones are lit at overflowing distances
                 for (int k = 0; k < 3; ++k) ASSERT_NEAR(expected[i].color[k], actual[i].color[k], 1e-5f) << "colour of " << i;
+            }
         }
     }
 }

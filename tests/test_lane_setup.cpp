@@ -145,7 +145,7 @@ RenderOptions options(int w, int h, Shading s, Cull cull = Cull::None, Interpola
 TEST_P(LaneSetup, RandomSoupsMatchTheScalarSetUp)
 {
     const float sizes[] = {0.002f, 0.02f, 0.08f, 0.3f, 1.5f};
-    for (const auto [w, h] : {std::pair{160, 120}, std::pair{1920, 1080}})
+    for (const auto& [w, h] : {std::pair{160, 120}, std::pair{1920, 1080}})
         for (int k = 0; k < 5; ++k)
             for (Shading s : {Shading::Flat, Shading::Phong}) {
                 const Scene scene = phongrast::testing::randomSoup(400 + unsigned(k), 203, sizes[k], w, h);

@@ -135,10 +135,14 @@ TEST(TiledRenderer, EmptyAndFullyCulledScenes)
     Scene culled = *makeProceduralScene("sphere:800", 96, 64);
     RenderOptions front = o;
     front.cull = Cull::Front;
-    RenderOptions both = o;
-    both.cull = Cull::Back;
-    // Back-face culling of a closed sphere keeps the visible half exactly.
-    EXPECT_TRUE(sameImage(renderRef(culled, o), renderFast(culled, both), 1));
+    RenderOptions back = o;
+    back.cull = Cull::Back;
+    // Back-face culling of a closed sphere keeps the visible half exactly;
+    // front-face culling shows its inside, as the reference draws it.
+    EXPECT_TRUE(sameImage(renderRef(culled, o), renderFast(culled, back), 1));
+    const Framebuffer inside = renderFast(culled, front);
+    EXPECT_TRUE(sameImage(renderRef(culled, front), inside, 1));
+    EXPECT_FALSE(sameImage(renderRef(culled, o), inside, 1));
     // Moving the sphere behind the camera culls everything.
     culled.camera = Camera{{0, 0, 3}, {0, 0, 4}, {0, 1, 0}, 45.0f, 0.1f, 10.0f};
     FrameStats stats;

@@ -1,5 +1,7 @@
 #include "frame/tile_worker.h"
 
+#include "frame/stream_rows.h"
+
 #include <algorithm>
 
 namespace phongrast {
@@ -28,26 +30,27 @@ void clearTile(TileBuffers& b, TileScratch& s)
     std::fill_n(s.slot.begin(), n, 0u);
 }
 
+// Each row is assembled in the framebuffer's layout (interleaved RGB, ids)
+// in small local buffers, then streamed out (frame/stream_rows.h).
 void writeTile(const TileBuffers& b, const TileScratch& s, const glm::vec3& background, Framebuffer& fb)
 {
     const std::size_t width = std::size_t(b.width);
+    float color[3 * kMaxTileSide];
+    std::uint32_t triangleId[kMaxTileSide], objectId[kMaxTileSide];
     for (int y = 0; y < b.height; ++y) {
         const std::size_t row = std::size_t(y) * std::size_t(b.stride);
         const std::size_t p0 = fb.index(b.x0, b.y0 + y);
-        std::copy_n(s.depth.data() + row, width, fb.depth.data() + p0);
+        streamFloats(fb.depth.data() + p0, s.depth.data() + row, width);
         const float *red = s.red.data() + row, *green = s.green.data() + row, *blue = s.blue.data() + row;
-        float* color = fb.color.data() + 3 * p0;
-        const std::uint32_t* won = s.slot.data() + row;
+        const std::uint32_t* slot = s.slot.data() + row;
         for (std::size_t x = 0; x < width; ++x) {
-            const bool drawn = won[x] != 0;
+            const bool drawn = slot[x] != 0;
             color[3 * x + 0] = drawn ? red[x] : background.x;
             color[3 * x + 1] = drawn ? green[x] : background.y;
             color[3 * x + 2] = drawn ? blue[x] : background.z;
         }
+        streamFloats(fb.color.data() + 3 * p0, color, 3 * width);
         // Neighbouring pixels mostly share a triangle: look its ids up once per run.
-        const std::uint32_t* slot = s.slot.data() + row;
-        std::uint32_t* triangleId = fb.triangleId.data() + p0;
-        std::uint32_t* objectId = fb.objectId.data() + p0;
         std::uint32_t lastSlot = 0, lastTriangle = 0, lastObject = 0;
         for (std::size_t x = 0; x < width; ++x) {
             if (slot[x] != lastSlot) {
@@ -59,7 +62,10 @@ void writeTile(const TileBuffers& b, const TileScratch& s, const glm::vec3& back
             triangleId[x] = lastTriangle;
             objectId[x] = lastObject;
         }
+        streamWords(fb.triangleId.data() + p0, triangleId, width);
+        streamWords(fb.objectId.data() + p0, objectId, width);
     }
+    streamFence();
 }
 
 } // namespace

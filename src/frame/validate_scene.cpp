@@ -123,7 +123,7 @@ void validateScene(const Scene& scene, const RenderOptions& o)
     if (o.width < 1 || o.height < 1 || o.width > kMaxImageSide || o.height > kMaxImageSide)
         throw Error("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                     " is outside 1x1 .. " + std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide));
-    if (o.tileWidth < 8 || o.tileHeight < 8 || o.tileWidth > 1024 || o.tileHeight > 1024 ||
+    if (o.tileWidth < 8 || o.tileHeight < 8 || o.tileWidth > kMaxTileSide || o.tileHeight > kMaxTileSide ||
         o.tileWidth % 8 != 0 || o.tileHeight % 8 != 0)
         throw Error("tile size " + std::to_string(o.tileWidth) + "x" + std::to_string(o.tileHeight) +
                     " must be a multiple of 8 from 8 to 1024 on each side");

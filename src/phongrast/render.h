@@ -33,6 +33,8 @@ enum class Interpolation : std::uint8_t { Perspective, Linear };
 // Largest accepted image side, in pixels. Together with the guard band it
 // bounds the fixed-point coordinates (see geometry/fixed_point.h).
 inline constexpr int kMaxImageSide = 16384;
+// Largest tile side (RenderOptions::tileWidth, tileHeight).
+inline constexpr int kMaxTileSide = 1024;
 
 struct RenderOptions {
     int width = 1920;
