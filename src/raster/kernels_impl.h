@@ -299,8 +299,11 @@ template<int W> inline void storeColor(const TileBuffers& tile, std::size_t o, v
 }
 
 // Calls visit(x, y, mask) for every vector of W pixels (tile-local x, y) with
-// at least one pixel inside t and the span; counts covered pixels.
-template<int W, class Visit>
+// at least one pixel inside t and the span; counts covered pixels. With
+// EveryRow, a triangle whose span is one block is visited on every row of it,
+// covered or not: for a visit cheap enough that a branch on the mask (as
+// unpredictable as tiny triangles' rows) costs more than the visit itself.
+template<int W, bool EveryRow = false, class Visit>
 inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s,
                          TileCounters& counters, Visit&& visit)
 {
@@ -333,7 +336,9 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
             for (int y = s.y0; y <= s.y1; ++y) {
                 const B cov = inSpan & (e0 > threshold[0]) & (e1 > threshold[1]) & (e2 > threshold[2]);
                 e0 = e0 + rowStep[0], e1 = e1 + rowStep[1], e2 = e2 + rowStep[2];
-                if (none(cov)) continue;
+                if constexpr (!EveryRow) {
+                    if (none(cov)) continue;
+                }
                 covered += unsigned(popcount(cov));
                 visit(x, y, cov);
             }
@@ -408,13 +413,14 @@ void rasterizeVisibility(const RasterTriangle& t, std::uint32_t slot, TileBuffer
     std::uint32_t* const slotPlane = tile.slot;
     const std::size_t stride = std::size_t(tile.stride);
     DepthColumn<W> column;
-    walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
+    // Branch-free: the tile's lines are in L1, rewriting them unchanged is
+    // cheaper than mispredicting whether a tiny triangle won any pixel.
+    walkCoverage<W, true>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
         const std::size_t o = std::size_t(y) * stride + std::size_t(x);
         column.moveTo(depth, x);
         const F z = depth.atRow(column.row, depth.dy(y));
         const F old = F::load(depthPlane + o);
         const vbool<W> pass = cov & (z < old);
-        if (none(pass)) return;
         select(pass, z, old).store(depthPlane + o);
         select(pass, slotLanes, I::load(slotPlane + o)).store(slotPlane + o);
     });
