@@ -35,15 +35,33 @@ void clearTile(TileBuffers& b, TileScratch& s)
 void writeTile(const TileBuffers& b, const TileScratch& s, const glm::vec3& background, Framebuffer& fb)
 {
     const std::size_t width = std::size_t(b.width);
-    float color[3 * kMaxTileSide];
+    alignas(16) float color[3 * kMaxTileSide];
     std::uint32_t triangleId[kMaxTileSide], objectId[kMaxTileSide];
+    const __m128 backgroundR = _mm_set1_ps(background.x), backgroundG = _mm_set1_ps(background.y),
+                 backgroundB = _mm_set1_ps(background.z);
     for (int y = 0; y < b.height; ++y) {
         const std::size_t row = std::size_t(y) * std::size_t(b.stride);
         const std::size_t p0 = fb.index(b.x0, b.y0 + y);
         streamFloats(fb.depth.data() + p0, s.depth.data() + row, width);
         const float *red = s.red.data() + row, *green = s.green.data() + row, *blue = s.blue.data() + row;
         const std::uint32_t* slot = s.slot.data() + row;
-        for (std::size_t x = 0; x < width; ++x) {
+        std::size_t x = 0;
+        for (; x + 4 <= width; x += 4) { // the planes' stride is a multiple of 16: no overrun
+            // Background where no triangle won, then r0 g0 b0 r1 | g1 b1 r2 g2 | b2 r3 g3 b3.
+            const __m128 empty = _mm_castsi128_ps(
+                _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(slot + x)), _mm_setzero_si128()));
+            const auto pick = [&](const float* plane, __m128 bg) {
+                return _mm_or_ps(_mm_and_ps(empty, bg), _mm_andnot_ps(empty, _mm_loadu_ps(plane + x)));
+            };
+            const __m128 r = pick(red, backgroundR), g = pick(green, backgroundG), b = pick(blue, backgroundB);
+            const __m128 rgLow = _mm_unpacklo_ps(r, g), rgHigh = _mm_unpackhi_ps(r, g);
+            const __m128 brLow = _mm_unpacklo_ps(b, r), brHigh = _mm_unpackhi_ps(b, r);
+            const __m128 gbLow = _mm_unpacklo_ps(g, b), gbHigh = _mm_unpackhi_ps(g, b);
+            _mm_store_ps(color + 3 * x, _mm_shuffle_ps(rgLow, brLow, _MM_SHUFFLE(3, 0, 1, 0)));
+            _mm_store_ps(color + 3 * x + 4, _mm_shuffle_ps(gbLow, rgHigh, _MM_SHUFFLE(1, 0, 3, 2)));
+            _mm_store_ps(color + 3 * x + 8, _mm_shuffle_ps(brHigh, gbHigh, _MM_SHUFFLE(3, 2, 3, 0)));
+        }
+        for (; x < width; ++x) {
             const bool drawn = slot[x] != 0;
             color[3 * x + 0] = drawn ? red[x] : background.x;
             color[3 * x + 1] = drawn ? green[x] : background.y;
