@@ -39,7 +39,7 @@ const char* kDefaultMesh = "/usr/share/assimp/models/PLY/Wuson.ply";
 struct Options {
     int width = 1920, height = 1080;
     int threads = 0; // 0: nproc
-    int frames = 5, warmup = 1;
+    int frames = 5, warmup = 3;
     std::vector<std::string> scenes{"sphere:1000000", "sphere:10000", "quads:16", kDefaultMesh};
     std::vector<Shading> shadings{Shading::Flat, Shading::Gouraud, Shading::Phong};
     PhongrastPath path = PhongrastPath::Renderer;
@@ -72,7 +72,7 @@ void usage()
         "usage: phongrast_bench_llvmpipe [options]\n"
         "  --threads N      llvmpipe (LP_NUM_THREADS) and phongrast threads (default: nproc)\n"
         "  --frames N       timed frames per scene and shading, median reported (default 5)\n"
-        "  --warmup N       untimed frames first (default 1)\n"
+        "  --warmup N       untimed frames first (default 3)\n"
         "  --size WxH       image size (default 1920x1080)\n"
         "  --scenes LIST    comma-separated: sphere:N, torus:N, quads:K or mesh files\n"
         "                   (default sphere:1000000,sphere:10000,quads:16," << kDefaultMesh << ")\n"
