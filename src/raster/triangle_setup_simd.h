@@ -1,14 +1,14 @@
 // Set-up of W mesh triangles at once: geometry/triangle_setup.cpp's
 // arithmetic, lane by lane, for the common case; every other triangle goes
 // through the scalar assembleTriangle. Either way the records are the same
-// bytes (tests/test_kernels_equivalence.cpp compares them).
+// bytes, flat colours aside (tests/test_lane_setup.cpp compares them).
 //
 // A lane is set up here when its triangle needs no clipping (all three
 // outcodes 0, which also means finite) and its vertices spread less than
 // kLaneSetupSpread subpixels on each axis. Then every integer fits int32:
 // the doubled area is a difference of two products of spreads (< 2^29), and
 // each edge value at the box origin is a sum of two products of a spread and
-// an offset below the spread plus a pixel (< 2^29). The planes are computed
+// an offset below the spread plus a pixel (< 2^30). The planes are computed
 // in double exactly as the scalar code does (same operations, same order, no
 // FMA), so they round to the same floats.
 //
@@ -40,6 +40,7 @@ template<int W>
 SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
                              std::size_t capacity)
 {
+    using F = vfloat<W>;
     using I = vint<W>;
     using B = vbool<W>;
     using D = vdouble;
@@ -51,7 +52,6 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     const bool interpolates = mesh.shading != Shading::Flat;
     const bool perspective = vp.interpolation == Interpolation::Perspective;
     AssemblyCounters& counters = *job.counters;
-    using F = vfloat<W>;
     // Flat views for the gathers: a uvec3 is three packed words, a
     // ScreenVertex four (x, y, z, 1/w).
     static_assert(sizeof(glm::uvec3) == 12 && sizeof(ScreenVertex) == 16);
