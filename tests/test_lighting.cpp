@@ -272,3 +272,19 @@ TEST(Lighting, EmissiveAloneGivesOneColourPerObject)
         for (int o = 0; o < 3; ++o) EXPECT_EQ(bytes[o].size(), 1u) << "object " << o; // flat silhouettes
     }
 }
+
+// A finite but enormous scene (a vertex at 1e30 sets the quick-look light
+// 1e30 away): the light's distance overflows float, so it has no direction
+// and adds nothing; the colour stays finite (it was NaN: fatt = 1 / (0 inf)).
+TEST(Lighting, ALightWhoseDistanceOverflowsAddsNothing)
+{
+    const Material m = material(0.1f, 0.7f, 0.5f, 32.0f);
+    EyeLights lights = directional(glm::normalize(glm::vec3(-1.0f, 1.0f, 1.0f)));
+    lights.ambient = glm::vec3(0.2f);
+    const glm::vec3 P(0.0f, 0.0f, -3.0f);
+    const glm::vec3 without = shadePoint(m, lights, P, kNormal);
+    lights.points.push_back({{1e30f, 1e30f, 0.0f}, glm::vec3(1.0f), 1.0f, 1e-31f, 0.0f});
+    const glm::vec3 with = shadePoint(m, lights, P, kNormal);
+    EXPECT_TRUE(std::isfinite(with.x) && std::isfinite(with.y) && std::isfinite(with.z));
+    expectVecNear(with, without);
+}

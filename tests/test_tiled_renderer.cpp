@@ -12,6 +12,9 @@
 
 #include <sched.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <string>
 
 using namespace phongrast;
@@ -151,6 +154,28 @@ TEST(TiledRenderer, EmptyAndFullyCulledScenes)
     r.render(culled, out, &stats);
     EXPECT_EQ(stats.trianglesCulled, stats.trianglesIn);
     for (std::uint32_t id : out.triangleId) ASSERT_EQ(id, 0u);
+}
+
+// Finite but enormous coordinates under the quick-look lights: a vertex at
+// 1e30 sets the light 1e30 away, where its distance overflows float. Both
+// renderers must agree (the reference once lit such scenes NaN, black).
+TEST(TiledRenderer, EnormousSceneUnderQuickLookLightsMatchesTheReference)
+{
+    Mesh m;
+    m.positions = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}, {1e30f, 1e30f, 0}, {0.5f, -1, 0}};
+    m.normals.assign(m.positions.size(), glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f)));
+    m.triangles = {{0, 1, 2}, {4, 3, 2}};
+    Scene scene;
+    scene.meshes.push_back(m);
+    scene.camera = Camera{{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 45.0f, 0.1f, 10.0f}; // no lights: quick-look's
+    for (Shading s : kShadings) {
+        const RenderOptions o = options(120, 90, s, 2);
+        const Framebuffer fast = renderFast(scene, o), ref = renderRef(scene, o);
+        for (const float c : ref.color) ASSERT_TRUE(std::isfinite(c)) << "reference, shading " << int(s);
+        for (const float c : fast.color) ASSERT_TRUE(std::isfinite(c)) << "renderer, shading " << int(s);
+        EXPECT_TRUE(sameImage(ref, fast, 1)) << "shading " << int(s);
+        EXPECT_GT(*std::max_element(ref.color.begin(), ref.color.end()), 0.1f) << "lit, not black";
+    }
 }
 
 class TiledRendererIsa : public ::testing::TestWithParam<Isa> {};

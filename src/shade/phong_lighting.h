@@ -44,7 +44,10 @@ inline glm::vec3 shadePoint(const Material& m, const EyeLights& lights, const gl
     for (const EyePointLight& light : lights.points) {
         const glm::vec3 toLight = light.position - P;
         const float d = glm::length(toLight);
-        if (!(d > 0.0f)) continue; // a light inside the surface has no direction
+        // A light inside the surface has no direction; nor has one whose
+        // distance overflows float (a finite but enormous scene), where
+        // toLight / d would be 0 and fatt inf / inf.
+        if (!(d > 0.0f) || std::isinf(d)) continue;
         const glm::vec3 L = toLight / d;
         I += attenuation(light, d) * light.intensity * reflectedTerms(m, N, L, V);
     }
