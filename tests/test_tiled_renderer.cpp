@@ -178,6 +178,35 @@ TEST(TiledRenderer, EnormousSceneUnderQuickLookLightsMatchesTheReference)
     }
 }
 
+// A mesh without normals gets averaged ones, derived once and kept across
+// frames: edits of its geometry or crease angle must still show, and so must
+// changes of what is copied each frame (here the material).
+TEST(TiledRenderer, DerivedNormalsFollowEditsOfTheMesh)
+{
+    Scene scene = *makeProceduralScene("torus:400", 160, 120);
+    scene.meshes[0].normals.clear();
+    const RenderOptions o = options(160, 120, Shading::Phong, 2);
+    Renderer renderer(o);
+    const auto draw = [&] {
+        Framebuffer fb;
+        renderer.render(scene, fb);
+        return fb;
+    };
+    const Framebuffer first = draw();
+    EXPECT_TRUE(identicalImage(first, draw()));
+    EXPECT_TRUE(sameImage(renderRef(scene, o), first, 1));
+
+    for (glm::vec3& p : scene.meshes[0].positions) p.y += 0.3f * p.x * p.x; // bend it, in place
+    const Framebuffer bent = draw();
+    EXPECT_FALSE(identicalImage(first, bent));
+    EXPECT_TRUE(identicalImage(renderFast(scene, o), bent)); // as a fresh renderer draws it
+
+    scene.meshes[0].creaseDegrees = 5.0f;
+    EXPECT_TRUE(identicalImage(renderFast(scene, o), draw()));
+    scene.meshes[0].material.kd = {0.2f, 0.8f, 0.3f};
+    EXPECT_TRUE(identicalImage(renderFast(scene, o), draw()));
+}
+
 class TiledRendererIsa : public ::testing::TestWithParam<Isa> {};
 
 TEST_P(TiledRendererIsa, MatchesTheReference)

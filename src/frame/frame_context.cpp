@@ -1,11 +1,39 @@
 #include "frame/frame_context.h"
 
+#include "scene/geometry_hash.h"
 #include "scene/quick_look.h"
 #include "scene/vertex_normals.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace phongrast {
+
+namespace {
+
+const Mesh& deriveNormals(const Mesh& source, DerivedNormals& d)
+{
+    const std::uint64_t hash = geometryHash(source);
+    const bool current = d.valid && d.geometryHash == hash && d.positionCount == source.positions.size() &&
+                         d.triangleCount == source.triangles.size() && d.creaseDegrees == source.creaseDegrees;
+    if (!current) {
+        d.valid = false; // until derived (computeVertexNormals may throw)
+        d.mesh = source;
+        computeVertexNormals(d.mesh, source.creaseDegrees);
+        d.geometryHash = hash;
+        d.positionCount = source.positions.size();
+        d.triangleCount = source.triangles.size();
+        d.creaseDegrees = source.creaseDegrees;
+        d.valid = true;
+    }
+    d.mesh.name = source.name;
+    d.mesh.model = source.model;
+    d.mesh.material = source.material;
+    d.mesh.shading = source.shading;
+    d.mesh.creaseDegrees = source.creaseDegrees;
+    return d.mesh;
+}
+
+} // namespace
 
 void makeFrameContext(const Scene& scene, const RenderOptions& options, FrameContext& f)
 {
@@ -31,13 +59,11 @@ void makeFrameContext(const Scene& scene, const RenderOptions& options, FrameCon
     }
 
     f.meshes.clear();
-    f.meshesWithNormals.clear();
+    f.derivedNormals.resize(scene.meshes.size()); // entries stay where they are for this frame
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh* mesh = &scene.meshes[i];
         if (mesh->normals.empty() && !mesh->triangles.empty()) {
-            f.meshesWithNormals.push_back(*mesh);
-            computeVertexNormals(f.meshesWithNormals.back(), mesh->creaseDegrees);
-            mesh = &f.meshesWithNormals.back();
+            mesh = &deriveNormals(*mesh, f.derivedNormals[i]);
         }
         MeshFrame m;
         m.mesh = mesh;

@@ -11,7 +11,6 @@
 #include "phongrast/render.h"
 #include "shade/eye_lights.h"
 
-#include <deque>
 #include <vector>
 
 namespace phongrast {
@@ -25,6 +24,18 @@ struct MeshFrame {
     std::uint32_t objectId;
 };
 
+// A mesh that came without normals, with the averaged normals derived for it
+// (scene/vertex_normals.h, which also splits vertices at creases). Kept from
+// frame to frame and derived again only when the geometry or the crease angle
+// changes: deriving costs far more than checking (geometryHash).
+struct DerivedNormals {
+    bool valid = false;
+    std::uint64_t geometryHash = 0;
+    std::size_t positionCount = 0, triangleCount = 0;
+    float creaseDegrees = 0.0f;
+    Mesh mesh; // derived geometry; name, model, material and shading copied each frame
+};
+
 struct FrameContext {
     Camera camera;
     glm::mat4 eyeFromWorld, clipFromEye;
@@ -33,7 +44,7 @@ struct FrameContext {
     Viewport viewport;
     ClipPlanes planes;
     glm::vec3 background;
-    std::deque<Mesh> meshesWithNormals; // copies made for meshes that had no normals
+    std::vector<DerivedNormals> derivedNormals; // by mesh index; used for meshes without normals
 };
 
 // Validates scene and options (throws Error naming what and where) and
