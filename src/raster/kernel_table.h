@@ -2,7 +2,9 @@
 // per-instruction-set kernels (src/raster, src/shade, simd/).
 //
 // Kernels work on one screen tile at a time, in tile-local planar buffers that
-// stay in cache while the tile is worked. They never throw and never allocate.
+// stay in cache while the tile is worked. They never throw and never allocate
+// (but for setupTriangles, whose clipped triangles append their new vertices
+// to the job's deque, as assembleTriangle does).
 // Every kernel covers exactly the pixels the reference covers (the shared
 // fixed-point edge functions of geometry/triangle_setup.h) and writes exactly
 // the reference's depth (depthAt); colours agree with the reference within 1
@@ -85,7 +87,8 @@ struct KernelTable {
     void (*rasterizeAndShade)(const RasterTriangle& t, const ShadeParams& params, std::uint32_t slot,
                               TileBuffers& tile, TileCounters& counters);
     // assembleTriangle for mesh triangles [first, end), in order, into out:
-    // the same records, byte for byte. Stops early (next < end) when fewer
+    // the same records, byte for byte, but for flat colours (lit by the SIMD
+    // lighting: within its tolerance). Stops early (next < end) when fewer
     // than lanes * kMaxRasterTrianglesPerTriangle records of room are left.
     SetupProgress (*setupTriangles)(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
                                     std::size_t capacity);
