@@ -54,13 +54,20 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const st
     }
     if (batch.triangleCount == 0) return;
 
-    // (tile, triangle) pairs, then a counting sort by tile that keeps the
-    // triangles of each tile in submission order.
-    thread_local std::vector<std::uint32_t> pairTile, pairTriangle;
+    // Counting sort by tile that keeps each tile's triangles in submission
+    // order: count, prefix sums, fill. A triangle inside one tile (most of a
+    // dense mesh) remembers its tile; the others list their (tile, triangle)
+    // pairs on the side, in order.
+    const std::size_t tiles = std::size_t(grid.count());
+    thread_local std::vector<std::uint32_t> singleTile, pairTile, pairTriangle;
+    constexpr std::uint32_t kSeveralTiles = 0xffffffffu;
+    singleTile.resize(batch.triangleCount);
     pairTile.clear();
     pairTriangle.clear();
-    batch.binArea.assign(std::size_t(grid.count()), 0);
+    batch.binArea.assign(tiles, 0);
+    batch.binStart.assign(tiles + 1, 0);
     std::uint64_t* binArea = batch.binArea.data();
+    std::uint32_t* count = batch.binStart.data() + 1;
     // Tile of a pixel coordinate: a shift for power-of-two tiles (the
     // default), else a division.
     const auto shiftOf = [](int size) { return (size & (size - 1)) == 0 ? __builtin_ctz(unsigned(size)) : -1; };
@@ -71,13 +78,14 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const st
         const RasterTriangle& r = batch.triangles[i];
         const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
         const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
-        if (tx0 == tx1 && ty0 == ty1) { // most triangles of a dense mesh
+        if (tx0 == tx1 && ty0 == ty1) {
             const std::uint32_t tile = std::uint32_t(ty0 * grid.columns + tx0);
-            pairTile.push_back(tile);
-            pairTriangle.push_back(i);
+            singleTile[i] = tile;
+            ++count[tile];
             binArea[tile] += std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1);
             continue;
         }
+        singleTile[i] = kSeveralTiles;
         const bool testEdges = (tx1 - tx0 + 1) * (ty1 - ty0 + 1) > kEdgeTestTileCount;
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx) {
@@ -88,16 +96,23 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const st
                 const std::uint32_t tile = std::uint32_t(ty * grid.columns + tx);
                 pairTile.push_back(tile);
                 pairTriangle.push_back(i);
+                ++count[tile];
                 binArea[tile] += std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1);
             }
     }
-    batch.binStart.assign(std::size_t(grid.count()) + 1, 0);
-    for (std::uint32_t tile : pairTile) ++batch.binStart[tile + 1];
-    for (int k = 0; k < grid.count(); ++k) batch.binStart[k + 1] += batch.binStart[k];
-    batch.binEntries.resize(pairTile.size());
+    for (std::size_t k = 0; k < tiles; ++k) batch.binStart[k + 1] += batch.binStart[k];
+    batch.binEntries.resize(batch.binStart[tiles]);
     thread_local std::vector<std::uint32_t> cursor;
     cursor.assign(batch.binStart.begin(), batch.binStart.end() - 1);
-    for (std::size_t p = 0; p < pairTile.size(); ++p) batch.binEntries[cursor[pairTile[p]]++] = pairTriangle[p];
+    std::uint32_t* entries = batch.binEntries.data();
+    std::size_t pair = 0;
+    for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
+        if (singleTile[i] != kSeveralTiles) {
+            entries[cursor[singleTile[i]]++] = i;
+            continue;
+        }
+        for (; pair < pairTriangle.size() && pairTriangle[pair] == i; ++pair) entries[cursor[pairTile[pair]]++] = i;
+    }
 }
 
 } // namespace phongrast
