@@ -56,7 +56,12 @@ protected:
                 const TileCounters c = renderSingleTile(scene, options, kernels(), path, fast, tileW, tileH);
                 const char* pathName = path == KernelPath::Forward ? "forward" : "deferred";
                 EXPECT_TRUE(sameImage(ref, fast, 1)) << what << ", " << shadingName(s) << ", " << pathName;
-                EXPECT_EQ(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
+                // A triangle hidden by the tile's depth bound is never walked.
+                if (c.hiddenByTileDepth == 0) {
+                    EXPECT_EQ(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
+                } else {
+                    EXPECT_LT(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
+                }
                 if (path == KernelPath::Forward) {
                     EXPECT_EQ(c.pixelsShaded, stats.pixelsShaded) << what << ", " << shadingName(s);
                 }

@@ -207,6 +207,41 @@ TEST(TiledRenderer, DerivedNormalsFollowEditsOfTheMesh)
     EXPECT_TRUE(identicalImage(renderFast(scene, o), draw()));
 }
 
+// quads:16 front to back: once the nearest quad has won a whole tile, the
+// farther ones are skipped there by the tile's depth bound, and the image is
+// still the reference's. Back to front (as BENCH_SCENES.md draws it) nothing
+// can be skipped.
+TEST(TiledRenderer, TileDepthBoundSkipsHiddenTrianglesOnly)
+{
+    Scene backToFront = *makeProceduralScene("quads:16", 256, 192);
+    Scene frontToBack = backToFront;
+    std::vector<glm::uvec3>& triangles = frontToBack.meshes[0].triangles;
+    for (std::size_t q = 0; q < triangles.size() / 2; q += 2) { // reverse quad order, keep each quad's pair
+        std::swap(triangles[q], triangles[triangles.size() - 2 - q]);
+        std::swap(triangles[q + 1], triangles[triangles.size() - 1 - q]);
+    }
+    for (Shading s : kShadings) {
+        for (const Scene* scene : {&backToFront, &frontToBack}) {
+            // 32x32 tiles: about 16 of the 8x6 lie inside one triangle of the
+            // nearest quad (off its diagonal, away from the image border).
+            RenderOptions o = options(256, 192, s, 2);
+            o.tileWidth = o.tileHeight = 32;
+            Renderer renderer(o);
+            Framebuffer fb;
+            FrameStats stats;
+            renderer.render(*scene, fb, &stats);
+            EXPECT_TRUE(sameImage(renderRef(*scene, o), fb, 1)) << "shading " << int(s);
+            o.threads = 1;
+            EXPECT_TRUE(identicalImage(fb, renderFast(*scene, o)));
+            if (scene == &backToFront) {
+                EXPECT_EQ(stats.hiddenByTileDepth, 0u);
+            } else { // each such tile skips a triangle of each of the 15 farther quads
+                EXPECT_GE(stats.hiddenByTileDepth, 10u * 15u) << "shading " << int(s);
+            }
+        }
+    }
+}
+
 class TiledRendererIsa : public ::testing::TestWithParam<Isa> {};
 
 TEST_P(TiledRendererIsa, MatchesTheReference)

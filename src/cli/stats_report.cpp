@@ -17,13 +17,15 @@ std::string formatStatsText(const FrameStats& s)
                   "  rasterized   %llu\n"
                   "  binned       %llu triangle-tile pairs\n"
                   "tiles touched  %llu\n"
+                  "  hidden       %llu triangle-tile pairs behind the tile's depth bound\n"
                   "pixels covered %llu\n"
                   "pixels shaded  %llu\n"
                   "time           setup %.3f ms, raster+shade %.3f ms, total %.3f ms\n",
                   s.isa.c_str(), s.threads, s.threads == 1 ? "" : "s", (unsigned long long)s.trianglesIn,
                   (unsigned long long)s.trianglesCulled, (unsigned long long)s.trianglesClipped,
                   (unsigned long long)s.trianglesRasterized, (unsigned long long)s.trianglesBinned,
-                  (unsigned long long)s.tilesTouched, (unsigned long long)s.pixelsCovered,
+                  (unsigned long long)s.tilesTouched, (unsigned long long)s.hiddenByTileDepth,
+                  (unsigned long long)s.pixelsCovered,
                   (unsigned long long)s.pixelsShaded, s.msSetup, s.msRaster, s.msTotal);
     return buf;
 }
@@ -36,6 +38,7 @@ std::string formatStatsJson(const FrameStats& s)
         {"triangles", {{"in", s.trianglesIn}, {"culled", s.trianglesCulled}, {"clipped", s.trianglesClipped},
                        {"rasterized", s.trianglesRasterized}, {"binned", s.trianglesBinned}}},
         {"tilesTouched", s.tilesTouched},
+        {"hiddenByTileDepth", s.hiddenByTileDepth},
         {"pixels", {{"covered", s.pixelsCovered}, {"shaded", s.pixelsShaded}}},
         {"ms", {{"setup", s.msSetup}, {"rasterShade", s.msRaster}, {"total", s.msTotal}}},
     };

@@ -166,6 +166,7 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
     tileCounters.combine_each([&](const TileCounters& c) {
         stats.pixelsCovered += c.pixelsCovered;
         stats.pixelsShaded += c.pixelsShaded;
+        stats.hiddenByTileDepth += c.hiddenByTileDepth;
     });
     stats.tilesTouched = tilesTouched.combine([](std::uint64_t a, std::uint64_t b) { return a + b; });
     stats.msSetup = msSetup;

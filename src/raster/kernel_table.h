@@ -33,6 +33,11 @@ struct TileBuffers {
     float* red;          // colour planes, meaningful only where slot != 0
     float* green;
     float* blue;
+    // An upper bound of every depth stored in the tile (1 when cleared). The
+    // kernels lower it when one triangle wins every pixel of the tile, and
+    // skip a triangle whose depths in the tile all lie at or beyond it: no
+    // pixel of it could pass "less".
+    float maxDepth = 1.0f;
 };
 
 // What lighting a triangle needs besides its RasterTriangle.
@@ -45,6 +50,8 @@ struct ShadeParams {
 struct TileCounters {
     std::uint64_t pixelsCovered = 0; // pixel-triangle pairs inside the edges
     std::uint64_t pixelsShaded = 0;  // pixels the lighting equation (or Gouraud interpolation) ran for
+    std::uint64_t hiddenByTileDepth = 0; // triangle-tile pairs skipped by TileBuffers::maxDepth (their
+                                         // covered pixels are then not counted in pixelsCovered)
 };
 
 // A run of one mesh's triangles to set up (setupTriangles): the mesh's

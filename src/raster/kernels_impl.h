@@ -400,6 +400,45 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
     counters.pixelsCovered += covered;
 }
 
+// Bounds of the depths depthAt() gives t at the pixel centres of span s: the
+// plane's extremes at the span's corners, widened by far more than the float
+// rounding of (c + a dx) + b dy can move a pixel's value, then clamped as
+// depthAt clamps.
+struct DepthRange {
+    float lo, hi;
+};
+inline DepthRange depthRange(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s)
+{
+    const double a = t.depth.a, b = t.depth.b, c = t.depth.c;
+    const double ax0 = a * double(tile.x0 + s.x0 - t.minX), ax1 = a * double(tile.x0 + s.x1 - t.minX);
+    const double by0 = b * double(tile.y0 + s.y0 - t.minY), by1 = b * double(tile.y0 + s.y1 - t.minY);
+    const double axLo = ax0 < ax1 ? ax0 : ax1, axHi = ax0 < ax1 ? ax1 : ax0;
+    const double byLo = by0 < by1 ? by0 : by1, byHi = by0 < by1 ? by1 : by0;
+    const double size = (c < 0 ? -c : c) + (axHi > -axLo ? axHi : -axLo) + (byHi > -byLo ? byHi : -byLo);
+    const double margin = size * 0x1p-20 + 0x1p-60; // three float roundings are below size 2^-23
+    const double lo = c + axLo + byLo - margin, hi = c + axHi + byHi + margin;
+    return {lo <= 0.0 ? 0.0f : lo >= 1.0 ? 1.0f : float(lo) * (1.0f - 0x1p-23f),
+            hi >= 1.0 ? 1.0f : hi <= 0.0 ? 0.0f : float(hi) * (1.0f + 0x1p-23f)};
+}
+
+// True when t cannot win a pixel of the tile (counted).
+inline bool hiddenByTileDepth(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s,
+                              TileCounters& counters)
+{
+    if (!(tile.maxDepth < 1.0f) || !(depthRange(t, tile, s).lo >= tile.maxDepth)) return false;
+    ++counters.hiddenByTileDepth;
+    return true;
+}
+
+// After t won `won` pixels: when that is every pixel of the tile, all its
+// depths are t's, bounded by t's range over the tile.
+inline void afterTriangle(const RasterTriangle& t, TileBuffers& tile, std::uint64_t won)
+{
+    if (won != std::uint64_t(tile.width) * std::uint64_t(tile.height)) return;
+    const TileSpan whole{0, 0, tile.width - 1, tile.height - 1};
+    tile.maxDepth = depthRange(t, tile, whole).hi;
+}
+
 template<int W>
 void rasterizeVisibility(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile, TileCounters& counters)
 {
@@ -412,7 +451,9 @@ void rasterizeVisibility(const RasterTriangle& t, std::uint32_t slot, TileBuffer
     float* const depthPlane = tile.depth;
     std::uint32_t* const slotPlane = tile.slot;
     const std::size_t stride = std::size_t(tile.stride);
+    if (hiddenByTileDepth(t, tile, s, counters)) return;
     DepthColumn<W> column;
+    std::uint64_t won = 0;
     // Branch-free: the tile's lines are in L1, rewriting them unchanged is
     // cheaper than mispredicting whether a tiny triangle won any pixel.
     walkCoverage<W, true>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
@@ -421,9 +462,11 @@ void rasterizeVisibility(const RasterTriangle& t, std::uint32_t slot, TileBuffer
         const F z = depth.atRow(column.row, depth.dy(y));
         const F old = F::load(depthPlane + o);
         const vbool<W> pass = cov & (z < old);
+        won += unsigned(popcount(pass));
         select(pass, z, old).store(depthPlane + o);
         select(pass, slotLanes, I::load(slotPlane + o)).store(slotPlane + o);
     });
+    afterTriangle(t, tile, won);
 }
 
 template<Shading S, int W>
@@ -436,6 +479,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     if (!clipToTile(t, tile, s)) return;
     const I slotLanes{std::int32_t(slot)};
     const DepthLanes<W> depth(t, tile);
+    if (hiddenByTileDepth(t, tile, s, counters)) return;
     ShadeInputs<W> in = broadcastInputs<S, W>(t); // once per triangle, not per vector
     std::uint64_t shaded = 0;
     DepthColumn<W> column;
@@ -456,6 +500,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
+    afterTriangle(t, tile, shaded);
 }
 
 template<int W>
