@@ -430,11 +430,40 @@ inline bool hiddenByTileDepth(const RasterTriangle& t, const TileBuffers& tile, 
     return true;
 }
 
-// After t won `won` pixels: when that is every pixel of the tile, all its
-// depths are t's, bounded by t's range over the tile.
-inline void afterTriangle(const RasterTriangle& t, TileBuffers& tile, std::uint64_t won)
+// True when t covers every pixel centre of the tile: each edge is
+// non-negative at its worst corner of the tile.
+inline bool coversWholeTile(const RasterTriangle& t, const TileBuffers& tile)
 {
-    if (won != std::uint64_t(tile.width) * std::uint64_t(tile.height)) return;
+    if (t.minX > tile.x0 || t.minY > tile.y0 || t.maxX < tile.x0 + tile.width - 1 || t.maxY < tile.y0 + tile.height - 1)
+        return false; // its box does not even contain the tile (most triangles: a compare or two)
+    for (int i = 0; i < 3; ++i) {
+        const int x = t.stepX[i] > 0 ? tile.x0 : tile.x0 + tile.width - 1;
+        const int y = t.stepY[i] > 0 ? tile.y0 : tile.y0 + tile.height - 1;
+        if (edgeAt(t, i, x - t.minX, y - t.minY) < 0) return false;
+    }
+    return true;
+}
+
+// After t (given `slot`) is drawn: when it covers the whole tile and won
+// every pixel, all the tile's depths are t's, bounded by t's range over the
+// tile. Checked on the slot plane, only while the tile has no bound yet and
+// only for a triangle covering the whole tile, so the pixel loops carry no
+// bookkeeping and a tile pays for at most one successful scan. The first
+// whole-tile winner sets the bound; drawn front to back (where skipping
+// pays) that is the nearest surface already.
+template<int W> inline void afterTriangle(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile)
+{
+    if (tile.maxDepth < 1.0f || !coversWholeTile(t, tile)) return;
+    using I = vint<W>;
+    const I mine{std::int32_t(slot)};
+    const vbool<W> inRow = firstLanes(tile.width % W == 0 ? W : tile.width % W);
+    for (int y = 0; y < tile.height; ++y) {
+        const std::uint32_t* row = tile.slot + std::size_t(y) * std::size_t(tile.stride);
+        for (int x = 0; x < tile.width; x += W) {
+            const vbool<W> lanes = x + W <= tile.width ? vbool<W>(true) : inRow;
+            if (any(lanes & (I::load(row + x) != mine))) return;
+        }
+    }
     const TileSpan whole{0, 0, tile.width - 1, tile.height - 1};
     tile.maxDepth = depthRange(t, tile, whole).hi;
 }
@@ -453,7 +482,6 @@ void rasterizeVisibility(const RasterTriangle& t, std::uint32_t slot, TileBuffer
     const std::size_t stride = std::size_t(tile.stride);
     if (hiddenByTileDepth(t, tile, s, counters)) return;
     DepthColumn<W> column;
-    std::uint64_t won = 0;
     // Branch-free: the tile's lines are in L1, rewriting them unchanged is
     // cheaper than mispredicting whether a tiny triangle won any pixel.
     walkCoverage<W, true>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
@@ -462,11 +490,10 @@ void rasterizeVisibility(const RasterTriangle& t, std::uint32_t slot, TileBuffer
         const F z = depth.atRow(column.row, depth.dy(y));
         const F old = F::load(depthPlane + o);
         const vbool<W> pass = cov & (z < old);
-        won += unsigned(popcount(pass));
         select(pass, z, old).store(depthPlane + o);
         select(pass, slotLanes, I::load(slotPlane + o)).store(slotPlane + o);
     });
-    afterTriangle(t, tile, won);
+    afterTriangle<W>(t, slot, tile);
 }
 
 template<Shading S, int W>
@@ -500,7 +527,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
-    afterTriangle(t, tile, shaded);
+    afterTriangle<W>(t, slot, tile);
 }
 
 template<int W>
