@@ -18,6 +18,7 @@
 #pragma once
 
 #include "geometry/clip_vertex.h"
+#include "geometry/face_normal.h"
 #include "geometry/fixed_point.h"
 #include "phongrast/render.h"
 
@@ -112,9 +113,7 @@ inline glm::vec3 geometricNormal(const RasterTriangle& t)
     const ClipVertex* a = t.vertex[0];
     const ClipVertex* b = t.frontFacing ? t.vertex[2] : t.vertex[1];
     const ClipVertex* c = t.frontFacing ? t.vertex[1] : t.vertex[2];
-    const glm::vec3 n = glm::cross(b->eyePos - a->eyePos, c->eyePos - a->eyePos);
-    const float len = glm::length(n);
-    return len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    return unitFaceNormal(a->eyePos, b->eyePos, c->eyePos, glm::vec3(0.0f, 0.0f, 1.0f));
 }
 
 // Depth at a pixel, exactly as every path computes it.

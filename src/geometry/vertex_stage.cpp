@@ -1,5 +1,6 @@
 #include "geometry/vertex_stage.h"
 
+#include "geometry/face_normal.h"
 #include "shade/phong_lighting.h"
 
 #include <cmath>
@@ -32,9 +33,7 @@ void runVertexStage(const MeshFrame& m, const EyeLights& lights, std::vector<Cli
 glm::vec3 flatColor(const MeshFrame& m, const EyeLights& lights, const ClipVertex& a,
                     const ClipVertex& b, const ClipVertex& c)
 {
-    const glm::vec3 n = glm::cross(b.eyePos - a.eyePos, c.eyePos - a.eyePos);
-    const float len = glm::length(n);
-    const glm::vec3 normal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    const glm::vec3 normal = unitFaceNormal(a.eyePos, b.eyePos, c.eyePos, glm::vec3(0.0f, 0.0f, 1.0f));
     const glm::vec3 centroid = (a.eyePos + b.eyePos + c.eyePos) / 3.0f;
     return shadePoint(m.mesh->material, lights, centroid, normal);
 }

@@ -151,22 +151,6 @@ template<int W> struct ShadeInputs {
     vfloat<W> orientation;             // Phong: -1 where set-up swapped vertices 1 and 2, else 1
 };
 
-// geometricNormal() of each lane's triangle from its eye positions (Phong's
-// fallback for a vanishing normal), with the same operations: glm's cross,
-// (x x + y y) + z z without FMA, sqrt and division. P are the vertices in
-// set-up order; the orientation undoes set-up's swap (an exact negation).
-template<int W> inline vvec3<W> geometricNormals(const vvec3<W> P[3], vfloat<W> orientation)
-{
-    using F = vfloat<W>;
-    const vvec3<W> a = P[1] - P[0], b = P[2] - P[0];
-    const vvec3<W> n = {(a.y * b.z - b.y * a.z) * orientation, (a.z * b.x - b.z * a.x) * orientation,
-                        (a.x * b.y - b.x * a.y) * orientation};
-    const F len = sqrt((n.x * n.x + n.y * n.y) + n.z * n.z);
-    const vbool<W> hasLength = len > F(0.0f);
-    const F safe = select(hasLength, len, F(1.0f));
-    return select(hasLength, vvec3<W>{n.x / safe, n.y / safe, n.z / safe}, vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
-}
-
 // Colour of W pixels from their inputs.
 template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const ShadeParams& p)
 {
@@ -191,7 +175,9 @@ template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in,
             const vbool<W> hasLength = len2 > F(0.0f);
             const F inv = rsqrt(select(hasLength, len2, F(1.0f)));
             vvec3<W> N = n * inv;
-            if (!all(hasLength)) N = select(hasLength, N, geometricNormals<W>(in.attribute[0], in.orientation));
+            // geometricNormal() of each lane's triangle: its eye positions are in
+            // set-up order, the orientation undoes set-up's swap.
+            if (!all(hasLength)) N = select(hasLength, N, unitFaceNormals<W>(in.attribute[0], in.orientation));
             return shadePoints(*p.material, *p.lights, P, N);
         }
     }

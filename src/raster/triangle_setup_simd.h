@@ -36,6 +36,22 @@ namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
 inline constexpr std::int32_t kLaneSetupSpread = 1 << 14; // subpixels: 64 pixels
 
+// geometry/face_normal.h's unitFaceNormal(P0, P1, P2, +Z) in each lane, with
+// the same operations: glm's cross, (x x + y y) + z z without FMA, sqrt and
+// division. orientation (1 or -1 per lane, an exact scaling) flips the
+// normal of a lane whose vertices 1 and 2 are swapped.
+template<int W> inline vvec3<W> unitFaceNormals(const vvec3<W> P[3], vfloat<W> orientation)
+{
+    using F = vfloat<W>;
+    const vvec3<W> a = P[1] - P[0], b = P[2] - P[0];
+    const vvec3<W> n = {(a.y * b.z - b.y * a.z) * orientation, (a.z * b.x - b.z * a.x) * orientation,
+                        (a.x * b.y - b.x * a.y) * orientation};
+    const F len = sqrt((n.x * n.x + n.y * n.y) + n.z * n.z);
+    const vbool<W> hasLength = len > F(0.0f);
+    const F safe = select(hasLength, len, F(1.0f));
+    return select(hasLength, vvec3<W>{n.x / safe, n.y / safe, n.z / safe}, vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
+}
+
 template<int W>
 SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
                              std::size_t capacity)
@@ -175,13 +191,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                     const I word = index[v] * I(13) + I(4);
                     P[v] = {gather(vertexFloats, word), gather(vertexFloats, word + I(1)), gather(vertexFloats, word + I(2))};
                 }
-                const vvec3<W> e1 = P[1] - P[0], e2 = P[2] - P[0];
-                const vvec3<W> nrm = {e1.y * e2.z - e2.y * e1.z, e1.z * e2.x - e2.z * e1.x, e1.x * e2.y - e2.x * e1.y};
-                const F len = sqrt((nrm.x * nrm.x + nrm.y * nrm.y) + nrm.z * nrm.z);
-                const B hasLength = len > F(0.0f);
-                const F safe = select(hasLength, len, F(1.0f));
-                const vvec3<W> N = select(hasLength, vvec3<W>{nrm.x / safe, nrm.y / safe, nrm.z / safe},
-                                          vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
+                const vvec3<W> N = unitFaceNormals<W>(P, F(1.0f));
                 const vvec3<W> sum = (P[0] + P[1]) + P[2];
                 const vvec3<W> centroid = {sum.x / F(3.0f), sum.y / F(3.0f), sum.z / F(3.0f)};
                 const vvec3<W> c = shadePoints(mesh.mesh->material, frame.lights, centroid, N);

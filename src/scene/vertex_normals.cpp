@@ -1,5 +1,7 @@
 #include "scene/vertex_normals.h"
 
+#include "geometry/face_normal.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -37,9 +39,7 @@ void computeVertexNormals(Mesh& mesh, float creaseDegrees)
     for (std::size_t f = 0; f < faceCount; ++f) {
         const glm::uvec3 t = mesh.triangles[f];
         const glm::vec3 a = mesh.positions[t.x], b = mesh.positions[t.y], c = mesh.positions[t.z];
-        const glm::vec3 n = glm::cross(b - a, c - a);
-        const float len = glm::length(n);
-        faceNormal[f] = len > 0.0f ? n / len : glm::vec3(0.0f);
+        faceNormal[f] = unitFaceNormal(a, b, c, glm::vec3(0.0f));
         angle[f] = {cornerAngle(a, b, c), cornerAngle(b, c, a), cornerAngle(c, a, b)};
         for (int k = 0; k < 3; ++k) facesOf[weld[t[k]]].push_back(unsigned(f));
     }
