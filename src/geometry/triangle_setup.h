@@ -92,7 +92,10 @@ bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex&
                    const Viewport& viewport, RasterTriangle& out);
 
 // Edge i (biased) at pixel offset (dx, dy) from the box origin, in int64.
-inline std::int64_t edgeAt(const RasterTriangle& t, int i, std::int64_t dx, std::int64_t dy)
+// Also called from the per-ISA kernels: static, so that each translation
+// unit keeps its own copy compiled with its own flags (an inline function
+// would let the linker pick one, say the AVX-512 unit's, for every caller).
+static inline std::int64_t edgeAt(const RasterTriangle& t, int i, std::int64_t dx, std::int64_t dy)
 {
     return t.edgeAtOrigin[i] + std::int64_t(t.stepX[i]) * kSubpixelScale * dx +
            std::int64_t(t.stepY[i]) * kSubpixelScale * dy;
