@@ -2,6 +2,7 @@
 // input is an Error naming the mesh and element, never a crash or NaN image.
 #include "phongrast/error.h"
 #include "phongrast/render.h"
+#include "scene/camera_up.h"
 
 #include <algorithm>
 #include <cmath>
@@ -178,8 +179,7 @@ void validateScene(const Scene& scene, const RenderOptions& o)
         requireFinite(c.up, "camera up");
         const glm::vec3 forward = c.target - c.eye;
         if (glm::length(forward) == 0.0f) throw Error("camera eye and target are the same point");
-        if (glm::length(glm::cross(forward, c.up)) <= 1e-6f * glm::length(forward) * glm::length(c.up))
-            throw Error("camera up is zero or parallel to the view direction");
+        if (upIsDegenerate(forward, c.up)) throw Error("camera up is zero or parallel to the view direction");
         if (!(c.fovyDegrees > 0.0f && c.fovyDegrees < 180.0f)) throw Error("camera fovy must be in (0, 180) degrees");
         if (!(c.near > 0.0f && c.far > c.near && std::isfinite(c.far)))
             throw Error("camera needs 0 < near < far (finite)");

@@ -3,6 +3,7 @@
 // "scene.json: meshes[2].material.kd: expected a number or 3 numbers".
 // Unknown keys are errors, so a typo never silently falls back to a default.
 #include "phongrast/error.h"
+#include "scene/camera_up.h"
 #include "scene/load_scene.h"
 #include "scene/procedural.h"
 #include "scene/quick_look.h"
@@ -321,8 +322,7 @@ private:
         if (c.eye == c.target) fail(where, "eye and target are the same point");
         if (j.contains("up")) c.up = vec3(j["up"], child(where, "up"));
         const glm::vec3 forward = c.target - c.eye;
-        if (glm::length(glm::cross(forward, c.up)) <= 1e-6f * glm::length(forward) * glm::length(c.up))
-            fail(child(where, "up"), "is zero or parallel to the view direction");
+        if (upIsDegenerate(forward, c.up)) fail(child(where, "up"), "is zero or parallel to the view direction");
         if (j.contains("fovy")) {
             c.fovyDegrees = number(j["fovy"], child(where, "fovy"));
             if (!(c.fovyDegrees > 0.0f && c.fovyDegrees < 180.0f)) fail(child(where, "fovy"), "must be in (0, 180) degrees");
