@@ -4,6 +4,7 @@
 // that mix tiny, large, clipped, degenerate and off-screen triangles, every
 // cull mode, both interpolations and the shadings that need planes or not.
 #include "random_soup.h"
+#include "reference_test_util.h"
 
 #include "frame/frame_context.h"
 #include "geometry/primitive_assembly.h"
@@ -128,18 +129,6 @@ protected:
     }
 };
 
-RenderOptions options(int w, int h, Shading s, Cull cull = Cull::None, Interpolation i = Interpolation::Perspective)
-{
-    RenderOptions o;
-    o.width = w;
-    o.height = h;
-    o.shading = s;
-    o.cull = cull;
-    o.interpolation = i;
-    o.threads = 1;
-    return o;
-}
-
 // Sizes in NDC from sub-pixel to beyond the screen (clipped), at 160x120 and
 // 1920x1080, where the lane path's 64-pixel spread limit sits in the middle.
 TEST_P(LaneSetup, RandomSoupsMatchTheScalarSetUp)
@@ -149,7 +138,7 @@ TEST_P(LaneSetup, RandomSoupsMatchTheScalarSetUp)
         for (int k = 0; k < 5; ++k)
             for (Shading s : {Shading::Flat, Shading::Phong}) {
                 const Scene scene = phongrast::testing::randomSoup(400 + unsigned(k), 203, sizes[k], w, h);
-                compare(scene, options(w, h, s),
+                compare(scene, test::smallOptions(w, h, s),
                         std::to_string(w) + "x" + std::to_string(h) + " size " + std::to_string(sizes[k]) +
                             (s == Shading::Flat ? " flat" : " phong"));
             }
@@ -159,16 +148,18 @@ TEST_P(LaneSetup, CullModesAndLinearInterpolation)
 {
     const Scene scene = phongrast::testing::randomSoup(7, 301, 0.05f, 320, 240);
     for (Cull c : {Cull::None, Cull::Back, Cull::Front})
-        for (Interpolation i : {Interpolation::Perspective, Interpolation::Linear})
-            compare(scene, options(320, 240, Shading::Gouraud, c, i),
-                    "cull " + std::to_string(int(c)) + ", interpolation " + std::to_string(int(i)));
+        for (Interpolation i : {Interpolation::Perspective, Interpolation::Linear}) {
+            RenderOptions o = test::smallOptions(320, 240, Shading::Gouraud, c);
+            o.interpolation = i;
+            compare(scene, o, "cull " + std::to_string(int(c)) + ", interpolation " + std::to_string(int(i)));
+        }
 }
 
 TEST_P(LaneSetup, ProceduralMeshes)
 {
     for (const char* name : {"sphere:3000", "torus:2000", "quads:5"}) {
         const Scene scene = *makeProceduralScene(name, 640, 360);
-        compare(scene, options(640, 360, Shading::Phong), name);
+        compare(scene, test::smallOptions(640, 360, Shading::Phong), name);
     }
 }
 
@@ -193,7 +184,7 @@ TEST_P(LaneSetup, DegenerateAndOffScreenTriangles)
     add({-0.3f, 0.0f, -1.0f}, {0.3f, 0.0f, -1.0f}, {0.0f, 0.3f, 0.5f});    // crosses the near plane
     add({0.0f, 0.0f, -1.0f}, {0.0004f, 0.0f, -1.0f}, {0.0f, 0.0004f, -1.0f}); // between pixel centres
     add({-0.58f, -0.2f, -1.0f}, {-0.5f, -0.2f, -1.0f}, {-0.58f, -0.1f, -1.0f}); // at the left image edge
-    compare(scene, options(200, 150, Shading::Phong), "degenerate and off-screen");
+    compare(scene, test::smallOptions(200, 150, Shading::Phong), "degenerate and off-screen");
 }
 
 INSTANTIATE_TEST_SUITE_P(AllIsas, LaneSetup, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
