@@ -84,18 +84,16 @@ GlFrame::GlFrame(const OsMesaContext& context, const FrameContext& frame, FlatMe
             meshes_.push_back(g);
             continue;
         }
-        gl.genBuffers(1, &g.positions);
-        gl.bindBuffer(GL_ARRAY_BUFFER, g.positions);
-        gl.bufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.positions.size() * sizeof(glm::vec3)),
-                      mesh.positions.data(), GL_STATIC_DRAW);
-        gl.enableVertexAttribArray(0);
-        gl.vertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-        gl.genBuffers(1, &g.normals);
-        gl.bindBuffer(GL_ARRAY_BUFFER, g.normals);
-        gl.bufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.normals.size() * sizeof(glm::vec3)),
-                      mesh.normals.data(), GL_STATIC_DRAW);
-        gl.enableVertexAttribArray(1);
-        gl.vertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        // One static buffer per vec3 attribute, at shader location `location`.
+        const auto uploadAttribute = [&](GLuint& buffer, GLuint location, const std::vector<glm::vec3>& values) {
+            gl.genBuffers(1, &buffer);
+            gl.bindBuffer(GL_ARRAY_BUFFER, buffer);
+            gl.bufferData(GL_ARRAY_BUFFER, GLsizeiptr(values.size() * sizeof(glm::vec3)), values.data(), GL_STATIC_DRAW);
+            gl.enableVertexAttribArray(location);
+            gl.vertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        };
+        uploadAttribute(g.positions, 0, mesh.positions);
+        uploadAttribute(g.normals, 1, mesh.normals);
         gl.genBuffers(1, &g.indices);
         gl.bindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
         gl.bufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.triangles.size() * sizeof(glm::uvec3)),
