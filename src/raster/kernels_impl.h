@@ -75,18 +75,10 @@ template<int W> inline vfloat<W> offsetX(const RasterTriangle& t, const TileBuff
     return toFloat(vint<W>(tile.x0 + x - t.minX) + vint<W>::iota());
 }
 
-// depthAt() for W pixels, bit for bit.
-template<int W> inline vfloat<W> depthLanes(const RasterTriangle& t, vfloat<W> dx, float dy)
-{
-    using F = vfloat<W>;
-    F z = (F(t.depth.c) + F(t.depth.a) * dx) + F(t.depth.b) * F(dy);
-    z = select(z < F(0.0f), F(0.0f), z);
-    return select(z > F(1.0f), F(1.0f), z);
-}
-
-// The same for a whole triangle, its coefficients broadcast once into locals
-// (stores to the tile's float planes could alias the triangle's floats, so
-// reading them through t would reload them for every vector).
+// depthAt() for W pixels of a triangle, bit for bit, its coefficients
+// broadcast once into locals (stores to the tile's float planes could alias
+// the triangle's floats, so reading them through t would reload them for
+// every vector).
 template<int W> struct DepthLanes {
     vfloat<W> a, b, c;
     int offsetX, offsetY; // tile origin - box origin
@@ -96,9 +88,8 @@ template<int W> struct DepthLanes {
     }
     vfloat<W> dx(int x) const { return toFloat(vint<W>(offsetX + x) + vint<W>::iota()); }
     float dy(int y) const { return float(offsetY + y); }
-    vfloat<W> at(vfloat<W> dx, float dy) const { return atRow(row(dx), dy); }
-    // The same in two steps, the first shared by the rows of one column of
-    // vectors: row(dx) = c + a dx, then (c + a dx) + b dy, clamped.
+    // In two steps, the first shared by the rows of one column of vectors:
+    // row(dx) = c + a dx, then (c + a dx) + b dy, clamped.
     vfloat<W> row(vfloat<W> dx) const { return c + a * dx; }
     vfloat<W> atRow(vfloat<W> row, float dy) const
     {
