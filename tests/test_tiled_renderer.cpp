@@ -242,6 +242,34 @@ TEST(TiledRenderer, TileDepthBoundSkipsHiddenTrianglesOnly)
     }
 }
 
+// The bound's margin: after a full-screen layer at eye depth 2, one drawn a
+// hair nearer (window depth about 6e-5 less) must still win every pixel, and
+// one a hair farther may be skipped but never shown.
+TEST(TiledRenderer, TileDepthBoundKeepsAHairNearerLayer)
+{
+    Mesh m;
+    for (const float z : {-2.0f, -1.9999f, -2.0001f}) {
+        const unsigned base = unsigned(m.positions.size());
+        for (const glm::vec2 c : {glm::vec2(-5, -5), glm::vec2(5, -5), glm::vec2(5, 5), glm::vec2(-5, 5)})
+            m.positions.push_back({c.x, c.y, z});
+        m.triangles.push_back({base, base + 1, base + 2});
+        m.triangles.push_back({base, base + 2, base + 3});
+    }
+    m.normals.assign(m.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));
+    Scene scene;
+    scene.meshes.push_back(m);
+    scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60.0f, 1.0f, 3.0f};
+    RenderOptions o = options(128, 96, Shading::Phong, 2);
+    o.tileWidth = o.tileHeight = 32;
+    Renderer renderer(o);
+    Framebuffer fb;
+    FrameStats stats;
+    renderer.render(scene, fb, &stats);
+    EXPECT_TRUE(sameImage(renderRef(scene, o), fb, 1));
+    for (const std::uint32_t id : fb.triangleId) ASSERT_TRUE(id == 3 || id == 4) << "the nearer layer (triangles 2, 3) wins";
+    EXPECT_GT(stats.hiddenByTileDepth, 0u); // the farther layer, behind the bound in the tiles one triangle won
+}
+
 class TiledRendererIsa : public ::testing::TestWithParam<Isa> {};
 
 TEST_P(TiledRendererIsa, MatchesTheReference)
