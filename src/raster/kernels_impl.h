@@ -43,6 +43,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
@@ -507,37 +508,35 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     afterTriangle<W>(t, slot, tile);
 }
 
+// Calls body(std::integral_constant<Shading, s>{}): one switch from the
+// run-time shading to the kernels compiled for each.
+template<class Body> inline decltype(auto) withShading(Shading s, Body&& body)
+{
+    switch (s) {
+    case Shading::Flat: return body(std::integral_constant<Shading, Shading::Flat>{});
+    case Shading::Gouraud: return body(std::integral_constant<Shading, Shading::Gouraud>{});
+    case Shading::Phong: break;
+    }
+    return body(std::integral_constant<Shading, Shading::Phong>{});
+}
+
 template<int W>
 void rasterizeAndShade(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
                        TileCounters& counters)
 {
-    switch (p.shading) {
-    case Shading::Flat: return rasterizeAndShadeAs<Shading::Flat, W>(t, p, slot, tile, counters);
-    case Shading::Gouraud: return rasterizeAndShadeAs<Shading::Gouraud, W>(t, p, slot, tile, counters);
-    case Shading::Phong: return rasterizeAndShadeAs<Shading::Phong, W>(t, p, slot, tile, counters);
-    }
+    withShading(p.shading, [&](auto s) { rasterizeAndShadeAs<decltype(s)::value, W>(t, p, slot, tile, counters); });
 }
 
 template<int W>
 inline vvec3<W> shadeOne(const RasterTriangle& t, const ShadeParams& p, vfloat<W> dx, vfloat<W> dy)
 {
-    switch (p.shading) {
-    case Shading::Flat: return shadeLanes<Shading::Flat, W>(t, p, dx, dy);
-    case Shading::Gouraud: return shadeLanes<Shading::Gouraud, W>(t, p, dx, dy);
-    case Shading::Phong: break;
-    }
-    return shadeLanes<Shading::Phong, W>(t, p, dx, dy);
+    return withShading(p.shading, [&](auto s) { return shadeLanes<decltype(s)::value, W>(t, p, dx, dy); });
 }
 
 template<int W>
 inline vvec3<W> shadeMany(const RasterTriangle* const* tri, const ShadeParams& p, vint<W> px, int py)
 {
-    switch (p.shading) {
-    case Shading::Flat: return shadeGathered<Shading::Flat, W>(tri, p, px, py);
-    case Shading::Gouraud: return shadeGathered<Shading::Gouraud, W>(tri, p, px, py);
-    case Shading::Phong: break;
-    }
-    return shadeGathered<Shading::Phong, W>(tri, p, px, py);
+    return withShading(p.shading, [&](auto s) { return shadeGathered<decltype(s)::value, W>(tri, p, px, py); });
 }
 
 // Deferred lighting of a whole tile, one vector of W pixels at a time: a
