@@ -48,8 +48,8 @@ void expectSameTriangle(const RasterTriangle& a, const RasterTriangle& b, bool i
                         const std::vector<ClipVertex>& mesh, const std::string& what)
 {
     EXPECT_TRUE(sameBits(a.edgeAtOrigin, b.edgeAtOrigin, sizeof a.edgeAtOrigin)) << what << ": edge values";
-    EXPECT_TRUE(sameBits(a.stepX, b.stepX, sizeof a.stepX)) << what << ": stepX";
-    EXPECT_TRUE(sameBits(a.stepY, b.stepY, sizeof a.stepY)) << what << ": stepY";
+    EXPECT_TRUE(sameBits(a.stepX01, b.stepX01, sizeof a.stepX01)) << what << ": stepX";
+    EXPECT_TRUE(sameBits(a.stepY01, b.stepY01, sizeof a.stepY01)) << what << ": stepY";
     EXPECT_TRUE(sameBits(a.bias, b.bias, sizeof a.bias)) << what << ": bias";
     EXPECT_EQ(a.minX, b.minX) << what;
     EXPECT_EQ(a.minY, b.minY) << what;
@@ -65,7 +65,6 @@ void expectSameTriangle(const RasterTriangle& a, const RasterTriangle& b, bool i
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(a.flatColor[c], b.flatColor[c], 1e-5f) << what << ": flat colour";
     }
     EXPECT_EQ(a.triangleId, b.triangleId) << what;
-    EXPECT_EQ(a.objectId, b.objectId) << what;
     EXPECT_EQ(a.frontFacing, b.frontFacing) << what;
     for (int i = 0; i < 3; ++i) EXPECT_TRUE(sameVertex(a.vertex[i], b.vertex[i], mesh)) << what << ": vertex " << i;
 }

@@ -6,6 +6,7 @@
 // Coverage is counted per triangle: test::coverageCounts renders every
 // triangle alone and sums the masks, so a pixel covered twice shows as 2 even
 // where the depth test would have hidden the second cover.
+#include "geometry/triangle_setup.h"
 #include "phongrast/error.h"
 #include "reference_test_util.h"
 
@@ -414,4 +415,40 @@ TEST(Rasterization, NonFiniteCoordinatesAreAnError)
         m.positions[1].y = bad;
         EXPECT_THROW(test::render(test::screenScene({m}), test::smallOptions(16, 16)), Error);
     }
+}
+
+// The set-up record keeps two edges' steps and derives the third's
+// (triangle_setup.h): every edge must still be the definition,
+// E_i(p) = stepX_i (p.x - x_a) + stepY_i (p.y - y_a) with (stepX_i, stepY_i)
+// = (-(y_b - y_a), x_b - x_a) for the edge from vertex a = i + 1 to b = i + 2
+// of the interior-positive order, at the box origin's pixel centre.
+TEST(Rasterization, SetUpEdgesFollowTheirDefinition)
+{
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<std::int32_t> coordinate(-40 * 256, 300 * 256);
+    const Viewport viewport{256, 256, Cull::None, Interpolation::Perspective};
+    ClipVertex vertex[3] = {};
+    const ClipVertex* pointers[3] = {&vertex[0], &vertex[1], &vertex[2]};
+    int checked = 0;
+    for (int n = 0; n < 2000; ++n) {
+        ScreenVertex screen[3];
+        for (ScreenVertex& s : screen) s = {coordinate(rng), coordinate(rng), 0.5f, 1.0f};
+        RasterTriangle t;
+        if (!setupTriangle(pointers, screen, viewport, true, t)) continue;
+        ++checked;
+        const auto corner = [&](int i) { return screen[t.vertex[i] - vertex]; };
+        const std::int64_t originX = std::int64_t(t.minX) * 256 + 128, originY = std::int64_t(t.minY) * 256 + 128;
+        std::int64_t area2 = 0;
+        for (int i = 0; i < 3; ++i) {
+            const ScreenVertex a = corner((i + 1) % 3), b = corner((i + 2) % 3);
+            EXPECT_EQ(stepX(t, i), -(b.y - a.y)) << "triangle " << n << ", edge " << i;
+            EXPECT_EQ(stepY(t, i), b.x - a.x) << "triangle " << n << ", edge " << i;
+            const std::int64_t e = std::int64_t(-(b.y - a.y)) * (originX - a.x) + std::int64_t(b.x - a.x) * (originY - a.y);
+            EXPECT_EQ(edgeAt(t, i, 0, 0) - t.bias[i], e) << "triangle " << n << ", edge " << i;
+            area2 += e;
+        }
+        EXPECT_EQ(doubleArea(t), area2) << "triangle " << n;
+        EXPECT_GT(area2, 0) << "triangle " << n << ": the interior is positive";
+    }
+    EXPECT_GT(checked, 500);
 }

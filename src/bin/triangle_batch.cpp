@@ -11,8 +11,8 @@ namespace {
 // [x0, x1] x [y0, y1]: negative means the whole box is outside that edge.
 std::int64_t maxEdgeOver(const RasterTriangle& t, int i, int x0, int y0, int x1, int y1)
 {
-    const int x = t.stepX[i] > 0 ? x1 : x0;
-    const int y = t.stepY[i] > 0 ? y1 : y0;
+    const int x = stepX(t, i) > 0 ? x1 : x0;
+    const int y = stepY(t, i) > 0 ? y1 : y0;
     return edgeAt(t, i, x - t.minX, y - t.minY);
 }
 
@@ -89,9 +89,9 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const st
         const bool testEdges = (tx1 - tx0 + 1) * (ty1 - ty0 + 1) > kEdgeTestTileCount;
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx) {
-                const int x0 = std::max(tx * grid.tileWidth, r.minX), y0 = std::max(ty * grid.tileHeight, r.minY);
-                const int x1 = std::min((tx + 1) * grid.tileWidth - 1, r.maxX);
-                const int y1 = std::min((ty + 1) * grid.tileHeight - 1, r.maxY);
+                const int x0 = std::max(tx * grid.tileWidth, int(r.minX)), y0 = std::max(ty * grid.tileHeight, int(r.minY));
+                const int x1 = std::min((tx + 1) * grid.tileWidth - 1, int(r.maxX));
+                const int y1 = std::min((ty + 1) * grid.tileHeight - 1, int(r.maxY));
                 if (testEdges && tileOutside(r, x0, y0, x1, y1)) continue;
                 const std::uint32_t tile = std::uint32_t(ty * grid.columns + tx);
                 pairTile.push_back(tile);

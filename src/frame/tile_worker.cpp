@@ -32,8 +32,11 @@ void clearTile(TileBuffers& b, TileScratch& s)
 
 // Each row is assembled in the framebuffer's layout (interleaved RGB, ids)
 // in small local buffers, then streamed out (frame/stream_rows.h).
-void writeTile(const TileBuffers& b, const TileScratch& s, const glm::vec3& background, Framebuffer& fb)
+void writeTile(const TileBuffers& b, const TileScratch& s, const TileJob& job)
 {
+    const glm::vec3& background = job.background;
+    Framebuffer& fb = *job.out;
+    const ShadeParams* meshParams = job.paramsPerMesh->data();
     const std::size_t width = std::size_t(b.width);
     alignas(16) float color[3 * kMaxTileSide];
     std::uint32_t triangleId[kMaxTileSide], objectId[kMaxTileSide];
@@ -73,9 +76,8 @@ void writeTile(const TileBuffers& b, const TileScratch& s, const glm::vec3& back
         for (std::size_t x = 0; x < width; ++x) {
             if (slot[x] != lastSlot) {
                 lastSlot = slot[x];
-                const RasterTriangle* t = lastSlot ? s.triangles[lastSlot - 1] : nullptr;
-                lastTriangle = t ? t->triangleId + 1 : 0;
-                lastObject = t ? t->objectId + 1 : 0;
+                lastTriangle = lastSlot ? s.triangles[lastSlot - 1]->triangleId + 1 : 0;
+                lastObject = lastSlot ? std::uint32_t(s.params[lastSlot - 1] - meshParams) + 1 : 0;
             }
             triangleId[x] = lastTriangle;
             objectId[x] = lastObject;
@@ -137,32 +139,29 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     const KernelTable& k = *job.kernels;
     const std::size_t count = s.triangles.size();
     // The triangles were set up long ago (a big mesh's are far out of cache):
-    // fetch the two lines rasterization reads a few triangles ahead, so the
-    // misses overlap instead of queueing.
-    const auto prefetch = [&](std::size_t i) {
-        if (i + kPrefetchAhead < count) {
-            const char* ahead = reinterpret_cast<const char*>(s.triangles[i + kPrefetchAhead]);
-            __builtin_prefetch(ahead);
-            __builtin_prefetch(ahead + 64);
-        }
+    // fetch the lines a pass reads a few triangles ahead, so the misses
+    // overlap instead of queueing. The visibility pass reads the first line
+    // of each (coverage, depth), the forward pass both.
+    const auto prefetch = [&](std::size_t i, bool lighting) {
+        const char* t = reinterpret_cast<const char*>(s.triangles[i]);
+        __builtin_prefetch(t);
+        if (lighting) __builtin_prefetch(t + 64);
     };
-    for (std::size_t i = 0; i < count && i < kPrefetchAhead; ++i) {
-        __builtin_prefetch(s.triangles[i]);
-        __builtin_prefetch(reinterpret_cast<const char*>(s.triangles[i]) + 64);
-    }
-    if (perPixelArea > kDeferredOverdraw * double(b.width) * double(b.height)) {
+    const bool deferred = perPixelArea > kDeferredOverdraw * double(b.width) * double(b.height);
+    for (std::size_t i = 0; i < count && i < kPrefetchAhead; ++i) prefetch(i, !deferred);
+    if (deferred) {
         for (std::size_t i = 0; i < count; ++i) {
-            prefetch(i);
+            if (i + kPrefetchAhead < count) prefetch(i + kPrefetchAhead, false);
             k.rasterizeVisibility(*s.triangles[i], std::uint32_t(i + 1), b, counters);
         }
         k.shadeTile(s.triangles.data(), s.params.data(), b, counters);
     } else {
         for (std::size_t i = 0; i < count; ++i) {
-            prefetch(i);
+            if (i + kPrefetchAhead < count) prefetch(i + kPrefetchAhead, true);
             k.rasterizeAndShade(*s.triangles[i], *s.params[i], std::uint32_t(i + 1), b, counters);
         }
     }
-    writeTile(b, s, job.background, *job.out);
+    writeTile(b, s, job);
     return count > 0;
 }
 

@@ -23,7 +23,7 @@ struct TileScratch {
     std::vector<float> depth, red, green, blue;
     std::vector<std::uint32_t> slot;
     std::vector<const RasterTriangle*> triangles; // slot k + 1 <-> triangles[k]
-    std::vector<const ShadeParams*> params;
+    std::vector<const ShadeParams*> params; // into TileJob::paramsPerMesh: its index is the object id
 };
 
 struct TileJob {

@@ -50,8 +50,7 @@ int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh, const std
         const ScreenVertex cornerScreen[3] = {projected[0], projected[i], projected[i + 1]};
         if (!setupTriangle(corner, cornerScreen, frame.viewport, interpolates, r)) continue;
         r.triangleId = t;
-        r.objectId = mesh.objectId;
-        r.flatColor = flat;
+        if (!interpolates) r.flatColor = flat; // in bary2's place
         ++made;
     }
     if (made == 0) ++counters.culled;

@@ -24,8 +24,8 @@ BarycentricPlanes barycentricPlanes(const RasterTriangle& t, std::int64_t area2)
     BarycentricPlanes p;
     const double inv = 1.0 / double(area2);
     for (int i = 0; i < 3; ++i) {
-        p.a[i] = double(t.stepX[i]) * kSubpixelScale * inv;
-        p.b[i] = double(t.stepY[i]) * kSubpixelScale * inv;
+        p.a[i] = double(stepX(t, i)) * kSubpixelScale * inv;
+        p.b[i] = double(stepY(t, i)) * kSubpixelScale * inv;
         p.c[i] = double(t.edgeAtOrigin[i] - t.bias[i]) * inv;
     }
     return p;
@@ -80,21 +80,23 @@ bool setupTriangle(const ClipVertex* const v[3], const ScreenVertex s[3], const 
     // Pixels whose centre 256 p + 128 lies within the fixed-point bounds.
     const std::int32_t loX = std::min({x[0], x[1], x[2]}), hiX = std::max({x[0], x[1], x[2]});
     const std::int32_t loY = std::min({y[0], y[1], y[2]}), hiY = std::max({y[0], y[1], y[2]});
-    // ceil(a / 256) = floor((a + 255) / 256).
-    t.minX = std::max(0, floorToPixel(loX - kHalfPixel + kSubpixelScale - 1));
-    t.minY = std::max(0, floorToPixel(loY - kHalfPixel + kSubpixelScale - 1));
-    t.maxX = std::min(vp.width - 1, floorToPixel(hiX - kHalfPixel));
-    t.maxY = std::min(vp.height - 1, floorToPixel(hiY - kHalfPixel));
-    if (t.minX > t.maxX || t.minY > t.maxY) return false;
+    // ceil(a / 256) = floor((a + 255) / 256). Checked in int before the
+    // 16-bit box is stored: off the viewport, a bound may not fit.
+    const int minX = std::max(0, floorToPixel(loX - kHalfPixel + kSubpixelScale - 1));
+    const int minY = std::max(0, floorToPixel(loY - kHalfPixel + kSubpixelScale - 1));
+    const int maxX = std::min(vp.width - 1, floorToPixel(hiX - kHalfPixel));
+    const int maxY = std::min(vp.height - 1, floorToPixel(hiY - kHalfPixel));
+    if (minX > maxX || minY > maxY) return false;
+    t.minX = std::int16_t(minX), t.minY = std::int16_t(minY), t.maxX = std::int16_t(maxX), t.maxY = std::int16_t(maxY);
 
-    const std::int64_t originX = std::int64_t(t.minX) * kSubpixelScale + kHalfPixel;
-    const std::int64_t originY = std::int64_t(t.minY) * kSubpixelScale + kHalfPixel;
+    const std::int64_t originX = std::int64_t(minX) * kSubpixelScale + kHalfPixel;
+    const std::int64_t originY = std::int64_t(minY) * kSubpixelScale + kHalfPixel;
     for (int i = 0; i < 3; ++i) {
         const int a = (i + 1) % 3, b = (i + 2) % 3;
         const std::int32_t dx = x[b] - x[a], dy = y[b] - y[a];
-        t.stepX[i] = -dy;
-        t.stepY[i] = dx;
-        const std::int64_t e = std::int64_t(t.stepX[i]) * (originX - x[a]) + std::int64_t(t.stepY[i]) * (originY - y[a]);
+        const std::int32_t sx = -dy, sy = dx;
+        if (i < 2) t.stepX01[i] = sx, t.stepY01[i] = sy; // edge 2's are derived, and equal these
+        const std::int64_t e = std::int64_t(sx) * (originX - x[a]) + std::int64_t(sy) * (originY - y[a]);
         t.bias[i] = isTopLeft(dx, dy) ? 0 : -1;
         t.edgeAtOrigin[i] = e + t.bias[i];
     }

@@ -22,6 +22,7 @@
 #include "geometry/fixed_point.h"
 #include "phongrast/render.h"
 
+#include <cstddef>
 #include <cstdint>
 
 namespace phongrast {
@@ -31,37 +32,44 @@ struct Plane {
     float at(float dx, float dy) const { return (c + a * dx) + b * dy; }
 };
 
-// Fields are grouped by the pass that reads them, one 64-byte line each:
-// coverage reads the first line, depth the start of the second, lighting the
-// rest (a million-triangle frame holds ~200 MB of these, far beyond cache, so
-// bytes per triangle are time).
+// Two 64-byte lines, one per pass: the visibility pass reads the first
+// (coverage and depth), lighting the second. A million-triangle frame holds
+// ~130 MB of these, far beyond cache, so bytes per triangle are time: the
+// object id is the mesh's (known per batch, not stored), edge 2's steps are
+// derived, the box is 16-bit (image sides are at most kMaxImageSide).
 struct alignas(64) RasterTriangle {
-    // Edge i: biased value at the centre of pixel (minX, minY) and its steps
-    // per subpixel (|step| < 2^24, fixed_point.h).
+    // Edge i: biased value at the centre of pixel (minX, minY).
     std::int64_t edgeAtOrigin[3];
-    std::int32_t stepX[3], stepY[3];
+    // Steps per subpixel of edges 0 and 1 (|step| < 2^24, fixed_point.h).
+    // The steps of a triangle's three edges sum to zero (they are the
+    // negated sides), so edge 2's are minus the sum: see stepX(), stepY().
+    std::int32_t stepX01[2], stepY01[2];
     // Inclusive pixel bounding box, clipped to the viewport.
-    std::int32_t minX, minY, maxX, maxY;
-
-    Plane depth; // window depth z/w in [0, 1], clamped on use
+    std::int16_t minX, minY, maxX, maxY;
+    Plane depth;              // window depth z/w in [0, 1], clamped on use
     std::uint32_t triangleId; // index within its mesh
-    std::uint32_t objectId;   // mesh index
+
     // Perspective-correct barycentrics: b_i = plane_i / invW for i = 1, 2
     // (b_0 = 1 - b_1 - b_2). With Interpolation::Linear, invW == 1. Not set
-    // for Shading::Flat, which interpolates nothing.
-    Plane invW, bary1, bary2;
+    // for Shading::Flat, which interpolates nothing and keeps its one colour
+    // where bary2 would be.
+    Plane invW, bary1;
+    union {
+        Plane bary2;
+        glm::vec3 flatColor; // Shading::Flat: the triangle's one colour
+    };
     std::int8_t bias[3]; // 0 for a top or left edge, -1 otherwise
     // Counter-clockwise as submitted; set-up then swapped vertices 1 and 2 so
     // that the interior is positive.
     bool frontFacing;
-
     // The three vertices (eye position, normal, Gouraud colour), in the
     // interior-positive order. They point into storage that outlives the
     // triangle: the frame's vertex arrays, or the clipper's output
     // (primitive_assembly.h).
     const ClipVertex* vertex[3];
-    glm::vec3 flatColor; // Shading::Flat: the triangle's one colour
 };
+static_assert(sizeof(RasterTriangle) == 128, "two cache lines");
+static_assert(offsetof(RasterTriangle, invW) == 64, "lighting starts the second line");
 
 // A vertex after projection, computed once per vertex by the vertex stage
 // (and by set-up for the clipper's new vertices): snapped subpixel position,
@@ -91,14 +99,22 @@ bool setupTriangle(const ClipVertex* const vertex[3], const ScreenVertex screen[
 bool setupTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                    const Viewport& viewport, RasterTriangle& out);
 
-// Edge i (biased) at pixel offset (dx, dy) from the box origin, in int64.
-// Also called from the per-ISA kernels: static, so that each translation
+// Edge i's steps, and its biased value at pixel offset (dx, dy) from the box
+// origin in int64. Also called from the per-ISA kernels: static, so that each translation
 // unit keeps its own copy compiled with its own flags (an inline function
 // would let the linker pick one, say the AVX-512 unit's, for every caller).
+static inline std::int32_t stepX(const RasterTriangle& t, int i)
+{
+    return i < 2 ? t.stepX01[i] : -(t.stepX01[0] + t.stepX01[1]);
+}
+static inline std::int32_t stepY(const RasterTriangle& t, int i)
+{
+    return i < 2 ? t.stepY01[i] : -(t.stepY01[0] + t.stepY01[1]);
+}
 static inline std::int64_t edgeAt(const RasterTriangle& t, int i, std::int64_t dx, std::int64_t dy)
 {
-    return t.edgeAtOrigin[i] + std::int64_t(t.stepX[i]) * kSubpixelScale * dx +
-           std::int64_t(t.stepY[i]) * kSubpixelScale * dy;
+    return t.edgeAtOrigin[i] + std::int64_t(stepX(t, i)) * kSubpixelScale * dx +
+           std::int64_t(stepY(t, i)) * kSubpixelScale * dy;
 }
 
 // Twice the triangle's area in subpixels squared (> 0): the unbiased edge

@@ -302,15 +302,15 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
             const std::int64_t e = edgeAt(t, i, originX, originY);
             const std::int64_t T1 = -(e >> kSubpixelBits) - 1;
             threshold[i] = I(std::int32_t(lmax(lmin(T1, INT32_MAX), INT32_MIN)));
-            laneS[i] = I(t.stepX[i]) * I::iota();
-            rowStep[i] = I(t.stepY[i]);
+            laneS[i] = I(stepX(t, i)) * I::iota();
+            rowStep[i] = I(stepY(t, i));
         }
         std::uint64_t covered = 0;
         for (int c = 0; c < BW && xStart + c <= s.x1; c += W) {
             const int x = xStart + c;
             const I px = I(x) + I::iota();
             const B inSpan = (px > I(s.x0 - 1)) & (px < I(s.x1 + 1));
-            I e0 = laneS[0] + I(t.stepX[0] * c), e1 = laneS[1] + I(t.stepX[1] * c), e2 = laneS[2] + I(t.stepX[2] * c);
+            I e0 = laneS[0] + I(stepX(t, 0) * c), e1 = laneS[1] + I(stepX(t, 1) * c), e2 = laneS[2] + I(stepX(t, 2) * c);
             for (int y = s.y0; y <= s.y1; ++y) {
                 const B cov = inSpan & (e0 > threshold[0]) & (e1 > threshold[1]) & (e2 > threshold[2]);
                 e0 = e0 + rowStep[0], e1 = e1 + rowStep[1], e2 = e2 + rowStep[2];
@@ -328,8 +328,8 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
     std::int64_t sMin[3], sMax[3], eRow[3], blockStepX[3], blockStepY[3];
     I laneS[3];
     for (int i = 0; i < 3; ++i) {
-        sx[i] = t.stepX[i];
-        sy[i] = t.stepY[i];
+        sx[i] = stepX(t, i);
+        sy[i] = stepY(t, i);
         sMin[i] = lmin(0, std::int64_t(sx[i]) * (BW - 1)) + lmin(0, std::int64_t(sy[i]) * (BH - 1));
         sMax[i] = lmax(0, std::int64_t(sx[i]) * (BW - 1)) + lmax(0, std::int64_t(sy[i]) * (BH - 1));
         laneS[i] = I(sx[i]) * I::iota();
@@ -415,8 +415,8 @@ inline bool coversWholeTile(const RasterTriangle& t, const TileBuffers& tile)
     if (t.minX > tile.x0 || t.minY > tile.y0 || t.maxX < tile.x0 + tile.width - 1 || t.maxY < tile.y0 + tile.height - 1)
         return false; // its box does not even contain the tile (most triangles: a compare or two)
     for (int i = 0; i < 3; ++i) {
-        const int x = t.stepX[i] > 0 ? tile.x0 : tile.x0 + tile.width - 1;
-        const int y = t.stepY[i] > 0 ? tile.y0 : tile.y0 + tile.height - 1;
+        const int x = stepX(t, i) > 0 ? tile.x0 : tile.x0 + tile.width - 1;
+        const int y = stepY(t, i) > 0 ? tile.y0 : tile.y0 + tile.height - 1;
         if (edgeAt(t, i, x - t.minX, y - t.minY) < 0) return false;
     }
     return true;

@@ -12,6 +12,7 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
     f.screen.assign(f.frame.meshes.size(), {});
     f.clipped.clear();
     f.triangles.clear();
+    f.objectIds.clear();
     f.params.clear();
     f.assembly = {};
     for (std::size_t m = 0; m < f.frame.meshes.size(); ++m) {
@@ -35,6 +36,7 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
                 assembleTriangle(f.frame, mesh, f.vertices[m], f.screen[m].data(), outcodes.data(), t, f.clipped, made,
                                  f.assembly);
             f.triangles.insert(f.triangles.end(), made, made + n);
+            f.objectIds.insert(f.objectIds.end(), std::size_t(n), mesh.objectId);
         }
     }
     f.tileWidth = tileWidth > 0 ? std::min(tileWidth, options.width) : options.width;
@@ -53,7 +55,7 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
     f.paramsBySlot.resize(f.triangles.size());
     for (std::size_t i = 0; i < f.triangles.size(); ++i) {
         f.bySlot[i] = &f.triangles[i];
-        f.paramsBySlot[i] = &f.params[f.triangles[i].objectId];
+        f.paramsBySlot[i] = &f.params[f.objectIds[i]];
     }
     const std::size_t size = std::size_t(f.stride) * std::size_t(f.tileHeight);
     for (std::vector<float>* plane : {&f.depth, &f.red, &f.green, &f.blue}) plane->resize(size);
@@ -78,7 +80,7 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
             std::fill(f.blue.begin(), f.blue.end(), f.frame.background.z);
             if (path == KernelPath::Forward) {
                 for (std::uint32_t i : bin)
-                    kernels.rasterizeAndShade(f.triangles[i], f.params[f.triangles[i].objectId], i + 1, tile, counters);
+                    kernels.rasterizeAndShade(f.triangles[i], f.params[f.objectIds[i]], i + 1, tile, counters);
             } else {
                 for (std::uint32_t i : bin) kernels.rasterizeVisibility(f.triangles[i], i + 1, tile, counters);
                 kernels.shadeTile(f.bySlot.data(), f.paramsBySlot.data(), tile, counters);
@@ -93,7 +95,7 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
                     out.color[3 * p + 2] = f.blue[s];
                     const std::uint32_t slot = f.slot[s];
                     out.triangleId[p] = slot ? f.triangles[slot - 1].triangleId + 1 : 0;
-                    out.objectId[p] = slot ? f.triangles[slot - 1].objectId + 1 : 0;
+                    out.objectId[p] = slot ? f.objectIds[slot - 1] + 1 : 0;
                 }
         }
     }

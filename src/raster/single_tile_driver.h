@@ -25,9 +25,10 @@ struct SingleTileFrame {
     std::vector<std::vector<ScreenVertex>> screen; // per mesh, projections of vertices
     std::deque<ClipVertex> clipped;                // the clipper's new vertices
     std::vector<RasterTriangle> triangles;         // slot k + 1 <-> triangles[k]
+    std::vector<std::uint32_t> objectIds;          // objectIds[k]: triangles[k]'s mesh
     std::vector<ShadeParams> params;               // per mesh
     std::vector<const RasterTriangle*> bySlot;     // &triangles[k] (shadeTile's look-up)
-    std::vector<const ShadeParams*> paramsBySlot;  // &params[triangles[k].objectId]
+    std::vector<const ShadeParams*> paramsBySlot;  // &params[objectIds[k]]
     AssemblyCounters assembly;
     int tileWidth = 0, tileHeight = 0, stride = 0;
     std::vector<float> depth, red, green, blue;   // one tile

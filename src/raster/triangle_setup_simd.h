@@ -214,18 +214,20 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 ++counters.rasterized;
                 for (int i = 0; i < 3; ++i) {
                     r.edgeAtOrigin[i] = std::int64_t(edge[i][k]) + bias[i][k];
-                    r.stepX[i] = stepX[i][k];
-                    r.stepY[i] = stepY[i][k];
                     r.bias[i] = std::int8_t(bias[i][k]);
                 }
-                r.minX = box[0][k], r.minY = box[1][k], r.maxX = box[2][k], r.maxY = box[3][k];
+                r.stepX01[0] = stepX[0][k], r.stepX01[1] = stepX[1][k]; // edge 2's are derived
+                r.stepY01[0] = stepY[0][k], r.stepY01[1] = stepY[1][k];
+                r.minX = std::int16_t(box[0][k]), r.minY = std::int16_t(box[1][k]);
+                r.maxX = std::int16_t(box[2][k]), r.maxY = std::int16_t(box[3][k]);
                 r.depth = {plane[0][k], plane[1][k], plane[2][k]};
                 r.triangleId = t + std::uint32_t(k);
-                r.objectId = mesh.objectId;
                 if (interpolates) {
                     r.invW = {plane[3][k], plane[4][k], plane[5][k]};
                     r.bary1 = {plane[6][k], plane[7][k], plane[8][k]};
                     r.bary2 = {plane[9][k], plane[10][k], plane[11][k]};
+                } else {
+                    r.flatColor.x = flat[0][k], r.flatColor.y = flat[1][k], r.flatColor.z = flat[2][k];
                 }
                 const bool swap = (bits(front) >> k) & 1u;
                 r.frontFacing = swap;
@@ -235,8 +237,6 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 r.vertex[0] = v0;
                 r.vertex[1] = swap ? v2 : v1;
                 r.vertex[2] = swap ? v1 : v2;
-                if (interpolates) r.flatColor.x = r.flatColor.y = r.flatColor.z = 0.0f;
-                else r.flatColor.x = flat[0][k], r.flatColor.y = flat[1][k], r.flatColor.z = flat[2][k];
             }
         } else {
             for (int k = 0; k < n; ++k) {

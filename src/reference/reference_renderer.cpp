@@ -66,7 +66,7 @@ void rasterize(const RasterTriangle& t, const MeshFrame& mesh, const FrameContex
             fb.color[3 * p + 1] = c.y;
             fb.color[3 * p + 2] = c.z;
             fb.triangleId[p] = t.triangleId + 1;
-            fb.objectId[p] = t.objectId + 1;
+            fb.objectId[p] = mesh.objectId + 1;
         }
     }
 }
