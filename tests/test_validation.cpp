@@ -6,6 +6,7 @@
 #include "scene/quick_look.h"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <cstring>
@@ -192,12 +193,13 @@ Scene bigScene(std::size_t vertices)
     return s;
 }
 
-void expectBigError(const std::function<void(Mesh&)>& spoil, const std::vector<std::string>& fragments)
+void expectBigError(const std::function<void(Mesh&)>& spoil, const std::vector<std::string>& fragments,
+                    std::size_t vertices = 3000, int threads = 1)
 {
-    Scene s = bigScene(3000);
+    Scene s = bigScene(vertices);
     spoil(s.meshes[0]);
     try {
-        validateScene(s, test::smallOptions(8, 8));
+        tbb::task_arena(threads).execute([&] { validateScene(s, test::smallOptions(8, 8)); });
         ADD_FAILURE() << "accepted; expected: " << fragments[0];
     } catch (const Error& e) {
         const std::string what = e.what();
@@ -297,5 +299,21 @@ TEST(QuickLook, BoundingSphereIsThePlainLoopsBitForBit)
         EXPECT_EQ(std::memcmp(&expected, &got, sizeof got), 0)
             << "trial " << trial << ": (" << expected.x << ", " << expected.y << ", " << expected.z << ", " << expected.w
             << ") vs (" << got.x << ", " << got.y << ", " << got.z << ", " << got.w << ")";
+    }
+}
+
+// Blocks are checked on all the workers (kBlocksPerTask blocks per task), the
+// first bad element then searched for in order: a later bad element found
+// first by another worker must not be the one named.
+TEST(Validation, ParallelChecksNameTheFirstBadElement)
+{
+    constexpr std::size_t kVertices = 300000; // ~18 tasks of 16 blocks
+    for (const int threads : {1, 4, 16}) {
+        expectBigError([](Mesh& m) { m.positions[250000].x = kNaN, m.positions[40000].y = kInf; },
+                       {"position 40000 is not finite"}, kVertices, threads);
+        expectBigError([](Mesh& m) { m.normals[299999] = glm::vec3(0.0f), m.normals[170000].z = kNaN; },
+                       {"normal 170000 is not"}, kVertices, threads);
+        expectBigError([](Mesh& m) { m.triangles[290000].x = 400000, m.triangles[66000].z = 300000; },
+                       {"triangle 66000 uses vertex 300000 of 300000"}, kVertices, threads);
     }
 }

@@ -79,7 +79,7 @@ void Renderer::render(const Scene& scene, Framebuffer& out, FrameStats* stats) {
 void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* statsOut)
 {
     const auto start = std::chrono::steady_clock::now();
-    makeFrameContext(scene, options, frame);
+    arena->execute([&] { makeFrameContext(scene, options, frame); }); // validation runs on the workers
     const KernelTable& kernels = kernelTable(isa);
     const TileGrid grid(options.width, options.height, options.tileWidth, options.tileHeight);
     fb.resize(options.width, options.height); // every pixel is written by its tile

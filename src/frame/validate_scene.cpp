@@ -4,6 +4,9 @@
 #include "phongrast/render.h"
 #include "scene/camera_up.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -24,11 +27,28 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 // the same first bad element and so gives the same message.
 constexpr std::size_t kBlock = 1024;
 
+// Blocks per task of the parallel pass: a big mesh is checked on every frame
+// before anything else can start, so its blocks are checked on all of the
+// caller's workers (the Renderer calls this in its arena).
+constexpr std::size_t kBlocksPerTask = 16;
+
 // The first i < n with bad(i), where blockGood(first, count) is true only if
-// none of the count elements from first is bad.
+// none of the count elements from first is bad. The blocks are checked in
+// parallel; only when one fails is the first bad element searched for, in
+// order, so the message names the same element at any thread count.
 template <class BlockGood, class Bad>
 std::optional<std::size_t> firstBad(std::size_t n, const BlockGood& blockGood, const Bad& bad)
 {
+    const std::size_t blocks = (n + kBlock - 1) / kBlock;
+    const bool allGood = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, blocks, kBlocksPerTask), true,
+        [&](const tbb::blocked_range<std::size_t>& r, bool good) {
+            for (std::size_t b = r.begin(); b < r.end() && good; ++b)
+                good = blockGood(b * kBlock, std::min(kBlock, n - b * kBlock));
+            return good;
+        },
+        [](bool a, bool b) { return a && b; });
+    if (allGood) return std::nullopt;
     for (std::size_t first = 0; first < n; first += kBlock) {
         const std::size_t count = std::min(kBlock, n - first);
         if (blockGood(first, count)) continue;
