@@ -92,7 +92,7 @@ protected:
             SetUpTriangles scalar;
             RasterTriangle made[kMaxRasterTrianglesPerTriangle];
             for (std::uint32_t t = 0; t < count; ++t) {
-                const int n = assembleTriangle(frame, mesh, vertices, screen.data(), outcodes.data(), t, scalar.clipped, made,
+                const int n = assembleTriangle(frame, mesh, vertices.data(), screen.data(), outcodes.data(), t, scalar.clipped, made,
                                                scalar.counters);
                 scalar.triangles.insert(scalar.triangles.end(), made, made + n);
             }
@@ -100,7 +100,7 @@ protected:
             // Lanes, in uneven runs and with little room, so that runs end in
             // partial groups and the kernel stops early for room.
             SetUpTriangles lanes;
-            const SetupJob job{&frame, &mesh, &vertices, vertices.data(), screen.data(), outcodes.data(), &lanes.clipped,
+            const SetupJob job{&frame, &mesh, vertices.data(), screen.data(), outcodes.data(), &lanes.clipped,
                                &lanes.counters};
             const std::size_t room = std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
             std::vector<RasterTriangle> buffer(room + 5);

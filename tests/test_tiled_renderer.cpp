@@ -178,6 +178,41 @@ TEST(TiledRenderer, EnormousSceneUnderQuickLookLightsMatchesTheReference)
     }
 }
 
+// A batch is lent storage for about one record per triangle; clipping that
+// splits every triangle in two must move its records elsewhere mid-set-up
+// and lose none. Each sliver here has one vertex behind the near plane.
+TEST(TiledRenderer, ClippingThatOutgrowsABatchsStorageLosesNoTriangle)
+{
+    Mesh m;
+    constexpr int kSlivers = 5000; // more than two batches
+    for (int i = 0; i < kSlivers; ++i) {
+        const float x = -1.0f + 2.0f * float(i) / kSlivers;
+        const std::uint32_t v = std::uint32_t(m.positions.size());
+        m.positions.push_back({x, -1.0f, 1.5f});
+        m.positions.push_back({x + 1.5f / kSlivers, -1.0f, 1.5f});
+        m.positions.push_back({x, 1.0f, 3.5f}); // behind the eye at z = 3
+        m.triangles.push_back({v, v + 1, v + 2});
+    }
+    m.normals.assign(m.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));
+    Scene scene;
+    scene.meshes.push_back(m);
+    scene.camera = Camera{{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 60.0f, 0.1f, 10.0f};
+    for (Shading s : kShadings) {
+        const Framebuffer ref = renderRef(scene, options(160, 120, s, 1));
+        for (int threads : {1, 3}) {
+            Renderer r(options(160, 120, s, threads));
+            Framebuffer fast;
+            FrameStats stats;
+            for (int frame = 0; frame < 2; ++frame) { // the second frame reuses the storage
+                r.render(scene, fast, &stats);
+                EXPECT_TRUE(sameImage(ref, fast, 1)) << "shading " << int(s) << ", threads " << threads << ", frame " << frame;
+            }
+            EXPECT_EQ(stats.trianglesClipped, std::uint64_t(kSlivers));
+            EXPECT_GE(stats.trianglesRasterized, std::uint64_t(2 * kSlivers - 10)) << "each sliver became a quad";
+        }
+    }
+}
+
 // A mesh without normals gets averaged ones, derived once and kept across
 // frames: edits of its geometry or crease angle must still show, and so must
 // changes of what is copied each frame (here the material).

@@ -29,7 +29,7 @@ constexpr int kEdgeTestTileCount = 4;
 
 } // namespace
 
-void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const std::vector<ClipVertex>& vertices,
+void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const ClipVertex* vertices,
                  const ScreenVertex* screen, const std::uint8_t* outcodes, const TileGrid& grid, TriangleBatch& batch)
 {
     batch.triangleCount = 0;
@@ -38,17 +38,24 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const st
     batch.binEntries.clear();
     batch.binArea.clear();
     batch.counters = {};
-    // Set up in place: the storage only grows (never shrinks, never
-    // value-initialises again), so no triangle is copied or zeroed.
-    const std::size_t want =
-        std::size_t(batch.endTriangle - batch.firstTriangle) + std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
-    if (batch.triangles.size() < want) batch.triangles.resize(want);
-    const SetupJob job{&frame, batch.mesh, &vertices, vertices.data(), screen, outcodes, &batch.clippedVertices, &batch.counters};
+    // Set up in place, into the lent storage while it has room for a full
+    // step of lanes, then into the spill vector.
+    const std::size_t step = std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
+    const SetupJob job{&frame, batch.mesh, vertices, screen, outcodes, &batch.clippedVertices, &batch.counters};
     for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle;) {
-        const std::size_t room = batch.triangles.size() - batch.triangleCount;
-        if (room < std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle) batch.triangles.resize(2 * batch.triangles.size());
-        const SetupProgress p = kernels.setupTriangles(job, t, batch.endTriangle, batch.triangles.data() + batch.triangleCount,
-                                                       batch.triangles.size() - batch.triangleCount);
+        if (batch.capacity - batch.triangleCount < step) {
+            const std::size_t grown = 2 * batch.capacity + step;
+            if (batch.triangles != batch.spill.data()) {
+                batch.spill.resize(grown);
+                std::copy_n(batch.triangles, batch.triangleCount, batch.spill.data());
+            } else {
+                batch.spill.resize(grown);
+            }
+            batch.triangles = batch.spill.data();
+            batch.capacity = batch.spill.size();
+        }
+        const SetupProgress p = kernels.setupTriangles(job, t, batch.endTriangle, batch.triangles + batch.triangleCount,
+                                                       batch.capacity - batch.triangleCount);
         t = p.next;
         batch.triangleCount += p.written;
     }

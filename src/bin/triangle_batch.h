@@ -10,22 +10,30 @@
 #include "bin/tile_grid.h"
 #include "frame/frame_context.h"
 #include "geometry/primitive_assembly.h"
+#include "memory/huge_pages.h"
 #include "raster/kernel_table.h"
 
 #include <cstdint>
 #include <deque>
+#include <type_traits>
 #include <vector>
 
 namespace phongrast {
+
+static_assert(std::is_trivially_default_constructible_v<RasterTriangle>, "grown without initialisation");
 
 struct TriangleBatch {
     const MeshFrame* mesh = nullptr;
     std::uint32_t firstTriangle = 0, endTriangle = 0; // mesh triangle range
 
-    // triangles[0 .. triangleCount) are this frame's; the vector is only
-    // storage (it may be longer, left over from earlier frames).
-    std::vector<RasterTriangle> triangles;
+    // triangles[0 .. triangleCount) are this frame's. The caller lends the
+    // storage, `capacity` records (a slice of one pool for all batches, see
+    // recordCapacity); should clipping make more than that, set-up moves
+    // them into `spill` (grown without zeroing) and points triangles there.
+    RasterTriangle* triangles = nullptr;
+    std::size_t capacity = 0;
     std::uint32_t triangleCount = 0;
+    FrameVector<RasterTriangle> spill;
     std::deque<ClipVertex> clippedVertices; // new vertices made by the clipper
     // Bins in compressed-row form: the triangles overlapping tile k are
     // triangles[binEntries[binStart[k] .. binStart[k + 1])]. binStart is empty
@@ -41,9 +49,16 @@ struct TriangleBatch {
     std::uint32_t binSize(int tile) const { return binStart.empty() ? 0 : binStart[tile + 1] - binStart[tile]; }
 };
 
+// Storage a batch of n triangles is lent: enough unless clipping splits some
+// of them (set-up writes up to `lanes` triangles' worth at a time).
+inline std::size_t recordCapacity(std::uint32_t n, int lanes)
+{
+    return std::size_t(n) + std::size_t(lanes) * kMaxRasterTrianglesPerTriangle;
+}
+
 // Sets up the batch's triangles from the mesh's transformed and projected
 // vertices and bins them into grid. Reuses the batch's storage.
-void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const std::vector<ClipVertex>& vertices,
+void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const ClipVertex* vertices,
                  const ScreenVertex* screen, const std::uint8_t* outcodes, const TileGrid& grid, TriangleBatch& batch);
 
 } // namespace phongrast

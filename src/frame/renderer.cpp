@@ -7,6 +7,7 @@
 #include "bin/triangle_batch.h"
 #include "frame/frame_context.h"
 #include "frame/tile_worker.h"
+#include "memory/huge_pages.h"
 #include "raster/kernel_table.h"
 
 #include <tbb/blocked_range.h>
@@ -16,6 +17,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -47,9 +49,10 @@ struct Renderer::Impl {
     // for as long as this renderer lives.
     std::unique_ptr<tbb::global_control> parallelism;
     FrameContext frame;
-    std::vector<std::vector<ClipVertex>> vertices; // per mesh
-    std::vector<std::vector<std::uint8_t>> outcodes; // per mesh, per vertex
-    std::vector<std::vector<ScreenVertex>> screen;   // per mesh, per vertex
+    FrameVector<RasterTriangle> recordPool;        // every batch's set-up records
+    std::vector<FrameVector<ClipVertex>> vertices;   // per mesh
+    std::vector<FrameVector<std::uint8_t>> outcodes; // per mesh, per vertex
+    std::vector<FrameVector<ScreenVertex>> screen;   // per mesh, per vertex
     std::vector<TriangleBatch> batches;
     tbb::enumerable_thread_specific<TileScratch> scratch;
 
@@ -90,14 +93,27 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
         batchCount += (m.mesh->triangles.size() + kBatchTriangles - 1) / kBatchTriangles;
     if (batches.size() < batchCount) batches.resize(batchCount);
     {
-        std::size_t b = 0;
+        // Each batch's records go to its own slice of one pool.
+        std::size_t b = 0, records = 0;
         for (const MeshFrame& m : frame.meshes) {
             const std::uint32_t n = std::uint32_t(m.mesh->triangles.size());
             for (std::uint32_t first = 0; first < n; first += kBatchTriangles, ++b) {
                 batches[b].mesh = &m;
                 batches[b].firstTriangle = first;
                 batches[b].endTriangle = std::min(n, first + kBatchTriangles);
+                records += recordCapacity(batches[b].endTriangle - first, kernels.lanes);
             }
+        }
+        if (recordPool.size() < records) {
+            FrameVector<RasterTriangle>().swap(recordPool); // grown without copying the old records
+            recordPool.resize(records);
+        }
+        RasterTriangle* slice = recordPool.data();
+        for (std::size_t i = 0; i < batchCount; ++i) {
+            TriangleBatch& batch = batches[i];
+            batch.triangles = slice;
+            batch.capacity = recordCapacity(batch.endTriangle - batch.firstTriangle, kernels.lanes);
+            slice += batch.capacity;
         }
     }
     vertices.resize(frame.meshes.size());
@@ -121,6 +137,7 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
                 const MeshFrame& mesh = frame.meshes[m];
                 vertices[m].resize(mesh.mesh->positions.size());
                 outcodes[m].resize(mesh.mesh->positions.size() + kOutcodePadding);
+                std::fill_n(outcodes[m].end() - kOutcodePadding, kOutcodePadding, std::uint8_t(0));
                 screen[m].resize(mesh.mesh->positions.size());
                 ClipVertex* out = vertices[m].data();
                 std::uint8_t* codes = outcodes[m].data();
@@ -136,7 +153,7 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
                                   for (std::size_t b = r.begin(); b < r.end(); ++b) {
                                       TriangleBatch& batch = batches[b];
                                       const std::uint32_t m = batch.mesh->objectId;
-                                      setupAndBin(frame, kernels, vertices[m], screen[m].data(), outcodes[m].data(), grid, batch);
+                                      setupAndBin(frame, kernels, vertices[m].data(), screen[m].data(), outcodes[m].data(), grid, batch);
                                   }
                               });
         });

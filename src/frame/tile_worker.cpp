@@ -128,7 +128,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
         if (count == 0) continue;
         const ShadeParams* params = &(*job.paramsPerMesh)[batch.mesh->objectId];
         const std::uint32_t* entry = batch.binEntries.data() + batch.binStart[tile];
-        const RasterTriangle* triangles = batch.triangles.data();
+        const RasterTriangle* triangles = batch.triangles;
         for (std::uint32_t k = 0; k < count; ++k) {
             *triangleOut++ = triangles + entry[k];
             *paramsOut++ = params;

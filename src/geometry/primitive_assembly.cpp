@@ -15,7 +15,7 @@ void projectVertices(const FrameContext& frame, const ClipVertex* vertices, std:
     for (std::size_t i = 0; i < count; ++i) out[i] = projectVertex(vertices[i].clip, frame.viewport);
 }
 
-int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh, const std::vector<ClipVertex>& vertices,
+int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh, const ClipVertex* vertices,
                      const ScreenVertex* screen, const std::uint8_t* outcodes, std::uint32_t t,
                      std::deque<ClipVertex>& clipped,
                      RasterTriangle out[kMaxRasterTrianglesPerTriangle], AssemblyCounters& counters)

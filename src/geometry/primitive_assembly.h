@@ -35,7 +35,7 @@ void projectVertices(const FrameContext& frame, const ClipVertex* vertices, std:
 // They point into `vertices` (unclipped) or into `clipped`, where the clipper's
 // new vertices are appended (a deque: its elements never move). `screen`
 // holds the vertices' projections.
-int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh, const std::vector<ClipVertex>& vertices,
+int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh, const ClipVertex* vertices,
                      const ScreenVertex* screen, const std::uint8_t* outcodes, std::uint32_t t,
                      std::deque<ClipVertex>& clipped,
                      RasterTriangle out[kMaxRasterTrianglesPerTriangle], AssemblyCounters& counters);

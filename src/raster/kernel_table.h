@@ -60,8 +60,7 @@ struct TileCounters {
 struct SetupJob {
     const FrameContext* frame;
     const MeshFrame* mesh;
-    const std::vector<ClipVertex>* vertices;
-    const ClipVertex* vertexData; // vertices->data()
+    const ClipVertex* vertices;
     const ScreenVertex* screen;
     const std::uint8_t* outcodes; // readable 3 bytes past the last vertex (kOutcodePadding)
     std::deque<ClipVertex>* clipped;

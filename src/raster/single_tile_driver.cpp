@@ -33,7 +33,7 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
         const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
         for (std::uint32_t t = 0; t < count; ++t) {
             const int n =
-                assembleTriangle(f.frame, mesh, f.vertices[m], f.screen[m].data(), outcodes.data(), t, f.clipped, made,
+                assembleTriangle(f.frame, mesh, f.vertices[m].data(), f.screen[m].data(), outcodes.data(), t, f.clipped, made,
                                  f.assembly);
             f.triangles.insert(f.triangles.end(), made, made + n);
             f.objectIds.insert(f.objectIds.end(), std::size_t(n), mesh.objectId);

@@ -64,7 +64,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     const MeshFrame& mesh = *job.mesh;
     const Viewport& vp = frame.viewport;
     const glm::uvec3* triangles = mesh.mesh->triangles.data();
-    const ClipVertex* vertices = job.vertexData;
+    const ClipVertex* vertices = job.vertices;
     const bool interpolates = mesh.shading != Shading::Flat;
     const bool perspective = vp.interpolation == Interpolation::Perspective;
     AssemblyCounters& counters = *job.counters;
@@ -89,7 +89,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
             // a triangle the lane path would reject could overflow); vertex
             // indices too large for 32-bit gather offsets.
             for (int k = 0; k < n; ++k)
-                written += std::size_t(assembleTriangle(frame, mesh, *job.vertices, job.screen, job.outcodes,
+                written += std::size_t(assembleTriangle(frame, mesh, job.vertices, job.screen, job.outcodes,
                                                         t + std::uint32_t(k), *job.clipped, out + written, counters));
             continue;
         }
@@ -202,7 +202,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
             for (int k = 0; k < n; ++k) {
                 const std::uint32_t bit = 1u << k;
                 if (!(simpleBits & bit)) {
-                    written += std::size_t(assembleTriangle(frame, mesh, *job.vertices, job.screen, job.outcodes,
+                    written += std::size_t(assembleTriangle(frame, mesh, job.vertices, job.screen, job.outcodes,
                                                             t + std::uint32_t(k), *job.clipped, out + written, counters));
                     continue;
                 }
@@ -241,7 +241,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
         } else {
             for (int k = 0; k < n; ++k) {
                 if (!((simpleBits >> k) & 1u)) {
-                    written += std::size_t(assembleTriangle(frame, mesh, *job.vertices, job.screen, job.outcodes,
+                    written += std::size_t(assembleTriangle(frame, mesh, job.vertices, job.screen, job.outcodes,
                                                             t + std::uint32_t(k), *job.clipped, out + written, counters));
                 } else {
                     ++counters.culled;

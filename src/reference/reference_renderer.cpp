@@ -98,7 +98,7 @@ void renderReference(const Scene& scene, const RenderOptions& options, Framebuff
         const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
         stats.trianglesIn += count;
         for (std::uint32_t t = 0; t < count; ++t) {
-            const int made = assembleTriangle(frame, mesh, vertices, screen.data(), outcodes.data(), t, clipped,
+            const int made = assembleTriangle(frame, mesh, vertices.data(), screen.data(), outcodes.data(), t, clipped,
                                               triangles, counters);
             for (int i = 0; i < made; ++i) rasterize(triangles[i], mesh, frame, fb, stats);
             clipped.clear();
