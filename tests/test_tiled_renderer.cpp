@@ -98,6 +98,16 @@ TEST(TiledRenderer, OddImageSizes)
         const Scene scene = *makeProceduralScene("sphere:500", w, h);
         EXPECT_TRUE(sameImage(renderRef(scene, o), renderFast(scene, o), 1)) << w << "x" << h;
     }
+    // The widest image: boxes reach x = 16383, the limit of the records'
+    // 16-bit boxes.
+    const RenderOptions o = options(kMaxImageSide, 4, Shading::Gouraud, 3);
+    const double w = kMaxImageSide;
+    const Scene quads = phongrast::test::screenScene(
+        {phongrast::test::screenMesh({{0, 0}, {w, 0}, {w, 4}, {0, 4}, {w - 3.3, 0.2}}, {{0, 1, 2}, {0, 2, 3}, {4, 1, 2}},
+                                     kMaxImageSide, 4)});
+    const Framebuffer ref = renderRef(quads, o), fast = renderFast(quads, o);
+    EXPECT_NE(ref.triangleId[ref.index(kMaxImageSide - 1, 2)], 0u) << "the quads reach the last column";
+    EXPECT_TRUE(sameImage(ref, fast, 1));
 }
 
 TEST(TiledRenderer, TrianglesOnTileBoundariesAndSpanningManyTiles)
