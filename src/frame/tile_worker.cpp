@@ -16,8 +16,6 @@ constexpr float kDeferredOverdraw = 1.5f;
 // pass. Callgrind, avx2: Gouraud on quads:16 (16 layers) is cheaper deferred
 // (344 M vs 506 M instr/frame), on sphere:10000 (box area about 4x the tile's)
 // forward (122 M vs 161 M): so Gouraud counts a quarter, a flat colour an eighth.
-// Triangles to look ahead when rasterizing a tile's bin.
-constexpr std::size_t kPrefetchAhead = 8;
 
 float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.25f : 0.125f; }
 
@@ -138,28 +136,11 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     clearTile(b, s);
     const KernelTable& k = *job.kernels;
     const std::size_t count = s.triangles.size();
-    // The triangles were set up long ago (a big mesh's are far out of cache):
-    // fetch the lines a pass reads a few triangles ahead, so the misses
-    // overlap instead of queueing. The visibility pass reads the first line
-    // of each (coverage, depth), the forward pass both.
-    const auto prefetch = [&](std::size_t i, bool lighting) {
-        const char* t = reinterpret_cast<const char*>(s.triangles[i]);
-        __builtin_prefetch(t);
-        if (lighting) __builtin_prefetch(t + 64);
-    };
-    const bool deferred = perPixelArea > kDeferredOverdraw * double(b.width) * double(b.height);
-    for (std::size_t i = 0; i < count && i < kPrefetchAhead; ++i) prefetch(i, !deferred);
-    if (deferred) {
-        for (std::size_t i = 0; i < count; ++i) {
-            if (i + kPrefetchAhead < count) prefetch(i + kPrefetchAhead, false);
-            k.rasterizeVisibility(*s.triangles[i], std::uint32_t(i + 1), b, counters);
-        }
+    if (perPixelArea > kDeferredOverdraw * double(b.width) * double(b.height)) {
+        k.rasterizeVisibility(s.triangles.data(), count, 1, b, counters);
         k.shadeTile(s.triangles.data(), s.params.data(), b, counters);
     } else {
-        for (std::size_t i = 0; i < count; ++i) {
-            if (i + kPrefetchAhead < count) prefetch(i + kPrefetchAhead, true);
-            k.rasterizeAndShade(*s.triangles[i], *s.params[i], std::uint32_t(i + 1), b, counters);
-        }
+        k.rasterizeAndShade(s.triangles.data(), s.params.data(), count, 1, b, counters);
     }
     writeTile(b, s, job);
     return count > 0;

@@ -81,17 +81,19 @@ struct KernelTable {
     const char* name; // "scalar", "sse4", "avx2", "avx512"
     int lanes;        // W
 
-    // Visibility pass: coverage and depth test "less"; writes depth and slot.
-    void (*rasterizeVisibility)(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile,
-                                TileCounters& counters);
+    // Visibility pass over count triangles in order, triangles[i] with slot
+    // firstSlot + i: coverage and depth test "less"; writes depth and slot.
+    void (*rasterizeVisibility)(const RasterTriangle* const* triangles, std::size_t count, std::uint32_t firstSlot,
+                                TileBuffers& tile, TileCounters& counters);
     // Deferred lighting of the whole tile after the visibility pass: colours
     // every pixel whose slot is not 0 as bySlot[slot - 1] with
     // paramsBySlot[slot - 1] (those are exactly the pixels each triangle won).
     void (*shadeTile)(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot,
                       TileBuffers& tile, TileCounters& counters);
-    // Forward path: coverage, depth, lighting and all writes in one pass.
-    void (*rasterizeAndShade)(const RasterTriangle& t, const ShadeParams& params, std::uint32_t slot,
-                              TileBuffers& tile, TileCounters& counters);
+    // Forward path, the same triangles and slots, triangles[i] lit with
+    // params[i]: coverage, depth, lighting and all writes in one pass.
+    void (*rasterizeAndShade)(const RasterTriangle* const* triangles, const ShadeParams* const* params,
+                              std::size_t count, std::uint32_t firstSlot, TileBuffers& tile, TileCounters& counters);
     // assembleTriangle for mesh triangles [first, end), in order, into out:
     // the same records, byte for byte, but for flat colours (lit by the SIMD
     // lighting: within its tolerance). Stops early (next < end) when fewer

@@ -446,8 +446,14 @@ template<int W> inline void afterTriangle(const RasterTriangle& t, std::uint32_t
     tile.maxDepth = depthRange(t, tile, whole).hi;
 }
 
+// The bins' triangles were set up long ago (a big mesh's are far out of
+// cache): their lines are fetched this many triangles ahead, so that the
+// misses overlap instead of queueing.
+inline constexpr std::size_t kPrefetchAhead = 8;
+
 template<int W>
-void rasterizeVisibility(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile, TileCounters& counters)
+[[gnu::always_inline]] inline void visibilityOf(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile,
+                                                TileCounters& counters)
 {
     using F = vfloat<W>;
     using I = vint<W>;
@@ -520,11 +526,36 @@ template<class Body> inline decltype(auto) withShading(Shading s, Body&& body)
     return body(std::integral_constant<Shading, Shading::Phong>{});
 }
 
+// A bin at a time, not a triangle: the per-triangle call's prologue and its
+// reloads of the tile's constants are then paid once per tile. The
+// visibility pass reads each triangle's first line, the forward pass both.
 template<int W>
-void rasterizeAndShade(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
-                       TileCounters& counters)
+void rasterizeVisibility(const RasterTriangle* const* triangles, std::size_t count, std::uint32_t firstSlot,
+                         TileBuffers& tile, TileCounters& counters)
 {
-    withShading(p.shading, [&](auto s) { rasterizeAndShadeAs<decltype(s)::value, W>(t, p, slot, tile, counters); });
+    for (std::size_t i = 0; i < count && i < kPrefetchAhead; ++i) __builtin_prefetch(triangles[i]);
+    for (std::size_t i = 0; i < count; ++i) {
+        if (i + kPrefetchAhead < count) __builtin_prefetch(triangles[i + kPrefetchAhead]);
+        visibilityOf<W>(*triangles[i], firstSlot + std::uint32_t(i), tile, counters);
+    }
+}
+
+template<int W>
+void rasterizeAndShade(const RasterTriangle* const* triangles, const ShadeParams* const* params, std::size_t count,
+                       std::uint32_t firstSlot, TileBuffers& tile, TileCounters& counters)
+{
+    const auto prefetch = [&](std::size_t i) {
+        __builtin_prefetch(triangles[i]);
+        __builtin_prefetch(reinterpret_cast<const char*>(triangles[i]) + 64);
+    };
+    for (std::size_t i = 0; i < count && i < kPrefetchAhead; ++i) prefetch(i);
+    for (std::size_t i = 0; i < count; ++i) {
+        if (i + kPrefetchAhead < count) prefetch(i + kPrefetchAhead);
+        const RasterTriangle& t = *triangles[i];
+        const ShadeParams& p = *params[i];
+        const std::uint32_t slot = firstSlot + std::uint32_t(i);
+        withShading(p.shading, [&](auto s) { rasterizeAndShadeAs<decltype(s)::value, W>(t, p, slot, tile, counters); });
+    }
 }
 
 template<int W>

@@ -80,9 +80,9 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
             std::fill(f.blue.begin(), f.blue.end(), f.frame.background.z);
             if (path == KernelPath::Forward) {
                 for (std::uint32_t i : bin)
-                    kernels.rasterizeAndShade(f.triangles[i], f.params[f.objectIds[i]], i + 1, tile, counters);
+                    kernels.rasterizeAndShade(&f.bySlot[i], &f.paramsBySlot[i], 1, i + 1, tile, counters);
             } else {
-                for (std::uint32_t i : bin) kernels.rasterizeVisibility(f.triangles[i], i + 1, tile, counters);
+                for (std::uint32_t i : bin) kernels.rasterizeVisibility(&f.bySlot[i], 1, i + 1, tile, counters);
                 kernels.shadeTile(f.bySlot.data(), f.paramsBySlot.data(), tile, counters);
             }
             for (int y = 0; y < tile.height; ++y)
