@@ -5,6 +5,8 @@
 // and noisy, so ratios mean more than absolute times).
 //
 //   build/phongrast_bench --benchmark_filter=Frame/ --benchmark_min_time=0.5
+//
+// FirstFrame/ times a new Renderer's first frame instead.
 #include "phongrast/renderer.h"
 #include "scene/load_scene.h"
 #include "scene/procedural.h"
@@ -71,6 +73,25 @@ void frame(benchmark::State& state, const std::string& sceneName, Shading shadin
     state.SetLabel(stats.isa);
 }
 
+// A new Renderer's first frame (what a one-shot render pays): its storage is
+// allocated and first touched, the arena started, normals derived.
+void firstFrame(benchmark::State& state, const std::string& sceneName, int threads)
+{
+    const Scene& scene = benchScene(sceneName);
+    RenderOptions o;
+    o.width = kWidth;
+    o.height = kHeight;
+    o.shading = Shading::Phong;
+    o.threads = threads;
+    o.isa = benchIsa();
+    for (auto _ : state) {
+        Renderer renderer(o);
+        Framebuffer fb;
+        renderer.render(scene, fb);
+        benchmark::DoNotOptimize(fb.color.data());
+    }
+}
+
 const char* shadingName(Shading s) { return s == Shading::Flat ? "flat" : s == Shading::Gouraud ? "gouraud" : "phong"; }
 
 int registerFrames()
@@ -96,6 +117,11 @@ int registerFrames()
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
             }
+    for (const std::string scene : {"sphere:1000000", "quads:16"})
+        for (int t : {1, 2}) {
+            const std::string name = "FirstFrame/" + scene + "/phong/threads:" + std::to_string(t);
+            benchmark::RegisterBenchmark(name.c_str(), firstFrame, scene, t)->Unit(benchmark::kMillisecond)->UseRealTime();
+        }
     return 0;
 }
 
