@@ -39,6 +39,8 @@ struct VectorProbe {
     // loaded = maskedLoad(on, src); maskedStore(on, stored, src), float and uint32.
     void (*masked)(const std::int32_t* on, const float* src, float* loaded, float* stored,
                    const std::uint32_t* srcInt, std::uint32_t* loadedInt, std::uint32_t* storedInt, std::size_t n);
+    // loadTriples over 3 n packed words: out[j n + i] = word j of triple i.
+    void (*triples)(const std::uint32_t* words, std::uint32_t* out, std::size_t n);
 };
 
 // The probe of a supported instruction set, nullptr otherwise (Auto: the

@@ -136,9 +136,19 @@ template<int W> struct ProbeImpl {
         }
     }
 
+    static void triples(const std::uint32_t* words, std::uint32_t* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            I v[3];
+            loadTriples(words + 3 * i, v);
+            for (int j = 0; j < 3; ++j) v[j].store(out + std::size_t(j) * n + i);
+        }
+    }
+
     static constexpr VectorProbe table()
     {
-        return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce, &masked};
+        return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce,
+                &masked, &triples};
     }
 };
 

@@ -138,6 +138,35 @@ inline vint<16> gatherBytes(const std::uint8_t* p, vint<16> index)
     return vint<16>(_mm512_i32gather_epi32(index.m, p, 1)) & vint<16>(0xff);
 }
 
+// loadTriples: 3 W packed words p[0 .. 3W) as three vectors, lane i of
+// v[j] holding p[3 i + j] (W index triangles, say): three loads and a
+// shuffle instead of three gathers.
+// Permutation indices of loadTriples: lane i of v[j] is word e = 3 i + j,
+// taken from a:b when e < 32 (second operand's lanes are 16 ..), then from c.
+struct TripleShuffle {
+    alignas(64) std::int32_t fromAB[3][16];
+    alignas(64) std::int32_t fromC[3][16];
+};
+inline constexpr TripleShuffle kTripleShuffle = [] {
+    TripleShuffle t{};
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 16; ++i) {
+            const int e = 3 * i + j;
+            t.fromAB[j][i] = e < 32 ? e : 0;
+            t.fromC[j][i] = e < 32 ? i : 16 + (e - 32);
+        }
+    return t;
+}();
+
+inline void loadTriples(const std::uint32_t* p, vint<16> v[3])
+{
+    const __m512i a = _mm512_loadu_si512(p), b = _mm512_loadu_si512(p + 16), c = _mm512_loadu_si512(p + 32);
+    for (int j = 0; j < 3; ++j) {
+        const __m512i ab = _mm512_permutex2var_epi32(a, _mm512_load_si512(kTripleShuffle.fromAB[j]), b);
+        v[j] = vint<16>(_mm512_permutex2var_epi32(ab, _mm512_load_si512(kTripleShuffle.fromC[j]), c));
+    }
+}
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

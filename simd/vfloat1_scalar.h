@@ -119,6 +119,14 @@ inline vint<1> gather(const std::uint32_t* p, vint<1> index) { return std::int32
 inline vint<1> gatherBytes(const std::uint8_t* p, vint<1> index) { return p[index.m]; }
 inline vfloat<1> gather(const float* p, vint<1> index) { return p[index.m]; }
 
+// loadTriples: 3 W packed words p[0 .. 3W) as three vectors, lane i of
+// v[j] holding p[3 i + j] (W index triangles, say): three loads and a
+// shuffle instead of three gathers.
+inline void loadTriples(const std::uint32_t* p, vint<1> v[3])
+{
+    for (int j = 0; j < 3; ++j) v[j] = std::int32_t(p[j]);
+}
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

@@ -171,6 +171,23 @@ inline vfloat<4> gather(const float* p, vint<4> index)
     return vfloat<4>::load(v);
 }
 
+// loadTriples: 3 W packed words p[0 .. 3W) as three vectors, lane i of
+// v[j] holding p[3 i + j] (W index triangles, say): three loads and a
+// shuffle instead of three gathers.
+inline void loadTriples(const std::uint32_t* p, vint<4> v[3])
+{
+    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 4));
+    const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 8));
+    // Word 3 i + j sits at position (3 i + j) mod 4 of a, b or c.
+    const __m128i m0 = _mm_blend_epi16(_mm_blend_epi16(a, b, 0x30), c, 0x0c);  // a0 c1 b2 a3
+    const __m128i m1 = _mm_blend_epi16(_mm_blend_epi16(a, b, 0xc3), c, 0x30);  // b0 a1 c2 b3
+    const __m128i m2 = _mm_blend_epi16(_mm_blend_epi16(a, b, 0x0c), c, 0xc3);  // c0 b1 a2 c3
+    v[0] = vint<4>(_mm_shuffle_epi32(m0, _MM_SHUFFLE(1, 2, 3, 0)));
+    v[1] = vint<4>(_mm_shuffle_epi32(m1, _MM_SHUFFLE(2, 3, 0, 1)));
+    v[2] = vint<4>(_mm_shuffle_epi32(m2, _MM_SHUFFLE(3, 0, 1, 2)));
+}
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

@@ -146,6 +146,24 @@ inline vint<8> gatherBytes(const std::uint8_t* p, vint<8> index)
     return vint<8>(_mm256_i32gather_epi32(reinterpret_cast<const int*>(p), index.m, 1)) & vint<8>(0xff);
 }
 
+// loadTriples: 3 W packed words p[0 .. 3W) as three vectors, lane i of
+// v[j] holding p[3 i + j] (W index triangles, say): three loads and a
+// shuffle instead of three gathers.
+inline void loadTriples(const std::uint32_t* p, vint<8> v[3])
+{
+    const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 8));
+    const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 16));
+    // Word 3 i + j sits at position (3 i + j) mod 8 of a, b or c: blend the
+    // three by position, then put lane i's word in place.
+    const __m256i m0 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0b10010010), c, 0b00100100);
+    const __m256i m1 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0b00100100), c, 0b01001001);
+    const __m256i m2 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0b01001001), c, 0b10010010);
+    v[0] = vint<8>(_mm256_permutevar8x32_epi32(m0, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5)));
+    v[1] = vint<8>(_mm256_permutevar8x32_epi32(m1, _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6)));
+    v[2] = vint<8>(_mm256_permutevar8x32_epi32(m2, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)));
+}
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

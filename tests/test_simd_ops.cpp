@@ -319,6 +319,16 @@ TEST_P(SimdOps, MaskReductionsAndMaskedMemory)
     }
 }
 
+TEST_P(SimdOps, LoadTriplesSplitsPackedTriangles)
+{
+    const VectorProbe* probe = vectorProbe(GetParam());
+    std::vector<std::uint32_t> words(3 * kN), out(3 * kN, 0u);
+    for (std::size_t w = 0; w < words.size(); ++w) words[w] = std::uint32_t(w) * 2654435761u; // all distinct
+    probe->triples(words.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i)
+        for (std::size_t j = 0; j < 3; ++j) ASSERT_EQ(out[j * kN + i], words[3 * i + j]) << "triple " << i << ", word " << j;
+}
+
 INSTANTIATE_TEST_SUITE_P(AllIsas, SimdOps, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& i) { return std::string(isaName(i.param)); });
 

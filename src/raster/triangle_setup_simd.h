@@ -93,13 +93,19 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                                                         t + std::uint32_t(k), *job.clipped, out + written, counters));
             continue;
         }
-        // The lanes' vertices (idle lanes repeat the first triangle).
-        const I lane = I::iota();
-        const I corner0 = select(lane < I(n), lane, I(0)) * I(3);
+        // The lanes' vertices: a full group's index triangles are W packed
+        // triples (loaded, not gathered: the vertex gathers wait on them);
+        // idle lanes of the last group repeat its first triangle.
         I index[3], x[3], y[3], code(0);
+        if (n == W) {
+            loadTriples(indices + 3 * std::size_t(t), index);
+        } else {
+            const I lane = I::iota();
+            const I corner0 = select(lane < I(n), lane, I(0)) * I(3);
+            for (int v = 0; v < 3; ++v) index[v] = gather(indices + 3 * std::size_t(t), corner0 + I(v));
+        }
         F zs[3], ws[3];
         for (int v = 0; v < 3; ++v) {
-            index[v] = gather(indices + 3 * std::size_t(t), corner0 + I(v));
             const I field = index[v] << 2; // ScreenVertex: 4 words
             x[v] = gather(screenWords, field);
             y[v] = gather(screenWords, field + I(1));
