@@ -41,6 +41,8 @@ struct VectorProbe {
                    const std::uint32_t* srcInt, std::uint32_t* loadedInt, std::uint32_t* storedInt, std::size_t n);
     // loadTriples over 3 n packed words: out[j n + i] = word j of triple i.
     void (*triples)(const std::uint32_t* words, std::uint32_t* out, std::size_t n);
+    // gatherQuads of records[4 index[i] .. + 4) for i < n: out[j n + i] = word j.
+    void (*quads)(const float* records, const std::int32_t* index, float* out, std::size_t n);
 };
 
 // The probe of a supported instruction set, nullptr otherwise (Auto: the

@@ -145,10 +145,19 @@ template<int W> struct ProbeImpl {
         }
     }
 
+    static void quads(const float* records, const std::int32_t* index, float* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            F v[4];
+            gatherQuads(records, I::load(index + i), v);
+            for (int j = 0; j < 4; ++j) v[j].store(out + std::size_t(j) * n + i);
+        }
+    }
+
     static constexpr VectorProbe table()
     {
         return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce,
-                &masked, &triples};
+                &masked, &triples, &quads};
     }
 };
 

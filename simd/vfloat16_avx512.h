@@ -17,6 +17,7 @@
 
 #include <immintrin.h>
 
+#include <cstddef>
 #include <cstdint>
 
 namespace phongrast::avx512 {
@@ -165,6 +166,37 @@ inline void loadTriples(const std::uint32_t* p, vint<16> v[3])
         const __m512i ab = _mm512_permutex2var_epi32(a, _mm512_load_si512(kTripleShuffle.fromAB[j]), b);
         v[j] = vint<16>(_mm512_permutex2var_epi32(ab, _mm512_load_si512(kTripleShuffle.fromC[j]), c));
     }
+}
+
+// gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
+// records (ScreenVertex, say) by one 16-byte load each and a transpose,
+// instead of four gathers.
+inline void gatherQuads(const float* p, vint<16> index, vfloat<16> v[4])
+{
+    alignas(64) std::int32_t i[16];
+    index.store(i);
+    // Row r holds the records of lanes r, r + 4, r + 8, r + 12, one per 128-bit part.
+    __m512 row[4];
+    for (int r = 0; r < 4; ++r) {
+        __m512 q = _mm512_castps128_ps512(_mm_loadu_ps(p + 4 * std::size_t(i[r])));
+        q = _mm512_insertf32x4(q, _mm_loadu_ps(p + 4 * std::size_t(i[r + 4])), 1);
+        q = _mm512_insertf32x4(q, _mm_loadu_ps(p + 4 * std::size_t(i[r + 8])), 2);
+        row[r] = _mm512_insertf32x4(q, _mm_loadu_ps(p + 4 * std::size_t(i[r + 12])), 3);
+    }
+    // A 4 x 4 transpose in each 128-bit part: part k then holds field j of
+    // lanes 4 k .. 4 k + 3.
+    const __m512 t0 = _mm512_unpacklo_ps(row[0], row[1]), t1 = _mm512_unpackhi_ps(row[0], row[1]);
+    const __m512 t2 = _mm512_unpacklo_ps(row[2], row[3]), t3 = _mm512_unpackhi_ps(row[2], row[3]);
+    const auto lo = [](__m512 a, __m512 b) {
+        return _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(a), _mm512_castps_pd(b)));
+    };
+    const auto hi = [](__m512 a, __m512 b) {
+        return _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(a), _mm512_castps_pd(b)));
+    };
+    v[0] = vfloat<16>(lo(t0, t2));
+    v[1] = vfloat<16>(hi(t0, t2));
+    v[2] = vfloat<16>(lo(t1, t3));
+    v[3] = vfloat<16>(hi(t1, t3));
 }
 
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp

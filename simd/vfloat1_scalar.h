@@ -17,6 +17,7 @@
 #include "simd/vtypes.h"
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace phongrast::scalar {
@@ -125,6 +126,18 @@ inline vfloat<1> gather(const float* p, vint<1> index) { return p[index.m]; }
 inline void loadTriples(const std::uint32_t* p, vint<1> v[3])
 {
     for (int j = 0; j < 3; ++j) v[j] = std::int32_t(p[j]);
+}
+
+// gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
+// records (ScreenVertex, say) by one 16-byte load each and a transpose,
+// instead of four gathers.
+inline void gatherQuads(const float* p, vint<1> index, vfloat<1> v[4])
+{
+    for (int j = 0; j < 4; ++j) { // by memcpy: the words may hold integers
+        float f;
+        __builtin_memcpy(&f, p + 4 * std::size_t(index.m) + std::size_t(j), 4);
+        v[j] = f;
+    }
 }
 
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp

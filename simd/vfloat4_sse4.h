@@ -17,6 +17,7 @@
 
 #include <smmintrin.h>
 
+#include <cstddef>
 #include <cstdint>
 
 namespace phongrast::sse4 {
@@ -186,6 +187,19 @@ inline void loadTriples(const std::uint32_t* p, vint<4> v[3])
     v[0] = vint<4>(_mm_shuffle_epi32(m0, _MM_SHUFFLE(1, 2, 3, 0)));
     v[1] = vint<4>(_mm_shuffle_epi32(m1, _MM_SHUFFLE(2, 3, 0, 1)));
     v[2] = vint<4>(_mm_shuffle_epi32(m2, _MM_SHUFFLE(3, 0, 1, 2)));
+}
+
+// gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
+// records (ScreenVertex, say) by one 16-byte load each and a transpose,
+// instead of four gathers.
+inline void gatherQuads(const float* p, vint<4> index, vfloat<4> v[4])
+{
+    alignas(16) std::int32_t i[4];
+    index.store(i);
+    __m128 r0 = _mm_loadu_ps(p + 4 * std::size_t(i[0])), r1 = _mm_loadu_ps(p + 4 * std::size_t(i[1]));
+    __m128 r2 = _mm_loadu_ps(p + 4 * std::size_t(i[2])), r3 = _mm_loadu_ps(p + 4 * std::size_t(i[3]));
+    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+    v[0] = vfloat<4>(r0), v[1] = vfloat<4>(r1), v[2] = vfloat<4>(r2), v[3] = vfloat<4>(r3);
 }
 
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp

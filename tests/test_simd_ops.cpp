@@ -319,6 +319,22 @@ TEST_P(SimdOps, MaskReductionsAndMaskedMemory)
     }
 }
 
+TEST_P(SimdOps, GatherQuadsTransposesRecords)
+{
+    const VectorProbe* probe = vectorProbe(GetParam());
+    constexpr std::size_t kRecords = 1000;
+    std::vector<float> records(4 * kRecords);
+    for (std::size_t w = 0; w < records.size(); ++w) records[w] = float(w) + 0.25f;
+    std::vector<std::int32_t> index(kN);
+    for (std::size_t i = 0; i < kN; ++i) index[i] = std::int32_t((i * 7919 + i / 3) % kRecords); // scattered, some repeated
+    index[0] = std::int32_t(kRecords - 1); // the last record, read to its end
+    std::vector<float> out(4 * kN, -1.0f);
+    probe->quads(records.data(), index.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i)
+        for (std::size_t j = 0; j < 4; ++j)
+            ASSERT_EQ(out[j * kN + i], records[4 * std::size_t(index[i]) + j]) << "lane " << i << ", word " << j;
+}
+
 TEST_P(SimdOps, LoadTriplesSplitsPackedTriangles)
 {
     const VectorProbe* probe = vectorProbe(GetParam());

@@ -69,10 +69,9 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     const bool perspective = vp.interpolation == Interpolation::Perspective;
     AssemblyCounters& counters = *job.counters;
     // Flat views for the gathers: a uvec3 is three packed words, a
-    // ScreenVertex four (x, y, z, 1/w).
+    // ScreenVertex four (x, y, z, 1/w; gatherQuads moves their bits as floats).
     static_assert(sizeof(glm::uvec3) == 12 && sizeof(ScreenVertex) == 16);
     const auto* indices = reinterpret_cast<const std::uint32_t*>(triangles);
-    const auto* screenWords = reinterpret_cast<const std::int32_t*>(job.screen);
     const auto* screenFloats = reinterpret_cast<const float*>(job.screen);
     static_assert(sizeof(ClipVertex) == 13 * sizeof(float) && offsetof(ClipVertex, eyePos) == 4 * sizeof(float));
     const auto* vertexFloats = reinterpret_cast<const float*>(vertices);
@@ -106,11 +105,12 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
         }
         F zs[3], ws[3];
         for (int v = 0; v < 3; ++v) {
-            const I field = index[v] << 2; // ScreenVertex: 4 words
-            x[v] = gather(screenWords, field);
-            y[v] = gather(screenWords, field + I(1));
-            zs[v] = gather(screenFloats, field + I(2));
-            ws[v] = perspective ? gather(screenFloats, field + I(3)) : F(1.0f);
+            F screen[4]; // a ScreenVertex is four words: x, y, z, 1/w
+            gatherQuads(screenFloats, index[v], screen);
+            x[v] = asInt(screen[0]);
+            y[v] = asInt(screen[1]);
+            zs[v] = screen[2];
+            ws[v] = perspective ? screen[3] : F(1.0f);
             code = code | gatherBytes(job.outcodes, index[v]);
         }
         const I x0 = x[0], y0 = y[0];
