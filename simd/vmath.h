@@ -118,12 +118,13 @@ template<int W> inline vfloat<W> powByExpLog(vfloat<W> x, float n)
     return select(positive, fastExp(F(n) * fastLog(safe)), F(0.0f));
 }
 
-// x^n for an integer n >= 1, left to right over the bits of n. The loop runs
-// on the scalar n, the same for every lane.
-template<int W> inline vfloat<W> powBySquaring(vfloat<W> x, std::uint32_t n)
+// x^n for an integer n >= 1, left to right over the bits of n below its
+// highest, firstBit = bit_floor(n) / 2 (0 for n = 1). The loop runs on the
+// scalar n, the same for every lane.
+template<int W> inline vfloat<W> powBySquaring(vfloat<W> x, std::uint32_t n, std::uint32_t firstBit)
 {
     vfloat<W> r = x;
-    for (std::uint32_t bit = std::bit_floor(n) >> 1; bit != 0; bit >>= 1) {
+    for (std::uint32_t bit = firstBit; bit != 0; bit >>= 1) {
         r = r * r;
         if (n & bit) r = r * x;
     }
@@ -137,17 +138,64 @@ inline constexpr std::uint32_t kMaxSquaringExponent = 1024;
 // A uniform exponent sorted once, outside the lane math.
 struct PowExponent {
     float n;
-    std::uint32_t integer; // n when n is an integer in [1, kMaxSquaringExponent], else 0
+    std::uint32_t integer;  // n when n is an integer in [1, kMaxSquaringExponent], else 0
+    std::uint32_t firstBit; // bit_floor(integer) / 2: where powBySquaring starts
 };
 inline PowExponent powExponent(float n)
 {
     const bool small = n >= 1.0f && n <= float(kMaxSquaringExponent) && n == std::floor(n);
-    return {n, small ? std::uint32_t(n) : 0u};
+    const std::uint32_t integer = small ? std::uint32_t(n) : 0u;
+    return {n, integer, std::bit_floor(integer) >> 1};
+}
+
+// x^(2^k) for k in [0, 10]: the k squarings powBySquaring does for n = 2^k,
+// unrolled (one jump, then the multiplies; no test per bit).
+template<int W> inline vfloat<W> powByRepeatedSquaring(vfloat<W> x, int k)
+{
+    switch (k) {
+    case 10: x = x * x; [[fallthrough]];
+    case 9: x = x * x; [[fallthrough]];
+    case 8: x = x * x; [[fallthrough]];
+    case 7: x = x * x; [[fallthrough]];
+    case 6: x = x * x; [[fallthrough]];
+    case 5: x = x * x; [[fallthrough]];
+    case 4: x = x * x; [[fallthrough]];
+    case 3: x = x * x; [[fallthrough]];
+    case 2: x = x * x; [[fallthrough]];
+    case 1: x = x * x; [[fallthrough]];
+    default: break;
+    }
+    return x;
+}
+
+// fastPow's paths as callables x -> x^n for one uniform n.
+template<int W> struct PowPowerOfTwo {
+    int k; // n = 2^k
+    vfloat<W> operator()(vfloat<W> x) const { return powByRepeatedSquaring(x, k); }
+};
+template<int W> struct PowInteger {
+    std::uint32_t n, firstBit;
+    vfloat<W> operator()(vfloat<W> x) const { return powBySquaring(x, n, firstBit); }
+};
+template<int W> struct PowExpLog {
+    float n;
+    vfloat<W> operator()(vfloat<W> x) const { return powByExpLog(x, n); }
+};
+
+// Calls body(pow) with the path of e: a caller that raises many vectors to
+// one exponent picks the path once, and its loop then holds only that
+// path's code and constants. A power of two is the integer path without its
+// per-bit tests (the same multiplies, so the same results).
+template<int W, class Body> inline decltype(auto) withPow(const PowExponent& e, Body&& body)
+{
+    if (e.integer == 0) return body(PowExpLog<W>{e.n});
+    if ((e.integer & (e.integer - 1)) == 0) return body(PowPowerOfTwo<W>{std::countr_zero(e.integer)});
+    return body(PowInteger<W>{e.integer, e.firstBit});
 }
 
 template<int W> inline vfloat<W> fastPow(vfloat<W> x, const PowExponent& e)
 {
-    return e.integer != 0 ? powBySquaring(x, e.integer) : powByExpLog(x, e.n);
+    return withPow<W>(e, [&](const auto& pow) { return pow(x); });
 }
 template<int W> inline vfloat<W> fastPow(vfloat<W> x, float n) { return fastPow(x, powExponent(n)); }
 

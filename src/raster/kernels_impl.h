@@ -143,8 +143,9 @@ template<int W> struct ShadeInputs {
     vfloat<W> orientation;             // Phong: -1 where set-up swapped vertices 1 and 2, else 1
 };
 
-// Colour of W pixels from their inputs.
-template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const ShadeParams& p)
+// Colour of W pixels from their inputs; `lighting` (Phong only) holds the
+// constants of their material and lights.
+template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const LightingLanes<W>& lighting)
 {
     using F = vfloat<W>;
     if constexpr (S == Shading::Flat) {
@@ -170,7 +171,7 @@ template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in,
             // geometricNormal() of each lane's triangle: its eye positions are in
             // set-up order, the orientation undoes set-up's swap.
             if (!all(hasLength)) N = select(hasLength, N, unitFaceNormals<W>(in.attribute[0], in.orientation));
-            return shadePoints(*p.material, *p.lights, P, N);
+            return shadePoints(lighting, P, N);
         }
     }
 }
@@ -181,10 +182,10 @@ template<int W> inline vvec3<W> broadcast(const glm::vec3& v)
 }
 template<int W> inline VPlane<W> broadcast(const Plane& q) { return {vfloat<W>(q.a), vfloat<W>(q.b), vfloat<W>(q.c)}; }
 
-// t's lighting inputs broadcast to every lane (dx, dy left for the caller).
-template<Shading S, int W> inline ShadeInputs<W> broadcastInputs(const RasterTriangle& t)
+// t's lighting inputs broadcast to every lane of `in` (dx, dy left for the
+// caller; the fields shading S does not read are left as they were).
+template<Shading S, int W> inline void broadcastInputs(const RasterTriangle& t, ShadeInputs<W>& in)
 {
-    ShadeInputs<W> in;
     if constexpr (S == Shading::Flat) {
         in.flat = broadcast<W>(t.flatColor);
     } else {
@@ -201,25 +202,31 @@ template<Shading S, int W> inline ShadeInputs<W> broadcastInputs(const RasterTri
         }
         if constexpr (S == Shading::Phong) in.orientation = vfloat<W>(t.frontFacing ? -1.0f : 1.0f);
     }
-    return in;
 }
 
-// Colour of W pixels of t at offsets (dx, dy) from its box origin.
-template<Shading S, int W>
-inline vvec3<W> shadeLanes(const RasterTriangle& t, const ShadeParams& p, vfloat<W> dx, vfloat<W> dy)
-{
-    ShadeInputs<W> in = broadcastInputs<S, W>(t);
-    in.dx = dx;
-    in.dy = dy;
-    return shadeInputs<S, W>(in, p);
-}
+// The lighting constants (LightingLanes) of the material last asked for,
+// broadcast again only when the material or lights change: a tile's or a
+// triangle's vectors mostly share one mesh. Phong only; the other shadings
+// light nothing per pixel.
+template<int W> struct LightingCache {
+    LightingLanes<W> lanes;
+    bool ready = false;
+    const LightingLanes<W>& of(const ShadeParams& p)
+    {
+        if (p.shading == Shading::Phong && (!ready || lanes.material != p.material || lanes.lights != p.lights)) {
+            lanes.prepare(*p.material, *p.lights);
+            ready = true;
+        }
+        return lanes;
+    }
+};
 
 // Colour of W pixels, lane k of triangle tri[k], at image pixel (px[k], py).
 // The inputs are transposed lane by lane through a small table (the ISA
 // headers have no gather; a scalar transpose of ~30 floats per lane is far
 // cheaper than one lighting call per triangle and row).
 template<Shading S, int W>
-inline vvec3<W> shadeGathered(const RasterTriangle* const* tri, const ShadeParams& p, vint<W> px, int py)
+inline vvec3<W> shadeGathered(const RasterTriangle* const* tri, const LightingLanes<W>& lighting, vint<W> px, int py)
 {
     using F = vfloat<W>;
     using I = vint<W>;
@@ -265,7 +272,7 @@ inline vvec3<W> shadeGathered(const RasterTriangle* const* tri, const ShadeParam
         }
         if constexpr (S == Shading::Phong) in.orientation = F::load(g[27]);
     }
-    return shadeInputs<S, W>(in, p);
+    return shadeInputs<S, W>(in, lighting);
 }
 
 template<int W> inline void storeColor(const TileBuffers& tile, std::size_t o, vbool<W> m, const vvec3<W>& c)
@@ -485,7 +492,9 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     const I slotLanes{std::int32_t(slot)};
     const DepthLanes<W> depth(t, tile);
     if (hiddenByTileDepth(t, tile, s, counters)) return;
-    ShadeInputs<W> in = broadcastInputs<S, W>(t); // once per triangle, not per vector
+    ShadeInputs<W> in;
+    broadcastInputs<S, W>(t, in); // once per triangle, not per vector
+    LightingCache<W> lighting;                      // prepared at the first pixel lit
     std::uint64_t shaded = 0;
     DepthColumn<W> column;
     walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
@@ -501,7 +510,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         select(pass, slotLanes, I::load(tile.slot + o)).store(tile.slot + o);
         in.dx = dx;
         in.dy = F(dy);
-        storeColor<W>(tile, o, pass, shadeInputs<S, W>(in, p));
+        storeColor<W>(tile, o, pass, shadeInputs<S, W>(in, lighting.of(p)));
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
@@ -527,17 +536,29 @@ void rasterizeAndShade(const RasterTriangle& t, const ShadeParams& p, std::uint3
     withShading(p.shading, [&](auto s) { rasterizeAndShadeAs<decltype(s)::value, W>(t, p, slot, tile, counters); });
 }
 
-template<int W>
-inline vvec3<W> shadeOne(const RasterTriangle& t, const ShadeParams& p, vfloat<W> dx, vfloat<W> dy)
-{
-    return withShading(p.shading, [&](auto s) { return shadeLanes<decltype(s)::value, W>(t, p, dx, dy); });
-}
+// The broadcast inputs of the triangle that last lit a whole vector in
+// shadeTile: consecutive vectors of a row mostly belong to one triangle, so
+// its ~30 floats are broadcast once per run, not once per vector.
+template<int W> struct TriangleInputs {
+    std::uint32_t slot = 0; // 0: none yet
+    int offsetX = 0, offsetY = 0; // tile origin - the triangle's box origin
+    ShadeInputs<W> in{};          // zeroed once per tile: never read unset
 
-template<int W>
-inline vvec3<W> shadeMany(const RasterTriangle* const* tri, const ShadeParams& p, vint<W> px, int py)
-{
-    return withShading(p.shading, [&](auto s) { return shadeGathered<decltype(s)::value, W>(tri, p, px, py); });
-}
+    void moveTo(std::uint32_t s, const RasterTriangle& t, const TileBuffers& tile, Shading shading)
+    {
+        if (s == slot) return;
+        slot = s;
+        offsetX = tile.x0 - t.minX;
+        offsetY = tile.y0 - t.minY;
+        withShading(shading, [&](auto c) { broadcastInputs<decltype(c)::value, W>(t, in); });
+    }
+    // The same floats as offsetX(t, tile, x) and float(tile.y0 + y - t.minY).
+    void at(int x, int y)
+    {
+        in.dx = toFloat(vint<W>(offsetX + x) + vint<W>::iota());
+        in.dy = vfloat<W>(float(offsetY + y));
+    }
+};
 
 // Deferred lighting of a whole tile, one vector of W pixels at a time: a
 // vector whose pixels all belong to one triangle is lit from that triangle's
@@ -547,12 +568,13 @@ template<int W>
 void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot, TileBuffers& tile,
                TileCounters& counters)
 {
-    using F = vfloat<W>;
     using I = vint<W>;
     using B = vbool<W>;
     alignas(64) std::int32_t laneBit[W];
     for (int k = 0; k < W; ++k) laneBit[k] = std::int32_t(1u << k);
     const I laneBits = I::load(laneBit);
+    LightingCache<W> lighting;
+    TriangleInputs<W> single;
     for (int y = 0; y < tile.height; ++y) {
         const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
         for (int x = 0; x < tile.width; x += W) {
@@ -566,10 +588,13 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
             const std::uint32_t s0 = slot[__builtin_ctz(activeBits)];
             counters.pixelsShaded += std::uint64_t(popcount(active));
             if (none(active & (slots != I(std::int32_t(s0))))) {
-                const RasterTriangle& t = *bySlot[s0 - 1];
-                storeColor<W>(tile, o, active,
-                              shadeOne<W>(t, *paramsBySlot[s0 - 1], offsetX<W>(t, tile, x),
-                                          F(float(tile.y0 + y - t.minY))));
+                const ShadeParams& p = *paramsBySlot[s0 - 1];
+                single.moveTo(s0, *bySlot[s0 - 1], tile, p.shading);
+                single.at(x, y);
+                const LightingLanes<W>& lanes = lighting.of(p);
+                storeColor<W>(tile, o, active, withShading(p.shading, [&](auto c) {
+                                  return shadeInputs<decltype(c)::value, W>(single.in, lanes);
+                              }));
                 continue;
             }
             const RasterTriangle* tri[W];
@@ -588,7 +613,10 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
                     if (params[k] == p) group |= 1u << k;
                 group &= todo;
                 const B mask = (I(std::int32_t(group)) & laneBits) != I(0);
-                storeColor<W>(tile, o, mask, shadeMany<W>(tri, *p, px, tile.y0 + y));
+                const LightingLanes<W>& lanes = lighting.of(*p);
+                storeColor<W>(tile, o, mask, withShading(p->shading, [&](auto c) {
+                                  return shadeGathered<decltype(c)::value, W>(tri, lanes, px, tile.y0 + y);
+                              }));
                 todo &= ~group;
             }
         }
@@ -616,6 +644,8 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
     const glm::mat4& C = mesh.clipFromObject;
     const glm::mat3& Nm = mesh.normalToEye;
     const bool gouraud = mesh.shading == Shading::Gouraud;
+    LightingLanes<W> lighting;
+    if (gouraud) lighting.prepare(mesh.mesh->material, lights);
     for (std::size_t i = begin; i < end; i += W) {
         const int n = int(end - i < std::size_t(W) ? end - i : std::size_t(W));
         alignas(64) float in[6][W];
@@ -667,7 +697,7 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
                                   vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
         P.x.store(res[4]), P.y.store(res[5]), P.z.store(res[6]);
         N.x.store(res[7]), N.y.store(res[8]), N.z.store(res[9]);
-        const vvec3<W> color = gouraud ? shadePoints(mesh.mesh->material, lights, P, N)
+        const vvec3<W> color = gouraud ? shadePoints(lighting, P, N)
                                        : vvec3<W>{F(0.0f), F(0.0f), F(0.0f)};
         color.x.store(res[10]), color.y.store(res[11]), color.z.store(res[12]);
         for (int k = 0; k < n; ++k) {

@@ -68,6 +68,8 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     const bool interpolates = mesh.shading != Shading::Flat;
     const bool perspective = vp.interpolation == Interpolation::Perspective;
     AssemblyCounters& counters = *job.counters;
+    LightingLanes<W> lighting; // flat colours: the mesh's lighting constants, broadcast once per call
+    if (!interpolates) lighting.prepare(mesh.mesh->material, frame.lights);
     // Flat views for the gathers: a uvec3 is three packed words, a
     // ScreenVertex four (x, y, z, 1/w).
     static_assert(sizeof(glm::uvec3) == 12 && sizeof(ScreenVertex) == 16);
@@ -194,7 +196,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 const vvec3<W> N = unitFaceNormals<W>(P, F(1.0f));
                 const vvec3<W> sum = (P[0] + P[1]) + P[2];
                 const vvec3<W> centroid = {sum.x / F(3.0f), sum.y / F(3.0f), sum.z / F(3.0f)};
-                const vvec3<W> c = shadePoints(mesh.mesh->material, frame.lights, centroid, N);
+                const vvec3<W> c = shadePoints(lighting, centroid, N);
                 c.x.store(flat[0]), c.y.store(flat[1]), c.z.store(flat[2]);
             }
 

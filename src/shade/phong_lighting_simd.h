@@ -26,18 +26,79 @@
 
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
+// One light's constants broadcast to W lanes. kd Ip and ks Ip are products
+// of the material and the light, the same for every point: formed once here
+// (the same float products the per-point code formed), not per vector.
+template<int W> struct PointLightLanes {
+    vvec3<W> position, kdIp, ksIp;
+    vfloat<W> c1, c2, c3;
+};
+template<int W> struct DirectionalLightLanes {
+    vvec3<W> towardsLight, kdIp, ksIp;
+};
+
+template<int W> inline vvec3<W> broadcast3(const glm::vec3& v) { return {vfloat<W>(v.x), vfloat<W>(v.y), vfloat<W>(v.z)}; }
+
+template<int W> inline PointLightLanes<W> pointLightLanes(const Material& m, const EyePointLight& light)
+{
+    return {broadcast3<W>(light.position), broadcast3<W>(m.kd * light.intensity), broadcast3<W>(m.ks * light.intensity),
+            vfloat<W>(light.c1), vfloat<W>(light.c2), vfloat<W>(light.c3)};
+}
+template<int W> inline DirectionalLightLanes<W> directionalLightLanes(const Material& m, const EyeDirectionalLight& light)
+{
+    return {broadcast3<W>(light.towardsLight), broadcast3<W>(m.kd * light.intensity), broadcast3<W>(m.ks * light.intensity)};
+}
+
+// Lights held broadcast in LightingLanes, per kind; the lights after these
+// are broadcast on the fly per call, with the same arithmetic (so a colour
+// does not depend on where its light was held). Four cover every built-in
+// scene and keep the struct a few kB on the stack even at W = 16.
+inline constexpr int kLaneLights = 4;
+
+// Everything shadePoints needs that does not depend on the point, for one
+// material under one set of lights, broadcast once: built per tile or per
+// triangle by the kernels, then reused for every vector lit with that
+// material (the kernels' stores to float planes could alias the material's
+// and lights' floats, so the compiler cannot hoist these itself).
+template<int W> struct LightingLanes {
+    const Material* material;
+    const EyeLights* lights;
+    vvec3<W> base; // ke + Ia ka
+    PowExponent n;
+    int points, directionals;           // lights held below: min(count, kLaneLights)
+    std::size_t pointCount, directionalCount; // all the lights
+    PointLightLanes<W> point[kLaneLights];
+    DirectionalLightLanes<W> directional[kLaneLights];
+
+    LightingLanes() = default; // unset: prepare() before use
+    LightingLanes(const Material& m, const EyeLights& l) { prepare(m, l); }
+    void prepare(const Material& m, const EyeLights& l)
+    {
+        material = &m;
+        lights = &l;
+        base = broadcast3<W>(m.ke + l.ambient * m.ka);
+        n = powExponent(m.n);
+        pointCount = l.points.size();
+        directionalCount = l.directionals.size();
+        points = int(pointCount < std::size_t(kLaneLights) ? pointCount : std::size_t(kLaneLights));
+        directionals = int(directionalCount < std::size_t(kLaneLights) ? directionalCount : std::size_t(kLaneLights));
+        for (int j = 0; j < points; ++j) point[j] = pointLightLanes<W>(m, l.points[std::size_t(j)]);
+        for (int j = 0; j < directionals; ++j) directional[j] = directionalLightLanes<W>(m, l.directionals[std::size_t(j)]);
+    }
+};
+
 // What every light of one shadePoints call shares.
 template<int W> struct LitPoints {
     vvec3<W> N, V;     // unit normal, unit vector towards the viewer
     vfloat<W> nDotV;
-    PowExponent n;
-    const Material* material;
 };
 
 // Adds fatt Ip (kd N.L + ks (R.V)^n) where N.L > 0, for a unit L (or L = 0,
-// which is never lit).
-template<int W>
-inline void addLight(const LitPoints<W>& s, const vvec3<W>& L, vfloat<W> fatt, const glm::vec3& Ip, vvec3<W>& I)
+// which is never lit), with kdIp = kd Ip and ksIp = ks Ip; pow raises to n
+// (one of vmath.h's fastPow paths).
+template<int W, class Pow>
+inline void addLight(const LitPoints<W>& s, const Pow& pow, const vvec3<W>& L, vfloat<W> fatt, const vvec3<W>& kdIp,
+                     const vvec3<W>& ksIp, vvec3<W>& I)
 {
     using F = vfloat<W>;
     const F nDotL = dot(s.N, L);
@@ -45,12 +106,10 @@ inline void addLight(const LitPoints<W>& s, const vvec3<W>& L, vfloat<W> fatt, c
     if (none(lit)) return; // the light is behind every point: no work
     const F rDotV = max(madd(nDotL + nDotL, s.nDotV, -dot(L, s.V)), F(0.0f));
     const F diffuse = select(lit, fatt * nDotL, F(0.0f));
-    const F specular = select(lit, fatt * fastPow(rDotV, s.n), F(0.0f));
-    // kd Ip and ks Ip are per light: two multiply-adds per channel.
-    const glm::vec3 kdIp = s.material->kd * Ip, ksIp = s.material->ks * Ip;
-    I.x = madd(diffuse, F(kdIp.x), madd(specular, F(ksIp.x), I.x));
-    I.y = madd(diffuse, F(kdIp.y), madd(specular, F(ksIp.y), I.y));
-    I.z = madd(diffuse, F(kdIp.z), madd(specular, F(ksIp.z), I.z));
+    const F specular = select(lit, fatt * pow(rDotV), F(0.0f));
+    I.x = madd(diffuse, kdIp.x, madd(specular, ksIp.x, I.x));
+    I.y = madd(diffuse, kdIp.y, madd(specular, ksIp.y, I.y));
+    I.z = madd(diffuse, kdIp.z, madd(specular, ksIp.z, I.z));
 }
 
 // fatt = min(1 / den, 1) with den = c1 + c2 d + c3 d^2 >= 0 (the
@@ -59,20 +118,34 @@ inline void addLight(const LitPoints<W>& s, const vvec3<W>& L, vfloat<W> fatt, c
 // 1 / 0 = inf is clamped to 1). The cap at FLT_MAX keeps rcp's Newton step,
 // 0 (2 - inf 0), from giving NaN when den overflows; 1 / FLT_MAX ~ 3e-39
 // stands for 0 there.
-template<int W> inline vfloat<W> attenuation(const EyePointLight& light, vfloat<W> d)
+template<int W> inline vfloat<W> attenuation(const PointLightLanes<W>& light, vfloat<W> d)
 {
     using F = vfloat<W>;
-    const F den = madd(madd(F(light.c3), d, F(light.c2)), d, F(light.c1));
+    const F den = madd(madd(light.c3, d, light.c2), d, light.c1);
     return rcp(min(max(den, F(1.0f)), F(3.40282347e38f)));
 }
 
-// P: eye-space positions, N: unit eye-space normals. Unclamped RGB.
-template<int W>
-inline vvec3<W> shadePoints(const Material& m, const EyeLights& lights, const vvec3<W>& P, const vvec3<W>& N)
+template<int W, class Pow>
+inline void addPointLight(const LitPoints<W>& s, const Pow& pow, const vvec3<W>& P, const PointLightLanes<W>& light,
+                          vvec3<W>& I)
 {
     using F = vfloat<W>;
-    vvec3<W> I = {F(m.ke.x + lights.ambient.x * m.ka.x), F(m.ke.y + lights.ambient.y * m.ka.y),
-                  F(m.ke.z + lights.ambient.z * m.ka.z)};
+    const vvec3<W> toLight = light.position - P;
+    // At the light itself toLight = 0, and so L = 0: never lit. d^2 is
+    // raised to the smallest normal float so that rsqrt stays finite
+    // (closer than 1.1e-19, L is shorter than unit: the float reference
+    // has no precision left there either).
+    const F d2 = max(dot(toLight, toLight), F(1.17549435e-38f));
+    const F invD = rsqrt(d2);
+    addLight(s, pow, toLight * invD, attenuation(light, d2 * invD), light.kdIp, light.ksIp, I);
+}
+
+// shadePoints with the power's path chosen (pow).
+template<int W, class Pow>
+inline vvec3<W> shadePointsWith(const LightingLanes<W>& c, const Pow& pow, const vvec3<W>& P, const vvec3<W>& N)
+{
+    using F = vfloat<W>;
+    vvec3<W> I = c.base;
     const F p2 = dot(P, P);
     const vbool<W> away = p2 > F(0.0f);
     const F invP = rsqrt(select(away, p2, F(1.0f)));
@@ -80,29 +153,32 @@ inline vvec3<W> shadePoints(const Material& m, const EyeLights& lights, const vv
     s.N = N;
     s.V = select(away, vvec3<W>{-P.x * invP, -P.y * invP, -P.z * invP}, vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
     s.nDotV = dot(N, s.V);
-    s.n = powExponent(m.n);
-    s.material = &m;
-    const EyePointLight* points = lights.points.data();
-    const std::size_t pointCount = lights.points.size();
-    for (std::size_t j = 0; j < pointCount; ++j) {
-        const EyePointLight& light = points[j];
-        const vvec3<W> toLight = {F(light.position.x) - P.x, F(light.position.y) - P.y, F(light.position.z) - P.z};
-        // At the light itself toLight = 0, and so L = 0: never lit. d^2 is
-        // raised to the smallest normal float so that rsqrt stays finite
-        // (closer than 1.1e-19, L is shorter than unit: the float reference
-        // has no precision left there either).
-        const F d2 = max(dot(toLight, toLight), F(1.17549435e-38f));
-        const F invD = rsqrt(d2);
-        addLight(s, toLight * invD, attenuation(light, d2 * invD), light.intensity, I);
+    for (int j = 0; j < c.points; ++j) addPointLight(s, pow, P, c.point[j], I);
+    for (int j = 0; j < c.directionals; ++j) {
+        const DirectionalLightLanes<W>& light = c.directional[j];
+        addLight(s, pow, light.towardsLight, F(1.0f), light.kdIp, light.ksIp, I);
     }
-    const EyeDirectionalLight* directionals = lights.directionals.data();
-    const std::size_t directionalCount = lights.directionals.size();
-    for (std::size_t j = 0; j < directionalCount; ++j) {
-        const EyeDirectionalLight& light = directionals[j];
-        const vvec3<W> L = {F(light.towardsLight.x), F(light.towardsLight.y), F(light.towardsLight.z)};
-        addLight(s, L, F(1.0f), light.intensity, I);
+    // Lights beyond kLaneLights (rare): broadcast here, the same arithmetic.
+    for (std::size_t j = std::size_t(c.points); j < c.pointCount; ++j)
+        addPointLight(s, pow, P, pointLightLanes<W>(*c.material, c.lights->points[j]), I);
+    for (std::size_t j = std::size_t(c.directionals); j < c.directionalCount; ++j) {
+        const DirectionalLightLanes<W> light = directionalLightLanes<W>(*c.material, c.lights->directionals[j]);
+        addLight(s, pow, light.towardsLight, F(1.0f), light.kdIp, light.ksIp, I);
     }
     return I;
+}
+
+// P: eye-space positions, N: unit eye-space normals. Unclamped RGB.
+template<int W> inline vvec3<W> shadePoints(const LightingLanes<W>& c, const vvec3<W>& P, const vvec3<W>& N)
+{
+    return withPow<W>(c.n, [&](const auto& pow) { return shadePointsWith(c, pow, P, N); });
+}
+
+// The same for a one-off call (the lighting constants broadcast here).
+template<int W>
+inline vvec3<W> shadePoints(const Material& m, const EyeLights& lights, const vvec3<W>& P, const vvec3<W>& N)
+{
+    return shadePoints(LightingLanes<W>(m, lights), P, N);
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE
