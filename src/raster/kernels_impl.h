@@ -176,32 +176,50 @@ template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in,
     }
 }
 
+template<int W> inline vfloat<W> broadcast(float v) { return vfloat<W>(v); }
 template<int W> inline vvec3<W> broadcast(const glm::vec3& v)
 {
     return {vfloat<W>(v.x), vfloat<W>(v.y), vfloat<W>(v.z)};
 }
 template<int W> inline VPlane<W> broadcast(const Plane& q) { return {vfloat<W>(q.a), vfloat<W>(q.b), vfloat<W>(q.c)}; }
+template<int W> inline VPlane<W> select(vbool<W> m, const VPlane<W>& t, const VPlane<W>& f)
+{
+    return {select(m, t.a, f.a), select(m, t.b, f.b), select(m, t.c, f.c)};
+}
 
-// t's lighting inputs broadcast to every lane of `in` (dx, dy left for the
-// caller; the fields shading S does not read are left as they were).
-template<Shading S, int W> inline void broadcastInputs(const RasterTriangle& t, ShadeInputs<W>& in)
+// Calls f(lanes, value) for each input of `in` that shading S reads, with
+// t's value of it (a float, glm::vec3 or Plane); dx, dy are the caller's.
+template<Shading S, int W, class Field> inline void forEachInput(const RasterTriangle& t, ShadeInputs<W>& in, Field&& f)
 {
     if constexpr (S == Shading::Flat) {
-        in.flat = broadcast<W>(t.flatColor);
+        f(in.flat, t.flatColor);
     } else {
-        in.invW = broadcast<W>(t.invW);
-        in.bary1 = broadcast<W>(t.bary1);
-        in.bary2 = broadcast<W>(t.bary2);
+        f(in.invW, t.invW);
+        f(in.bary1, t.bary1);
+        f(in.bary2, t.bary2);
         for (int v = 0; v < 3; ++v) {
             if constexpr (S == Shading::Gouraud) {
-                in.attribute[0][v] = broadcast<W>(t.vertex[v]->color);
+                f(in.attribute[0][v], t.vertex[v]->color);
             } else {
-                in.attribute[0][v] = broadcast<W>(t.vertex[v]->eyePos);
-                in.attribute[1][v] = broadcast<W>(t.vertex[v]->eyeNormal);
+                f(in.attribute[0][v], t.vertex[v]->eyePos);
+                f(in.attribute[1][v], t.vertex[v]->eyeNormal);
             }
         }
-        if constexpr (S == Shading::Phong) in.orientation = vfloat<W>(t.frontFacing ? -1.0f : 1.0f);
+        if constexpr (S == Shading::Phong) f(in.orientation, t.frontFacing ? -1.0f : 1.0f);
     }
+}
+
+// t's lighting inputs broadcast to every lane of `in` (the fields shading S
+// does not read are left as they were).
+template<Shading S, int W> inline void broadcastInputs(const RasterTriangle& t, ShadeInputs<W>& in)
+{
+    forEachInput<S, W>(t, in, [](auto& lanes, const auto& value) { lanes = broadcast<W>(value); });
+}
+
+// The same into the lanes of m only.
+template<Shading S, int W> inline void blendInputs(const RasterTriangle& t, vbool<W> m, ShadeInputs<W>& in)
+{
+    forEachInput<S, W>(t, in, [m](auto& lanes, const auto& value) { lanes = select(m, broadcast<W>(value), lanes); });
 }
 
 // The lighting constants (LightingLanes) of the material last asked for,
@@ -221,57 +239,37 @@ template<int W> struct LightingCache {
     }
 };
 
-// Colour of W pixels, lane k of triangle tri[k], at image pixel (px[k], py).
-// The inputs are transposed lane by lane through a small table (the ISA
-// headers have no gather; a scalar transpose of ~30 floats per lane is far
-// cheaper than one lighting call per triangle and row).
+// Colour of the W pixels at image pixels (px[k], py) whose lanes hold
+// several triangles: lane k of the triangle of slot[k], for the lanes of
+// `group` (the others, if any, are lit as group's first lane's triangle and
+// left to the caller's mask). The inputs are broadcast from the first
+// triangle and blended in from each other one under its lanes' mask: a few
+// distinct triangles per vector, where a lane-by-lane transpose of ~30 floats
+// would cost W scalar copies of each. The same floats reach the lighting as
+// on the one-triangle path, so a pixel's colour does not depend on its
+// neighbours.
 template<Shading S, int W>
-inline vvec3<W> shadeGathered(const RasterTriangle* const* tri, const LightingLanes<W>& lighting, vint<W> px, int py)
+inline vvec3<W> shadeBlended(const RasterTriangle* const* bySlot, vint<W> slots, const std::uint32_t* slot,
+                             unsigned group, const LightingLanes<W>& lighting, vint<W> px, int py)
 {
-    using F = vfloat<W>;
     using I = vint<W>;
     ShadeInputs<W> in;
-    if constexpr (S == Shading::Flat) {
-        alignas(64) float g[3][W];
-        for (int k = 0; k < W; ++k) {
-            const glm::vec3& c = tri[k]->flatColor;
-            g[0][k] = c.x, g[1][k] = c.y, g[2][k] = c.z;
-        }
-        in.flat = {F::load(g[0]), F::load(g[1]), F::load(g[2])};
-    } else {
-        constexpr int kAttributes = S == Shading::Gouraud ? 9 : 18;
-        constexpr int kFields = 9 + kAttributes + (S == Shading::Phong ? 1 : 0);
-        alignas(64) float g[kFields][W];
-        alignas(64) std::int32_t origin[2][W];
-        for (int k = 0; k < W; ++k) {
-            const RasterTriangle& t = *tri[k];
-            origin[0][k] = t.minX, origin[1][k] = t.minY;
-            g[0][k] = t.invW.a, g[1][k] = t.invW.b, g[2][k] = t.invW.c;
-            g[3][k] = t.bary1.a, g[4][k] = t.bary1.b, g[5][k] = t.bary1.c;
-            g[6][k] = t.bary2.a, g[7][k] = t.bary2.b, g[8][k] = t.bary2.c;
-            for (int v = 0; v < 3; ++v) {
-                const ClipVertex& cv = *t.vertex[v];
-                const glm::vec3& a0 = S == Shading::Gouraud ? cv.color : cv.eyePos;
-                g[9 + 3 * v][k] = a0.x, g[10 + 3 * v][k] = a0.y, g[11 + 3 * v][k] = a0.z;
-                if constexpr (S == Shading::Phong)
-                    g[18 + 3 * v][k] = cv.eyeNormal.x, g[19 + 3 * v][k] = cv.eyeNormal.y, g[20 + 3 * v][k] = cv.eyeNormal.z;
-            }
-            if constexpr (S == Shading::Phong)
-                g[27][k] = t.frontFacing ? -1.0f : 1.0f;
-        }
-        // Exact integer offsets, converted like offsetX: the same floats as shadeLanes.
-        in.dx = toFloat(px - I::load(origin[0]));
-        in.dy = toFloat(I(py) - I::load(origin[1]));
-        in.invW = {F::load(g[0]), F::load(g[1]), F::load(g[2])};
-        in.bary1 = {F::load(g[3]), F::load(g[4]), F::load(g[5])};
-        in.bary2 = {F::load(g[6]), F::load(g[7]), F::load(g[8])};
-        for (int v = 0; v < 3; ++v) {
-            in.attribute[0][v] = {F::load(g[9 + 3 * v]), F::load(g[10 + 3 * v]), F::load(g[11 + 3 * v])};
-            if constexpr (S == Shading::Phong)
-                in.attribute[1][v] = {F::load(g[18 + 3 * v]), F::load(g[19 + 3 * v]), F::load(g[20 + 3 * v])};
-        }
-        if constexpr (S == Shading::Phong) in.orientation = F::load(g[27]);
+    const std::uint32_t first = slot[__builtin_ctz(group)];
+    const RasterTriangle& t0 = *bySlot[first - 1];
+    broadcastInputs<S, W>(t0, in);
+    I originX(t0.minX), originY(t0.minY);
+    for (unsigned rest = group & ~bits(slots == I(std::int32_t(first))); rest != 0;) {
+        const std::uint32_t sk = slot[__builtin_ctz(rest)];
+        const vbool<W> m = slots == I(std::int32_t(sk));
+        const RasterTriangle& t = *bySlot[sk - 1];
+        blendInputs<S, W>(t, m, in);
+        originX = select(m, I(t.minX), originX);
+        originY = select(m, I(t.minY), originY);
+        rest &= ~bits(m);
     }
+    // Exact integer offsets, converted like offsetX: the same floats as TriangleInputs::at.
+    in.dx = toFloat(px - originX);
+    in.dy = toFloat(I(py) - originY);
     return shadeInputs<S, W>(in, lighting);
 }
 
@@ -562,8 +560,9 @@ template<int W> struct TriangleInputs {
 
 // Deferred lighting of a whole tile, one vector of W pixels at a time: a
 // vector whose pixels all belong to one triangle is lit from that triangle's
-// broadcast data; otherwise its lanes gather their own triangles' data, and
-// lanes are lit together per distinct ShadeParams (material and shading).
+// broadcast data; otherwise its lanes' triangles are blended in
+// (shadeBlended), and lanes are lit together per distinct ShadeParams
+// (material and shading).
 template<int W>
 void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot, TileBuffers& tile,
                TileCounters& counters)
@@ -597,13 +596,8 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
                               }));
                 continue;
             }
-            const RasterTriangle* tri[W];
             const ShadeParams* params[W];
-            for (int k = 0; k < W; ++k) {
-                const std::uint32_t sk = slot[k] ? slot[k] : s0; // idle lanes repeat a real triangle
-                tri[k] = bySlot[sk - 1];
-                params[k] = paramsBySlot[sk - 1];
-            }
+            for (int k = 0; k < W; ++k) params[k] = slot[k] ? paramsBySlot[slot[k] - 1] : nullptr;
             const I px = I(tile.x0 + x) + I::iota();
             unsigned todo = activeBits;
             while (todo) {
@@ -615,7 +609,8 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
                 const B mask = (I(std::int32_t(group)) & laneBits) != I(0);
                 const LightingLanes<W>& lanes = lighting.of(*p);
                 storeColor<W>(tile, o, mask, withShading(p->shading, [&](auto c) {
-                                  return shadeGathered<decltype(c)::value, W>(tri, lanes, px, tile.y0 + y);
+                                  return shadeBlended<decltype(c)::value, W>(bySlot, slots, slot, group, lanes, px,
+                                                                             tile.y0 + y);
                               }));
                 todo &= ~group;
             }
