@@ -534,29 +534,38 @@ void rasterizeAndShade(const RasterTriangle& t, const ShadeParams& p, std::uint3
     withShading(p.shading, [&](auto s) { rasterizeAndShadeAs<decltype(s)::value, W>(t, p, slot, tile, counters); });
 }
 
-// The broadcast inputs of the triangle that last lit a whole vector in
-// shadeTile: consecutive vectors of a row mostly belong to one triangle, so
-// its ~30 floats are broadcast once per run, not once per vector.
-template<int W> struct TriangleInputs {
-    std::uint32_t slot = 0; // 0: none yet
-    int offsetX = 0, offsetY = 0; // tile origin - the triangle's box origin
-    ShadeInputs<W> in{};          // zeroed once per tile: never read unset
-
-    void moveTo(std::uint32_t s, const RasterTriangle& t, const TileBuffers& tile, Shading shading)
-    {
-        if (s == slot) return;
-        slot = s;
-        offsetX = tile.x0 - t.minX;
-        offsetY = tile.y0 - t.minY;
-        withShading(shading, [&](auto c) { broadcastInputs<decltype(c)::value, W>(t, in); });
+// Lights the vectors of tile row y from x on while every drawn pixel of
+// each belongs to t (given `slot`): a run of one triangle, which is most of
+// a tile's vectors. Returns the x where the run stops (a vector with another
+// triangle's pixels, or the row's end). The run's constants stay in this
+// loop: t's inputs broadcast once, the lighting inlined (flatten), no
+// per-vector dispatch.
+template<Shading S, int W>
+[[gnu::flatten]] int shadeRun(const RasterTriangle& t, std::uint32_t slot, const LightingLanes<W>& lighting,
+                              const TileBuffers& tile, int x, int y, TileCounters& counters)
+{
+    using I = vint<W>;
+    using B = vbool<W>;
+    ShadeInputs<W> in;
+    broadcastInputs<S, W>(t, in);
+    in.dy = vfloat<W>(float(tile.y0 + y - t.minY));
+    const int offsetX = tile.x0 - t.minX; // dx as offsetX(t, tile, x) computes it
+    const I mine{std::int32_t(slot)};
+    const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+    std::uint64_t shaded = 0;
+    for (; x < tile.width; x += W) {
+        const std::size_t o = row + std::size_t(x);
+        const I slots = I::load(tile.slot + o);
+        const B active = slots != I(0);
+        if (any(active & (slots != mine))) break;
+        if (none(active)) continue;
+        in.dx = toFloat(I(offsetX + x) + I::iota());
+        storeColor<W>(tile, o, active, shadeInputs<S, W>(in, lighting));
+        shaded += std::uint64_t(popcount(active));
     }
-    // The same floats as offsetX(t, tile, x) and float(tile.y0 + y - t.minY).
-    void at(int x, int y)
-    {
-        in.dx = toFloat(vint<W>(offsetX + x) + vint<W>::iota());
-        in.dy = vfloat<W>(float(offsetY + y));
-    }
-};
+    counters.pixelsShaded += shaded;
+    return x;
+}
 
 // Deferred lighting of a whole tile, one vector of W pixels at a time: a
 // vector whose pixels all belong to one triangle is lit from that triangle's
@@ -573,29 +582,29 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
     for (int k = 0; k < W; ++k) laneBit[k] = std::int32_t(1u << k);
     const I laneBits = I::load(laneBit);
     LightingCache<W> lighting;
-    TriangleInputs<W> single;
     for (int y = 0; y < tile.height; ++y) {
         const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
-        for (int x = 0; x < tile.width; x += W) {
+        for (int x = 0; x < tile.width;) {
             const std::size_t o = row + std::size_t(x);
             const I slots = I::load(tile.slot + o);
             const B active = slots != I(0);
-            if (none(active)) continue;
+            if (none(active)) {
+                x += W;
+                continue;
+            }
             const unsigned activeBits = bits(active);
             alignas(64) std::uint32_t slot[W];
             slots.store(slot);
             const std::uint32_t s0 = slot[__builtin_ctz(activeBits)];
-            counters.pixelsShaded += std::uint64_t(popcount(active));
             if (none(active & (slots != I(std::int32_t(s0))))) {
                 const ShadeParams& p = *paramsBySlot[s0 - 1];
-                single.moveTo(s0, *bySlot[s0 - 1], tile, p.shading);
-                single.at(x, y);
                 const LightingLanes<W>& lanes = lighting.of(p);
-                storeColor<W>(tile, o, active, withShading(p.shading, [&](auto c) {
-                                  return shadeInputs<decltype(c)::value, W>(single.in, lanes);
-                              }));
+                x = withShading(p.shading, [&](auto c) {
+                    return shadeRun<decltype(c)::value, W>(*bySlot[s0 - 1], s0, lanes, tile, x, y, counters);
+                });
                 continue;
             }
+            counters.pixelsShaded += std::uint64_t(popcount(active));
             const ShadeParams* params[W];
             for (int k = 0; k < W; ++k) params[k] = slot[k] ? paramsBySlot[slot[k] - 1] : nullptr;
             const I px = I(tile.x0 + x) + I::iota();
@@ -614,6 +623,7 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
                               }));
                 todo &= ~group;
             }
+            x += W;
         }
     }
 }
