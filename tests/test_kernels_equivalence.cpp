@@ -144,6 +144,75 @@ TEST_P(KernelEquivalence, SeveralLightsAndHighExponent)
     }
 }
 
+// More lights of each kind than the kernels hold broadcast per material
+// (LightingLanes keeps four; the rest are broadcast per vector), point and
+// directional, with exponents on each of fastPow's paths (a power of two,
+// another integer, a fraction).
+TEST_P(KernelEquivalence, MoreLightsThanTheKernelsHoldBroadcast)
+{
+    const RenderOptions o = smallImage(128, 96);
+    Scene scene = *makeProceduralScene("torus:1500", o.width, o.height);
+    Lighting l;
+    l.ambient = {0.05f, 0.05f, 0.1f};
+    for (int j = 0; j < 7; ++j) {
+        const float a = 0.9f * float(j);
+        l.points.push_back({{2.0f * std::cos(a), 1.5f - 0.4f * float(j), 2.0f * std::sin(a) + 1.0f},
+                            {0.15f + 0.05f * float(j), 0.2f, 0.3f - 0.03f * float(j)}, 1.0f, 0.05f * float(j), 0.02f,
+                            j % 2 ? Space::Eye : Space::World});
+    }
+    for (int j = 0; j < 6; ++j)
+        l.directionals.push_back({{std::sin(1.3f * float(j)), 0.5f - 0.2f * float(j), 1.0f},
+                                  {0.05f * float(j + 1), 0.1f, 0.08f}, j % 2 ? Space::World : Space::Eye});
+    scene.lighting = l;
+    for (float n : {16.0f, 23.0f, 9.5f}) {
+        scene.meshes[0].material.n = n;
+        compareAllShadings(scene, o, "7 point and 6 directional lights, n = " + std::to_string(n));
+    }
+}
+
+// Several meshes, each with its own material and shading, overlapping in
+// every tile in layers (deferred) and in thin slivers (forward): the
+// kernels' per-material lighting constants must follow each pixel's mesh,
+// also within one vector (runs of one triangle, vectors of several).
+TEST_P(KernelEquivalence, SeveralMaterialsAndShadingsShareTiles)
+{
+    RenderOptions o = smallImage(150, 90);
+    Scene scene = randomSoup(31, 90, 0.35f, o.width, o.height);
+    const Mesh soup = scene.meshes[0];
+    scene.meshes.clear();
+    const Shading shadings[] = {Shading::Phong, Shading::Gouraud, Shading::Phong, Shading::Flat};
+    for (int k = 0; k < 4; ++k) {
+        Mesh m;
+        m.name = "part " + std::to_string(k);
+        m.shading = shadings[k];
+        m.material.ke = {0.01f * float(k), 0.0f, 0.02f};
+        m.material.ka = {0.1f, 0.05f * float(k + 1), 0.1f};
+        m.material.kd = {0.2f + 0.2f * float(k), 0.6f, 0.8f - 0.15f * float(k)};
+        m.material.ks = {0.9f - 0.2f * float(k), 0.4f, 0.3f + 0.1f * float(k)};
+        m.material.n = k == 2 ? 7.5f : float(8 << k); // 8, 16, 7.5, 64
+        for (std::size_t t = std::size_t(k); t < soup.triangles.size(); t += 4) {
+            const unsigned b = unsigned(m.positions.size());
+            for (int v = 0; v < 3; ++v) {
+                m.positions.push_back(soup.positions[soup.triangles[t][v]]);
+                m.normals.push_back(soup.normals[soup.triangles[t][v]]);
+            }
+            m.triangles.push_back({b, b + 1, b + 2});
+        }
+        scene.meshes.push_back(m);
+    }
+    for (int tile : {0, 16, 24}) {
+        const std::string what = "four meshes, tiles " + std::to_string(tile);
+        o.shading.reset(); // each mesh's own shading
+        Framebuffer ref, fast;
+        renderReference(scene, o, ref);
+        for (KernelPath path : {KernelPath::Forward, KernelPath::Deferred}) {
+            renderSingleTile(scene, o, kernels(), path, fast, tile, tile);
+            EXPECT_TRUE(sameImage(ref, fast, 1)) << what << (path == KernelPath::Forward ? ", forward" : ", deferred");
+        }
+        compareAllShadings(scene, o, what, tile, tile);
+    }
+}
+
 TEST_P(KernelEquivalence, RealMeshFile)
 {
     const std::string path = "/usr/share/assimp/models/PLY/Wuson.ply";
