@@ -70,12 +70,6 @@ inline bool clipToTile(const RasterTriangle& t, const TileBuffers& tile, TileSpa
     return s.x0 <= s.x1 && s.y0 <= s.y1;
 }
 
-// Offsets from the box origin of the W pixels of the vector at tile-local (x, y).
-template<int W> inline vfloat<W> offsetX(const RasterTriangle& t, const TileBuffers& tile, int x)
-{
-    return toFloat(vint<W>(tile.x0 + x - t.minX) + vint<W>::iota());
-}
-
 // depthAt() for W pixels of a triangle, bit for bit, its coefficients
 // broadcast once into locals (stores to the tile's float planes could alias
 // the triangle's floats, so reading them through t would reload them for
@@ -267,7 +261,7 @@ inline vvec3<W> shadeBlended(const RasterTriangle* const* bySlot, vint<W> slots,
         originY = select(m, I(t.minY), originY);
         rest &= ~bits(m);
     }
-    // Exact integer offsets, converted like offsetX: the same floats as TriangleInputs::at.
+    // Exact integer offsets, converted like DepthLanes::dx: the same floats as shadeRun's.
     in.dx = toFloat(px - originX);
     in.dy = toFloat(I(py) - originY);
     return shadeInputs<S, W>(in, lighting);
@@ -492,7 +486,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     if (hiddenByTileDepth(t, tile, s, counters)) return;
     ShadeInputs<W> in;
     broadcastInputs<S, W>(t, in); // once per triangle, not per vector
-    LightingCache<W> lighting;                      // prepared at the first pixel lit
+    LightingCache<W> lighting;    // prepared at the first pixel lit
     std::uint64_t shaded = 0;
     DepthColumn<W> column;
     walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
@@ -549,7 +543,7 @@ template<Shading S, int W>
     ShadeInputs<W> in;
     broadcastInputs<S, W>(t, in);
     in.dy = vfloat<W>(float(tile.y0 + y - t.minY));
-    const int offsetX = tile.x0 - t.minX; // dx as offsetX(t, tile, x) computes it
+    const int offsetX = tile.x0 - t.minX; // dx as DepthLanes::dx computes it
     const I mine{std::int32_t(slot)};
     const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
     std::uint64_t shaded = 0;
