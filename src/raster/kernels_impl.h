@@ -70,12 +70,6 @@ inline bool clipToTile(const RasterTriangle& t, const TileBuffers& tile, TileSpa
     return s.x0 <= s.x1 && s.y0 <= s.y1;
 }
 
-// Offsets from the box origin of the W pixels of the vector at tile-local (x, y).
-template<int W> inline vfloat<W> offsetX(const RasterTriangle& t, const TileBuffers& tile, int x)
-{
-    return toFloat(vint<W>(tile.x0 + x - t.minX) + vint<W>::iota());
-}
-
 // depthAt() for W pixels of a triangle, bit for bit, its coefficients
 // broadcast once into locals (stores to the tile's float planes could alias
 // the triangle's floats, so reading them through t would reload them for
@@ -143,8 +137,9 @@ template<int W> struct ShadeInputs {
     vfloat<W> orientation;             // Phong: -1 where set-up swapped vertices 1 and 2, else 1
 };
 
-// Colour of W pixels from their inputs.
-template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const ShadeParams& p)
+// Colour of W pixels from their inputs; `lighting` (Phong only) holds the
+// constants of their material and lights.
+template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const LightingLanes<W>& lighting)
 {
     using F = vfloat<W>;
     if constexpr (S == Shading::Flat) {
@@ -170,102 +165,106 @@ template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in,
             // geometricNormal() of each lane's triangle: its eye positions are in
             // set-up order, the orientation undoes set-up's swap.
             if (!all(hasLength)) N = select(hasLength, N, unitFaceNormals<W>(in.attribute[0], in.orientation));
-            return shadePoints(*p.material, *p.lights, P, N);
+            return shadePoints(lighting, P, N);
         }
     }
 }
 
+template<int W> inline vfloat<W> broadcast(float v) { return vfloat<W>(v); }
 template<int W> inline vvec3<W> broadcast(const glm::vec3& v)
 {
     return {vfloat<W>(v.x), vfloat<W>(v.y), vfloat<W>(v.z)};
 }
 template<int W> inline VPlane<W> broadcast(const Plane& q) { return {vfloat<W>(q.a), vfloat<W>(q.b), vfloat<W>(q.c)}; }
-
-// t's lighting inputs broadcast to every lane (dx, dy left for the caller).
-template<Shading S, int W> inline ShadeInputs<W> broadcastInputs(const RasterTriangle& t)
+template<int W> inline VPlane<W> select(vbool<W> m, const VPlane<W>& t, const VPlane<W>& f)
 {
-    ShadeInputs<W> in;
+    return {select(m, t.a, f.a), select(m, t.b, f.b), select(m, t.c, f.c)};
+}
+
+// Calls f(lanes, value) for each input of `in` that shading S reads, with
+// t's value of it (a float, glm::vec3 or Plane); dx, dy are the caller's.
+template<Shading S, int W, class Field> inline void forEachInput(const RasterTriangle& t, ShadeInputs<W>& in, Field&& f)
+{
     if constexpr (S == Shading::Flat) {
-        in.flat = broadcast<W>(t.flatColor);
+        f(in.flat, t.flatColor);
     } else {
-        in.invW = broadcast<W>(t.invW);
-        in.bary1 = broadcast<W>(t.bary1);
-        in.bary2 = broadcast<W>(t.bary2);
+        f(in.invW, t.invW);
+        f(in.bary1, t.bary1);
+        f(in.bary2, t.bary2);
         for (int v = 0; v < 3; ++v) {
             if constexpr (S == Shading::Gouraud) {
-                in.attribute[0][v] = broadcast<W>(t.vertex[v]->color);
+                f(in.attribute[0][v], t.vertex[v]->color);
             } else {
-                in.attribute[0][v] = broadcast<W>(t.vertex[v]->eyePos);
-                in.attribute[1][v] = broadcast<W>(t.vertex[v]->eyeNormal);
+                f(in.attribute[0][v], t.vertex[v]->eyePos);
+                f(in.attribute[1][v], t.vertex[v]->eyeNormal);
             }
         }
-        if constexpr (S == Shading::Phong) in.orientation = vfloat<W>(t.frontFacing ? -1.0f : 1.0f);
+        if constexpr (S == Shading::Phong) f(in.orientation, t.frontFacing ? -1.0f : 1.0f);
     }
-    return in;
 }
 
-// Colour of W pixels of t at offsets (dx, dy) from its box origin.
-template<Shading S, int W>
-inline vvec3<W> shadeLanes(const RasterTriangle& t, const ShadeParams& p, vfloat<W> dx, vfloat<W> dy)
+// t's lighting inputs broadcast to every lane of `in` (the fields shading S
+// does not read are left as they were).
+template<Shading S, int W> inline void broadcastInputs(const RasterTriangle& t, ShadeInputs<W>& in)
 {
-    ShadeInputs<W> in = broadcastInputs<S, W>(t);
-    in.dx = dx;
-    in.dy = dy;
-    return shadeInputs<S, W>(in, p);
+    forEachInput<S, W>(t, in, [](auto& lanes, const auto& value) { lanes = broadcast<W>(value); });
 }
 
-// Colour of W pixels, lane k of triangle tri[k], at image pixel (px[k], py).
-// The inputs are transposed lane by lane through a small table (the ISA
-// headers have no gather; a scalar transpose of ~30 floats per lane is far
-// cheaper than one lighting call per triangle and row).
-template<Shading S, int W>
-inline vvec3<W> shadeGathered(const RasterTriangle* const* tri, const ShadeParams& p, vint<W> px, int py)
+// The same into the lanes of m only.
+template<Shading S, int W> inline void blendInputs(const RasterTriangle& t, vbool<W> m, ShadeInputs<W>& in)
 {
-    using F = vfloat<W>;
+    forEachInput<S, W>(t, in, [m](auto& lanes, const auto& value) { lanes = select(m, broadcast<W>(value), lanes); });
+}
+
+// The lighting constants (LightingLanes) of the material last asked for,
+// broadcast again only when the material or lights change: a tile's or a
+// triangle's vectors mostly share one mesh. Phong only; the other shadings
+// light nothing per pixel.
+template<int W> struct LightingCache {
+    LightingLanes<W> lanes;
+    bool ready = false;
+    const LightingLanes<W>& of(const ShadeParams& p)
+    {
+        if (p.shading == Shading::Phong && (!ready || lanes.material != p.material || lanes.lights != p.lights)) {
+            lanes.prepare(*p.material, *p.lights);
+            ready = true;
+        }
+        return lanes;
+    }
+};
+
+// Colour of the W pixels at image pixels (px[k], py) whose lanes hold
+// several triangles: lane k of the triangle of slot[k], for the lanes of
+// `group` (the others, if any, are lit as group's first lane's triangle and
+// left to the caller's mask). The inputs are broadcast from the first
+// triangle and blended in from each other one under its lanes' mask: a few
+// distinct triangles per vector, where a lane-by-lane transpose of ~30 floats
+// would cost W scalar copies of each. The same floats reach the lighting as
+// on the one-triangle path, so a pixel's colour does not depend on its
+// neighbours.
+template<Shading S, int W>
+inline vvec3<W> shadeBlended(const RasterTriangle* const* bySlot, vint<W> slots, const std::uint32_t* slot,
+                             unsigned group, const LightingLanes<W>& lighting, vint<W> px, int py)
+{
     using I = vint<W>;
     ShadeInputs<W> in;
-    if constexpr (S == Shading::Flat) {
-        alignas(64) float g[3][W];
-        for (int k = 0; k < W; ++k) {
-            const glm::vec3& c = tri[k]->flatColor;
-            g[0][k] = c.x, g[1][k] = c.y, g[2][k] = c.z;
-        }
-        in.flat = {F::load(g[0]), F::load(g[1]), F::load(g[2])};
-    } else {
-        constexpr int kAttributes = S == Shading::Gouraud ? 9 : 18;
-        constexpr int kFields = 9 + kAttributes + (S == Shading::Phong ? 1 : 0);
-        alignas(64) float g[kFields][W];
-        alignas(64) std::int32_t origin[2][W];
-        for (int k = 0; k < W; ++k) {
-            const RasterTriangle& t = *tri[k];
-            origin[0][k] = t.minX, origin[1][k] = t.minY;
-            g[0][k] = t.invW.a, g[1][k] = t.invW.b, g[2][k] = t.invW.c;
-            g[3][k] = t.bary1.a, g[4][k] = t.bary1.b, g[5][k] = t.bary1.c;
-            g[6][k] = t.bary2.a, g[7][k] = t.bary2.b, g[8][k] = t.bary2.c;
-            for (int v = 0; v < 3; ++v) {
-                const ClipVertex& cv = *t.vertex[v];
-                const glm::vec3& a0 = S == Shading::Gouraud ? cv.color : cv.eyePos;
-                g[9 + 3 * v][k] = a0.x, g[10 + 3 * v][k] = a0.y, g[11 + 3 * v][k] = a0.z;
-                if constexpr (S == Shading::Phong)
-                    g[18 + 3 * v][k] = cv.eyeNormal.x, g[19 + 3 * v][k] = cv.eyeNormal.y, g[20 + 3 * v][k] = cv.eyeNormal.z;
-            }
-            if constexpr (S == Shading::Phong)
-                g[27][k] = t.frontFacing ? -1.0f : 1.0f;
-        }
-        // Exact integer offsets, converted like offsetX: the same floats as shadeLanes.
-        in.dx = toFloat(px - I::load(origin[0]));
-        in.dy = toFloat(I(py) - I::load(origin[1]));
-        in.invW = {F::load(g[0]), F::load(g[1]), F::load(g[2])};
-        in.bary1 = {F::load(g[3]), F::load(g[4]), F::load(g[5])};
-        in.bary2 = {F::load(g[6]), F::load(g[7]), F::load(g[8])};
-        for (int v = 0; v < 3; ++v) {
-            in.attribute[0][v] = {F::load(g[9 + 3 * v]), F::load(g[10 + 3 * v]), F::load(g[11 + 3 * v])};
-            if constexpr (S == Shading::Phong)
-                in.attribute[1][v] = {F::load(g[18 + 3 * v]), F::load(g[19 + 3 * v]), F::load(g[20 + 3 * v])};
-        }
-        if constexpr (S == Shading::Phong) in.orientation = F::load(g[27]);
+    const std::uint32_t first = slot[__builtin_ctz(group)];
+    const RasterTriangle& t0 = *bySlot[first - 1];
+    broadcastInputs<S, W>(t0, in);
+    I originX(t0.minX), originY(t0.minY);
+    for (unsigned rest = group & ~bits(slots == I(std::int32_t(first))); rest != 0;) {
+        const std::uint32_t sk = slot[__builtin_ctz(rest)];
+        const vbool<W> m = slots == I(std::int32_t(sk));
+        const RasterTriangle& t = *bySlot[sk - 1];
+        blendInputs<S, W>(t, m, in);
+        originX = select(m, I(t.minX), originX);
+        originY = select(m, I(t.minY), originY);
+        rest &= ~bits(m);
     }
-    return shadeInputs<S, W>(in, p);
+    // Exact integer offsets, converted like DepthLanes::dx: the same floats as shadeRun's.
+    in.dx = toFloat(px - originX);
+    in.dy = toFloat(I(py) - originY);
+    return shadeInputs<S, W>(in, lighting);
 }
 
 template<int W> inline void storeColor(const TileBuffers& tile, std::size_t o, vbool<W> m, const vvec3<W>& c)
@@ -491,7 +490,9 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     const I slotLanes{std::int32_t(slot)};
     const DepthLanes<W> depth(t, tile);
     if (hiddenByTileDepth(t, tile, s, counters)) return;
-    ShadeInputs<W> in = broadcastInputs<S, W>(t); // once per triangle, not per vector
+    ShadeInputs<W> in;
+    broadcastInputs<S, W>(t, in); // once per triangle, not per vector
+    LightingCache<W> lighting;    // prepared at the first pixel lit
     std::uint64_t shaded = 0;
     DepthColumn<W> column;
     walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
@@ -507,7 +508,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         select(pass, slotLanes, I::load(tile.slot + o)).store(tile.slot + o);
         in.dx = dx;
         in.dy = F(dy);
-        storeColor<W>(tile, o, pass, shadeInputs<S, W>(in, p));
+        storeColor<W>(tile, o, pass, shadeInputs<S, W>(in, lighting.of(p)));
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
@@ -558,58 +559,79 @@ void rasterizeAndShade(const RasterTriangle* const* triangles, const ShadeParams
     }
 }
 
-template<int W>
-inline vvec3<W> shadeOne(const RasterTriangle& t, const ShadeParams& p, vfloat<W> dx, vfloat<W> dy)
+// Lights the vectors of tile row y from x on while every drawn pixel of
+// each belongs to t (given `slot`): a run of one triangle, which is most of
+// a tile's vectors. Returns the x where the run stops (a vector with another
+// triangle's pixels, or the row's end). The run's constants stay in this
+// loop: t's inputs broadcast once, the lighting inlined (flatten), no
+// per-vector dispatch.
+template<Shading S, int W>
+[[gnu::flatten]] int shadeRun(const RasterTriangle& t, std::uint32_t slot, const LightingLanes<W>& lighting,
+                              const TileBuffers& tile, int x, int y, TileCounters& counters)
 {
-    return withShading(p.shading, [&](auto s) { return shadeLanes<decltype(s)::value, W>(t, p, dx, dy); });
-}
-
-template<int W>
-inline vvec3<W> shadeMany(const RasterTriangle* const* tri, const ShadeParams& p, vint<W> px, int py)
-{
-    return withShading(p.shading, [&](auto s) { return shadeGathered<decltype(s)::value, W>(tri, p, px, py); });
+    using I = vint<W>;
+    using B = vbool<W>;
+    ShadeInputs<W> in;
+    broadcastInputs<S, W>(t, in);
+    in.dy = vfloat<W>(float(tile.y0 + y - t.minY));
+    const int offsetX = tile.x0 - t.minX; // dx as DepthLanes::dx computes it
+    const I mine{std::int32_t(slot)};
+    const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+    std::uint64_t shaded = 0;
+    for (; x < tile.width; x += W) {
+        const std::size_t o = row + std::size_t(x);
+        const I slots = I::load(tile.slot + o);
+        const B active = slots != I(0);
+        if (any(active & (slots != mine))) break;
+        if (none(active)) continue;
+        in.dx = toFloat(I(offsetX + x) + I::iota());
+        storeColor<W>(tile, o, active, shadeInputs<S, W>(in, lighting));
+        shaded += std::uint64_t(popcount(active));
+    }
+    counters.pixelsShaded += shaded;
+    return x;
 }
 
 // Deferred lighting of a whole tile, one vector of W pixels at a time: a
 // vector whose pixels all belong to one triangle is lit from that triangle's
-// broadcast data; otherwise its lanes gather their own triangles' data, and
-// lanes are lit together per distinct ShadeParams (material and shading).
+// broadcast data; otherwise its lanes' triangles are blended in
+// (shadeBlended), and lanes are lit together per distinct ShadeParams
+// (material and shading).
 template<int W>
 void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot, TileBuffers& tile,
                TileCounters& counters)
 {
-    using F = vfloat<W>;
     using I = vint<W>;
     using B = vbool<W>;
     alignas(64) std::int32_t laneBit[W];
     for (int k = 0; k < W; ++k) laneBit[k] = std::int32_t(1u << k);
     const I laneBits = I::load(laneBit);
+    LightingCache<W> lighting;
     for (int y = 0; y < tile.height; ++y) {
         const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
-        for (int x = 0; x < tile.width; x += W) {
+        for (int x = 0; x < tile.width;) {
             const std::size_t o = row + std::size_t(x);
             const I slots = I::load(tile.slot + o);
             const B active = slots != I(0);
-            if (none(active)) continue;
+            if (none(active)) {
+                x += W;
+                continue;
+            }
             const unsigned activeBits = bits(active);
             alignas(64) std::uint32_t slot[W];
             slots.store(slot);
             const std::uint32_t s0 = slot[__builtin_ctz(activeBits)];
-            counters.pixelsShaded += std::uint64_t(popcount(active));
             if (none(active & (slots != I(std::int32_t(s0))))) {
-                const RasterTriangle& t = *bySlot[s0 - 1];
-                storeColor<W>(tile, o, active,
-                              shadeOne<W>(t, *paramsBySlot[s0 - 1], offsetX<W>(t, tile, x),
-                                          F(float(tile.y0 + y - t.minY))));
+                const ShadeParams& p = *paramsBySlot[s0 - 1];
+                const LightingLanes<W>& lanes = lighting.of(p);
+                x = withShading(p.shading, [&](auto c) {
+                    return shadeRun<decltype(c)::value, W>(*bySlot[s0 - 1], s0, lanes, tile, x, y, counters);
+                });
                 continue;
             }
-            const RasterTriangle* tri[W];
+            counters.pixelsShaded += std::uint64_t(popcount(active));
             const ShadeParams* params[W];
-            for (int k = 0; k < W; ++k) {
-                const std::uint32_t sk = slot[k] ? slot[k] : s0; // idle lanes repeat a real triangle
-                tri[k] = bySlot[sk - 1];
-                params[k] = paramsBySlot[sk - 1];
-            }
+            for (int k = 0; k < W; ++k) params[k] = slot[k] ? paramsBySlot[slot[k] - 1] : nullptr;
             const I px = I(tile.x0 + x) + I::iota();
             unsigned todo = activeBits;
             while (todo) {
@@ -619,9 +641,14 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
                     if (params[k] == p) group |= 1u << k;
                 group &= todo;
                 const B mask = (I(std::int32_t(group)) & laneBits) != I(0);
-                storeColor<W>(tile, o, mask, shadeMany<W>(tri, *p, px, tile.y0 + y));
+                const LightingLanes<W>& lanes = lighting.of(*p);
+                storeColor<W>(tile, o, mask, withShading(p->shading, [&](auto c) {
+                                  return shadeBlended<decltype(c)::value, W>(bySlot, slots, slot, group, lanes, px,
+                                                                             tile.y0 + y);
+                              }));
                 todo &= ~group;
             }
+            x += W;
         }
     }
 }
@@ -647,6 +674,8 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
     const glm::mat4& C = mesh.clipFromObject;
     const glm::mat3& Nm = mesh.normalToEye;
     const bool gouraud = mesh.shading == Shading::Gouraud;
+    LightingLanes<W> lighting;
+    if (gouraud) lighting.prepare(mesh.mesh->material, lights);
     for (std::size_t i = begin; i < end; i += W) {
         const int n = int(end - i < std::size_t(W) ? end - i : std::size_t(W));
         alignas(64) float in[6][W];
@@ -698,7 +727,7 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
                                   vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
         P.x.store(res[4]), P.y.store(res[5]), P.z.store(res[6]);
         N.x.store(res[7]), N.y.store(res[8]), N.z.store(res[9]);
-        const vvec3<W> color = gouraud ? shadePoints(mesh.mesh->material, lights, P, N)
+        const vvec3<W> color = gouraud ? shadePoints(lighting, P, N)
                                        : vvec3<W>{F(0.0f), F(0.0f), F(0.0f)};
         color.x.store(res[10]), color.y.store(res[11]), color.z.store(res[12]);
         for (int k = 0; k < n; ++k) {
