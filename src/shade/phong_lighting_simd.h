@@ -39,14 +39,23 @@ template<int W> struct DirectionalLightLanes {
 
 template<int W> inline vvec3<W> broadcast3(const glm::vec3& v) { return {vfloat<W>(v.x), vfloat<W>(v.y), vfloat<W>(v.z)}; }
 
+// a * b, per component in plain floats: glm's operators, templates outside
+// this namespace, would be compiled with this instruction set's flags, and
+// the linker could keep that copy for baseline code too.
+template<int W> inline vvec3<W> broadcastProduct(const glm::vec3& a, const glm::vec3& b)
+{
+    return {vfloat<W>(a.x * b.x), vfloat<W>(a.y * b.y), vfloat<W>(a.z * b.z)};
+}
+
 template<int W> inline PointLightLanes<W> pointLightLanes(const Material& m, const EyePointLight& light)
 {
-    return {broadcast3<W>(light.position), broadcast3<W>(m.kd * light.intensity), broadcast3<W>(m.ks * light.intensity),
+    return {broadcast3<W>(light.position), broadcastProduct<W>(m.kd, light.intensity), broadcastProduct<W>(m.ks, light.intensity),
             vfloat<W>(light.c1), vfloat<W>(light.c2), vfloat<W>(light.c3)};
 }
 template<int W> inline DirectionalLightLanes<W> directionalLightLanes(const Material& m, const EyeDirectionalLight& light)
 {
-    return {broadcast3<W>(light.towardsLight), broadcast3<W>(m.kd * light.intensity), broadcast3<W>(m.ks * light.intensity)};
+    return {broadcast3<W>(light.towardsLight), broadcastProduct<W>(m.kd, light.intensity),
+            broadcastProduct<W>(m.ks, light.intensity)};
 }
 
 // Lights held broadcast in LightingLanes, per kind; the lights after these
@@ -76,7 +85,8 @@ template<int W> struct LightingLanes {
     {
         material = &m;
         lights = &l;
-        base = broadcast3<W>(m.ke + l.ambient * m.ka);
+        base = {vfloat<W>(m.ke.x + l.ambient.x * m.ka.x), vfloat<W>(m.ke.y + l.ambient.y * m.ka.y),
+                vfloat<W>(m.ke.z + l.ambient.z * m.ka.z)};
         n = powExponent(m.n);
         pointCount = l.points.size();
         directionalCount = l.directionals.size();
