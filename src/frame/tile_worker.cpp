@@ -13,9 +13,12 @@ namespace {
 // would otherwise light hidden pixels.
 constexpr float kDeferredOverdraw = 1.5f;
 // Box area counts by how much its lighting costs next to the visibility
-// pass. Callgrind, avx2: Gouraud on quads:16 (16 layers) is cheaper deferred
+// pass: Gouraud a quarter, a flat colour an eighth. Measured when chosen
+// (callgrind, avx2): Gouraud on quads:16 (16 layers) is cheaper deferred
 // (344 M vs 506 M instr/frame), on sphere:10000 (box area about 4x the tile's)
-// forward (122 M vs 161 M): so Gouraud counts a quarter, a flat colour an eighth.
+// forward (122 M vs 161 M). Still so after the lighting got cheaper (kernel
+// benchmarks, avx512, ms, forward / deferred): Gouraud quads:16 21.0 / 14.0,
+// sphere:10000 11.7 / 12.3; Phong sphere:10000 17.7 / 14.5.
 
 float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.25f : 0.125f; }
 
