@@ -1,5 +1,7 @@
 #include "phongrast/render.h"
 
+#include "memory/huge_pages.h"
+
 #include <algorithm>
 
 namespace phongrast {
@@ -8,11 +10,13 @@ void Framebuffer::resize(int w, int h)
 {
     width = w;
     height = h;
+    // A 1920x1080 frame's planes are ~50 MB: on huge pages where the kernel
+    // gives them, its first frame takes ~25 page faults instead of ~12 000.
     const std::size_t n = std::size_t(w) * std::size_t(h);
-    color.resize(3 * n);
-    depth.resize(n);
-    triangleId.resize(n);
-    objectId.resize(n);
+    resizeOnHugePages(color, 3 * n);
+    resizeOnHugePages(depth, n);
+    resizeOnHugePages(triangleId, n);
+    resizeOnHugePages(objectId, n);
 }
 
 void Framebuffer::clear(const glm::vec3& background)

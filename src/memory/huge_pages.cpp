@@ -1,5 +1,6 @@
 #include "memory/huge_pages.h"
 
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -27,6 +28,17 @@ void* allocateHugePages(std::size_t bytes)
     madvise(p, rounded, MADV_HUGEPAGE); // advice only: on failure, ordinary pages
 #endif
     return p;
+}
+
+void adviseHugePages(void* p, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) / kHugePage * kHugePage;
+    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / kHugePage * kHugePage;
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)p, (void)bytes;
+#endif
 }
 
 } // namespace phongrast

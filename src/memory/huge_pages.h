@@ -20,6 +20,23 @@ namespace phongrast {
 // one huge page. Free with std::free. Throws std::bad_alloc.
 void* allocateHugePages(std::size_t bytes);
 
+// Asks for huge pages under [p, p + bytes) before it is first touched (the
+// whole 2 MB pages inside it; nothing for a smaller range). For storage we
+// do not allocate ourselves, such as the public Framebuffer's vectors.
+void adviseHugePages(void* p, std::size_t bytes);
+
+// v.resize(n) with v's new storage advised first: reserve (allocates without
+// touching), advise, then resize (the zero-fill faults it in).
+template<class Vector> void resizeOnHugePages(Vector& v, std::size_t n)
+{
+    if (n > v.capacity()) {
+        Vector().swap(v); // the old contents are not kept (they are rewritten)
+        v.reserve(n);
+        adviseHugePages(v.data(), n * sizeof(typename Vector::value_type));
+    }
+    v.resize(n);
+}
+
 template<class T> struct FrameAllocator {
     using value_type = T;
     FrameAllocator() = default;

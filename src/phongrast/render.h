@@ -61,6 +61,8 @@ struct Framebuffer {
     std::vector<std::uint32_t> triangleId; // triangle index within its mesh + 1; 0 = background
     std::vector<std::uint32_t> objectId;   // mesh index + 1; 0 = background
 
+    // Sizes the planes for w x h pixels (their contents are unspecified
+    // afterwards: clear() or render into them).
     void resize(int w, int h);
     void clear(const glm::vec3& background);
     std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }
