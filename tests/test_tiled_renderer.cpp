@@ -8,6 +8,7 @@
 #include "raster/kernel_table.h"
 #include "scene/procedural.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <sched.h>
@@ -284,6 +285,35 @@ TEST(TiledRenderer, TileDepthBoundSkipsHiddenTrianglesOnly)
                 EXPECT_GE(stats.hiddenByTileDepth, 10u * 15u) << "shading " << int(s);
             }
         }
+    }
+}
+
+// A dense mesh: no one triangle covers a tile, so the bound comes from the
+// tile's planes once every pixel has a triangle (checked every few hundred
+// triangles). The sphere's far side, drawn after the near side has filled a
+// tile, is then skipped; the image must not change. A copy of the sphere a
+// hair nearer (window depth about 1e-6 less), drawn after it, must still win:
+// a bound even slightly below the stored depths would skip it.
+TEST(TiledRenderer, TileDepthBoundOfADenseMeshSkipsItsFarSide)
+{
+    Scene scene = *makeProceduralScene("sphere:100000", 256, 192);
+    scene.meshes.push_back(scene.meshes[0]);
+    scene.meshes[1].model = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 2.5e-6f)); // towards the eye
+    for (Shading s : kShadings) {
+        RenderOptions o = options(256, 192, s, 3);
+        o.tileWidth = o.tileHeight = 32; // about 20 of the 8x6 tiles lie inside the sphere's outline
+        Renderer renderer(o);
+        Framebuffer fb;
+        FrameStats stats;
+        renderer.render(scene, fb, &stats);
+        EXPECT_TRUE(sameImage(renderRef(scene, o), fb, 1)) << "shading " << int(s);
+        o.threads = 1;
+        EXPECT_TRUE(identicalImage(fb, renderFast(scene, o))) << "shading " << int(s);
+        EXPECT_GT(stats.hiddenByTileDepth, stats.trianglesBinned / 20) << "shading " << int(s) << ": "
+            << stats.hiddenByTileDepth << " of " << stats.trianglesBinned;
+        std::size_t nearer = 0;
+        for (const std::uint32_t object : fb.objectId) nearer += object == 2;
+        EXPECT_GT(nearer, fb.objectId.size() / 4) << "the nearer copy wins most of the sphere's pixels";
     }
 }
 

@@ -445,6 +445,35 @@ template<int W> inline void afterTriangle(const RasterTriangle& t, std::uint32_t
     tile.maxDepth = depthRange(t, tile, whole).hi;
 }
 
+// The tile's depth bound from its planes, once every pixel of it has a
+// triangle: the largest stored depth. Called every kBoundEvery triangles of
+// a bin, so that a dense mesh's tiles get a bound too (no one of their
+// triangles covers a whole tile), and tightened on each call as nearer
+// surfaces arrive; stored depths only decrease under "less", so a bound
+// stays valid. A scan stops at the first vector with an empty pixel.
+inline constexpr std::size_t kBoundEvery = 256;
+
+template<int W> inline void boundTileDepth(TileBuffers& tile)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    const vbool<W> inRow = firstLanes(tile.width % W == 0 ? W : tile.width % W);
+    F deepest(0.0f);
+    for (int y = 0; y < tile.height; ++y) {
+        const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+        for (int x = 0; x < tile.width; x += W) {
+            const vbool<W> lanes = x + W <= tile.width ? vbool<W>(true) : inRow;
+            if (any(lanes & (I::load(tile.slot + row + std::size_t(x)) == I(0)))) return;
+            deepest = select(lanes, max(deepest, F::load(tile.depth + row + std::size_t(x))), deepest);
+        }
+    }
+    alignas(64) float lane[W];
+    deepest.store(lane);
+    float bound = 0.0f;
+    for (int k = 0; k < W; ++k) bound = lane[k] > bound ? lane[k] : bound;
+    if (bound < tile.maxDepth) tile.maxDepth = bound;
+}
+
 // The bins' triangles were set up long ago (a big mesh's are far out of
 // cache): their lines are fetched this many triangles ahead, so that the
 // misses overlap instead of queueing.
@@ -538,6 +567,7 @@ void rasterizeVisibility(const RasterTriangle* const* triangles, std::size_t cou
     for (std::size_t i = 0; i < count; ++i) {
         if (i + kPrefetchAhead < count) __builtin_prefetch(triangles[i + kPrefetchAhead]);
         visibilityOf<W>(*triangles[i], firstSlot + std::uint32_t(i), tile, counters);
+        if ((i + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
     }
 }
 
@@ -556,6 +586,7 @@ void rasterizeAndShade(const RasterTriangle* const* triangles, const ShadeParams
         const ShadeParams& p = *params[i];
         const std::uint32_t slot = firstSlot + std::uint32_t(i);
         withShading(p.shading, [&](auto s) { rasterizeAndShadeAs<decltype(s)::value, W>(t, p, slot, tile, counters); });
+        if ((i + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
     }
 }
 
