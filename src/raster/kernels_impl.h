@@ -421,36 +421,15 @@ inline bool coversWholeTile(const RasterTriangle& t, const TileBuffers& tile)
     return true;
 }
 
-// After t (given `slot`) is drawn: when it covers the whole tile and won
-// every pixel, all the tile's depths are t's, bounded by t's range over the
-// tile. Checked on the slot plane, only while the tile has no bound yet and
-// only for a triangle covering the whole tile, so the pixel loops carry no
-// bookkeeping and a tile pays for at most one successful scan. The first
-// whole-tile winner sets the bound; drawn front to back (where skipping
-// pays) that is the nearest surface already.
-template<int W> inline void afterTriangle(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile)
-{
-    if (tile.maxDepth < 1.0f || !coversWholeTile(t, tile)) return;
-    using I = vint<W>;
-    const I mine{std::int32_t(slot)};
-    const vbool<W> inRow = firstLanes(tile.width % W == 0 ? W : tile.width % W);
-    for (int y = 0; y < tile.height; ++y) {
-        const std::uint32_t* row = tile.slot + std::size_t(y) * std::size_t(tile.stride);
-        for (int x = 0; x < tile.width; x += W) {
-            const vbool<W> lanes = x + W <= tile.width ? vbool<W>(true) : inRow;
-            if (any(lanes & (I::load(row + x) != mine))) return;
-        }
-    }
-    const TileSpan whole{0, 0, tile.width - 1, tile.height - 1};
-    tile.maxDepth = depthRange(t, tile, whole).hi;
-}
-
 // The tile's depth bound from its planes, once every pixel of it has a
-// triangle: the largest stored depth. Called every kBoundEvery triangles of
-// a bin, so that a dense mesh's tiles get a bound too (no one of their
-// triangles covers a whole tile), and tightened on each call as nearer
-// surfaces arrive; stored depths only decrease under "less", so a bound
-// stays valid. A scan stops at the first vector with an empty pixel.
+// triangle: the largest stored depth (stored depths only decrease under
+// "less", so a bound stays valid as later triangles are drawn). Taken after
+// a triangle that covers the whole tile (every pixel then has one: it or a
+// nearer one), while the tile has no bound yet, and every kBoundEvery
+// triangles of a bin, so that a dense mesh's tiles get one too (no one of
+// their triangles covers a tile) and it tightens as nearer surfaces arrive.
+// The pixel loops carry no bookkeeping; a scan stops at the first vector
+// with an empty pixel.
 inline constexpr std::size_t kBoundEvery = 256;
 
 template<int W> inline void boundTileDepth(TileBuffers& tile)
@@ -472,6 +451,14 @@ template<int W> inline void boundTileDepth(TileBuffers& tile)
     float bound = 0.0f;
     for (int k = 0; k < W; ++k) bound = lane[k] > bound ? lane[k] : bound;
     if (bound < tile.maxDepth) tile.maxDepth = bound;
+}
+
+// After t is drawn: the first triangle that covers the whole tile gives it
+// a bound (drawn front to back, where skipping pays, that is the nearest
+// surface already).
+template<int W> inline void afterTriangle(const RasterTriangle& t, TileBuffers& tile)
+{
+    if (!(tile.maxDepth < 1.0f) && coversWholeTile(t, tile)) boundTileDepth<W>(tile);
 }
 
 // The bins' triangles were set up long ago (a big mesh's are far out of
@@ -505,7 +492,7 @@ template<int W>
         select(pass, z, old).store(depthPlane + o);
         select(pass, slotLanes, I::load(slotPlane + o)).store(slotPlane + o);
     });
-    afterTriangle<W>(t, slot, tile);
+    afterTriangle<W>(t, tile);
 }
 
 template<Shading S, int W>
@@ -541,7 +528,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
-    afterTriangle<W>(t, slot, tile);
+    afterTriangle<W>(t, tile);
 }
 
 // Calls body(std::integral_constant<Shading, s>{}): one switch from the
