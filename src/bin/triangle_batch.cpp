@@ -7,15 +7,6 @@
 namespace phongrast {
 namespace {
 
-// Largest biased edge value of edge i over the pixel centres of the box
-// [x0, x1] x [y0, y1]: negative means the whole box is outside that edge.
-std::int64_t maxEdgeOver(const RasterTriangle& t, int i, int x0, int y0, int x1, int y1)
-{
-    const int x = stepX(t, i) > 0 ? x1 : x0;
-    const int y = stepY(t, i) > 0 ? y1 : y0;
-    return edgeAt(t, i, x - t.minX, y - t.minY);
-}
-
 bool tileOutside(const RasterTriangle& t, int x0, int y0, int x1, int y1)
 {
     for (int i = 0; i < 3; ++i)

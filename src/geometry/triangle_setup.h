@@ -117,6 +117,19 @@ static inline std::int64_t edgeAt(const RasterTriangle& t, int i, std::int64_t d
            std::int64_t(stepY(t, i)) * kSubpixelScale * dy;
 }
 
+// Edge i's extremes over the pixel centres of the image box [x0, x1] x
+// [y0, y1] (an affine function's extremes lie at corners): the largest is
+// negative when the whole box is outside the edge, the smallest >= 0 when
+// the whole box is inside it.
+static inline std::int64_t maxEdgeOver(const RasterTriangle& t, int i, int x0, int y0, int x1, int y1)
+{
+    return edgeAt(t, i, (stepX(t, i) > 0 ? x1 : x0) - t.minX, (stepY(t, i) > 0 ? y1 : y0) - t.minY);
+}
+static inline std::int64_t minEdgeOver(const RasterTriangle& t, int i, int x0, int y0, int x1, int y1)
+{
+    return edgeAt(t, i, (stepX(t, i) > 0 ? x0 : x1) - t.minX, (stepY(t, i) > 0 ? y0 : y1) - t.minY);
+}
+
 // Twice the triangle's area in subpixels squared (> 0): the unbiased edge
 // values sum to it at every point.
 inline std::int64_t doubleArea(const RasterTriangle& t)

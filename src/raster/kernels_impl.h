@@ -413,11 +413,8 @@ inline bool coversWholeTile(const RasterTriangle& t, const TileBuffers& tile)
 {
     if (t.minX > tile.x0 || t.minY > tile.y0 || t.maxX < tile.x0 + tile.width - 1 || t.maxY < tile.y0 + tile.height - 1)
         return false; // its box does not even contain the tile (most triangles: a compare or two)
-    for (int i = 0; i < 3; ++i) {
-        const int x = stepX(t, i) > 0 ? tile.x0 : tile.x0 + tile.width - 1;
-        const int y = stepY(t, i) > 0 ? tile.y0 : tile.y0 + tile.height - 1;
-        if (edgeAt(t, i, x - t.minX, y - t.minY) < 0) return false;
-    }
+    for (int i = 0; i < 3; ++i)
+        if (minEdgeOver(t, i, tile.x0, tile.y0, tile.x0 + tile.width - 1, tile.y0 + tile.height - 1) < 0) return false;
     return true;
 }
 
