@@ -15,21 +15,16 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
     f.objectIds.clear();
     f.params.clear();
     f.assembly = {};
-    for (std::size_t m = 0; m < f.frame.meshes.size(); ++m) {
-        const MeshFrame& mesh = f.frame.meshes[m];
-        f.vertices[m].resize(mesh.mesh->positions.size());
-        f.screen[m].resize(mesh.mesh->positions.size());
-        std::vector<std::uint8_t> codes(f.vertices[m].size());
-        kernels.transformVertices(f.frame, mesh, 0, f.vertices[m].size(), f.vertices[m].data(), f.screen[m].data(),
-                                  codes.data());
-        f.params.push_back({&mesh.mesh->material, &f.frame.lights, mesh.shading});
-    }
     RasterTriangle made[kMaxRasterTrianglesPerTriangle];
     std::vector<std::uint8_t> outcodes;
     for (std::size_t m = 0; m < f.frame.meshes.size(); ++m) {
         const MeshFrame& mesh = f.frame.meshes[m];
-        outcodes.resize(f.vertices[m].size());
-        computeOutcodes(f.frame, f.vertices[m].data(), f.vertices[m].size(), outcodes.data());
+        f.vertices[m].resize(mesh.mesh->positions.size());
+        f.screen[m].resize(mesh.mesh->positions.size());
+        outcodes.resize(f.vertices[m].size()); // the vertex stage's (bit-identical to computeOutcodes)
+        kernels.transformVertices(f.frame, mesh, 0, f.vertices[m].size(), f.vertices[m].data(), f.screen[m].data(),
+                                  outcodes.data());
+        f.params.push_back({&mesh.mesh->material, &f.frame.lights, mesh.shading});
         const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
         for (std::uint32_t t = 0; t < count; ++t) {
             const int n =
