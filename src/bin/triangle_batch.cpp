@@ -35,13 +35,9 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     const SetupJob job{&frame, batch.mesh, vertices, screen, outcodes, &batch.clippedVertices, &batch.counters};
     for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle;) {
         if (batch.capacity - batch.triangleCount < step) {
-            const std::size_t grown = 2 * batch.capacity + step;
-            if (batch.triangles != batch.spill.data()) {
-                batch.spill.resize(grown);
-                std::copy_n(batch.triangles, batch.triangleCount, batch.spill.data());
-            } else {
-                batch.spill.resize(grown);
-            }
+            const bool lent = batch.triangles != batch.spill.data(); // else resize moves them
+            batch.spill.resize(2 * batch.capacity + step);
+            if (lent) std::copy_n(batch.triangles, batch.triangleCount, batch.spill.data());
             batch.triangles = batch.spill.data();
             batch.capacity = batch.spill.size();
         }
