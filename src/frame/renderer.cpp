@@ -104,10 +104,7 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
                 records += recordCapacity(batches[b].endTriangle - first, kernels.lanes);
             }
         }
-        if (recordPool.size() < records) {
-            FrameVector<RasterTriangle>().swap(recordPool); // grown without copying the old records
-            recordPool.resize(records);
-        }
+        resizeOnHugePages(recordPool, records); // grown without copying the old records
         RasterTriangle* slice = recordPool.data();
         for (std::size_t i = 0; i < batchCount; ++i) {
             TriangleBatch& batch = batches[i];

@@ -25,8 +25,10 @@ void* allocateHugePages(std::size_t bytes);
 // do not allocate ourselves, such as the public Framebuffer's vectors.
 void adviseHugePages(void* p, std::size_t bytes);
 
-// v.resize(n) with v's new storage advised first: reserve (allocates without
-// touching), advise, then resize (the zero-fill faults it in).
+// v.resize(n), its old contents dropped rather than copied when it must grow
+// (they are rewritten), and new storage advised first: reserve (allocates
+// without touching), advise, then resize (any fill faults it in). A
+// FrameVector is on huge pages already: for it, this only saves the copy.
 template<class Vector> void resizeOnHugePages(Vector& v, std::size_t n)
 {
     if (n > v.capacity()) {
