@@ -170,11 +170,6 @@ template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in,
     }
 }
 
-template<int W> inline vfloat<W> broadcast(float v) { return vfloat<W>(v); }
-template<int W> inline vvec3<W> broadcast(const glm::vec3& v)
-{
-    return {vfloat<W>(v.x), vfloat<W>(v.y), vfloat<W>(v.z)};
-}
 template<int W> inline VPlane<W> broadcast(const Plane& q) { return {vfloat<W>(q.a), vfloat<W>(q.b), vfloat<W>(q.c)}; }
 template<int W> inline VPlane<W> select(vbool<W> m, const VPlane<W>& t, const VPlane<W>& f)
 {

@@ -37,7 +37,9 @@ template<int W> struct DirectionalLightLanes {
     vvec3<W> towardsLight, kdIp, ksIp;
 };
 
-template<int W> inline vvec3<W> broadcast3(const glm::vec3& v) { return {vfloat<W>(v.x), vfloat<W>(v.y), vfloat<W>(v.z)}; }
+// A value in every lane (kernels_impl.h adds the overload for a Plane).
+template<int W> inline vfloat<W> broadcast(float v) { return vfloat<W>(v); }
+template<int W> inline vvec3<W> broadcast(const glm::vec3& v) { return {vfloat<W>(v.x), vfloat<W>(v.y), vfloat<W>(v.z)}; }
 
 // a * b, per component in plain floats: glm's operators, templates outside
 // this namespace, would be compiled with this instruction set's flags, and
@@ -49,12 +51,12 @@ template<int W> inline vvec3<W> broadcastProduct(const glm::vec3& a, const glm::
 
 template<int W> inline PointLightLanes<W> pointLightLanes(const Material& m, const EyePointLight& light)
 {
-    return {broadcast3<W>(light.position), broadcastProduct<W>(m.kd, light.intensity), broadcastProduct<W>(m.ks, light.intensity),
+    return {broadcast<W>(light.position), broadcastProduct<W>(m.kd, light.intensity), broadcastProduct<W>(m.ks, light.intensity),
             vfloat<W>(light.c1), vfloat<W>(light.c2), vfloat<W>(light.c3)};
 }
 template<int W> inline DirectionalLightLanes<W> directionalLightLanes(const Material& m, const EyeDirectionalLight& light)
 {
-    return {broadcast3<W>(light.towardsLight), broadcastProduct<W>(m.kd, light.intensity),
+    return {broadcast<W>(light.towardsLight), broadcastProduct<W>(m.kd, light.intensity),
             broadcastProduct<W>(m.ks, light.intensity)};
 }
 
