@@ -81,8 +81,7 @@ template<int W> struct LightingLanes {
     PointLightLanes<W> point[kLaneLights];
     DirectionalLightLanes<W> directional[kLaneLights];
 
-    LightingLanes() = default; // unset: prepare() before use
-    LightingLanes(const Material& m, const EyeLights& l) { prepare(m, l); }
+    // Unset until prepare().
     void prepare(const Material& m, const EyeLights& l)
     {
         material = &m;
@@ -152,6 +151,13 @@ inline void addPointLight(const LitPoints<W>& s, const Pow& pow, const vvec3<W>&
     addLight(s, pow, toLight * invD, attenuation(light, d2 * invD), light.kdIp, light.ksIp, I);
 }
 
+template<int W, class Pow>
+inline void addDirectionalLight(const LitPoints<W>& s, const Pow& pow, const DirectionalLightLanes<W>& light,
+                                vvec3<W>& I)
+{
+    addLight(s, pow, light.towardsLight, vfloat<W>(1.0f), light.kdIp, light.ksIp, I);
+}
+
 // shadePoints with the power's path chosen (pow).
 template<int W, class Pow>
 inline vvec3<W> shadePointsWith(const LightingLanes<W>& c, const Pow& pow, const vvec3<W>& P, const vvec3<W>& N)
@@ -166,17 +172,12 @@ inline vvec3<W> shadePointsWith(const LightingLanes<W>& c, const Pow& pow, const
     s.V = select(away, vvec3<W>{-P.x * invP, -P.y * invP, -P.z * invP}, vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
     s.nDotV = dot(N, s.V);
     for (int j = 0; j < c.points; ++j) addPointLight(s, pow, P, c.point[j], I);
-    for (int j = 0; j < c.directionals; ++j) {
-        const DirectionalLightLanes<W>& light = c.directional[j];
-        addLight(s, pow, light.towardsLight, F(1.0f), light.kdIp, light.ksIp, I);
-    }
+    for (int j = 0; j < c.directionals; ++j) addDirectionalLight(s, pow, c.directional[j], I);
     // Lights beyond kLaneLights (rare): broadcast here, the same arithmetic.
     for (std::size_t j = std::size_t(c.points); j < c.pointCount; ++j)
         addPointLight(s, pow, P, pointLightLanes<W>(*c.material, c.lights->points[j]), I);
-    for (std::size_t j = std::size_t(c.directionals); j < c.directionalCount; ++j) {
-        const DirectionalLightLanes<W> light = directionalLightLanes<W>(*c.material, c.lights->directionals[j]);
-        addLight(s, pow, light.towardsLight, F(1.0f), light.kdIp, light.ksIp, I);
-    }
+    for (std::size_t j = std::size_t(c.directionals); j < c.directionalCount; ++j)
+        addDirectionalLight(s, pow, directionalLightLanes<W>(*c.material, c.lights->directionals[j]), I);
     return I;
 }
 
@@ -184,13 +185,6 @@ inline vvec3<W> shadePointsWith(const LightingLanes<W>& c, const Pow& pow, const
 template<int W> inline vvec3<W> shadePoints(const LightingLanes<W>& c, const vvec3<W>& P, const vvec3<W>& N)
 {
     return withPow<W>(c.n, [&](const auto& pow) { return shadePointsWith(c, pow, P, N); });
-}
-
-// The same for a one-off call (the lighting constants broadcast here).
-template<int W>
-inline vvec3<W> shadePoints(const Material& m, const EyeLights& lights, const vvec3<W>& P, const vvec3<W>& N)
-{
-    return shadePoints(LightingLanes<W>(m, lights), P, N);
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE
