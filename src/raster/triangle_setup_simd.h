@@ -139,9 +139,12 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
         const I maxX = min(I(vp.width - 1), (hiX - I(kHalfPixel)) >> kSubpixelBits);
         const I maxY = min(I(vp.height - 1), (hiY - I(kHalfPixel)) >> kSubpixelBits);
         drawn = drawn & !(minX > maxX) & !(minY > maxY);
-        const unsigned simpleBits = bits(simple), drawnBits = bits(drawn);
+        const unsigned simpleBits = bits(simple), drawnBits = bits(drawn), frontBits = bits(front);
 
+        // Set-up results per lane; all but box, vi and area are filled only
+        // when some lane is drawn, and read for drawn lanes only.
         alignas(64) std::int32_t box[4][W], stepX[3][W], stepY[3][W], edge[3][W], bias[3][W], areaLanes[W];
+        alignas(64) float plane[12][W], flat[3][W];
         alignas(64) std::uint32_t vi[3][W];
         index[0].store(vi[0]), index[1].store(vi[1]), index[2].store(vi[2]);
         minX.store(box[0]), minY.store(box[1]), maxX.store(box[2]), maxY.store(box[3]);
@@ -160,7 +163,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
             }
 
             // Planes, the scalar code's double arithmetic on D::size lanes at a time.
-            alignas(64) float z[3][W], w[3][W], plane[12][W];
+            alignas(64) float z[3][W], w[3][W];
             zs[0].store(z[0]), ws[0].store(w[0]);
             select(front, zs[2], zs[1]).store(z[1]), select(front, ws[2], ws[1]).store(w[1]);
             select(front, zs[1], zs[2]).store(z[2]), select(front, ws[1], ws[2]).store(w[2]);
@@ -190,7 +193,6 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 }
             }
 
-            alignas(64) float flat[3][W];
             if (!interpolates) {
                 // flatColor(): lit at the centroid ((a + b) + c) / 3 with the unit
                 // normal of (b - a) x (c - a), submitted vertex order.
@@ -205,56 +207,47 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 const vvec3<W> c = shadePoints(lighting, centroid, N);
                 c.x.store(flat[0]), c.y.store(flat[1]), c.z.store(flat[2]);
             }
+        }
 
-            // Write the drawn lanes out; hand the others to the scalar path, in order.
-            for (int k = 0; k < n; ++k) {
-                const std::uint32_t bit = 1u << k;
-                if (!(simpleBits & bit)) {
-                    written += std::size_t(assembleTriangle(frame, mesh, job.vertices, job.screen, job.outcodes,
-                                                            t + std::uint32_t(k), *job.clipped, out + written, counters));
-                    continue;
-                }
-                if (!(drawnBits & bit)) {
-                    ++counters.culled;
-                    continue;
-                }
-                RasterTriangle& r = out[written++];
-                ++counters.rasterized;
-                for (int i = 0; i < 3; ++i) {
-                    r.edgeAtOrigin[i] = std::int64_t(edge[i][k]) + bias[i][k];
-                    r.bias[i] = std::int8_t(bias[i][k]);
-                }
-                r.stepX01[0] = stepX[0][k], r.stepX01[1] = stepX[1][k]; // edge 2's are derived
-                r.stepY01[0] = stepY[0][k], r.stepY01[1] = stepY[1][k];
-                r.minX = std::int16_t(box[0][k]), r.minY = std::int16_t(box[1][k]);
-                r.maxX = std::int16_t(box[2][k]), r.maxY = std::int16_t(box[3][k]);
-                r.depth = {plane[0][k], plane[1][k], plane[2][k]};
-                r.triangleId = t + std::uint32_t(k);
-                if (interpolates) {
-                    r.invW = {plane[3][k], plane[4][k], plane[5][k]};
-                    r.bary1 = {plane[6][k], plane[7][k], plane[8][k]};
-                    r.bary2 = {plane[9][k], plane[10][k], plane[11][k]};
-                } else {
-                    r.flatColor.x = flat[0][k], r.flatColor.y = flat[1][k], r.flatColor.z = flat[2][k];
-                }
-                const bool swap = (bits(front) >> k) & 1u;
-                r.frontFacing = swap;
-                const ClipVertex* v0 = vertices + vi[0][k];
-                const ClipVertex* v1 = vertices + vi[1][k];
-                const ClipVertex* v2 = vertices + vi[2][k];
-                r.vertex[0] = v0;
-                r.vertex[1] = swap ? v2 : v1;
-                r.vertex[2] = swap ? v1 : v2;
+        // Write the drawn lanes out; hand the others to the scalar path, in order.
+        for (int k = 0; k < n; ++k) {
+            const std::uint32_t bit = 1u << k;
+            if (!(simpleBits & bit)) {
+                written += std::size_t(assembleTriangle(frame, mesh, job.vertices, job.screen, job.outcodes,
+                                                        t + std::uint32_t(k), *job.clipped, out + written, counters));
+                continue;
             }
-        } else {
-            for (int k = 0; k < n; ++k) {
-                if (!((simpleBits >> k) & 1u)) {
-                    written += std::size_t(assembleTriangle(frame, mesh, job.vertices, job.screen, job.outcodes,
-                                                            t + std::uint32_t(k), *job.clipped, out + written, counters));
-                } else {
-                    ++counters.culled;
-                }
+            if (!(drawnBits & bit)) {
+                ++counters.culled;
+                continue;
             }
+            RasterTriangle& r = out[written++];
+            ++counters.rasterized;
+            for (int i = 0; i < 3; ++i) {
+                r.edgeAtOrigin[i] = std::int64_t(edge[i][k]) + bias[i][k];
+                r.bias[i] = std::int8_t(bias[i][k]);
+            }
+            r.stepX01[0] = stepX[0][k], r.stepX01[1] = stepX[1][k]; // edge 2's are derived
+            r.stepY01[0] = stepY[0][k], r.stepY01[1] = stepY[1][k];
+            r.minX = std::int16_t(box[0][k]), r.minY = std::int16_t(box[1][k]);
+            r.maxX = std::int16_t(box[2][k]), r.maxY = std::int16_t(box[3][k]);
+            r.depth = {plane[0][k], plane[1][k], plane[2][k]};
+            r.triangleId = t + std::uint32_t(k);
+            if (interpolates) {
+                r.invW = {plane[3][k], plane[4][k], plane[5][k]};
+                r.bary1 = {plane[6][k], plane[7][k], plane[8][k]};
+                r.bary2 = {plane[9][k], plane[10][k], plane[11][k]};
+            } else {
+                r.flatColor.x = flat[0][k], r.flatColor.y = flat[1][k], r.flatColor.z = flat[2][k];
+            }
+            const bool swap = (frontBits >> k) & 1u;
+            r.frontFacing = swap;
+            const ClipVertex* v0 = vertices + vi[0][k];
+            const ClipVertex* v1 = vertices + vi[1][k];
+            const ClipVertex* v2 = vertices + vi[2][k];
+            r.vertex[0] = v0;
+            r.vertex[1] = swap ? v2 : v1;
+            r.vertex[2] = swap ? v1 : v2;
         }
     }
     return {t < end ? t : end, std::uint32_t(written)};
