@@ -154,10 +154,21 @@ template<int W> struct ProbeImpl {
         }
     }
 
+    static void rows4(float* plane, std::uint32_t* planeInt, std::size_t at, std::size_t stride, float* out,
+                      std::uint32_t* outInt)
+    {
+        const F v = loadRows4(plane + at, stride);
+        const I vi = loadRows4(planeInt + at, stride);
+        v.store(out);
+        vi.store(outInt);
+        storeRows4(plane + at, stride, v + F(1.0f));
+        storeRows4(planeInt + at, stride, vi + I(1));
+    }
+
     static constexpr VectorProbe table()
     {
         return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce,
-                &masked, &triples, &quads};
+                &masked, &triples, &quads, &rows4};
     }
 };
 

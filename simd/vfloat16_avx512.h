@@ -199,6 +199,41 @@ inline void gatherQuads(const float* p, vint<16> index, vfloat<16> v[4])
     v[3] = vfloat<16>(hi(t1, t3));
 }
 
+// loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
+// a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
+// lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one
+// or two vectors, instead of one vector per row.
+inline vfloat<16> loadRows4(const float* p, std::size_t stride)
+{
+    __m512 v = _mm512_castps128_ps512(_mm_loadu_ps(p));
+    v = _mm512_insertf32x4(v, _mm_loadu_ps(p + stride), 1);
+    v = _mm512_insertf32x4(v, _mm_loadu_ps(p + 2 * stride), 2);
+    return vfloat<16>(_mm512_insertf32x4(v, _mm_loadu_ps(p + 3 * stride), 3));
+}
+inline vint<16> loadRows4(const std::uint32_t* p, std::size_t stride)
+{
+    const auto row = [&](std::size_t r) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + r * stride)); };
+    __m512i v = _mm512_castsi128_si512(row(0));
+    v = _mm512_inserti32x4(v, row(1), 1);
+    v = _mm512_inserti32x4(v, row(2), 2);
+    return vint<16>(_mm512_inserti32x4(v, row(3), 3));
+}
+inline void storeRows4(float* p, std::size_t stride, vfloat<16> v)
+{
+    _mm_storeu_ps(p, _mm512_castps512_ps128(v.m));
+    _mm_storeu_ps(p + stride, _mm512_extractf32x4_ps(v.m, 1));
+    _mm_storeu_ps(p + 2 * stride, _mm512_extractf32x4_ps(v.m, 2));
+    _mm_storeu_ps(p + 3 * stride, _mm512_extractf32x4_ps(v.m, 3));
+}
+inline void storeRows4(std::uint32_t* p, std::size_t stride, vint<16> v)
+{
+    const auto row = [&](std::size_t r, __m128i x) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p + r * stride), x); };
+    row(0, _mm512_castsi512_si128(v.m));
+    row(1, _mm512_extracti32x4_epi32(v.m, 1));
+    row(2, _mm512_extracti32x4_epi32(v.m, 2));
+    row(3, _mm512_extracti32x4_epi32(v.m, 3));
+}
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

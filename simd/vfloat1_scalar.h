@@ -128,6 +128,13 @@ inline void loadTriples(const std::uint32_t* p, vint<1> v[3])
     for (int j = 0; j < 3; ++j) v[j] = std::int32_t(p[j]);
 }
 
+// loadRows4 / storeRows4 (see the SIMD headers): lane k is
+// p[(k / 4) stride + k % 4], here just p[0] (the kernels use them at W >= 4).
+inline vfloat<1> loadRows4(const float* p, std::size_t) { return vfloat<1>(*p); }
+inline vint<1> loadRows4(const std::uint32_t* p, std::size_t) { return vint<1>(std::int32_t(*p)); }
+inline void storeRows4(float* p, std::size_t, vfloat<1> v) { v.store(p); }
+inline void storeRows4(std::uint32_t* p, std::size_t, vint<1> v) { v.store(p); }
+
 // gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
 // records (ScreenVertex, say) by one 16-byte load each and a transpose,
 // instead of four gathers.

@@ -202,6 +202,18 @@ inline void gatherQuads(const float* p, vint<4> index, vfloat<4> v[4])
     v[0] = vfloat<4>(r0), v[1] = vfloat<4>(r1), v[2] = vfloat<4>(r2), v[3] = vfloat<4>(r3);
 }
 
+// loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
+// a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
+// lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one
+// or two vectors, instead of one vector per row.
+inline vfloat<4> loadRows4(const float* p, std::size_t) { return vfloat<4>(_mm_loadu_ps(p)); }
+inline vint<4> loadRows4(const std::uint32_t* p, std::size_t)
+{
+    return vint<4>(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+}
+inline void storeRows4(float* p, std::size_t, vfloat<4> v) { _mm_storeu_ps(p, v.m); }
+inline void storeRows4(std::uint32_t* p, std::size_t, vint<4> v) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v.m); }
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

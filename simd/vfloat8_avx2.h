@@ -185,6 +185,31 @@ inline void gatherQuads(const float* p, vint<8> index, vfloat<8> v[4])
     v[3] = vfloat<8>(_mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2)));
 }
 
+// loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
+// a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
+// lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one
+// or two vectors, instead of one vector per row.
+inline vfloat<8> loadRows4(const float* p, std::size_t stride)
+{
+    return vfloat<8>(_mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p)), _mm_loadu_ps(p + stride), 1));
+}
+inline vint<8> loadRows4(const std::uint32_t* p, std::size_t stride)
+{
+    const __m128i r0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    const __m128i r1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + stride));
+    return vint<8>(_mm256_inserti128_si256(_mm256_castsi128_si256(r0), r1, 1));
+}
+inline void storeRows4(float* p, std::size_t stride, vfloat<8> v)
+{
+    _mm_storeu_ps(p, _mm256_castps256_ps128(v.m));
+    _mm_storeu_ps(p + stride, _mm256_extractf128_ps(v.m, 1));
+}
+inline void storeRows4(std::uint32_t* p, std::size_t stride, vint<8> v)
+{
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm256_castsi256_si128(v.m));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + stride), _mm256_extracti128_si256(v.m, 1));
+}
+
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded
 // from int32 or float (exact conversions) and stored rounded to float. No

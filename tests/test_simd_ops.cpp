@@ -335,6 +335,33 @@ TEST_P(SimdOps, GatherQuadsTransposesRecords)
             ASSERT_EQ(out[j * kN + i], records[4 * std::size_t(index[i]) + j]) << "lane " << i << ", word " << j;
 }
 
+TEST_P(SimdOps, Rows4ReadAndWriteAWindowOfRowsFourWide)
+{
+    const VectorProbe* probe = vectorProbe(GetParam());
+    const int W = probe->lanes;
+    constexpr std::size_t kStride = 16, kRowsInPlane = 6;
+    for (std::size_t at : {std::size_t(0), std::size_t(5), kStride + 12, 2 * kStride + 3}) {
+        std::vector<float> plane(kStride * kRowsInPlane);
+        std::vector<std::uint32_t> planeInt(plane.size());
+        for (std::size_t k = 0; k < plane.size(); ++k) plane[k] = float(k) + 0.5f, planeInt[k] = std::uint32_t(1000 + k);
+        std::vector<float> out(std::size_t(W), -1.0f);
+        std::vector<std::uint32_t> outInt(std::size_t(W), 0u);
+        probe->rows4(plane.data(), planeInt.data(), at, kStride, out.data(), outInt.data());
+        std::vector<bool> inWindow(plane.size(), false);
+        for (int k = 0; k < W; ++k) {
+            const std::size_t p = at + std::size_t(k / 4) * kStride + std::size_t(k % 4);
+            inWindow[p] = true;
+            EXPECT_EQ(out[std::size_t(k)], float(p) + 0.5f) << "lane " << k << " at " << at;
+            EXPECT_EQ(outInt[std::size_t(k)], std::uint32_t(1000 + p)) << "lane " << k << " at " << at;
+        }
+        // The store wrote exactly the window (lane + 1), nothing around it.
+        for (std::size_t p = 0; p < plane.size(); ++p) {
+            EXPECT_EQ(plane[p], float(p) + 0.5f + (inWindow[p] ? 1.0f : 0.0f)) << "element " << p << " at " << at;
+            EXPECT_EQ(planeInt[p], std::uint32_t(1000 + p + (inWindow[p] ? 1 : 0))) << "element " << p << " at " << at;
+        }
+    }
+}
+
 TEST_P(SimdOps, LoadTriplesSplitsPackedTriangles)
 {
     const VectorProbe* probe = vectorProbe(GetParam());

@@ -366,6 +366,63 @@ TEST_P(TiledRendererIsa, MatchesTheReference)
     }
 }
 
+// Tiny triangles (spans up to 4 x 4 pixels: the kernels' window path) at
+// every offset around tile corners and the image's right and bottom edges,
+// where the window is pulled back inside the tile, and in tiles narrower or
+// shorter than the window (the image is 131 x 67: its last tiles are 3
+// pixels wide or tall). Two layers at the same eye depth (equal window
+// depths: the first drawn keeps the pixel) and a nearer third, in front of
+// two far layers.
+TEST_P(TiledRendererIsa, TinyTrianglesAroundTileEdgesMatchTheReference)
+{
+    const Isa isa = GetParam();
+    if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
+    const int w = 131, h = 67;
+    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
+    const auto at = [&](float px, float py, float z) { // pixel coordinates, at eye depth -z
+        const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
+        return glm::vec3(ndcX * t * aspect * z, ndcY * t * z, -z);
+    };
+    Mesh tiny;
+    const auto add = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+        const auto first = std::uint32_t(tiny.positions.size());
+        tiny.positions.insert(tiny.positions.end(), {a, b, c});
+        tiny.triangles.push_back({first, first + 1, first + 2});
+    };
+    // Two far full-screen layers first: enough lit area for every tile to
+    // take the deferred path (the visibility pass is where the window is).
+    for (const float z : {3.0f, 2.5f}) {
+        add(at(-1, -1, z), at(float(w) + 1, -1, z), at(-1, float(h) + 1, z));
+        add(at(float(w) + 1, -1, z), at(float(w) + 1, float(h) + 1, z), at(-1, float(h) + 1, z));
+    }
+    std::vector<int> xs, ys;
+    for (int x = 0; x < 3; ++x) xs.push_back(x);
+    for (int x = 58; x < 70; ++x) xs.push_back(x);
+    for (int x = 124; x < 131; ++x) xs.push_back(x);
+    for (int y = 0; y < 2; ++y) ys.push_back(y);
+    for (int y = 58; y < 67; ++y) ys.push_back(y);
+    for (const float z : {1.0f, 1.0f, 0.9f})
+        for (int y : ys)
+            for (int x : xs) {
+                const float fx = float(x) + 0.2f * float((x * 7 + y) % 5), fy = float(y) + 0.15f * float((x + 3 * y) % 6);
+                const float size = 1.0f + float((x + y) % 4) * 0.9f; // 1 to 3.7 pixels
+                if (z < 1.0f && (x + y) % 3 != 0) continue;             // the nearer layer is sparse
+                add(at(fx, fy, z), at(fx + size, fy + 0.4f, z), at(fx + 0.3f, fy + size, z));
+            }
+    tiny.normals.assign(tiny.positions.size(), glm::vec3(0.3f, 0.2f, 0.93f));
+    Scene scene;
+    scene.meshes.push_back(tiny);
+    scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, 0.5f, 4.0f};
+    for (Shading s : kShadings) {
+        for (int threads : {1, 3}) {
+            RenderOptions o = options(w, h, s, threads);
+            o.isa = isa;
+            EXPECT_TRUE(sameImage(renderRef(scene, o), renderFast(scene, o), 1))
+                << isaName(isa) << " shading " << int(s) << ", " << threads << " threads";
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllIsas, TiledRendererIsa, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isaName(info.param)); });
 

@@ -458,6 +458,65 @@ template<int W> inline void afterTriangle(const RasterTriangle& t, TileBuffers& 
 // misses overlap instead of queueing.
 inline constexpr std::size_t kPrefetchAhead = 8;
 
+// A span of at most kWindowSide pixels a side (most triangles of a dense
+// mesh) is tested in a window of 4 x 4 tile pixels, W / 4 rows per vector,
+// instead of a vector per row: one vector at W = 16. The window is the
+// span's corner pulled back inside the tile (so it needs a tile of 4 x 4 or
+// more); its lanes outside the span are masked off. Coverage and depth are
+// walkCoverage's and DepthLanes', lane for lane: s = stepX i + stepY j >
+// T - 1 with T from the edge at the window origin, and (c + a dx) + b dy.
+// Like the row walk's single block, branch-free: a vector with no pixel
+// won is rewritten unchanged.
+inline constexpr int kWindowSide = 4;
+
+inline bool fitsWindow(const TileSpan& s, const TileBuffers& tile)
+{
+    return s.x1 - s.x0 < kWindowSide && s.y1 - s.y0 < kWindowSide && tile.width >= kWindowSide &&
+           tile.height >= kWindowSide;
+}
+
+template<int W>
+[[gnu::always_inline]] inline void windowVisibilityOf(const RasterTriangle& t, std::uint32_t slot,
+                                                      TileBuffers& tile, const TileSpan& s, TileCounters& counters)
+{
+    static_assert(W >= kWindowSide && W % kWindowSide == 0, "whole rows of the window per vector");
+    using F = vfloat<W>;
+    using I = vint<W>;
+    using B = vbool<W>;
+    constexpr int kRows = W / kWindowSide; // window rows per vector
+    const int wx = imin(s.x0, tile.width - kWindowSide), wy = imin(s.y0, tile.height - kWindowSide);
+    const std::int64_t originX = std::int64_t(tile.x0) + wx - t.minX, originY = std::int64_t(tile.y0) + wy - t.minY;
+    const I i = I::iota() & I(kWindowSide - 1), j0 = srl(I::iota(), 2); // the lane's window column, row
+    I laneS[3], threshold[3], rowStep[3];
+    for (int e = 0; e < 3; ++e) {
+        const std::int64_t T1 = -(edgeAt(t, e, originX, originY) >> kSubpixelBits) - 1;
+        threshold[e] = I(std::int32_t(lmax(lmin(T1, INT32_MAX), INT32_MIN)));
+        rowStep[e] = I(stepY(t, e));
+        laneS[e] = I(stepX(t, e)) * i + rowStep[e] * j0;
+    }
+    const B inColumns = (i > I(s.x0 - wx - 1)) & (i < I(s.x1 - wx + 1));
+    const F a(t.depth.a), b(t.depth.b), c(t.depth.c);
+    const F row = c + a * toFloat(I(std::int32_t(originX)) + i);
+    const std::size_t stride = std::size_t(tile.stride);
+    const I slotLanes{std::int32_t(slot)};
+    std::uint64_t covered = 0;
+    for (int v = 0; v < kWindowSide / kRows; ++v) {
+        const I j = j0 + I(v * kRows);
+        B cov = inColumns & (j > I(s.y0 - wy - 1)) & (j < I(s.y1 - wy + 1));
+        for (int e = 0; e < 3; ++e) cov &= (laneS[e] + I(stepY(t, e) * v * kRows)) > threshold[e];
+        covered += unsigned(popcount(cov));
+        F z = row + b * toFloat(I(std::int32_t(originY)) + j);
+        z = select(z < F(0.0f), F(0.0f), z);
+        z = select(z > F(1.0f), F(1.0f), z);
+        const std::size_t o = std::size_t(wy + v * kRows) * stride + std::size_t(wx);
+        const F old = loadRows4(tile.depth + o, stride);
+        const B pass = cov & (z < old);
+        storeRows4(tile.depth + o, stride, select(pass, z, old));
+        storeRows4(tile.slot + o, stride, select(pass, slotLanes, loadRows4(tile.slot + o, stride)));
+    }
+    counters.pixelsCovered += covered;
+}
+
 template<int W>
 [[gnu::always_inline]] inline void visibilityOf(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile,
                                                 TileCounters& counters)
@@ -472,6 +531,13 @@ template<int W>
     std::uint32_t* const slotPlane = tile.slot;
     const std::size_t stride = std::size_t(tile.stride);
     if (hiddenByTileDepth(t, tile, s, counters)) return;
+    if constexpr (W >= kWindowSide) {
+        if (fitsWindow(s, tile)) {
+            windowVisibilityOf<W>(t, slot, tile, s, counters);
+            afterTriangle<W>(t, tile);
+            return;
+        }
+    }
     DepthColumn<W> column;
     // Branch-free: the tile's lines are in L1, rewriting them unchanged is
     // cheaper than mispredicting whether a tiny triangle won any pixel.
