@@ -46,6 +46,8 @@ struct VectorProbe {
     // The window of loadRows4 at plane + at, stride elements a row: loaded
     // into out[0 .. W), float and uint32; then storeRows4 of out + 1 into the
     // same window of the planes.
+    // storeTriples of planes[j n + i] (j < 3, i < n) into out[3 i + j].
+    void (*interleave)(const float* planes, float* out, std::size_t n);
     void (*rows4)(float* plane, std::uint32_t* planeInt, std::size_t at, std::size_t stride, float* out,
                   std::uint32_t* outInt);
 };

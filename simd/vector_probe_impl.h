@@ -154,6 +154,12 @@ template<int W> struct ProbeImpl {
         }
     }
 
+    static void interleave(const float* planes, float* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W)
+            storeTriples(out + 3 * i, F::load(planes + i), F::load(planes + n + i), F::load(planes + 2 * n + i));
+    }
+
     static void rows4(float* plane, std::uint32_t* planeInt, std::size_t at, std::size_t stride, float* out,
                       std::uint32_t* outInt)
     {
@@ -168,7 +174,7 @@ template<int W> struct ProbeImpl {
     static constexpr VectorProbe table()
     {
         return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce,
-                &masked, &triples, &quads, &rows4};
+                &masked, &triples, &quads, &interleave, &rows4};
     }
 };
 

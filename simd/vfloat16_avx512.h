@@ -199,6 +199,31 @@ inline void gatherQuads(const float* p, vint<16> index, vfloat<16> v[4])
     v[3] = vfloat<16>(hi(t1, t3));
 }
 
+// storeTriples: p[3 i + j] = v[j] lane i, i < W: three planes of W values
+// interleaved (RGB pixels, say) by permutes instead of 3 W scalar stores.
+struct TripleInterleave {
+    alignas(64) std::int32_t fromAB[3][16];
+    alignas(64) std::int32_t fromC[3][16];
+};
+inline constexpr TripleInterleave kTripleInterleave = [] {
+    TripleInterleave t{};
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 16; ++i) {
+            const int e = 16 * k + i, lane = e / 3, plane = e % 3;
+            t.fromAB[k][i] = plane == 0 ? lane : plane == 1 ? 16 + lane : 0;
+            t.fromC[k][i] = plane == 2 ? 16 + lane : i;
+        }
+    return t;
+}();
+
+inline void storeTriples(float* p, vfloat<16> a, vfloat<16> b, vfloat<16> c)
+{
+    for (int k = 0; k < 3; ++k) {
+        const __m512 ab = _mm512_permutex2var_ps(a.m, _mm512_load_si512(kTripleInterleave.fromAB[k]), b.m);
+        _mm512_storeu_ps(p + 16 * k, _mm512_permutex2var_ps(ab, _mm512_load_si512(kTripleInterleave.fromC[k]), c.m));
+    }
+}
+
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
 // a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
 // lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one

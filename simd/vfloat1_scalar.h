@@ -128,6 +128,12 @@ inline void loadTriples(const std::uint32_t* p, vint<1> v[3])
     for (int j = 0; j < 3; ++j) v[j] = std::int32_t(p[j]);
 }
 
+// storeTriples: p[3 i + j] = v[j] lane i (the SIMD headers interleave W).
+inline void storeTriples(float* p, vfloat<1> a, vfloat<1> b, vfloat<1> c)
+{
+    a.store(p), b.store(p + 1), c.store(p + 2);
+}
+
 // loadRows4 / storeRows4 (see the SIMD headers): lane k is
 // p[(k / 4) stride + k % 4], here just p[0] (the kernels use them at W >= 4).
 inline vfloat<1> loadRows4(const float* p, std::size_t) { return vfloat<1>(*p); }

@@ -202,6 +202,19 @@ inline void gatherQuads(const float* p, vint<4> index, vfloat<4> v[4])
     v[0] = vfloat<4>(r0), v[1] = vfloat<4>(r1), v[2] = vfloat<4>(r2), v[3] = vfloat<4>(r3);
 }
 
+// storeTriples: p[3 i + j] = v[j] lane i, i < W: three planes of W values
+// interleaved (RGB pixels, say) by permutes instead of 3 W scalar stores.
+inline void storeTriples(float* p, vfloat<4> a, vfloat<4> b, vfloat<4> c)
+{
+    // a0 b0 c0 a1 | b1 c1 a2 b2 | c2 a3 b3 c3
+    const __m128 abLow = _mm_unpacklo_ps(a.m, b.m), abHigh = _mm_unpackhi_ps(a.m, b.m);
+    const __m128 caLow = _mm_unpacklo_ps(c.m, a.m), caHigh = _mm_unpackhi_ps(c.m, a.m);
+    const __m128 bcLow = _mm_unpacklo_ps(b.m, c.m), bcHigh = _mm_unpackhi_ps(b.m, c.m);
+    _mm_storeu_ps(p, _mm_shuffle_ps(abLow, caLow, _MM_SHUFFLE(3, 0, 1, 0)));
+    _mm_storeu_ps(p + 4, _mm_shuffle_ps(bcLow, abHigh, _MM_SHUFFLE(1, 0, 3, 2)));
+    _mm_storeu_ps(p + 8, _mm_shuffle_ps(caHigh, bcHigh, _MM_SHUFFLE(3, 2, 3, 0)));
+}
+
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
 // a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
 // lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one

@@ -185,6 +185,37 @@ inline void gatherQuads(const float* p, vint<8> index, vfloat<8> v[4])
     v[3] = vfloat<8>(_mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2)));
 }
 
+// storeTriples: p[3 i + j] = v[j] lane i, i < W: three planes of W values
+// interleaved (RGB pixels, say) by permutes instead of 3 W scalar stores.
+struct TripleInterleave {
+    alignas(32) std::int32_t lane[3][8];      // the source lane of output element 8 k + i
+    alignas(32) std::int32_t fromB[3][8];     // -1 where that element is b's
+    alignas(32) std::int32_t fromC[3][8];     // -1 where it is c's
+};
+inline constexpr TripleInterleave kTripleInterleave = [] {
+    TripleInterleave t{};
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 8; ++i) {
+            const int e = 8 * k + i;
+            t.lane[k][i] = e / 3;
+            t.fromB[k][i] = e % 3 == 1 ? -1 : 0;
+            t.fromC[k][i] = e % 3 == 2 ? -1 : 0;
+        }
+    return t;
+}();
+
+inline void storeTriples(float* p, vfloat<8> a, vfloat<8> b, vfloat<8> c)
+{
+    for (int k = 0; k < 3; ++k) {
+        const __m256i lane = _mm256_load_si256(reinterpret_cast<const __m256i*>(kTripleInterleave.lane[k]));
+        const __m256 fromB = _mm256_castsi256_ps(_mm256_load_si256(reinterpret_cast<const __m256i*>(kTripleInterleave.fromB[k])));
+        const __m256 fromC = _mm256_castsi256_ps(_mm256_load_si256(reinterpret_cast<const __m256i*>(kTripleInterleave.fromC[k])));
+        __m256 v = _mm256_blendv_ps(_mm256_permutevar8x32_ps(a.m, lane), _mm256_permutevar8x32_ps(b.m, lane), fromB);
+        v = _mm256_blendv_ps(v, _mm256_permutevar8x32_ps(c.m, lane), fromC);
+        _mm256_storeu_ps(p + 8 * k, v);
+    }
+}
+
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
 // a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
 // lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one

@@ -335,6 +335,17 @@ TEST_P(SimdOps, GatherQuadsTransposesRecords)
             ASSERT_EQ(out[j * kN + i], records[4 * std::size_t(index[i]) + j]) << "lane " << i << ", word " << j;
 }
 
+TEST_P(SimdOps, StoreTriplesInterleavesThreePlanes)
+{
+    const VectorProbe* probe = vectorProbe(GetParam());
+    std::vector<float> planes(3 * kN), out(3 * kN, -1.0f);
+    for (std::size_t w = 0; w < planes.size(); ++w) planes[w] = float(w) * 0.5f + 0.25f; // all distinct
+    probe->interleave(planes.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i)
+        for (std::size_t j = 0; j < 3; ++j)
+            ASSERT_EQ(out[3 * i + j], planes[j * kN + i]) << "element " << i << ", plane " << j;
+}
+
 TEST_P(SimdOps, Rows4ReadAndWriteAWindowOfRowsFourWide)
 {
     const VectorProbe* probe = vectorProbe(GetParam());

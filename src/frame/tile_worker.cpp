@@ -32,57 +32,32 @@ void clearTile(TileBuffers& b, TileScratch& s)
 }
 
 // Each row is assembled in the framebuffer's layout (interleaved RGB, ids)
-// in small local buffers, then streamed out (frame/stream_rows.h).
-void writeTile(const TileBuffers& b, const TileScratch& s, const TileJob& job)
+// in small local buffers by the kernels' packRow, then streamed out
+// (frame/stream_rows.h). The ids come from per-slot tables built here once
+// per tile: a slot's triangle and mesh are looked up once, not per pixel.
+void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
 {
-    const glm::vec3& background = job.background;
-    Framebuffer& fb = *job.out;
     const ShadeParams* meshParams = job.paramsPerMesh->data();
+    const std::size_t slots = s.triangles.size();
+    s.triangleIdOfSlot.resize(slots + 1);
+    s.objectIdOfSlot.resize(slots + 1);
+    s.triangleIdOfSlot[0] = s.objectIdOfSlot[0] = 0;
+    for (std::size_t k = 0; k < slots; ++k) {
+        s.triangleIdOfSlot[k + 1] = s.triangles[k]->triangleId + 1;
+        s.objectIdOfSlot[k + 1] = std::uint32_t(s.params[k] - meshParams) + 1;
+    }
+    const float background[3] = {job.background.x, job.background.y, job.background.z};
+    Framebuffer& fb = *job.out;
     const std::size_t width = std::size_t(b.width);
-    alignas(16) float color[3 * kMaxTileSide];
-    std::uint32_t triangleId[kMaxTileSide], objectId[kMaxTileSide];
-    const __m128 backgroundR = _mm_set1_ps(background.x), backgroundG = _mm_set1_ps(background.y),
-                 backgroundB = _mm_set1_ps(background.z);
+    constexpr std::size_t kRow = (kMaxTileSide + 15) / 16 * 16;
+    alignas(64) float color[3 * kRow];
+    alignas(64) std::uint32_t triangleId[kRow], objectId[kRow];
     for (int y = 0; y < b.height; ++y) {
-        const std::size_t row = std::size_t(y) * std::size_t(b.stride);
         const std::size_t p0 = fb.index(b.x0, b.y0 + y);
-        streamFloats(fb.depth.data() + p0, s.depth.data() + row, width);
-        const float *red = s.red.data() + row, *green = s.green.data() + row, *blue = s.blue.data() + row;
-        const std::uint32_t* slot = s.slot.data() + row;
-        std::size_t x = 0;
-        for (; x + 4 <= width; x += 4) { // the planes' stride is a multiple of 16: no overrun
-            // Background where no triangle won, then r0 g0 b0 r1 | g1 b1 r2 g2 | b2 r3 g3 b3.
-            const __m128 empty = _mm_castsi128_ps(
-                _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(slot + x)), _mm_setzero_si128()));
-            const auto pick = [&](const float* plane, __m128 bg) {
-                return _mm_or_ps(_mm_and_ps(empty, bg), _mm_andnot_ps(empty, _mm_loadu_ps(plane + x)));
-            };
-            const __m128 r = pick(red, backgroundR), g = pick(green, backgroundG), b = pick(blue, backgroundB);
-            const __m128 rgLow = _mm_unpacklo_ps(r, g), rgHigh = _mm_unpackhi_ps(r, g);
-            const __m128 brLow = _mm_unpacklo_ps(b, r), brHigh = _mm_unpackhi_ps(b, r);
-            const __m128 gbLow = _mm_unpacklo_ps(g, b), gbHigh = _mm_unpackhi_ps(g, b);
-            _mm_store_ps(color + 3 * x, _mm_shuffle_ps(rgLow, brLow, _MM_SHUFFLE(3, 0, 1, 0)));
-            _mm_store_ps(color + 3 * x + 4, _mm_shuffle_ps(gbLow, rgHigh, _MM_SHUFFLE(1, 0, 3, 2)));
-            _mm_store_ps(color + 3 * x + 8, _mm_shuffle_ps(brHigh, gbHigh, _MM_SHUFFLE(3, 2, 3, 0)));
-        }
-        for (; x < width; ++x) {
-            const bool drawn = slot[x] != 0;
-            color[3 * x + 0] = drawn ? red[x] : background.x;
-            color[3 * x + 1] = drawn ? green[x] : background.y;
-            color[3 * x + 2] = drawn ? blue[x] : background.z;
-        }
+        streamFloats(fb.depth.data() + p0, s.depth.data() + std::size_t(y) * std::size_t(b.stride), width);
+        job.kernels->packRow(b, y, s.triangleIdOfSlot.data(), s.objectIdOfSlot.data(), background, color, triangleId,
+                             objectId);
         streamFloats(fb.color.data() + 3 * p0, color, 3 * width);
-        // Neighbouring pixels mostly share a triangle: look its ids up once per run.
-        std::uint32_t lastSlot = 0, lastTriangle = 0, lastObject = 0;
-        for (std::size_t x = 0; x < width; ++x) {
-            if (slot[x] != lastSlot) {
-                lastSlot = slot[x];
-                lastTriangle = lastSlot ? s.triangles[lastSlot - 1]->triangleId + 1 : 0;
-                lastObject = lastSlot ? std::uint32_t(s.params[lastSlot - 1] - meshParams) + 1 : 0;
-            }
-            triangleId[x] = lastTriangle;
-            objectId[x] = lastObject;
-        }
         streamWords(fb.triangleId.data() + p0, triangleId, width);
         streamWords(fb.objectId.data() + p0, objectId, width);
     }

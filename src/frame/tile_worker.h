@@ -24,6 +24,7 @@ struct TileScratch {
     std::vector<std::uint32_t> slot;
     std::vector<const RasterTriangle*> triangles; // slot k + 1 <-> triangles[k]
     std::vector<const ShadeParams*> params; // into TileJob::paramsPerMesh: its index is the object id
+    std::vector<std::uint32_t> triangleIdOfSlot, objectIdOfSlot; // the write-out's tables, entry 0 the background's
 };
 
 struct TileJob {

@@ -94,6 +94,13 @@ struct KernelTable {
     // params[i]: coverage, depth, lighting and all writes in one pass.
     void (*rasterizeAndShade)(const RasterTriangle* const* triangles, const ShadeParams* const* params,
                               std::size_t count, std::uint32_t firstSlot, TileBuffers& tile, TileCounters& counters);
+    // Tile row y in the framebuffer's layout, into local rows: colour as
+    // interleaved RGB (background where the slot is 0) and the two ids of each
+    // pixel's slot looked up in tables whose entry 0 is the background's. The
+    // rows hold 3 w and w elements, w = the tile width rounded up to 16.
+    void (*packRow)(const TileBuffers& tile, int y, const std::uint32_t* triangleIdOfSlot,
+                    const std::uint32_t* objectIdOfSlot, const float background[3], float* color,
+                    std::uint32_t* triangleId, std::uint32_t* objectId);
     // assembleTriangle for mesh triangles [first, end), in order, into out:
     // the same records, byte for byte, but for flat colours (lit by the SIMD
     // lighting: within its tolerance). Stops early (next < end) when fewer

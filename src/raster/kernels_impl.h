@@ -729,6 +729,38 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
     }
 }
 
+// KernelTable::packRow. The planes' stride is a multiple of 16, so whole
+// vectors stay inside a row (the colour planes' unwritten floats past the
+// tile width are selected away or land past the row's end in `color`).
+template<int W>
+void packRow(const TileBuffers& tile, int y, const std::uint32_t* triangleIdOfSlot,
+             const std::uint32_t* objectIdOfSlot, const float background[3], float* color,
+             std::uint32_t* triangleId, std::uint32_t* objectId)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    const F backgroundR(background[0]), backgroundG(background[1]), backgroundB(background[2]);
+    const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+    for (int x = 0; x < tile.width; x += W) {
+        const std::size_t o = row + std::size_t(x);
+        const I slots = I::load(tile.slot + o);
+        const vbool<W> empty = slots == I(0);
+        storeTriples(color + 3 * x, select(empty, backgroundR, F::load(tile.red + o)),
+                     select(empty, backgroundG, F::load(tile.green + o)), select(empty, backgroundB, F::load(tile.blue + o)));
+        // Mostly one triangle's pixels: a broadcast then, gathers (slow on
+        // some CPUs, microcoded) only for mixed vectors.
+        alignas(64) std::uint32_t first[W];
+        slots.store(first);
+        if (all(slots == I(std::int32_t(first[0])))) {
+            I(std::int32_t(triangleIdOfSlot[first[0]])).store(triangleId + x);
+            I(std::int32_t(objectIdOfSlot[first[0]])).store(objectId + x);
+        } else {
+            gather(triangleIdOfSlot, slots).store(triangleId + x);
+            gather(objectIdOfSlot, slots).store(objectId + x);
+        }
+    }
+}
+
 // geometry/vertex_stage.h for W vertices at once. Clip and eye positions and
 // normals follow glm's operation order exactly (mat4 * vec4 is
 // (m0 x + m1 y) + (m2 z + m3 w), mat3 * vec3 is (m0 x + m1 y) + m2 z, no
@@ -820,8 +852,8 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
 
 template<int W> constexpr KernelTable makeKernelTable(Isa isa, const char* name)
 {
-    return {isa, name, W, &rasterizeVisibility<W>, &shadeTile<W>, &rasterizeAndShade<W>, &setupTriangles<W>,
-            &transformVertices<W>};
+    return {isa, name, W, &rasterizeVisibility<W>, &shadeTile<W>, &rasterizeAndShade<W>, &packRow<W>,
+            &setupTriangles<W>, &transformVertices<W>};
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE
