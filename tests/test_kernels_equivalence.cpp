@@ -18,6 +18,7 @@
 #include "scene/quick_look.h"
 #include "shade/phong_lighting.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,7 +44,8 @@ protected:
     }
     const KernelTable& kernels() const { return kernelTable(GetParam()); }
 
-    // Reference vs both kernel paths, every shading; tileW/H 0 = one tile.
+    // Reference vs both kernel paths in both orders, every shading; tileW/H
+    // 0 = one tile.
     void compareAllShadings(const Scene& scene, RenderOptions options, const std::string& what, int tileW = 0,
                             int tileH = 0)
     {
@@ -52,17 +54,20 @@ protected:
             Framebuffer ref, fast;
             FrameStats stats;
             renderReference(scene, options, ref, &stats);
+            for (const bool reversed : {false, true})
             for (KernelPath path : {KernelPath::Forward, KernelPath::Deferred}) {
-                const TileCounters c = renderSingleTile(scene, options, kernels(), path, fast, tileW, tileH);
-                const char* pathName = path == KernelPath::Forward ? "forward" : "deferred";
+                const TileCounters c = renderSingleTile(scene, options, kernels(), path, fast, tileW, tileH, reversed);
+                const std::string pathName = std::string(path == KernelPath::Forward ? "forward" : "deferred") +
+                                             (reversed ? ", reversed" : "");
                 EXPECT_TRUE(sameImage(ref, fast, 1)) << what << ", " << shadingName(s) << ", " << pathName;
-                // A triangle hidden by the tile's depth bound is never walked.
+                // A triangle hidden by the tile's depth bound is never walked
+                // (its box may meet the tile without covering a pixel of it).
                 if (c.hiddenByTileDepth == 0) {
                     EXPECT_EQ(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
                 } else {
-                    EXPECT_LT(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
+                    EXPECT_LE(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
                 }
-                if (path == KernelPath::Forward) {
+                if (path == KernelPath::Forward && !reversed) { // reversed, it lights other pixels that are later covered
                     EXPECT_EQ(c.pixelsShaded, stats.pixelsShaded) << what << ", " << shadingName(s);
                 }
             }
@@ -211,6 +216,36 @@ TEST_P(KernelEquivalence, SeveralMaterialsAndShadingsShareTiles)
         }
         compareAllShadings(scene, o, what, tile, tile);
     }
+}
+
+// Equal window depths: layers of quads facing the camera at one eye depth
+// (the depth plane is then constant, the same float for every triangle), in
+// several materials, offset so that they overlap in part, plus a farther
+// and a nearer layer. Under "less" in submission order the first drawn of
+// the equal ones keeps a pixel; the reversed order must keep the same one.
+TEST_P(KernelEquivalence, EqualDepthsGoToTheFirstSubmittedInEitherOrder)
+{
+    const int w = 96, h = 72;
+    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
+    const auto at = [&](float px, float py, float z) {
+        const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
+        return glm::vec3(ndcX * t * aspect * z, ndcY * t * z, -z);
+    };
+    Scene scene;
+    int k = 0;
+    for (const float z : {2.0f, 1.5f, 1.5f, 1.5f, 1.0f, 1.5f}) {
+        Mesh quad;
+        const float x0 = 4.0f + 9.3f * float(k), y0 = 3.0f + 5.1f * float(k), side = z < 1.2f ? 17.0f : 44.0f;
+        quad.positions = {at(x0, y0, z), at(x0 + side, y0, z), at(x0 + side, y0 + side, z), at(x0, y0 + side, z)};
+        quad.normals.assign(4, glm::normalize(glm::vec3(0.1f * float(k), 0.2f, 1.0f)));
+        quad.triangles = {{0, 3, 2}, {0, 2, 1}};
+        quad.material.kd = glm::vec3(0.2f + 0.15f * float(k), 0.7f - 0.1f * float(k), 0.4f);
+        scene.meshes.push_back(quad);
+        ++k;
+    }
+    scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, 0.5f, 4.0f};
+    compareAllShadings(scene, smallImage(w, h), "equal depths");
+    compareAllShadings(scene, smallImage(w, h), "equal depths, 16x16 tiles", 16, 16);
 }
 
 TEST_P(KernelEquivalence, RealMeshFile)

@@ -255,8 +255,8 @@ TEST(TiledRenderer, DerivedNormalsFollowEditsOfTheMesh)
 
 // quads:16 front to back: once the nearest quad has won a whole tile, the
 // farther ones are skipped there by the tile's depth bound, and the image is
-// still the reference's. Back to front (as BENCH_SCENES.md draws it) nothing
-// can be skipped.
+// still the reference's. Back to front (as BENCH_SCENES.md draws it) the
+// tiles' bins are drawn last to first, so the same holds.
 TEST(TiledRenderer, TileDepthBoundSkipsHiddenTrianglesOnly)
 {
     Scene backToFront = *makeProceduralScene("quads:16", 256, 192);
@@ -279,11 +279,10 @@ TEST(TiledRenderer, TileDepthBoundSkipsHiddenTrianglesOnly)
             EXPECT_TRUE(sameImage(renderRef(*scene, o), fb, 1)) << "shading " << int(s);
             o.threads = 1;
             EXPECT_TRUE(identicalImage(fb, renderFast(*scene, o)));
-            if (scene == &backToFront) {
-                EXPECT_EQ(stats.hiddenByTileDepth, 0u);
-            } else { // each such tile skips a triangle of each of the 15 farther quads
-                EXPECT_GE(stats.hiddenByTileDepth, 10u * 15u) << "shading " << int(s);
-            }
+            // Each such tile skips a triangle of each of the 15 farther
+            // quads: drawn front to back as submitted, or back to front, its
+            // bin then drawn last to first (kernel_table.h).
+            EXPECT_GE(stats.hiddenByTileDepth, 10u * 15u) << "shading " << int(s);
         }
     }
 }

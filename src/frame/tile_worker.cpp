@@ -22,6 +22,25 @@ constexpr float kDeferredOverdraw = 1.5f;
 
 float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.25f : 0.125f; }
 
+// Whether a tile's later triangles lie mostly in front of its earlier ones
+// (a scene drawn back to front, say): drawn last to first then
+// (KernelTable::rasterizeVisibility), the nearer ones come first and the
+// tile's depth bound skips what they hide, for the same image. Judged from
+// up to 16 pairs (i, count - 1 - i) spread over the tile's triangles, by the
+// depth of each at its box origin: cheap, and a function of the triangles
+// alone, so the image cannot depend on it or on the thread count.
+bool laterInFront(const RasterTriangle* const* triangles, std::size_t count)
+{
+    const std::size_t pairs = std::min<std::size_t>(16, count / 2);
+    int nearer = 0;
+    for (std::size_t k = 0; k < pairs; ++k) {
+        const std::size_t i = k * (count / 2) / pairs, j = count - 1 - i;
+        const float early = triangles[i]->depth.c, late = triangles[j]->depth.c;
+        nearer += late < early ? 1 : late > early ? -1 : 0;
+    }
+    return nearer > 0;
+}
+
 // Colour planes are not cleared: a pixel's colour is read only where its
 // slot says a triangle won it (writeTile puts the background elsewhere).
 void clearTile(TileBuffers& b, TileScratch& s)
@@ -114,11 +133,12 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     clearTile(b, s);
     const KernelTable& k = *job.kernels;
     const std::size_t count = s.triangles.size();
+    const bool reversed = laterInFront(s.triangles.data(), count);
     if (perPixelArea > kDeferredOverdraw * double(b.width) * double(b.height)) {
-        k.rasterizeVisibility(s.triangles.data(), count, 1, b, counters);
+        k.rasterizeVisibility(s.triangles.data(), count, 1, reversed, b, counters);
         k.shadeTile(s.triangles.data(), s.params.data(), b, counters);
     } else {
-        k.rasterizeAndShade(s.triangles.data(), s.params.data(), count, 1, b, counters);
+        k.rasterizeAndShade(s.triangles.data(), s.params.data(), count, 1, reversed, b, counters);
     }
     writeTile(b, s, job);
     return count > 0;

@@ -81,19 +81,25 @@ struct KernelTable {
     const char* name; // "scalar", "sse4", "avx2", "avx512"
     int lanes;        // W
 
-    // Visibility pass over count triangles in order, triangles[i] with slot
-    // firstSlot + i: coverage and depth test "less"; writes depth and slot.
+    // Visibility pass over count triangles, triangles[i] with slot
+    // firstSlot + i: coverage and the depth test "less" in submission order
+    // (i ascending); writes depth and slot. `reversed` visits them from the
+    // last to the first with "less or equal" below the cleared 1, which
+    // gives every pixel the same triangle (the least depth, ties to the
+    // lowest i) and is the faster order when later triangles lie in front:
+    // the tile's depth bound then skips the earlier ones behind them.
     void (*rasterizeVisibility)(const RasterTriangle* const* triangles, std::size_t count, std::uint32_t firstSlot,
-                                TileBuffers& tile, TileCounters& counters);
+                                bool reversed, TileBuffers& tile, TileCounters& counters);
     // Deferred lighting of the whole tile after the visibility pass: colours
     // every pixel whose slot is not 0 as bySlot[slot - 1] with
     // paramsBySlot[slot - 1] (those are exactly the pixels each triangle won).
     void (*shadeTile)(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot,
                       TileBuffers& tile, TileCounters& counters);
-    // Forward path, the same triangles and slots, triangles[i] lit with
-    // params[i]: coverage, depth, lighting and all writes in one pass.
+    // Forward path, the same triangles, slots and orders, triangles[i] lit
+    // with params[i]: coverage, depth, lighting and all writes in one pass.
     void (*rasterizeAndShade)(const RasterTriangle* const* triangles, const ShadeParams* const* params,
-                              std::size_t count, std::uint32_t firstSlot, TileBuffers& tile, TileCounters& counters);
+                              std::size_t count, std::uint32_t firstSlot, bool reversed, TileBuffers& tile,
+                              TileCounters& counters);
     // Tile row y in the framebuffer's layout, into local rows: colour as
     // interleaved RGB (background where the slot is 0) and the two ids of each
     // pixel's slot looked up in tables whose entry 0 is the background's. The

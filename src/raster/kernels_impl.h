@@ -393,11 +393,29 @@ inline DepthRange depthRange(const RasterTriangle& t, const TileBuffers& tile, c
             hi >= 1.0 ? 1.0f : hi <= 0.0 ? 0.0f : float(hi) * (1.0f + 0x1p-23f)};
 }
 
-// True when t cannot win a pixel of the tile (counted).
+// The order a bin is drawn in (KernelTable::rasterizeVisibility). Reversed
+// visits it last to first and gives a pixel to a triangle whose depth is at
+// most the stored one (and below the cleared 1): a tie then goes to the
+// triangle drawn later, the one submitted earlier. Either way a pixel's
+// winner is the least depth, ties to the first submitted, the reference's
+// depth test "less" in submission order.
+template<bool Reversed, int W> inline vbool<W> winsDepth(vfloat<W> z, vfloat<W> old)
+{
+    if constexpr (Reversed) return (z <= old) & (z < vfloat<W>(1.0f));
+    else return z < old;
+}
+
+// True when t cannot win a pixel of the tile (counted): at or beyond the
+// bound under "less", beyond it under "less or equal" (depthRange's margin
+// keeps lo below every depth of t but where lo is clamped to 0: all of a
+// tile at depth 0 would tie, and a tie wins when reversed).
+template<bool Reversed>
 inline bool hiddenByTileDepth(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s,
                               TileCounters& counters)
 {
-    if (!(tile.maxDepth < 1.0f) || !(depthRange(t, tile, s).lo >= tile.maxDepth)) return false;
+    if (!(tile.maxDepth < 1.0f)) return false;
+    const float lo = depthRange(t, tile, s).lo;
+    if (Reversed ? !(lo > tile.maxDepth) : !(lo >= tile.maxDepth)) return false;
     ++counters.hiddenByTileDepth;
     return true;
 }
@@ -475,7 +493,7 @@ inline bool fitsWindow(const TileSpan& s, const TileBuffers& tile)
            tile.height >= kWindowSide;
 }
 
-template<int W>
+template<int W, bool Reversed>
 [[gnu::always_inline]] inline void windowVisibilityOf(const RasterTriangle& t, std::uint32_t slot,
                                                       TileBuffers& tile, const TileSpan& s, TileCounters& counters)
 {
@@ -510,14 +528,14 @@ template<int W>
         z = select(z > F(1.0f), F(1.0f), z);
         const std::size_t o = std::size_t(wy + v * kRows) * stride + std::size_t(wx);
         const F old = loadRows4(tile.depth + o, stride);
-        const B pass = cov & (z < old);
+        const B pass = cov & winsDepth<Reversed, W>(z, old);
         storeRows4(tile.depth + o, stride, select(pass, z, old));
         storeRows4(tile.slot + o, stride, select(pass, slotLanes, loadRows4(tile.slot + o, stride)));
     }
     counters.pixelsCovered += covered;
 }
 
-template<int W>
+template<int W, bool Reversed>
 [[gnu::always_inline]] inline void visibilityOf(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile,
                                                 TileCounters& counters)
 {
@@ -530,10 +548,10 @@ template<int W>
     float* const depthPlane = tile.depth;
     std::uint32_t* const slotPlane = tile.slot;
     const std::size_t stride = std::size_t(tile.stride);
-    if (hiddenByTileDepth(t, tile, s, counters)) return;
+    if (hiddenByTileDepth<Reversed>(t, tile, s, counters)) return;
     if constexpr (W >= kWindowSide) {
         if (fitsWindow(s, tile)) {
-            windowVisibilityOf<W>(t, slot, tile, s, counters);
+            windowVisibilityOf<W, Reversed>(t, slot, tile, s, counters);
             afterTriangle<W>(t, tile);
             return;
         }
@@ -546,14 +564,14 @@ template<int W>
         column.moveTo(depth, x);
         const F z = depth.atRow(column.row, depth.dy(y));
         const F old = F::load(depthPlane + o);
-        const vbool<W> pass = cov & (z < old);
+        const vbool<W> pass = cov & winsDepth<Reversed, W>(z, old);
         select(pass, z, old).store(depthPlane + o);
         select(pass, slotLanes, I::load(slotPlane + o)).store(slotPlane + o);
     });
     afterTriangle<W>(t, tile);
 }
 
-template<Shading S, int W>
+template<Shading S, int W, bool Reversed>
 void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
                          TileCounters& counters)
 {
@@ -563,7 +581,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     if (!clipToTile(t, tile, s)) return;
     const I slotLanes{std::int32_t(slot)};
     const DepthLanes<W> depth(t, tile);
-    if (hiddenByTileDepth(t, tile, s, counters)) return;
+    if (hiddenByTileDepth<Reversed>(t, tile, s, counters)) return;
     ShadeInputs<W> in;
     broadcastInputs<S, W>(t, in); // once per triangle, not per vector
     LightingCache<W> lighting;    // prepared at the first pixel lit
@@ -576,7 +594,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         const float dy = depth.dy(y);
         const F z = depth.atRow(column.row, dy);
         const F old = F::load(tile.depth + o);
-        const vbool<W> pass = cov & (z < old);
+        const vbool<W> pass = cov & winsDepth<Reversed, W>(z, old);
         if (none(pass)) return;
         select(pass, z, old).store(tile.depth + o);
         select(pass, slotLanes, I::load(tile.slot + o)).store(tile.slot + o);
@@ -604,35 +622,61 @@ template<class Body> inline decltype(auto) withShading(Shading s, Body&& body)
 // A bin at a time, not a triangle: the per-triangle call's prologue and its
 // reloads of the tile's constants are then paid once per tile. The
 // visibility pass reads each triangle's first line, the forward pass both.
+// The n-th triangle visited (n < count) is triangles[at(n)].
+template<bool Reversed> inline std::size_t visitOrder(std::size_t n, std::size_t count)
+{
+    return Reversed ? count - 1 - n : n;
+}
+
+template<int W, bool Reversed>
+void rasterizeVisibilityIn(const RasterTriangle* const* triangles, std::size_t count, std::uint32_t firstSlot,
+                           TileBuffers& tile, TileCounters& counters)
+{
+    for (std::size_t n = 0; n < count && n < kPrefetchAhead; ++n) __builtin_prefetch(triangles[visitOrder<Reversed>(n, count)]);
+    for (std::size_t n = 0; n < count; ++n) {
+        if (n + kPrefetchAhead < count) __builtin_prefetch(triangles[visitOrder<Reversed>(n + kPrefetchAhead, count)]);
+        const std::size_t i = visitOrder<Reversed>(n, count);
+        visibilityOf<W, Reversed>(*triangles[i], firstSlot + std::uint32_t(i), tile, counters);
+        if ((n + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
+    }
+}
+
 template<int W>
 void rasterizeVisibility(const RasterTriangle* const* triangles, std::size_t count, std::uint32_t firstSlot,
-                         TileBuffers& tile, TileCounters& counters)
+                         bool reversed, TileBuffers& tile, TileCounters& counters)
 {
-    for (std::size_t i = 0; i < count && i < kPrefetchAhead; ++i) __builtin_prefetch(triangles[i]);
-    for (std::size_t i = 0; i < count; ++i) {
-        if (i + kPrefetchAhead < count) __builtin_prefetch(triangles[i + kPrefetchAhead]);
-        visibilityOf<W>(*triangles[i], firstSlot + std::uint32_t(i), tile, counters);
-        if ((i + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
+    if (reversed) rasterizeVisibilityIn<W, true>(triangles, count, firstSlot, tile, counters);
+    else rasterizeVisibilityIn<W, false>(triangles, count, firstSlot, tile, counters);
+}
+
+template<int W, bool Reversed>
+void rasterizeAndShadeIn(const RasterTriangle* const* triangles, const ShadeParams* const* params, std::size_t count,
+                         std::uint32_t firstSlot, TileBuffers& tile, TileCounters& counters)
+{
+    const auto prefetch = [&](std::size_t n) {
+        const RasterTriangle* t = triangles[visitOrder<Reversed>(n, count)];
+        __builtin_prefetch(t);
+        __builtin_prefetch(reinterpret_cast<const char*>(t) + 64);
+    };
+    for (std::size_t n = 0; n < count && n < kPrefetchAhead; ++n) prefetch(n);
+    for (std::size_t n = 0; n < count; ++n) {
+        if (n + kPrefetchAhead < count) prefetch(n + kPrefetchAhead);
+        const std::size_t i = visitOrder<Reversed>(n, count);
+        const RasterTriangle& t = *triangles[i];
+        const ShadeParams& p = *params[i];
+        const std::uint32_t slot = firstSlot + std::uint32_t(i);
+        withShading(p.shading,
+                    [&](auto s) { rasterizeAndShadeAs<decltype(s)::value, W, Reversed>(t, p, slot, tile, counters); });
+        if ((n + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
     }
 }
 
 template<int W>
 void rasterizeAndShade(const RasterTriangle* const* triangles, const ShadeParams* const* params, std::size_t count,
-                       std::uint32_t firstSlot, TileBuffers& tile, TileCounters& counters)
+                       std::uint32_t firstSlot, bool reversed, TileBuffers& tile, TileCounters& counters)
 {
-    const auto prefetch = [&](std::size_t i) {
-        __builtin_prefetch(triangles[i]);
-        __builtin_prefetch(reinterpret_cast<const char*>(triangles[i]) + 64);
-    };
-    for (std::size_t i = 0; i < count && i < kPrefetchAhead; ++i) prefetch(i);
-    for (std::size_t i = 0; i < count; ++i) {
-        if (i + kPrefetchAhead < count) prefetch(i + kPrefetchAhead);
-        const RasterTriangle& t = *triangles[i];
-        const ShadeParams& p = *params[i];
-        const std::uint32_t slot = firstSlot + std::uint32_t(i);
-        withShading(p.shading, [&](auto s) { rasterizeAndShadeAs<decltype(s)::value, W>(t, p, slot, tile, counters); });
-        if ((i + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
-    }
+    if (reversed) rasterizeAndShadeIn<W, true>(triangles, params, count, firstSlot, tile, counters);
+    else rasterizeAndShadeIn<W, false>(triangles, params, count, firstSlot, tile, counters);
 }
 
 // Lights the vectors of tile row y from x on while every drawn pixel of

@@ -57,7 +57,8 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
     f.slot.resize(size);
 }
 
-TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, KernelPath path, Framebuffer& out)
+TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, KernelPath path, Framebuffer& out,
+                            bool reversed)
 {
     const int width = f.frame.viewport.width, height = f.frame.viewport.height;
     if (out.width != width || out.height != height) out.resize(width, height);
@@ -73,13 +74,16 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
             std::fill(f.red.begin(), f.red.end(), f.frame.background.x);
             std::fill(f.green.begin(), f.green.end(), f.frame.background.y);
             std::fill(f.blue.begin(), f.blue.end(), f.frame.background.z);
-            if (path == KernelPath::Forward) {
-                for (std::uint32_t i : bin)
-                    kernels.rasterizeAndShade(&f.bySlot[i], &f.paramsBySlot[i], 1, i + 1, tile, counters);
-            } else {
-                for (std::uint32_t i : bin) kernels.rasterizeVisibility(&f.bySlot[i], 1, i + 1, tile, counters);
-                kernels.shadeTile(f.bySlot.data(), f.paramsBySlot.data(), tile, counters);
+            // One call per triangle (so that slots stay frame-wide), in the
+            // order asked for.
+            for (std::size_t n = 0; n < bin.size(); ++n) {
+                const std::uint32_t i = bin[reversed ? bin.size() - 1 - n : n];
+                if (path == KernelPath::Forward)
+                    kernels.rasterizeAndShade(&f.bySlot[i], &f.paramsBySlot[i], 1, i + 1, reversed, tile, counters);
+                else
+                    kernels.rasterizeVisibility(&f.bySlot[i], 1, i + 1, reversed, tile, counters);
             }
+            if (path == KernelPath::Deferred) kernels.shadeTile(f.bySlot.data(), f.paramsBySlot.data(), tile, counters);
             for (int y = 0; y < tile.height; ++y)
                 for (int x = 0; x < tile.width; ++x) {
                     const std::size_t s = std::size_t(y) * std::size_t(f.stride) + std::size_t(x);
@@ -98,11 +102,11 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
 }
 
 TileCounters renderSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
-                              KernelPath path, Framebuffer& out, int tileWidth, int tileHeight)
+                              KernelPath path, Framebuffer& out, int tileWidth, int tileHeight, bool reversed)
 {
     SingleTileFrame frame;
     prepareSingleTile(scene, options, kernels, frame, tileWidth, tileHeight);
-    return drawSingleTile(frame, kernels, path, out);
+    return drawSingleTile(frame, kernels, path, out, reversed);
 }
 
 } // namespace phongrast

@@ -43,11 +43,15 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
                        SingleTileFrame& frame, int tileWidth = 0, int tileHeight = 0);
 
 // Clears and draws every tile and writes it into out (resized); returns the
-// kernels' counters.
-TileCounters drawSingleTile(SingleTileFrame& frame, const KernelTable& kernels, KernelPath path, Framebuffer& out);
+// kernels' counters. `reversed`: each tile's triangles last to first, in the
+// kernels' reversed order (KernelTable::rasterizeVisibility), which must
+// give the same image.
+TileCounters drawSingleTile(SingleTileFrame& frame, const KernelTable& kernels, KernelPath path, Framebuffer& out,
+                            bool reversed = false);
 
 // Both steps.
 TileCounters renderSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
-                              KernelPath path, Framebuffer& out, int tileWidth = 0, int tileHeight = 0);
+                              KernelPath path, Framebuffer& out, int tileWidth = 0, int tileHeight = 0,
+                              bool reversed = false);
 
 } // namespace phongrast
