@@ -169,6 +169,15 @@ TEST(Validation, BadLights)
     s.lighting->ambient.x = kNaN;
     expectError(s, o, {"ambient"});
     s = goodScene();
+    s.lighting->ambient.y = -0.1f;
+    expectError(s, o, {"ambient light", "negative"});
+    s = goodScene();
+    s.lighting->points[0].intensity.z = -1.0f;
+    expectError(s, o, {"point light 0 intensity", "negative"});
+    s = goodScene();
+    s.lighting->directionals[0].intensity = glm::vec3(-0.5f);
+    expectError(s, o, {"directional light 0 intensity", "negative"});
+    s = goodScene();
     s.background.z = kNaN;
     expectError(s, o, {"background"});
 }

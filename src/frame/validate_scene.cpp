@@ -125,6 +125,14 @@ void requireFinite(const glm::vec3& v, const std::string& what)
     if (!finite(v)) throw Error(what + " is not finite");
 }
 
+// Light is never negative: the illumination equation's terms are all >= 0
+// (the kernels' error bounds rely on it), as scene files already require.
+void requireLight(const glm::vec3& v, const std::string& what)
+{
+    requireFinite(v, what);
+    if (v.x < 0.0f || v.y < 0.0f || v.z < 0.0f) throw Error(what + " is negative");
+}
+
 void validateMaterial(const Material& m, const std::string& where)
 {
     const glm::vec3* coefficients[] = {&m.ke, &m.ka, &m.kd, &m.ks};
@@ -206,12 +214,12 @@ void validateScene(const Scene& scene, const RenderOptions& o)
     }
     if (scene.lighting) {
         const Lighting& l = *scene.lighting;
-        requireFinite(l.ambient, "ambient light");
+        requireLight(l.ambient, "ambient light");
         for (std::size_t i = 0; i < l.points.size(); ++i) {
             const PointLight& p = l.points[i];
             const std::string where = "point light " + std::to_string(i);
             requireFinite(p.position, where + " position");
-            requireFinite(p.intensity, where + " intensity");
+            requireLight(p.intensity, where + " intensity");
             if (!(p.c1 >= 0.0f && p.c2 >= 0.0f && p.c3 >= 0.0f && std::isfinite(p.c1 + p.c2 + p.c3)))
                 throw Error(where + ": attenuation c1, c2, c3 must be finite and >= 0");
         }
@@ -219,7 +227,7 @@ void validateScene(const Scene& scene, const RenderOptions& o)
             const DirectionalLight& d = l.directionals[i];
             const std::string where = "directional light " + std::to_string(i);
             requireFinite(d.towardsLight, where + " direction");
-            requireFinite(d.intensity, where + " intensity");
+            requireLight(d.intensity, where + " intensity");
             if (glm::length(d.towardsLight) == 0.0f) throw Error(where + ": direction is zero");
         }
     }

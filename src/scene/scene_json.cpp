@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace phongrast {
 namespace {
@@ -60,11 +61,55 @@ private:
         return parent.empty() ? key : parent + "." + key;
     }
 
+    // JSON allows a key twice in one object and nlohmann keeps the last; a
+    // scene file saying "kd" twice is a mistake either way, so it is an error
+    // naming the key's path. The parser's callback sees each object's keys
+    // as they are read; the stack holds the path of each open object or
+    // array (and an array's next element index).
+    struct OpenValue {
+        bool object;
+        std::string path;
+        std::vector<std::string> keys; // few per object: a linear search is fine
+        int nextIndex = 0;
+    };
+
+    Json::parser_callback_t duplicateKeyCheck(std::vector<OpenValue>& open) const
+    {
+        return [this, &open](int, Json::parse_event_t event, Json& parsed) {
+            using E = Json::parse_event_t;
+            const auto childPath = [&] {
+                if (open.empty()) return std::string();
+                OpenValue& top = open.back();
+                return top.object ? child(top.path, top.keys.empty() ? std::string() : top.keys.back())
+                                  : top.path + "[" + std::to_string(top.nextIndex++) + "]";
+            };
+            switch (event) {
+            case E::object_start:
+            case E::array_start: open.push_back({event == E::object_start, childPath(), {}, 0}); break;
+            case E::object_end:
+            case E::array_end: open.pop_back(); break;
+            case E::key: {
+                OpenValue& top = open.back();
+                const std::string key = parsed.get<std::string>();
+                if (std::find(top.keys.begin(), top.keys.end(), key) != top.keys.end())
+                    fail(child(top.path, key), "duplicate key (each key may appear once per object)");
+                top.keys.push_back(key);
+                break;
+            }
+            case E::value:
+                if (!open.empty() && !open.back().object) ++open.back().nextIndex; // an array's number, string...
+                break;
+            }
+            return true;
+        };
+    }
+
     Json parse() const
     {
         const std::string text = readWholeFile(path_);
+        std::vector<OpenValue> open;
         try {
-            return Json::parse(text);
+            return Json::parse(text, duplicateKeyCheck(open));
         } catch (const Json::parse_error& e) {
             // nlohmann counts the bytes read, the offending one included; we
             // report its 0-based offset like the other loaders. The message
