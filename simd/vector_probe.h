@@ -43,11 +43,11 @@ struct VectorProbe {
     void (*triples)(const std::uint32_t* words, std::uint32_t* out, std::size_t n);
     // gatherQuads of records[4 index[i] .. + 4) for i < n: out[j n + i] = word j.
     void (*quads)(const float* records, const std::int32_t* index, float* out, std::size_t n);
-    // The window of loadRows4 at plane + at, stride elements a row: loaded
-    // into out[0 .. W), float and uint32; then storeRows4 of out + 1 into the
-    // same window of the planes.
     // storeTriples of planes[j n + i] (j < 3, i < n) into out[3 i + j].
     void (*interleave)(const float* planes, float* out, std::size_t n);
+    // The window of loadRows4 at plane + at, stride elements a row: loaded
+    // into out[0 .. W), float and uint32; then storeRows4 of the loaded
+    // lanes + 1 into the same window of the planes.
     void (*rows4)(float* plane, std::uint32_t* planeInt, std::size_t at, std::size_t stride, float* out,
                   std::uint32_t* outInt);
 };

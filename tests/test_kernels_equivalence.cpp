@@ -21,6 +21,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -61,14 +62,21 @@ protected:
                                              (reversed ? ", reversed" : "");
                 EXPECT_TRUE(sameImage(ref, fast, 1)) << what << ", " << shadingName(s) << ", " << pathName;
                 // A triangle hidden by the tile's depth bound is never walked
-                // (its box may meet the tile without covering a pixel of it).
+                // (fewer pixels covered, or as many when its box only met the
+                // tile without covering a pixel of it).
                 if (c.hiddenByTileDepth == 0) {
                     EXPECT_EQ(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
                 } else {
                     EXPECT_LE(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
                 }
-                if (path == KernelPath::Forward && !reversed) { // reversed, it lights other pixels that are later covered
+                // Forward, pixels are lit as triangles win them: in order as
+                // the reference does; reversed, at least the final winners.
+                if (path == KernelPath::Forward && !reversed) {
                     EXPECT_EQ(c.pixelsShaded, stats.pixelsShaded) << what << ", " << shadingName(s);
+                } else if (path == KernelPath::Forward) {
+                    EXPECT_GE(c.pixelsShaded, std::uint64_t(std::count_if(ref.objectId.begin(), ref.objectId.end(),
+                                                                           [](std::uint32_t id) { return id != 0; })))
+                        << what << ", " << shadingName(s) << ", " << pathName;
                 }
             }
         }
@@ -246,6 +254,49 @@ TEST_P(KernelEquivalence, EqualDepthsGoToTheFirstSubmittedInEitherOrder)
     scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, 0.5f, 4.0f};
     compareAllShadings(scene, smallImage(w, h), "equal depths");
     compareAllShadings(scene, smallImage(w, h), "equal depths, 16x16 tiles", 16, 16);
+}
+
+// The two depths where "less or equal" and "less" part ways beyond ties
+// between triangles: 1, the cleared depth, which a triangle never wins (a
+// quad on the far plane, clamped to 1, stays background), and 0, where a
+// tile covered by a later layer has the bound 0 and an earlier layer at 0
+// still wins every pixel (two quads on the near plane, clamped to 0).
+TEST_P(KernelEquivalence, DepthsClampedToTheNearAndFarPlanes)
+{
+    const int w = 64, h = 48;
+    const float near = 0.5f, far = 4.0f;
+    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
+    const auto quadAt = [&](float z, float grow) {
+        Mesh quad;
+        const float x = t * aspect * z * grow, y = t * z * grow;
+        quad.positions = {{-x, -y, -z}, {x, -y, -z}, {x, y, -z}, {-x, y, -z}};
+        quad.normals.assign(4, glm::vec3(0.0f, 0.0f, 1.0f));
+        quad.triangles = {{0, 1, 2}, {0, 2, 3}};
+        return quad;
+    };
+    for (const float z : {near, far}) {
+        Scene scene;
+        scene.meshes.push_back(quadAt(z, 0.8f)); // first: it keeps the pixels the two share
+        scene.meshes.back().material.kd = glm::vec3(0.9f, 0.1f, 0.1f);
+        scene.meshes.push_back(quadAt(z, 1.2f)); // over the whole image
+        scene.meshes.back().material.kd = glm::vec3(0.1f, 0.9f, 0.1f);
+        scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, near, far};
+        RenderOptions o = smallImage(w, h);
+        Framebuffer ref;
+        o.shading = Shading::Flat;
+        renderReference(scene, o, ref);
+        const auto drawn = std::count_if(ref.objectId.begin(), ref.objectId.end(), [](std::uint32_t id) { return id != 0; });
+        const std::string what = z == near ? "near plane" : "far plane";
+        if (z == near) { // the quads are drawn at depth 0 and the first keeps its pixels
+            ASSERT_EQ(drawn, w * h) << what;
+            EXPECT_EQ(std::count(ref.depth.begin(), ref.depth.end(), 0.0f), w * h) << what;
+            EXPECT_GT(std::count(ref.objectId.begin(), ref.objectId.end(), 1u), w * h / 4) << what;
+            EXPECT_GT(std::count(ref.objectId.begin(), ref.objectId.end(), 2u), w * h / 4) << what;
+        } else { // on the far plane nothing wins the cleared depth 1
+            EXPECT_EQ(drawn, 0) << what;
+        }
+        compareAllShadings(scene, smallImage(w, h), what, 16, 16);
+    }
 }
 
 TEST_P(KernelEquivalence, RealMeshFile)

@@ -20,8 +20,10 @@ namespace phongrast {
 
 // Per-thread scratch: the tile's planes and the triangles it holds.
 struct TileScratch {
-    std::vector<float> depth, red, green, blue;
-    std::vector<std::uint32_t> slot;
+    // Line-aligned, as the planes' stride is a multiple of 16: a tile row's
+    // vectors then never straddle two cache lines.
+    ImagePlane<float> depth, red, green, blue;
+    ImagePlane<std::uint32_t> slot;
     std::vector<const RasterTriangle*> triangles; // slot k + 1 <-> triangles[k]
     std::vector<const ShadeParams*> params; // into TileJob::paramsPerMesh: its index is the object id
     std::vector<std::uint32_t> triangleIdOfSlot, objectIdOfSlot; // the write-out's tables, entry 0 the background's

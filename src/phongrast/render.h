@@ -55,9 +55,9 @@ struct RenderOptions {
 };
 
 // Allocator of the Framebuffer's planes: 64-byte (cache-line) aligned, so
-// that the fast path's tiles, whose rows start at multiples of 64 pixels,
-// write whole lines of an image 16 pixels wide or any multiple (1920, say)
-// with non-temporal stores. (A line only partly streamed costs the memory
+// that the fast path's tiles (64 pixels wide by default, multiples of 8 in
+// general) write whole lines of an image 16 pixels wide or any multiple
+// (1920, say) with non-temporal stores. (A line only partly streamed costs the memory
 // a merge: aligned planes made the write-out ~18% cheaper on quads:16.)
 template<class T> struct LineAlignedAllocator {
     using value_type = T;

@@ -3,7 +3,8 @@
 // header (which opens namespace phongrast::<isa>) and then this file.
 //
 // Pixel layout: a vector holds W horizontally adjacent pixels of one tile
-// row, starting at a tile-local x that is a multiple of W. Because the tile
+// row, starting at a tile-local x that is a multiple of W (the tiny-triangle
+// window, windowVisibilityOf, holds 4 x 4 pixels at any x instead). Because the tile
 // stride is a multiple of 16 (and so of W), a vector never crosses the end of
 // a row's storage, so full-width loads and stores are safe; writes are
 // "load, select under the mask, store", which leaves unmasked lanes as they
@@ -25,7 +26,8 @@
 //
 // Depth (bit-identical to depthAt): z = (c + a dx) + b dy with separate
 // multiplies and adds (never madd), dx = x - minX, dy = y - minY exactly
-// converted to float, clamped with the reference's comparisons; test "less".
+// converted to float, clamped with the reference's comparisons; test "less"
+// (or its reversed equivalent, see winsDepth).
 //
 // Shading: perspective-correct barycentrics from the planes (b1 = bary1 /
 // invW, b2 = bary2 / invW with rcp, b0 = 1 - b1 - b2); FMA is fine here.
@@ -70,6 +72,25 @@ inline bool clipToTile(const RasterTriangle& t, const TileBuffers& tile, TileSpa
     return s.x0 <= s.x1 && s.y0 <= s.y1;
 }
 
+// Edge i's lane threshold T - 1 for a block or window whose origin is
+// (dx, dy) pixels from t's box origin: a lane with s = stepX i + stepY j
+// is inside the edge when s > T - 1 (E >= 0 <=> s >= T = -(E0 >> 8)),
+// T - 1 clamped to int32 (T - 1 >= max s, outside, clamps to at least max s;
+// T - 1 < min s, inside, to at most T - 1).
+inline std::int32_t laneThreshold(const RasterTriangle& t, int i, std::int64_t dx, std::int64_t dy)
+{
+    const std::int64_t T1 = -(edgeAt(t, i, dx, dy) >> kSubpixelBits) - 1;
+    return std::int32_t(T1 < INT32_MIN ? INT32_MIN : T1 > INT32_MAX ? INT32_MAX : T1);
+}
+
+// depthAt()'s clamp, with the reference's comparisons.
+template<int W> inline vfloat<W> clampDepth(vfloat<W> z)
+{
+    using F = vfloat<W>;
+    z = select(z < F(0.0f), F(0.0f), z);
+    return select(z > F(1.0f), F(1.0f), z);
+}
+
 // depthAt() for W pixels of a triangle, bit for bit, its coefficients
 // broadcast once into locals (stores to the tile's float planes could alias
 // the triangle's floats, so reading them through t would reload them for
@@ -86,13 +107,7 @@ template<int W> struct DepthLanes {
     // In two steps, the first shared by the rows of one column of vectors:
     // row(dx) = c + a dx, then (c + a dx) + b dy, clamped.
     vfloat<W> row(vfloat<W> dx) const { return c + a * dx; }
-    vfloat<W> atRow(vfloat<W> row, float dy) const
-    {
-        using F = vfloat<W>;
-        F z = row + b * F(dy);
-        z = select(z < F(0.0f), F(0.0f), z);
-        return select(z > F(1.0f), F(1.0f), z);
-    }
+    vfloat<W> atRow(vfloat<W> row, float dy) const { return clampDepth(row + b * vfloat<W>(dy)); }
 };
 
 // dx and the depth row of the column of vectors at tile-local x, kept while
@@ -287,15 +302,11 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
     const std::int64_t originX = std::int64_t(tile.x0) + xStart - t.minX;
     const std::int64_t originY = std::int64_t(tile.y0) + s.y0 - t.minY;
     if (s.x1 - xStart < BW && s.y1 - s.y0 < BH) {
-        // The span lies in one block (most triangles of a dense mesh): no
-        // block classification. The lane test s > T - 1 holds for every
-        // case once T - 1 is clamped to int32: T - 1 >= max s (outside)
-        // clamps to at least max s, T - 1 < min s (inside) to at most T - 1.
+        // The span lies in one block: no block classification, the lane
+        // test s > T - 1 (laneThreshold) holds for every case.
         I laneS[3], rowStep[3], threshold[3];
         for (int i = 0; i < 3; ++i) {
-            const std::int64_t e = edgeAt(t, i, originX, originY);
-            const std::int64_t T1 = -(e >> kSubpixelBits) - 1;
-            threshold[i] = I(std::int32_t(lmax(lmin(T1, INT32_MAX), INT32_MIN)));
+            threshold[i] = I(laneThreshold(t, i, originX, originY));
             laneS[i] = I(stepX(t, i)) * I::iota();
             rowStep[i] = I(stepY(t, i));
         }
@@ -432,8 +443,9 @@ inline bool coversWholeTile(const RasterTriangle& t, const TileBuffers& tile)
 }
 
 // The tile's depth bound from its planes, once every pixel of it has a
-// triangle: the largest stored depth (stored depths only decrease under
-// "less", so a bound stays valid as later triangles are drawn). Taken after
+// triangle: the largest stored depth (stored depths only decrease, under
+// "less" as under the reversed order's "less or equal", so a bound stays
+// valid as later triangles are drawn). Taken after
 // a triangle that covers the whole tile (every pixel then has one: it or a
 // nearer one), while the tile has no bound yet, and every kBoundEvery
 // triangles of a bin, so that a dense mesh's tiles get one too (no one of
@@ -505,12 +517,11 @@ template<int W, bool Reversed>
     const int wx = imin(s.x0, tile.width - kWindowSide), wy = imin(s.y0, tile.height - kWindowSide);
     const std::int64_t originX = std::int64_t(tile.x0) + wx - t.minX, originY = std::int64_t(tile.y0) + wy - t.minY;
     const I i = I::iota() & I(kWindowSide - 1), j0 = srl(I::iota(), 2); // the lane's window column, row
-    I laneS[3], threshold[3], rowStep[3];
+    I laneS[3], threshold[3], vectorStep[3]; // vectorStep: the next kRows rows
     for (int e = 0; e < 3; ++e) {
-        const std::int64_t T1 = -(edgeAt(t, e, originX, originY) >> kSubpixelBits) - 1;
-        threshold[e] = I(std::int32_t(lmax(lmin(T1, INT32_MAX), INT32_MIN)));
-        rowStep[e] = I(stepY(t, e));
-        laneS[e] = I(stepX(t, e)) * i + rowStep[e] * j0;
+        threshold[e] = I(laneThreshold(t, e, originX, originY));
+        laneS[e] = I(stepX(t, e)) * i + I(stepY(t, e)) * j0;
+        vectorStep[e] = I(stepY(t, e) * kRows);
     }
     const B inColumns = (i > I(s.x0 - wx - 1)) & (i < I(s.x1 - wx + 1));
     const F a(t.depth.a), b(t.depth.b), c(t.depth.c);
@@ -521,11 +532,12 @@ template<int W, bool Reversed>
     for (int v = 0; v < kWindowSide / kRows; ++v) {
         const I j = j0 + I(v * kRows);
         B cov = inColumns & (j > I(s.y0 - wy - 1)) & (j < I(s.y1 - wy + 1));
-        for (int e = 0; e < 3; ++e) cov &= (laneS[e] + I(stepY(t, e) * v * kRows)) > threshold[e];
+        for (int e = 0; e < 3; ++e) {
+            cov &= laneS[e] > threshold[e];
+            laneS[e] = laneS[e] + vectorStep[e];
+        }
         covered += unsigned(popcount(cov));
-        F z = row + b * toFloat(I(std::int32_t(originY)) + j);
-        z = select(z < F(0.0f), F(0.0f), z);
-        z = select(z > F(1.0f), F(1.0f), z);
+        const F z = clampDepth(row + b * toFloat(I(std::int32_t(originY)) + j));
         const std::size_t o = std::size_t(wy + v * kRows) * stride + std::size_t(wx);
         const F old = loadRows4(tile.depth + o, stride);
         const B pass = cov & winsDepth<Reversed, W>(z, old);
@@ -622,7 +634,7 @@ template<class Body> inline decltype(auto) withShading(Shading s, Body&& body)
 // A bin at a time, not a triangle: the per-triangle call's prologue and its
 // reloads of the tile's constants are then paid once per tile. The
 // visibility pass reads each triangle's first line, the forward pass both.
-// The n-th triangle visited (n < count) is triangles[at(n)].
+// The n-th triangle visited (n < count) is triangles[visitOrder(n, count)].
 template<bool Reversed> inline std::size_t visitOrder(std::size_t n, std::size_t count)
 {
     return Reversed ? count - 1 - n : n;

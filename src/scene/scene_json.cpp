@@ -97,7 +97,10 @@ private:
                 break;
             }
             case E::value:
-                if (!open.empty() && !open.back().object) ++open.back().nextIndex; // an array's number, string...
+                // An array's number, string...: its objects and arrays were
+                // counted at their start (some nlohmann versions also send
+                // `value` when one ends).
+                if (!open.empty() && !open.back().object && !parsed.is_structured()) ++open.back().nextIndex;
                 break;
             }
             return true;
