@@ -83,6 +83,31 @@ void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
     streamFence();
 }
 
+// A tile no triangle touches (most of the image around a small model): one
+// row of background colour, depth 1 and ids 0, made once and streamed into
+// every row, instead of clearing, packing and copying the tile's planes.
+void writeEmptyTile(const TileBuffers& b, const TileJob& job)
+{
+    constexpr std::size_t kRow = (kMaxTileSide + 15) / 16 * 16;
+    alignas(64) float color[3 * kRow], depth[kRow];
+    alignas(64) std::uint32_t ids[kRow];
+    const std::size_t width = std::size_t(b.width);
+    for (std::size_t x = 0; x < width; ++x) {
+        color[3 * x] = job.background.x, color[3 * x + 1] = job.background.y, color[3 * x + 2] = job.background.z;
+        depth[x] = 1.0f;
+        ids[x] = 0;
+    }
+    Framebuffer& fb = *job.out;
+    for (int y = 0; y < b.height; ++y) {
+        const std::size_t p0 = fb.index(b.x0, b.y0 + y);
+        streamFloats(fb.depth.data() + p0, depth, width);
+        streamFloats(fb.color.data() + 3 * p0, color, 3 * width);
+        streamWords(fb.triangleId.data() + p0, ids, width);
+        streamWords(fb.objectId.data() + p0, ids, width);
+    }
+    streamFence();
+}
+
 } // namespace
 
 bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counters)
@@ -129,6 +154,10 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
             *paramsOut++ = params;
         }
         perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[tile]);
+    }
+    if (s.triangles.empty()) {
+        writeEmptyTile(b, job);
+        return false;
     }
     clearTile(b, s);
     const KernelTable& k = *job.kernels;
