@@ -139,17 +139,32 @@ inline vint<16> gatherBytes(const std::uint8_t* p, vint<16> index)
     return vint<16>(_mm512_i32gather_epi32(index.m, p, 1)) & vint<16>(0xff);
 }
 
-// loadTriples: 3 W packed words p[0 .. 3W) as three vectors, lane i of
-// v[j] holding p[3 i + j] (W index triangles, say): three loads and a
-// shuffle instead of three gathers.
-// Permutation indices of loadTriples: lane i of v[j] is word e = 3 i + j,
-// taken from a:b when e < 32 (second operand's lanes are 16 ..), then from c.
-struct TripleShuffle {
+// Output vector k of a fixed permutation of the 48 words of three vectors
+// a, b, c: first from a:b (b's lanes numbered 16 ..), then from that and c
+// (c's lanes numbered 16 ..). loadTriples and storeTriples, inverses of
+// each other, are two such permutations.
+struct ThreeVectorPermute {
     alignas(64) std::int32_t fromAB[3][16];
     alignas(64) std::int32_t fromC[3][16];
 };
-inline constexpr TripleShuffle kTripleShuffle = [] {
-    TripleShuffle t{};
+inline __m512i permuteThree(__m512i a, __m512i b, __m512i c, const ThreeVectorPermute& t, int k)
+{
+    const __m512i ab = _mm512_permutex2var_epi32(a, _mm512_load_si512(t.fromAB[k]), b);
+    return _mm512_permutex2var_epi32(ab, _mm512_load_si512(t.fromC[k]), c);
+}
+// The same on floats (no move between the integer and float domains).
+inline __m512 permuteThree(__m512 a, __m512 b, __m512 c, const ThreeVectorPermute& t, int k)
+{
+    const __m512 ab = _mm512_permutex2var_ps(a, _mm512_load_si512(t.fromAB[k]), b);
+    return _mm512_permutex2var_ps(ab, _mm512_load_si512(t.fromC[k]), c);
+}
+
+// loadTriples: 3 W packed words p[0 .. 3W) as three vectors, lane i of
+// v[j] holding p[3 i + j] (W index triangles, say): three loads and a
+// shuffle instead of three gathers. Lane i of v[j] is word e = 3 i + j, of
+// a:b when e < 32, else of c.
+inline constexpr ThreeVectorPermute kTripleShuffle = [] {
+    ThreeVectorPermute t{};
     for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 16; ++i) {
             const int e = 3 * i + j;
@@ -162,10 +177,7 @@ inline constexpr TripleShuffle kTripleShuffle = [] {
 inline void loadTriples(const std::uint32_t* p, vint<16> v[3])
 {
     const __m512i a = _mm512_loadu_si512(p), b = _mm512_loadu_si512(p + 16), c = _mm512_loadu_si512(p + 32);
-    for (int j = 0; j < 3; ++j) {
-        const __m512i ab = _mm512_permutex2var_epi32(a, _mm512_load_si512(kTripleShuffle.fromAB[j]), b);
-        v[j] = vint<16>(_mm512_permutex2var_epi32(ab, _mm512_load_si512(kTripleShuffle.fromC[j]), c));
-    }
+    for (int j = 0; j < 3; ++j) v[j] = vint<16>(permuteThree(a, b, c, kTripleShuffle, j));
 }
 
 // gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
@@ -201,12 +213,9 @@ inline void gatherQuads(const float* p, vint<16> index, vfloat<16> v[4])
 
 // storeTriples: p[3 i + j] = v[j] lane i, i < W: three planes of W values
 // interleaved (RGB pixels, say) by permutes instead of 3 W scalar stores.
-struct TripleInterleave {
-    alignas(64) std::int32_t fromAB[3][16];
-    alignas(64) std::int32_t fromC[3][16];
-};
-inline constexpr TripleInterleave kTripleInterleave = [] {
-    TripleInterleave t{};
+// Output word e = 16 k + i is lane e / 3 of plane e % 3.
+inline constexpr ThreeVectorPermute kTripleInterleave = [] {
+    ThreeVectorPermute t{};
     for (int k = 0; k < 3; ++k)
         for (int i = 0; i < 16; ++i) {
             const int e = 16 * k + i, lane = e / 3, plane = e % 3;
@@ -218,10 +227,7 @@ inline constexpr TripleInterleave kTripleInterleave = [] {
 
 inline void storeTriples(float* p, vfloat<16> a, vfloat<16> b, vfloat<16> c)
 {
-    for (int k = 0; k < 3; ++k) {
-        const __m512 ab = _mm512_permutex2var_ps(a.m, _mm512_load_si512(kTripleInterleave.fromAB[k]), b.m);
-        _mm512_storeu_ps(p + 16 * k, _mm512_permutex2var_ps(ab, _mm512_load_si512(kTripleInterleave.fromC[k]), c.m));
-    }
+    for (int k = 0; k < 3; ++k) _mm512_storeu_ps(p + 16 * k, permuteThree(a.m, b.m, c.m, kTripleInterleave, k));
 }
 
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
