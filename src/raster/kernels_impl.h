@@ -80,7 +80,7 @@ inline bool clipToTile(const RasterTriangle& t, const TileBuffers& tile, TileSpa
 inline std::int32_t laneThreshold(const RasterTriangle& t, int i, std::int64_t dx, std::int64_t dy)
 {
     const std::int64_t T1 = -(edgeAt(t, i, dx, dy) >> kSubpixelBits) - 1;
-    return std::int32_t(T1 < INT32_MIN ? INT32_MIN : T1 > INT32_MAX ? INT32_MAX : T1);
+    return std::int32_t(lmax(lmin(T1, INT32_MAX), INT32_MIN));
 }
 
 // depthAt()'s clamp, with the reference's comparisons.
@@ -632,63 +632,78 @@ template<class Body> inline decltype(auto) withShading(Shading s, Body&& body)
 }
 
 // A bin at a time, not a triangle: the per-triangle call's prologue and its
-// reloads of the tile's constants are then paid once per tile. The
-// visibility pass reads each triangle's first line, the forward pass both.
-// The n-th triangle visited (n < count) is triangles[visitOrder(n, count)].
+// reloads of the tile's constants are then paid once per tile. Calls
+// draw(i) for each triangles[i] in the order asked for (the n-th visited is
+// triangles[visitOrder(n, count)]), prefetching the first Lines (1 or 2)
+// cache lines of each a few triangles ahead, and bounds the tile's depth every
+// kBoundEvery triangles. The visibility pass reads each triangle's first
+// line, the forward pass both.
 template<bool Reversed> inline std::size_t visitOrder(std::size_t n, std::size_t count)
 {
     return Reversed ? count - 1 - n : n;
 }
 
-template<int W, bool Reversed>
-void rasterizeVisibilityIn(const RasterTriangle* const* triangles, std::size_t count, std::uint32_t firstSlot,
-                           TileBuffers& tile, TileCounters& counters)
+template<int W, bool Reversed, int Lines, class Draw>
+[[gnu::always_inline]] inline void drawBin(const RasterTriangle* const* triangles, std::size_t count,
+                                           TileBuffers& tile, Draw&& draw)
 {
-    for (std::size_t n = 0; n < count && n < kPrefetchAhead; ++n) __builtin_prefetch(triangles[visitOrder<Reversed>(n, count)]);
+    const auto prefetch = [&](std::size_t n) {
+        const char* t = reinterpret_cast<const char*>(triangles[visitOrder<Reversed>(n, count)]);
+        __builtin_prefetch(t);
+        if constexpr (Lines > 1) __builtin_prefetch(t + 64);
+    };
+    for (std::size_t n = 0; n < count && n < kPrefetchAhead; ++n) prefetch(n);
     for (std::size_t n = 0; n < count; ++n) {
-        if (n + kPrefetchAhead < count) __builtin_prefetch(triangles[visitOrder<Reversed>(n + kPrefetchAhead, count)]);
-        const std::size_t i = visitOrder<Reversed>(n, count);
-        visibilityOf<W, Reversed>(*triangles[i], firstSlot + std::uint32_t(i), tile, counters);
+        if (n + kPrefetchAhead < count) prefetch(n + kPrefetchAhead);
+        draw(visitOrder<Reversed>(n, count));
         if ((n + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
     }
+}
+
+// Calls body(std::bool_constant<reversed>{}): one switch from the run-time
+// order to the kernels compiled for each.
+template<class Body> inline void withOrder(bool reversed, Body&& body)
+{
+    if (reversed) body(std::true_type{});
+    else body(std::false_type{});
 }
 
 template<int W>
 void rasterizeVisibility(const RasterTriangle* const* triangles, std::size_t count, std::uint32_t firstSlot,
                          bool reversed, TileBuffers& tile, TileCounters& counters)
 {
-    if (reversed) rasterizeVisibilityIn<W, true>(triangles, count, firstSlot, tile, counters);
-    else rasterizeVisibilityIn<W, false>(triangles, count, firstSlot, tile, counters);
-}
-
-template<int W, bool Reversed>
-void rasterizeAndShadeIn(const RasterTriangle* const* triangles, const ShadeParams* const* params, std::size_t count,
-                         std::uint32_t firstSlot, TileBuffers& tile, TileCounters& counters)
-{
-    const auto prefetch = [&](std::size_t n) {
-        const RasterTriangle* t = triangles[visitOrder<Reversed>(n, count)];
-        __builtin_prefetch(t);
-        __builtin_prefetch(reinterpret_cast<const char*>(t) + 64);
-    };
-    for (std::size_t n = 0; n < count && n < kPrefetchAhead; ++n) prefetch(n);
-    for (std::size_t n = 0; n < count; ++n) {
-        if (n + kPrefetchAhead < count) prefetch(n + kPrefetchAhead);
-        const std::size_t i = visitOrder<Reversed>(n, count);
-        const RasterTriangle& t = *triangles[i];
-        const ShadeParams& p = *params[i];
-        const std::uint32_t slot = firstSlot + std::uint32_t(i);
-        withShading(p.shading,
-                    [&](auto s) { rasterizeAndShadeAs<decltype(s)::value, W, Reversed>(t, p, slot, tile, counters); });
-        if ((n + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
-    }
+    // The per-triangle body is inlined into the bin loop and captures by
+    // value: called per triangle, or reading its arguments through a
+    // closure of references, the pass took 8% and 2.5% more instructions
+    // (callgrind, avx2).
+    withOrder(reversed, [&](auto order) {
+        constexpr bool R = decltype(order)::value;
+        TileBuffers* const t = &tile;
+        TileCounters* const c = &counters;
+        drawBin<W, R, 1>(triangles, count, tile,
+                         [triangles, firstSlot, t, c](std::size_t i) __attribute__((always_inline)) {
+                             visibilityOf<W, R>(*triangles[i], firstSlot + std::uint32_t(i), *t, *c);
+                         });
+    });
 }
 
 template<int W>
 void rasterizeAndShade(const RasterTriangle* const* triangles, const ShadeParams* const* params, std::size_t count,
                        std::uint32_t firstSlot, bool reversed, TileBuffers& tile, TileCounters& counters)
 {
-    if (reversed) rasterizeAndShadeIn<W, true>(triangles, params, count, firstSlot, tile, counters);
-    else rasterizeAndShadeIn<W, false>(triangles, params, count, firstSlot, tile, counters);
+    withOrder(reversed, [&](auto order) {
+        constexpr bool R = decltype(order)::value;
+        TileBuffers* const t = &tile;
+        TileCounters* const c = &counters;
+        drawBin<W, R, 2>(triangles, count, tile,
+                         [triangles, params, firstSlot, t, c](std::size_t i) __attribute__((always_inline)) {
+                             const ShadeParams& p = *params[i];
+                             withShading(p.shading, [&](auto s) {
+                                 rasterizeAndShadeAs<decltype(s)::value, W, R>(*triangles[i], p,
+                                                                               firstSlot + std::uint32_t(i), *t, *c);
+                             });
+                         });
+    });
 }
 
 // Lights the vectors of tile row y from x on while every drawn pixel of
