@@ -50,6 +50,22 @@ void clearTile(TileBuffers& b, TileScratch& s)
     std::fill_n(s.slot.begin(), n, 0u);
 }
 
+// Room for a tile row in the framebuffer's layout: the width rounded up to
+// whole vectors of 16 (packRow writes whole vectors).
+constexpr std::size_t kRow = (kMaxTileSide + 15) / 16 * 16;
+
+// Streams one tile row (image row y, width pixels from x0) into the
+// framebuffer's planes.
+void streamRow(Framebuffer& fb, int x0, int y, std::size_t width, const float* depth, const float* color,
+               const std::uint32_t* triangleId, const std::uint32_t* objectId)
+{
+    const std::size_t p0 = fb.index(x0, y);
+    streamFloats(fb.depth.data() + p0, depth, width);
+    streamFloats(fb.color.data() + 3 * p0, color, 3 * width);
+    streamWords(fb.triangleId.data() + p0, triangleId, width);
+    streamWords(fb.objectId.data() + p0, objectId, width);
+}
+
 // Each row is assembled in the framebuffer's layout (interleaved RGB, ids)
 // in small local buffers by the kernels' packRow, then streamed out
 // (frame/stream_rows.h). The ids come from per-slot tables built here once
@@ -66,19 +82,13 @@ void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
         s.objectIdOfSlot[k + 1] = std::uint32_t(s.params[k] - meshParams) + 1;
     }
     const float background[3] = {job.background.x, job.background.y, job.background.z};
-    Framebuffer& fb = *job.out;
-    const std::size_t width = std::size_t(b.width);
-    constexpr std::size_t kRow = (kMaxTileSide + 15) / 16 * 16;
     alignas(64) float color[3 * kRow];
     alignas(64) std::uint32_t triangleId[kRow], objectId[kRow];
     for (int y = 0; y < b.height; ++y) {
-        const std::size_t p0 = fb.index(b.x0, b.y0 + y);
-        streamFloats(fb.depth.data() + p0, s.depth.data() + std::size_t(y) * std::size_t(b.stride), width);
         job.kernels->packRow(b, y, s.triangleIdOfSlot.data(), s.objectIdOfSlot.data(), background, color, triangleId,
                              objectId);
-        streamFloats(fb.color.data() + 3 * p0, color, 3 * width);
-        streamWords(fb.triangleId.data() + p0, triangleId, width);
-        streamWords(fb.objectId.data() + p0, objectId, width);
+        streamRow(*job.out, b.x0, b.y0 + y, std::size_t(b.width), s.depth.data() + std::size_t(y) * std::size_t(b.stride),
+                  color, triangleId, objectId);
     }
     streamFence();
 }
@@ -88,7 +98,6 @@ void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
 // every row, instead of clearing, packing and copying the tile's planes.
 void writeEmptyTile(const TileBuffers& b, const TileJob& job)
 {
-    constexpr std::size_t kRow = (kMaxTileSide + 15) / 16 * 16;
     alignas(64) float color[3 * kRow], depth[kRow];
     alignas(64) std::uint32_t ids[kRow];
     const std::size_t width = std::size_t(b.width);
@@ -97,14 +106,7 @@ void writeEmptyTile(const TileBuffers& b, const TileJob& job)
         depth[x] = 1.0f;
         ids[x] = 0;
     }
-    Framebuffer& fb = *job.out;
-    for (int y = 0; y < b.height; ++y) {
-        const std::size_t p0 = fb.index(b.x0, b.y0 + y);
-        streamFloats(fb.depth.data() + p0, depth, width);
-        streamFloats(fb.color.data() + 3 * p0, color, 3 * width);
-        streamWords(fb.triangleId.data() + p0, ids, width);
-        streamWords(fb.objectId.data() + p0, ids, width);
-    }
+    for (int y = 0; y < b.height; ++y) streamRow(*job.out, b.x0, b.y0 + y, width, depth, color, ids, ids);
     streamFence();
 }
 
