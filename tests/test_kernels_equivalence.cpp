@@ -45,8 +45,8 @@ protected:
     }
     const KernelTable& kernels() const { return kernelTable(GetParam()); }
 
-    // Reference vs both kernel paths in both orders, every shading; tileW/H
-    // 0 = one tile.
+    // Reference vs both kernel paths in three visit orders, every shading;
+    // tileW/H 0 = one tile.
     void compareAllShadings(const Scene& scene, RenderOptions options, const std::string& what, int tileW = 0,
                             int tileH = 0)
     {
@@ -55,11 +55,13 @@ protected:
             Framebuffer ref, fast;
             FrameStats stats;
             renderReference(scene, options, ref, &stats);
-            for (const bool reversed : {false, true})
+            for (const VisitOrder order : {VisitOrder::Submitted, VisitOrder::Reversed, VisitOrder::Shuffled})
             for (KernelPath path : {KernelPath::Forward, KernelPath::Deferred}) {
-                const TileCounters c = renderSingleTile(scene, options, kernels(), path, fast, tileW, tileH, reversed);
+                const TileCounters c = renderSingleTile(scene, options, kernels(), path, fast, tileW, tileH, order);
                 const std::string pathName = std::string(path == KernelPath::Forward ? "forward" : "deferred") +
-                                             (reversed ? ", reversed" : "");
+                                             (order == VisitOrder::Reversed   ? ", reversed"
+                                              : order == VisitOrder::Shuffled ? ", shuffled"
+                                                                              : "");
                 EXPECT_TRUE(sameImage(ref, fast, 1)) << what << ", " << shadingName(s) << ", " << pathName;
                 // A triangle hidden by the tile's depth bound is never walked
                 // (fewer pixels covered, or as many when its box only met the
@@ -70,8 +72,8 @@ protected:
                     EXPECT_LE(c.pixelsCovered, stats.pixelsCovered) << what << ", " << shadingName(s) << ", " << pathName;
                 }
                 // Forward, pixels are lit as triangles win them: in order as
-                // the reference does; reversed, at least the final winners.
-                if (path == KernelPath::Forward && !reversed) {
+                // the reference does; in another order, at least the final winners.
+                if (path == KernelPath::Forward && order == VisitOrder::Submitted) {
                     EXPECT_EQ(c.pixelsShaded, stats.pixelsShaded) << what << ", " << shadingName(s);
                 } else if (path == KernelPath::Forward) {
                     EXPECT_GE(c.pixelsShaded, std::uint64_t(std::count_if(ref.objectId.begin(), ref.objectId.end(),

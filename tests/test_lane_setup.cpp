@@ -104,13 +104,20 @@ protected:
                                &lanes.counters};
             const std::size_t room = std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
             std::vector<RasterTriangle> buffer(room + 5);
+            std::vector<TriangleSummary> summary(buffer.size());
             std::uint32_t cuts[] = {0, 1, 17, 40, count / 2, count};
             for (int r = 1; r < 6; ++r) cuts[r] = std::min(std::max(cuts[r], cuts[r - 1]), count); // ascending
             for (int r = 0; r + 1 < 6; ++r) {
                 const std::uint32_t first = cuts[r], end = cuts[r + 1];
                 for (std::uint32_t t = first; t < end;) {
-                    const SetupProgress p = kernels.setupTriangles(job, t, end, buffer.data(), buffer.size());
+                    const SetupProgress p = kernels.setupTriangles(job, t, end, buffer.data(), summary.data(), buffer.size());
                     ASSERT_GT(p.next, t) << what << ": no progress";
+                    for (std::uint32_t k = 0; k < p.written; ++k) {
+                        const float expected = nearestDepth(buffer[k]);
+                        ASSERT_EQ(std::memcmp(&summary[k].nearest, &expected, sizeof expected), 0)
+                            << what << ": nearest depth of record " << lanes.triangles.size() + k;
+                        ASSERT_EQ(summary[k].triangleId, buffer[k].triangleId) << what;
+                    }
                     lanes.triangles.insert(lanes.triangles.end(), buffer.begin(), buffer.begin() + p.written);
                     t = p.next;
                 }

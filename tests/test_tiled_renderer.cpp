@@ -422,6 +422,56 @@ TEST_P(TiledRendererIsa, TinyTrianglesAroundTileEdgesMatchTheReference)
     }
 }
 
+// Tiles draw their front faces first and their back faces after, with the
+// depth test that compares slots on a tie (SlotOrder::Any): a back face
+// submitted earlier must still keep a pixel it ties with a front face.
+// Overlapping quads of both windings, at equal eye depths: first all at one
+// depth (the front faces drawn in submission order), then nearer with each
+// pair (later in front: the front faces drawn last to first).
+TEST_P(TiledRendererIsa, BackFacesKeepTheirTiesWithLaterFrontFaces)
+{
+    const Isa isa = GetParam();
+    if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
+    const int w = 120, h = 80;
+    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
+    const auto at = [&](float px, float py, float z) {
+        const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
+        return glm::vec3(ndcX * t * aspect * z, ndcY * t * z, -z);
+    };
+    for (const bool nearing : {false, true}) {
+        Mesh m;
+        for (int k = 0; k < 8; ++k) {
+            const float z = nearing ? 2.0f - 0.25f * float(k / 2) : 1.5f;
+            const float x0 = 3.0f + 11.0f * float(k), y0 = 2.0f + 6.0f * float(k % 4), side = 40.0f;
+            const auto b = std::uint32_t(m.positions.size());
+            m.positions.insert(m.positions.end(), {at(x0, y0, z), at(x0 + side, y0, z), at(x0 + side, y0 + side, z),
+                                                   at(x0, y0 + side, z)});
+            if (k % 2 == 0) { // clockwise on screen: a back face, submitted first of its pair
+                m.triangles.push_back({b, b + 1, b + 2});
+                m.triangles.push_back({b, b + 2, b + 3});
+            } else {
+                m.triangles.push_back({b, b + 2, b + 1});
+                m.triangles.push_back({b, b + 3, b + 2});
+            }
+        }
+        m.normals.assign(m.positions.size(), glm::vec3(0.2f, 0.1f, 0.97f));
+        Scene scene;
+        scene.meshes.push_back(m);
+        scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, 0.5f, 4.0f};
+        for (Shading s : kShadings)
+            for (int tile : {16, 64}) {
+                RenderOptions o = options(w, h, s, 2);
+                o.isa = isa;
+                o.tileWidth = o.tileHeight = tile;
+                const Framebuffer ref = renderRef(scene, o);
+                ASSERT_GT(std::count(ref.triangleId.begin(), ref.triangleId.end(), 1u), 0) << "a back face is drawn";
+                EXPECT_TRUE(sameImage(ref, renderFast(scene, o), 1))
+                    << isaName(isa) << (nearing ? ", nearing" : ", one depth") << ", shading " << int(s) << ", tiles "
+                    << tile;
+            }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllIsas, TiledRendererIsa, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isaName(info.param)); });
 

@@ -29,10 +29,13 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     batch.binEntries.clear();
     batch.binArea.clear();
     batch.counters = {};
+    batch.tileX0 = batch.tileY0 = 0;
+    batch.tileX1 = batch.tileY1 = -1;
     // Set up in place, into the lent storage while it has room for a full
     // step of lanes, then into the spill vector.
     const std::size_t step = std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
     const SetupJob job{&frame, batch.mesh, vertices, screen, outcodes, &batch.clippedVertices, &batch.counters};
+    if (batch.summary.size() < batch.capacity) batch.summary.resize(batch.capacity);
     for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle;) {
         if (batch.capacity - batch.triangleCount < step) {
             const bool lent = batch.triangles != batch.spill.data(); // else resize moves them
@@ -40,8 +43,10 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
             if (lent) std::copy_n(batch.triangles, batch.triangleCount, batch.spill.data());
             batch.triangles = batch.spill.data();
             batch.capacity = batch.spill.size();
+            batch.summary.resize(batch.capacity); // keeps the first triangleCount
         }
         const SetupProgress p = kernels.setupTriangles(job, t, batch.endTriangle, batch.triangles + batch.triangleCount,
+                                                       batch.summary.data() + batch.triangleCount,
                                                        batch.capacity - batch.triangleCount);
         t = p.next;
         batch.triangleCount += p.written;
@@ -58,9 +63,9 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     singleTile.resize(batch.triangleCount);
     pairTile.clear();
     pairTriangle.clear();
-    batch.binArea.assign(tiles, 0);
+    batch.binArea.assign(tiles, {0, 0});
     batch.binStart.assign(tiles + 1, 0);
-    std::uint64_t* binArea = batch.binArea.data();
+    TriangleBatch::BinArea* binArea = batch.binArea.data();
     std::uint32_t* count = batch.binStart.data() + 1;
     // Tile of a pixel coordinate: a shift for power-of-two tiles (the
     // default), else a division.
@@ -68,15 +73,21 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     const int shiftX = shiftOf(grid.tileWidth), shiftY = shiftOf(grid.tileHeight);
     const auto tileX = [&](int x) { return shiftX >= 0 ? x >> shiftX : x / grid.tileWidth; };
     const auto tileY = [&](int y) { return shiftY >= 0 ? y >> shiftY : y / grid.tileHeight; };
+    int boxX0 = grid.columns, boxY0 = grid.rows, boxX1 = -1, boxY1 = -1; // the triangles' tiles
     for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
         const RasterTriangle& r = batch.triangles[i];
+        const std::uint64_t front = r.frontFacing ? 1 : 0;
         const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
         const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
+        boxX0 = std::min(boxX0, tx0), boxX1 = std::max(boxX1, tx1);
+        boxY0 = std::min(boxY0, ty0), boxY1 = std::max(boxY1, ty1);
         if (tx0 == tx1 && ty0 == ty1) {
             const std::uint32_t tile = std::uint32_t(ty0 * grid.columns + tx0);
             singleTile[i] = tile;
             ++count[tile];
-            binArea[tile] += std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1);
+            const std::uint64_t area = std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1);
+            binArea[tile].all += area;
+            binArea[tile].front += front * area;
             continue;
         }
         singleTile[i] = kSeveralTiles;
@@ -91,21 +102,25 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
                 pairTile.push_back(tile);
                 pairTriangle.push_back(i);
                 ++count[tile];
-                binArea[tile] += std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1);
+                const std::uint64_t area = std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1);
+                binArea[tile].all += area;
+                binArea[tile].front += front * area;
             }
     }
+    batch.tileX0 = boxX0, batch.tileY0 = boxY0, batch.tileX1 = boxX1, batch.tileY1 = boxY1;
     for (std::size_t k = 0; k < tiles; ++k) batch.binStart[k + 1] += batch.binStart[k];
     batch.binEntries.resize(batch.binStart[tiles]);
     thread_local std::vector<std::uint32_t> cursor;
     cursor.assign(batch.binStart.begin(), batch.binStart.end() - 1);
-    std::uint32_t* entries = batch.binEntries.data();
+    BinEntry* entries = batch.binEntries.data();
     std::size_t pair = 0;
     for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
+        const BinEntry entry{i | (batch.triangles[i].frontFacing ? 0u : BinEntry::kBackFacing), batch.summary[i]};
         if (singleTile[i] != kSeveralTiles) {
-            entries[cursor[singleTile[i]]++] = i;
+            entries[cursor[singleTile[i]]++] = entry;
             continue;
         }
-        for (; pair < pairTriangle.size() && pairTriangle[pair] == i; ++pair) entries[cursor[pairTile[pair]]++] = i;
+        for (; pair < pairTriangle.size() && pairTriangle[pair] == i; ++pair) entries[cursor[pairTile[pair]]++] = entry;
     }
 }
 

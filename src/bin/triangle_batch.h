@@ -22,6 +22,17 @@ namespace phongrast {
 
 static_assert(std::is_trivially_default_constructible_v<RasterTriangle>, "grown without initialisation");
 
+// A triangle in a tile's bin, with what the tile needs of it before (or
+// instead of) reading its record: its facing, to draw front faces first; its
+// nearest depth, to skip it behind the tile's depth bound; its id, for the
+// write-out. Read in order, so the tile's only scattered reads are the
+// records of the triangles it draws.
+struct BinEntry {
+    static constexpr std::uint32_t kBackFacing = 0x80000000u, kIndex = 0x7fffffffu;
+    std::uint32_t triangle; // index into TriangleBatch::triangles, | kBackFacing for a back face
+    TriangleSummary summary;
+};
+
 struct TriangleBatch {
     const MeshFrame* mesh = nullptr;
     std::uint32_t firstTriangle = 0, endTriangle = 0; // mesh triangle range
@@ -36,15 +47,32 @@ struct TriangleBatch {
     FrameVector<RasterTriangle> spill;
     std::deque<ClipVertex> clippedVertices; // new vertices made by the clipper
     // Bins in compressed-row form: the triangles overlapping tile k are
-    // triangles[binEntries[binStart[k] .. binStart[k + 1])]. binStart is empty
-    // when the batch has no triangles.
+    // binEntries[binStart[k] .. binStart[k + 1]). binStart is empty when the
+    // batch has no triangles.
     std::vector<std::uint32_t> binStart;
-    std::vector<std::uint32_t> binEntries;
-    // Per tile: the summed areas of its triangles' boxes clipped to the tile
-    // (how much per-pixel work the tile's bin holds, for the back end's
-    // forward/deferred choice without touching the triangles again).
-    std::vector<std::uint64_t> binArea;
+    std::vector<BinEntry> binEntries;
+    // summary[i] of triangles[i] (set up with them, room for `capacity`),
+    // copied into the entries.
+    std::vector<TriangleSummary> summary;
+    // Per tile: the summed areas of its triangles' boxes clipped to the tile,
+    // of all and of the front faces (how much per-pixel work the tile's bin
+    // holds, for the back end's forward/deferred choice, and whether its
+    // front faces may cover it, without touching the triangles again).
+    struct BinArea {
+        std::uint64_t all, front;
+    };
+    std::vector<BinArea> binArea;
     AssemblyCounters counters;
+
+    // The tiles the bins may touch: columns [tileX0, tileX1] of rows
+    // [tileY0, tileY1], empty when the batch has no triangles. A batch of a
+    // dense mesh covers a small part of the screen, and a tile outside it
+    // skips the batch without reading its bins (two cache misses each).
+    int tileX0 = 0, tileY0 = 0, tileX1 = -1, tileY1 = -1;
+    bool mayTouch(int column, int row) const
+    {
+        return column >= tileX0 && column <= tileX1 && row >= tileY0 && row <= tileY1;
+    }
 
     std::uint32_t binSize(int tile) const { return binStart.empty() ? 0 : binStart[tile + 1] - binStart[tile]; }
 };

@@ -20,23 +20,30 @@ constexpr float kDeferredOverdraw = 1.5f;
 // benchmarks, avx512, ms, forward / deferred): Gouraud quads:16 21.0 / 14.0,
 // sphere:10000 11.7 / 12.3; Phong sphere:10000 17.7 / 14.5.
 
+// Front faces are drawn before back faces (skipping those behind them)
+// when their boxes' areas sum to at least this many times the tile's: they
+// probably cover it then (a dense closed mesh's fronts, a few times over as
+// boxes are larger than triangles). Otherwise the tile would get no depth
+// bound to skip with, and the back faces' tie test (SlotOrder::Any) would
+// cost for nothing: 10% of a Wuson frame's visibility pass.
+constexpr std::uint64_t kFrontCoverage = 2;
+
 float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.25f : 0.125f; }
 
 // Whether a tile's later triangles lie mostly in front of its earlier ones
-// (a scene drawn back to front, say): drawn last to first then
-// (KernelTable::rasterizeVisibility), the nearer ones come first and the
-// tile's depth bound skips what they hide, for the same image. Judged from
-// up to 16 pairs (i, count - 1 - i) spread over the tile's triangles, by the
-// depth of each at its box origin: cheap, and a function of the triangles
-// alone, so the image cannot depend on it or on the thread count.
-bool laterInFront(const RasterTriangle* const* triangles, std::size_t count)
+// (a scene drawn back to front, say): drawn last to first then, the nearer
+// ones come first and the tile's depth bound skips what they hide, for the
+// same image (TileBin). Judged from up to 16 pairs (i, count - 1 - i) spread
+// over the tile's triangles, by their nearest depths: cheap (no triangle is
+// read), and a function of the triangles alone, so the image cannot depend
+// on it or on the thread count.
+bool laterInFront(const float* nearest, std::size_t count)
 {
     const std::size_t pairs = std::min<std::size_t>(16, count / 2);
     int nearer = 0;
     for (std::size_t k = 0; k < pairs; ++k) {
         const std::size_t i = k * (count / 2) / pairs, j = count - 1 - i;
-        const float early = triangles[i]->depth.c, late = triangles[j]->depth.c;
-        nearer += late < early ? 1 : late > early ? -1 : 0;
+        nearer += nearest[j] < nearest[i] ? 1 : nearest[j] > nearest[i] ? -1 : 0;
     }
     return nearer > 0;
 }
@@ -68,19 +75,10 @@ void streamRow(Framebuffer& fb, int x0, int y, std::size_t width, const float* d
 
 // Each row is assembled in the framebuffer's layout (interleaved RGB, ids)
 // in small local buffers by the kernels' packRow, then streamed out
-// (frame/stream_rows.h). The ids come from per-slot tables built here once
-// per tile: a slot's triangle and mesh are looked up once, not per pixel.
+// (frame/stream_rows.h). The ids come from the per-slot tables drawTile
+// built from the batches' summaries: no triangle record is read for them.
 void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
 {
-    const ShadeParams* meshParams = job.paramsPerMesh->data();
-    const std::size_t slots = s.triangles.size();
-    s.triangleIdOfSlot.resize(slots + 1);
-    s.objectIdOfSlot.resize(slots + 1);
-    s.triangleIdOfSlot[0] = s.objectIdOfSlot[0] = 0;
-    for (std::size_t k = 0; k < slots; ++k) {
-        s.triangleIdOfSlot[k + 1] = s.triangles[k]->triangleId + 1;
-        s.objectIdOfSlot[k + 1] = std::uint32_t(s.params[k] - meshParams) + 1;
-    }
     const float background[3] = {job.background.x, job.background.y, job.background.z};
     alignas(64) float color[3 * kRow];
     alignas(64) std::uint32_t triangleId[kRow], objectId[kRow];
@@ -110,6 +108,93 @@ void writeEmptyTile(const TileBuffers& b, const TileJob& job)
     streamFence();
 }
 
+// What gatherTriangles found besides the triangles.
+struct Gathered {
+    double perPixelArea;    // box area weighted by lighting cost (kDeferredOverdraw)
+    std::uint64_t frontArea; // box area of the front faces (kFrontCoverage)
+    std::size_t fronts;      // front faces, listed first in scratch.visit; back faces after them, in reverse
+};
+
+// The tile's triangles in submission order (slot k + 1 is triangles[k]),
+// with their nearest depths and ids from the bin entries (no record is
+// read), and the lighting work weighed (box areas summed exactly per batch,
+// one mesh and so one weight each).
+Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
+{
+    const TileGrid& grid = *job.grid;
+    const int column = tile % grid.columns, row = tile / grid.columns;
+    std::size_t total = 0;
+    for (std::size_t bi = 0; bi < job.batchCount; ++bi)
+        if (job.batches[bi].mayTouch(column, row)) total += job.batches[bi].binSize(tile);
+    s.triangles.resize(total);
+    s.params.resize(total);
+    s.nearest.resize(total);
+    s.visit.resize(total);
+    s.triangleIdOfSlot.resize(total + 1);
+    s.objectIdOfSlot.resize(total + 1);
+    s.triangleIdOfSlot[0] = s.objectIdOfSlot[0] = 0; // the background's
+    Gathered g{0.0, 0, 0};
+    if (total == 0) return g;
+    // Front faces are listed from the start of visit, back faces from its end.
+    std::uint32_t* frontOut = s.visit.data();
+    std::uint32_t* backOut = s.visit.data() + total;
+    std::uint32_t k = 0;
+    for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
+        const TriangleBatch& batch = job.batches[bi];
+        if (!batch.mayTouch(column, row)) continue;
+        const std::uint32_t count = batch.binSize(tile);
+        if (count == 0) continue;
+        const ShadeParams* params = &(*job.paramsPerMesh)[batch.mesh->objectId];
+        const BinEntry* entry = batch.binEntries.data() + batch.binStart[tile];
+        const RasterTriangle* triangles = batch.triangles;
+        const std::uint32_t objectId = batch.mesh->objectId + 1;
+        for (std::uint32_t e = 0; e < count; ++e, ++k) {
+            s.triangles[k] = triangles + (entry[e].triangle & BinEntry::kIndex);
+            s.params[k] = params;
+            s.nearest[k] = entry[e].summary.nearest;
+            s.triangleIdOfSlot[k + 1] = entry[e].summary.triangleId + 1;
+            s.objectIdOfSlot[k + 1] = objectId;
+            // Branch-free: facing is unpredictable on a closed mesh.
+            const bool backFacing = (entry[e].triangle & BinEntry::kBackFacing) != 0;
+            *frontOut = k;
+            backOut[-1] = k;
+            frontOut += !backFacing;
+            backOut -= backFacing;
+        }
+        g.perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[tile].all);
+        g.frontArea += batch.binArea[tile].front;
+    }
+    g.fronts = std::size_t(frontOut - s.visit.data());
+    return g;
+}
+
+// The visit order, as one or two kernel calls (any order gives the same
+// image, TileBin). Front faces first where they may cover the tile, as they
+// hide a closed mesh's back faces, which the tile's depth bound then skips
+// without reading them; else, or with no back faces, submission order, where
+// ties need no slot test. Either way, last to first when later triangles lie
+// in front (a scene drawn back to front).
+int planVisits(TileScratch& s, const Gathered& g, std::uint64_t tileArea, TileBin bins[2])
+{
+    const std::size_t count = s.triangles.size(), fronts = g.fronts;
+    const bool reversed = laterInFront(s.nearest.data(), count);
+    const SlotOrder direction = reversed ? SlotOrder::Descending : SlotOrder::Ascending;
+    std::uint32_t* const visit = s.visit.data();
+    if (fronts > 0 && fronts < count && g.frontArea >= kFrontCoverage * tileArea) {
+        // The back faces were listed from the end, so they are in reverse already.
+        if (reversed) std::reverse(visit, visit + fronts);
+        else std::reverse(visit + fronts, visit + count);
+        // The back faces' slots are interleaved with the front faces'.
+        bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, fronts, 1, direction};
+        bins[1] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit + fronts, count - fronts, 1,
+                   SlotOrder::Any};
+        return 2;
+    }
+    for (std::uint32_t n = 0; n < std::uint32_t(count); ++n) visit[n] = reversed ? std::uint32_t(count) - 1 - n : n;
+    bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, count, 1, direction};
+    return 1;
+}
+
 } // namespace
 
 bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counters)
@@ -135,44 +220,24 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     b.green = s.green.data();
     b.blue = s.blue.data();
 
-    // Gather the tile's triangles in submission order and weigh the lighting
-    // work (box areas summed exactly per batch, one mesh and so one weight each).
-    std::size_t total = 0;
-    for (std::size_t bi = 0; bi < job.batchCount; ++bi) total += job.batches[bi].binSize(tile);
-    s.triangles.resize(total);
-    s.params.resize(total);
-    const RasterTriangle** triangleOut = s.triangles.data();
-    const ShadeParams** paramsOut = s.params.data();
-    double perPixelArea = 0.0;
-    for (std::size_t bi = 0; bi < job.batchCount && total > 0; ++bi) {
-        const TriangleBatch& batch = job.batches[bi];
-        const std::uint32_t count = batch.binSize(tile);
-        if (count == 0) continue;
-        const ShadeParams* params = &(*job.paramsPerMesh)[batch.mesh->objectId];
-        const std::uint32_t* entry = batch.binEntries.data() + batch.binStart[tile];
-        const RasterTriangle* triangles = batch.triangles;
-        for (std::uint32_t k = 0; k < count; ++k) {
-            *triangleOut++ = triangles + entry[k];
-            *paramsOut++ = params;
-        }
-        perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[tile]);
-    }
+    const Gathered g = gatherTriangles(job, tile, s);
     if (s.triangles.empty()) {
         writeEmptyTile(b, job);
         return false;
     }
     clearTile(b, s);
-    const KernelTable& k = *job.kernels;
-    const std::size_t count = s.triangles.size();
-    const bool reversed = laterInFront(s.triangles.data(), count);
-    if (perPixelArea > kDeferredOverdraw * double(b.width) * double(b.height)) {
-        k.rasterizeVisibility(s.triangles.data(), count, 1, reversed, b, counters);
-        k.shadeTile(s.triangles.data(), s.params.data(), b, counters);
-    } else {
-        k.rasterizeAndShade(s.triangles.data(), s.params.data(), count, 1, reversed, b, counters);
+    const KernelTable& kernels = *job.kernels;
+    const std::uint64_t tileArea = std::uint64_t(b.width) * std::uint64_t(b.height);
+    TileBin bins[2];
+    const int calls = planVisits(s, g, tileArea, bins);
+    const bool deferred = g.perPixelArea > kDeferredOverdraw * double(tileArea);
+    for (int c = 0; c < calls; ++c) {
+        if (deferred) kernels.rasterizeVisibility(bins[c], b, counters);
+        else kernels.rasterizeAndShade(bins[c], b, counters);
     }
+    if (deferred) kernels.shadeTile(s.triangles.data(), s.params.data(), b, counters);
     writeTile(b, s, job);
-    return count > 0;
+    return true;
 }
 
 } // namespace phongrast

@@ -26,7 +26,9 @@ struct TileScratch {
     ImagePlane<std::uint32_t> slot;
     std::vector<const RasterTriangle*> triangles; // slot k + 1 <-> triangles[k]
     std::vector<const ShadeParams*> params; // into TileJob::paramsPerMesh: its index is the object id
-    std::vector<std::uint32_t> triangleIdOfSlot, objectIdOfSlot; // the write-out's tables, entry 0 the background's
+    std::vector<float> nearest;             // nearestDepth(*triangles[k])
+    std::vector<std::uint32_t> visit;       // the draw order (planVisits in tile_worker.cpp)
+    std::vector<std::uint32_t> triangleIdOfSlot, objectIdOfSlot; // id + 1 of slot k, entry 0 the background's 0
 };
 
 struct TileJob {

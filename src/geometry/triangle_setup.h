@@ -111,7 +111,8 @@ static inline std::int32_t stepY(const RasterTriangle& t, int i)
 {
     return i < 2 ? t.stepY01[i] : -(t.stepY01[0] + t.stepY01[1]);
 }
-static inline std::int64_t edgeAt(const RasterTriangle& t, int i, std::int64_t dx, std::int64_t dy)
+// Always inlined: the kernels call it per triangle, where a call costs as much as the work.
+[[gnu::always_inline]] static inline std::int64_t edgeAt(const RasterTriangle& t, int i, std::int64_t dx, std::int64_t dy)
 {
     return t.edgeAtOrigin[i] + std::int64_t(stepX(t, i)) * kSubpixelScale * dx +
            std::int64_t(stepY(t, i)) * kSubpixelScale * dy;
@@ -146,6 +147,39 @@ inline glm::vec3 geometricNormal(const RasterTriangle& t)
     const ClipVertex* b = t.frontFacing ? t.vertex[2] : t.vertex[1];
     const ClipVertex* c = t.frontFacing ? t.vertex[1] : t.vertex[2];
     return unitFaceNormal(a->eyePos, b->eyePos, c->eyePos, glm::vec3(0.0f, 0.0f, 1.0f));
+}
+
+// A lower bound of the depths depthAt() gives t at the pixel centres of the
+// box [dx0, dx1] x [dy0, dy1] (offsets from t's box origin): the plane's
+// least corner value, lowered by far more than float rounding can move
+// (c + a dx) + b dy or this bound itself (each of the few float operations
+// here or in depthAt errs by at most 2^-24 of `size`; 2^-19 of it is 32 such
+// errors), then clamped as depthAt clamps. Float, as it runs for every
+// triangle and every triangle-tile pair. Static for the kernels, like stepX.
+static inline float depthLowerBound(const RasterTriangle& t, int dx0, int dy0, int dx1, int dy1)
+{
+    const float c = t.depth.c;
+    const float ax0 = t.depth.a * float(dx0), ax1 = t.depth.a * float(dx1);
+    const float by0 = t.depth.b * float(dy0), by1 = t.depth.b * float(dy1);
+    const float axLo = ax0 < ax1 ? ax0 : ax1, byLo = by0 < by1 ? by0 : by1;
+    const float ax = ax0 < 0.0f ? -ax0 : ax0, ax1Abs = ax1 < 0.0f ? -ax1 : ax1;
+    const float by = by0 < 0.0f ? -by0 : by0, by1Abs = by1 < 0.0f ? -by1 : by1;
+    const float size = (c < 0.0f ? -c : c) + (ax > ax1Abs ? ax : ax1Abs) + (by > by1Abs ? by : by1Abs);
+    const float lo = ((c + axLo) + byLo) - (size * 0x1p-19f + 0x1p-100f);
+    return lo <= 0.0f ? 0.0f : lo >= 1.0f ? 1.0f : lo;
+}
+
+// At most every depth t has at a pixel it covers (its whole box's lower
+// bound): a triangle-tile pair can be skipped on this alone, without
+// reading the triangle, once the tile's stored depths all lie below it.
+// depthLowerBound over the whole box, whose near corner offsets are 0.
+static inline float nearestDepth(const RasterTriangle& t)
+{
+    const float c = t.depth.c, ax = t.depth.a * float(t.maxX - t.minX), by = t.depth.b * float(t.maxY - t.minY);
+    const float axAbs = ax < 0.0f ? -ax : ax, byAbs = by < 0.0f ? -by : by;
+    const float size = ((c < 0.0f ? -c : c) + axAbs) + byAbs;
+    const float lo = ((c + (ax < 0.0f ? ax : 0.0f)) + (by < 0.0f ? by : 0.0f)) - (size * 0x1p-19f + 0x1p-100f);
+    return lo <= 0.0f ? 0.0f : lo >= 1.0f ? 1.0f : lo;
 }
 
 // Depth at a pixel, exactly as every path computes it.

@@ -34,9 +34,8 @@ struct TileBuffers {
     float* green;
     float* blue;
     // An upper bound of every depth stored in the tile (1 when cleared). The
-    // kernels lower it when one triangle wins every pixel of the tile, and
-    // skip a triangle whose depths in the tile all lie at or beyond it: no
-    // pixel of it could pass "less".
+    // kernels lower it once every pixel has a triangle, and skip a triangle
+    // whose depths in the tile all lie beyond it: no pixel of it could win.
     float maxDepth = 1.0f;
 };
 
@@ -45,6 +44,41 @@ struct ShadeParams {
     const Material* material;
     const EyeLights* lights;
     Shading shading;
+};
+
+// How a call's visit order relates to slots, which picks the cheapest exact
+// depth test (TileBin). Each is exact only as stated.
+enum class SlotOrder {
+    Ascending,  // each triangle drawn after every lower slot, before every higher: "less"
+    Descending, // each drawn after every higher slot, before every lower: "less or equal", below the cleared 1
+    Any,        // any order: least depth, ties to the lower slot (two more vector operations)
+};
+
+// Triangles for one kernel call on a tile. triangles[i] has slot
+// firstSlot + i, so slots rise in submission order. The kernels draw the
+// triangles visit[0 .. count) names, in that order, and may skip one whose
+// nearest[i] (a lower bound of its depths, nearestDepth()) lies beyond every
+// depth stored in the tile, without reading it. A pixel goes to the least
+// depth below the cleared 1, ties to the lowest slot (the reference's "less"
+// in submission order), whatever the order, provided `order` describes it
+// (counting the triangles earlier calls drew into the tile): so a tile can
+// draw its nearest surfaces first.
+struct TileBin {
+    const RasterTriangle* const* triangles;
+    const ShadeParams* const* params; // read by rasterizeAndShade only
+    const float* nearest;
+    const std::uint32_t* visit;
+    std::size_t count; // entries of visit
+    std::uint32_t firstSlot;
+    SlotOrder order;
+};
+
+// What the back end needs of a set-up triangle without reading its record
+// (which is far out of cache on a big mesh): to skip it behind a tile's depth
+// bound, and to write its id.
+struct TriangleSummary {
+    float nearest;            // nearestDepth(record)
+    std::uint32_t triangleId; // record.triangleId
 };
 
 struct TileCounters {
@@ -81,25 +115,17 @@ struct KernelTable {
     const char* name; // "scalar", "sse4", "avx2", "avx512"
     int lanes;        // W
 
-    // Visibility pass over count triangles, triangles[i] with slot
-    // firstSlot + i: coverage and the depth test "less" in submission order
-    // (i ascending); writes depth and slot. `reversed` visits them from the
-    // last to the first with "less or equal" below the cleared 1, which
-    // gives every pixel the same triangle (the least depth, ties to the
-    // lowest i) and is the faster order when later triangles lie in front:
-    // the tile's depth bound then skips the earlier ones behind them.
-    void (*rasterizeVisibility)(const RasterTriangle* const* triangles, std::size_t count, std::uint32_t firstSlot,
-                                bool reversed, TileBuffers& tile, TileCounters& counters);
+    // Visibility pass: coverage and the depth test, writing depth and slot,
+    // for the triangles bin.visit lists, in that order (see TileBin).
+    void (*rasterizeVisibility)(const TileBin& bin, TileBuffers& tile, TileCounters& counters);
     // Deferred lighting of the whole tile after the visibility pass: colours
     // every pixel whose slot is not 0 as bySlot[slot - 1] with
     // paramsBySlot[slot - 1] (those are exactly the pixels each triangle won).
     void (*shadeTile)(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot,
                       TileBuffers& tile, TileCounters& counters);
     // Forward path, the same triangles, slots and orders, triangles[i] lit
-    // with params[i]: coverage, depth, lighting and all writes in one pass.
-    void (*rasterizeAndShade)(const RasterTriangle* const* triangles, const ShadeParams* const* params,
-                              std::size_t count, std::uint32_t firstSlot, bool reversed, TileBuffers& tile,
-                              TileCounters& counters);
+    // with bin.params[i]: coverage, depth, lighting and all writes in one pass.
+    void (*rasterizeAndShade)(const TileBin& bin, TileBuffers& tile, TileCounters& counters);
     // Tile row y in the framebuffer's layout, into local rows: colour as
     // interleaved RGB (background where the slot is 0) and the two ids of each
     // pixel's slot looked up in tables whose entry 0 is the background's. The
@@ -109,10 +135,11 @@ struct KernelTable {
                     std::uint32_t* triangleId, std::uint32_t* objectId);
     // assembleTriangle for mesh triangles [first, end), in order, into out:
     // the same records, byte for byte, but for flat colours (lit by the SIMD
-    // lighting: within its tolerance). Stops early (next < end) when fewer
-    // than lanes * kMaxRasterTrianglesPerTriangle records of room are left.
+    // lighting: within its tolerance), and summary[k] of out[k] (its
+    // nearestDepth bit for bit). Stops early (next < end) when fewer than
+    // lanes * kMaxRasterTrianglesPerTriangle records of room are left.
     SetupProgress (*setupTriangles)(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
-                                    std::size_t capacity);
+                                    TriangleSummary* summary, std::size_t capacity);
     // Vertex stage for vertices [begin, end) of a mesh: the same results as
     // geometry/vertex_stage.h (lit per vertex when mesh.shading is Gouraud),
     // projectVertex and computeOutcodes, bit for bit.

@@ -26,8 +26,8 @@
 //
 // Depth (bit-identical to depthAt): z = (c + a dx) + b dy with separate
 // multiplies and adds (never madd), dx = x - minX, dy = y - minY exactly
-// converted to float, clamped with the reference's comparisons; test "less"
-// (or its reversed equivalent, see winsDepth).
+// converted to float, clamped with the reference's comparisons; the depth
+// test is winsDepth's, exact in the visit order the caller states.
 //
 // Shading: perspective-correct barycentrics from the planes (b1 = bary1 /
 // invW, b2 = bary2 / invW with rcp, b0 = 1 - b1 - b2); FMA is fine here.
@@ -77,7 +77,7 @@ inline bool clipToTile(const RasterTriangle& t, const TileBuffers& tile, TileSpa
 // is inside the edge when s > T - 1 (E >= 0 <=> s >= T = -(E0 >> 8)),
 // T - 1 clamped to int32 (T - 1 >= max s, outside, clamps to at least max s;
 // T - 1 < min s, inside, to at most T - 1).
-inline std::int32_t laneThreshold(const RasterTriangle& t, int i, std::int64_t dx, std::int64_t dy)
+[[gnu::always_inline]] inline std::int32_t laneThreshold(const RasterTriangle& t, int i, std::int64_t dx, std::int64_t dy)
 {
     const std::int64_t T1 = -(edgeAt(t, i, dx, dy) >> kSubpixelBits) - 1;
     return std::int32_t(lmax(lmin(T1, INT32_MAX), INT32_MIN));
@@ -383,50 +383,45 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
     counters.pixelsCovered += covered;
 }
 
-// Bounds of the depths depthAt() gives t at the pixel centres of span s: the
-// plane's extremes at the span's corners, widened by far more than the float
-// rounding of (c + a dx) + b dy can move a pixel's value, then clamped as
-// depthAt clamps.
-struct DepthRange {
-    float lo, hi;
-};
-inline DepthRange depthRange(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s)
+// A lower bound of the depths depthAt() gives t at the pixel centres of span s.
+inline float depthLowerBound(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s)
 {
-    const double a = t.depth.a, b = t.depth.b, c = t.depth.c;
-    const double ax0 = a * double(tile.x0 + s.x0 - t.minX), ax1 = a * double(tile.x0 + s.x1 - t.minX);
-    const double by0 = b * double(tile.y0 + s.y0 - t.minY), by1 = b * double(tile.y0 + s.y1 - t.minY);
-    const double axLo = ax0 < ax1 ? ax0 : ax1, axHi = ax0 < ax1 ? ax1 : ax0;
-    const double byLo = by0 < by1 ? by0 : by1, byHi = by0 < by1 ? by1 : by0;
-    const double size = (c < 0 ? -c : c) + (axHi > -axLo ? axHi : -axLo) + (byHi > -byLo ? byHi : -byLo);
-    const double margin = size * 0x1p-20 + 0x1p-60; // three float roundings are below size 2^-23
-    const double lo = c + axLo + byLo - margin, hi = c + axHi + byHi + margin;
-    return {lo <= 0.0 ? 0.0f : lo >= 1.0 ? 1.0f : float(lo) * (1.0f - 0x1p-23f),
-            hi >= 1.0 ? 1.0f : hi <= 0.0 ? 0.0f : float(hi) * (1.0f + 0x1p-23f)};
+    const int ox = tile.x0 - t.minX, oy = tile.y0 - t.minY;
+    return phongrast::depthLowerBound(t, ox + s.x0, oy + s.y0, ox + s.x1, oy + s.y1);
 }
 
-// The order a bin is drawn in (KernelTable::rasterizeVisibility). Reversed
-// visits it last to first and gives a pixel to a triangle whose depth is at
-// most the stored one (and below the cleared 1): a tie then goes to the
-// triangle drawn later, the one submitted earlier. Either way a pixel's
-// winner is the least depth, ties to the first submitted, the reference's
-// depth test "less" in submission order.
-template<bool Reversed, int W> inline vbool<W> winsDepth(vfloat<W> z, vfloat<W> old)
+// The depth test for a visit order (SlotOrder), each exact for its order: a
+// pixel's winner is the least depth, ties to the lowest slot (the first
+// submitted), as the reference's "less" in submission order gives. In
+// ascending order that is "less"; in descending order a tie goes to the one
+// drawn later, "less or equal", and below the cleared 1; in any order a tie
+// compares the slots, where the background's 0 is never beaten, so depth 1
+// (the far plane, clamped) stays background as under "less". The last costs
+// two more operations on the chain from one triangle's stores to the next
+// one's loads: 5-10% of a frame of small meshes.
+template<SlotOrder O, int W> inline vbool<W> winsDepth(vfloat<W> z, vfloat<W> old, vint<W> slot, vint<W> oldSlot)
 {
-    if constexpr (Reversed) return (z <= old) & (z < vfloat<W>(1.0f));
-    else return z < old;
+    if constexpr (O == SlotOrder::Ascending) return z < old;
+    else if constexpr (O == SlotOrder::Descending) return (z <= old) & (z < vfloat<W>(1.0f));
+    else return (z < old) | ((z == old) & (slot < oldSlot));
 }
 
-// True when t cannot win a pixel of the tile (counted): at or beyond the
-// bound under "less", beyond it under "less or equal" (depthRange's margin
-// keeps lo below every depth of t but where lo is clamped to 0: all of a
-// tile at depth 0 would tie, and a tie wins when reversed).
-template<bool Reversed>
+// Whether a triangle whose depths are all at least lo can win no pixel of a
+// tile whose stored depths are all at most bound: lo at the bound suffices
+// in ascending order (a tie loses under "less"), else lo must lie beyond it.
+template<SlotOrder O> inline bool behindBound(float lo, float bound)
+{
+    if constexpr (O == SlotOrder::Ascending) return lo >= bound;
+    else return lo > bound;
+}
+
+// True when t cannot win a pixel of the tile (counted), by its depths there.
+template<SlotOrder O>
 inline bool hiddenByTileDepth(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s,
                               TileCounters& counters)
 {
     if (!(tile.maxDepth < 1.0f)) return false;
-    const float lo = depthRange(t, tile, s).lo;
-    if (Reversed ? !(lo > tile.maxDepth) : !(lo >= tile.maxDepth)) return false;
+    if (!behindBound<O>(depthLowerBound(t, tile, s), tile.maxDepth)) return false;
     ++counters.hiddenByTileDepth;
     return true;
 }
@@ -443,9 +438,8 @@ inline bool coversWholeTile(const RasterTriangle& t, const TileBuffers& tile)
 }
 
 // The tile's depth bound from its planes, once every pixel of it has a
-// triangle: the largest stored depth (stored depths only decrease, under
-// "less" as under the reversed order's "less or equal", so a bound stays
-// valid as later triangles are drawn). Taken after
+// triangle: the largest stored depth (stored depths only decrease, so a bound
+// stays valid as later triangles are drawn). Taken after
 // a triangle that covers the whole tile (every pixel then has one: it or a
 // nearer one), while the tile has no bound yet, and every kBoundEvery
 // triangles of a bin, so that a dense mesh's tiles get one too (no one of
@@ -505,7 +499,7 @@ inline bool fitsWindow(const TileSpan& s, const TileBuffers& tile)
            tile.height >= kWindowSide;
 }
 
-template<int W, bool Reversed>
+template<int W, SlotOrder O>
 [[gnu::always_inline]] inline void windowVisibilityOf(const RasterTriangle& t, std::uint32_t slot,
                                                       TileBuffers& tile, const TileSpan& s, TileCounters& counters)
 {
@@ -540,14 +534,15 @@ template<int W, bool Reversed>
         const F z = clampDepth(row + b * toFloat(I(std::int32_t(originY)) + j));
         const std::size_t o = std::size_t(wy + v * kRows) * stride + std::size_t(wx);
         const F old = loadRows4(tile.depth + o, stride);
-        const B pass = cov & winsDepth<Reversed, W>(z, old);
+        const I oldSlot = loadRows4(tile.slot + o, stride);
+        const B pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
         storeRows4(tile.depth + o, stride, select(pass, z, old));
-        storeRows4(tile.slot + o, stride, select(pass, slotLanes, loadRows4(tile.slot + o, stride)));
+        storeRows4(tile.slot + o, stride, select(pass, slotLanes, oldSlot));
     }
     counters.pixelsCovered += covered;
 }
 
-template<int W, bool Reversed>
+template<int W, SlotOrder O>
 [[gnu::always_inline]] inline void visibilityOf(const RasterTriangle& t, std::uint32_t slot, TileBuffers& tile,
                                                 TileCounters& counters)
 {
@@ -560,10 +555,10 @@ template<int W, bool Reversed>
     float* const depthPlane = tile.depth;
     std::uint32_t* const slotPlane = tile.slot;
     const std::size_t stride = std::size_t(tile.stride);
-    if (hiddenByTileDepth<Reversed>(t, tile, s, counters)) return;
+    if (hiddenByTileDepth<O>(t, tile, s, counters)) return;
     if constexpr (W >= kWindowSide) {
         if (fitsWindow(s, tile)) {
-            windowVisibilityOf<W, Reversed>(t, slot, tile, s, counters);
+            windowVisibilityOf<W, O>(t, slot, tile, s, counters);
             afterTriangle<W>(t, tile);
             return;
         }
@@ -576,14 +571,15 @@ template<int W, bool Reversed>
         column.moveTo(depth, x);
         const F z = depth.atRow(column.row, depth.dy(y));
         const F old = F::load(depthPlane + o);
-        const vbool<W> pass = cov & winsDepth<Reversed, W>(z, old);
+        const I oldSlot = I::load(slotPlane + o);
+        const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
         select(pass, z, old).store(depthPlane + o);
-        select(pass, slotLanes, I::load(slotPlane + o)).store(slotPlane + o);
+        select(pass, slotLanes, oldSlot).store(slotPlane + o);
     });
     afterTriangle<W>(t, tile);
 }
 
-template<Shading S, int W, bool Reversed>
+template<Shading S, int W, SlotOrder O>
 void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
                          TileCounters& counters)
 {
@@ -593,7 +589,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     if (!clipToTile(t, tile, s)) return;
     const I slotLanes{std::int32_t(slot)};
     const DepthLanes<W> depth(t, tile);
-    if (hiddenByTileDepth<Reversed>(t, tile, s, counters)) return;
+    if (hiddenByTileDepth<O>(t, tile, s, counters)) return;
     ShadeInputs<W> in;
     broadcastInputs<S, W>(t, in); // once per triangle, not per vector
     LightingCache<W> lighting;    // prepared at the first pixel lit
@@ -606,10 +602,11 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         const float dy = depth.dy(y);
         const F z = depth.atRow(column.row, dy);
         const F old = F::load(tile.depth + o);
-        const vbool<W> pass = cov & winsDepth<Reversed, W>(z, old);
+        const I oldSlot = I::load(tile.slot + o);
+        const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
         if (none(pass)) return;
         select(pass, z, old).store(tile.depth + o);
-        select(pass, slotLanes, I::load(tile.slot + o)).store(tile.slot + o);
+        select(pass, slotLanes, oldSlot).store(tile.slot + o);
         in.dx = dx;
         in.dy = F(dy);
         storeColor<W>(tile, o, pass, shadeInputs<S, W>(in, lighting.of(p)));
@@ -633,74 +630,81 @@ template<class Body> inline decltype(auto) withShading(Shading s, Body&& body)
 
 // A bin at a time, not a triangle: the per-triangle call's prologue and its
 // reloads of the tile's constants are then paid once per tile. Calls
-// draw(i) for each triangles[i] in the order asked for (the n-th visited is
-// triangles[visitOrder(n, count)]), prefetching the first Lines (1 or 2)
-// cache lines of each a few triangles ahead, and bounds the tile's depth every
-// kBoundEvery triangles. The visibility pass reads each triangle's first
-// line, the forward pass both.
-template<bool Reversed> inline std::size_t visitOrder(std::size_t n, std::size_t count)
-{
-    return Reversed ? count - 1 - n : n;
-}
-
-template<int W, bool Reversed, int Lines, class Draw>
-[[gnu::always_inline]] inline void drawBin(const RasterTriangle* const* triangles, std::size_t count,
-                                           TileBuffers& tile, Draw&& draw)
+// draw(i) for each i = bin.visit[n] in turn but those that bin.nearest
+// shows to be hidden behind the tile's depth bound (counted, never read),
+// prefetching the first Lines (1 or 2) cache lines of each a few triangles
+// ahead, and bounds the tile's depth every kBoundEvery triangles and after
+// the last of a long bin (so a second call, say the back faces after the
+// front ones, starts with a tight bound). The visibility pass reads each
+// triangle's first line, the forward pass both.
+template<int W, SlotOrder O, int Lines, class Draw>
+[[gnu::always_inline]] inline void drawBin(const TileBin& bin, TileBuffers& tile, TileCounters& counters,
+                                           Draw&& draw)
 {
     const auto prefetch = [&](std::size_t n) {
-        const char* t = reinterpret_cast<const char*>(triangles[visitOrder<Reversed>(n, count)]);
+        const std::uint32_t i = bin.visit[n];
+        if (behindBound<O>(bin.nearest[i], tile.maxDepth)) return; // likely skipped: not worth the bandwidth
+        const char* t = reinterpret_cast<const char*>(bin.triangles[i]);
         __builtin_prefetch(t);
         if constexpr (Lines > 1) __builtin_prefetch(t + 64);
     };
+    const std::size_t count = bin.count;
     for (std::size_t n = 0; n < count && n < kPrefetchAhead; ++n) prefetch(n);
     for (std::size_t n = 0; n < count; ++n) {
         if (n + kPrefetchAhead < count) prefetch(n + kPrefetchAhead);
-        draw(visitOrder<Reversed>(n, count));
+        const std::uint32_t i = bin.visit[n];
+        if (behindBound<O>(bin.nearest[i], tile.maxDepth)) ++counters.hiddenByTileDepth;
+        else draw(i);
         if ((n + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
     }
+    if (count > kBoundEvery && count % kBoundEvery != 0) boundTileDepth<W>(tile);
 }
 
-// Calls body(std::bool_constant<reversed>{}): one switch from the run-time
-// order to the kernels compiled for each.
-template<class Body> inline void withOrder(bool reversed, Body&& body)
+// Calls body(std::integral_constant<SlotOrder, o>{}): one switch from the
+// run-time order to the kernels compiled for each.
+template<class Body> inline void withSlotOrder(SlotOrder o, Body&& body)
 {
-    if (reversed) body(std::true_type{});
-    else body(std::false_type{});
+    switch (o) {
+    case SlotOrder::Ascending: return body(std::integral_constant<SlotOrder, SlotOrder::Ascending>{});
+    case SlotOrder::Descending: return body(std::integral_constant<SlotOrder, SlotOrder::Descending>{});
+    case SlotOrder::Any: break;
+    }
+    body(std::integral_constant<SlotOrder, SlotOrder::Any>{});
 }
 
-template<int W>
-void rasterizeVisibility(const RasterTriangle* const* triangles, std::size_t count, std::uint32_t firstSlot,
-                         bool reversed, TileBuffers& tile, TileCounters& counters)
+template<int W> void rasterizeVisibility(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
 {
     // The per-triangle body is inlined into the bin loop and captures by
     // value: called per triangle, or reading its arguments through a
     // closure of references, the pass took 8% and 2.5% more instructions
     // (callgrind, avx2).
-    withOrder(reversed, [&](auto order) {
-        constexpr bool R = decltype(order)::value;
+    withSlotOrder(bin.order, [&](auto order) {
+        constexpr SlotOrder O = decltype(order)::value;
+        const RasterTriangle* const* const triangles = bin.triangles;
+        const std::uint32_t firstSlot = bin.firstSlot;
         TileBuffers* const t = &tile;
         TileCounters* const c = &counters;
-        drawBin<W, R, 1>(triangles, count, tile,
-                         [triangles, firstSlot, t, c](std::size_t i) __attribute__((always_inline)) {
-                             visibilityOf<W, R>(*triangles[i], firstSlot + std::uint32_t(i), *t, *c);
+        drawBin<W, O, 1>(bin, tile, counters,
+                         [triangles, firstSlot, t, c](std::uint32_t i) __attribute__((always_inline)) {
+                             visibilityOf<W, O>(*triangles[i], firstSlot + i, *t, *c);
                          });
     });
 }
 
-template<int W>
-void rasterizeAndShade(const RasterTriangle* const* triangles, const ShadeParams* const* params, std::size_t count,
-                       std::uint32_t firstSlot, bool reversed, TileBuffers& tile, TileCounters& counters)
+template<int W> void rasterizeAndShade(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
 {
-    withOrder(reversed, [&](auto order) {
-        constexpr bool R = decltype(order)::value;
+    withSlotOrder(bin.order, [&](auto order) {
+        constexpr SlotOrder O = decltype(order)::value;
+        const RasterTriangle* const* const triangles = bin.triangles;
+        const ShadeParams* const* const params = bin.params;
+        const std::uint32_t firstSlot = bin.firstSlot;
         TileBuffers* const t = &tile;
         TileCounters* const c = &counters;
-        drawBin<W, R, 2>(triangles, count, tile,
-                         [triangles, params, firstSlot, t, c](std::size_t i) __attribute__((always_inline)) {
+        drawBin<W, O, 2>(bin, tile, counters,
+                         [triangles, params, firstSlot, t, c](std::uint32_t i) __attribute__((always_inline)) {
                              const ShadeParams& p = *params[i];
                              withShading(p.shading, [&](auto s) {
-                                 rasterizeAndShadeAs<decltype(s)::value, W, R>(*triangles[i], p,
-                                                                               firstSlot + std::uint32_t(i), *t, *c);
+                                 rasterizeAndShadeAs<decltype(s)::value, W, O>(*triangles[i], p, firstSlot + i, *t, *c);
                              });
                          });
     });

@@ -1,6 +1,7 @@
 #include "raster/single_tile_driver.h"
 
 #include <algorithm>
+#include <random>
 
 namespace phongrast {
 
@@ -48,9 +49,11 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
     }
     f.bySlot.resize(f.triangles.size());
     f.paramsBySlot.resize(f.triangles.size());
+    f.nearest.resize(f.triangles.size());
     for (std::size_t i = 0; i < f.triangles.size(); ++i) {
         f.bySlot[i] = &f.triangles[i];
         f.paramsBySlot[i] = &f.params[f.objectIds[i]];
+        f.nearest[i] = nearestDepth(f.triangles[i]);
     }
     const std::size_t size = std::size_t(f.stride) * std::size_t(f.tileHeight);
     for (std::vector<float>* plane : {&f.depth, &f.red, &f.green, &f.blue}) plane->resize(size);
@@ -58,11 +61,13 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
 }
 
 TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, KernelPath path, Framebuffer& out,
-                            bool reversed)
+                            VisitOrder order)
 {
     const int width = f.frame.viewport.width, height = f.frame.viewport.height;
     if (out.width != width || out.height != height) out.resize(width, height);
     TileCounters counters;
+    std::vector<std::uint32_t> visit;
+    std::mt19937 shuffle(12345);
     for (int ty = 0; ty < f.tilesY; ++ty) {
         for (int tx = 0; tx < f.tilesX; ++tx) {
             const int x0 = tx * f.tileWidth, y0 = ty * f.tileHeight;
@@ -74,15 +79,16 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
             std::fill(f.red.begin(), f.red.end(), f.frame.background.x);
             std::fill(f.green.begin(), f.green.end(), f.frame.background.y);
             std::fill(f.blue.begin(), f.blue.end(), f.frame.background.z);
-            // One call per triangle (so that slots stay frame-wide), in the
-            // order asked for.
-            for (std::size_t n = 0; n < bin.size(); ++n) {
-                const std::uint32_t i = bin[reversed ? bin.size() - 1 - n : n];
-                if (path == KernelPath::Forward)
-                    kernels.rasterizeAndShade(&f.bySlot[i], &f.paramsBySlot[i], 1, i + 1, reversed, tile, counters);
-                else
-                    kernels.rasterizeVisibility(&f.bySlot[i], 1, i + 1, reversed, tile, counters);
-            }
+            visit = bin;
+            if (order == VisitOrder::Reversed) std::reverse(visit.begin(), visit.end());
+            if (order == VisitOrder::Shuffled) std::shuffle(visit.begin(), visit.end(), shuffle);
+            const SlotOrder slotOrder = order == VisitOrder::Submitted  ? SlotOrder::Ascending
+                                        : order == VisitOrder::Reversed ? SlotOrder::Descending
+                                                                        : SlotOrder::Any;
+            const TileBin drawn{f.bySlot.data(), f.paramsBySlot.data(), f.nearest.data(), visit.data(), visit.size(), 1,
+                                slotOrder};
+            if (path == KernelPath::Forward) kernels.rasterizeAndShade(drawn, tile, counters);
+            else kernels.rasterizeVisibility(drawn, tile, counters);
             if (path == KernelPath::Deferred) kernels.shadeTile(f.bySlot.data(), f.paramsBySlot.data(), tile, counters);
             for (int y = 0; y < tile.height; ++y)
                 for (int x = 0; x < tile.width; ++x) {
@@ -102,11 +108,11 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
 }
 
 TileCounters renderSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
-                              KernelPath path, Framebuffer& out, int tileWidth, int tileHeight, bool reversed)
+                              KernelPath path, Framebuffer& out, int tileWidth, int tileHeight, VisitOrder order)
 {
     SingleTileFrame frame;
     prepareSingleTile(scene, options, kernels, frame, tileWidth, tileHeight);
-    return drawSingleTile(frame, kernels, path, out, reversed);
+    return drawSingleTile(frame, kernels, path, out, order);
 }
 
 } // namespace phongrast

@@ -4,8 +4,9 @@
 // covering the whole image), either forward (rasterizeAndShade) or deferred
 // (rasterizeVisibility for all triangles, then shadeTile). Used by the
 // kernel equivalence tests and benchmarks to compare every width with the
-// reference; one thread, triangles binned to tiles by their pixel boxes, in
-// submission order.
+// reference; one thread, triangles binned to tiles by their pixel boxes and
+// drawn in submission order, reversed or shuffled (VisitOrder): the image
+// must not depend on it.
 #pragma once
 
 #include "frame/frame_context.h"
@@ -19,6 +20,10 @@ namespace phongrast {
 
 enum class KernelPath { Forward, Deferred };
 
+// The order each tile's triangles are drawn in (TileBin::visit). Shuffled is
+// a fixed pseudo-random permutation per tile.
+enum class VisitOrder { Submitted, Reversed, Shuffled };
+
 struct SingleTileFrame {
     FrameContext frame;
     std::vector<std::vector<ClipVertex>> vertices; // per mesh
@@ -29,6 +34,7 @@ struct SingleTileFrame {
     std::vector<ShadeParams> params;               // per mesh
     std::vector<const RasterTriangle*> bySlot;     // &triangles[k] (shadeTile's look-up)
     std::vector<const ShadeParams*> paramsBySlot;  // &params[objectIds[k]]
+    std::vector<float> nearest;                    // nearestDepth(triangles[k])
     AssemblyCounters assembly;
     int tileWidth = 0, tileHeight = 0, stride = 0;
     std::vector<float> depth, red, green, blue;   // one tile
@@ -42,16 +48,14 @@ struct SingleTileFrame {
 void prepareSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
                        SingleTileFrame& frame, int tileWidth = 0, int tileHeight = 0);
 
-// Clears and draws every tile and writes it into out (resized); returns the
-// kernels' counters. `reversed`: each tile's triangles last to first, in the
-// kernels' reversed order (KernelTable::rasterizeVisibility), which must
-// give the same image.
+// Clears and draws every tile, one kernel call per tile with frame-wide
+// slots, and writes it into out (resized); returns the kernels' counters.
 TileCounters drawSingleTile(SingleTileFrame& frame, const KernelTable& kernels, KernelPath path, Framebuffer& out,
-                            bool reversed = false);
+                            VisitOrder order = VisitOrder::Submitted);
 
 // Both steps.
 TileCounters renderSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
                               KernelPath path, Framebuffer& out, int tileWidth = 0, int tileHeight = 0,
-                              bool reversed = false);
+                              VisitOrder order = VisitOrder::Submitted);
 
 } // namespace phongrast

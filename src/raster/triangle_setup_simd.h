@@ -54,7 +54,7 @@ template<int W> inline vvec3<W> unitFaceNormals(const vvec3<W> P[3], vfloat<W> o
 
 template<int W>
 SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
-                             std::size_t capacity)
+                             TriangleSummary* summary, std::size_t capacity)
 {
     using F = vfloat<W>;
     using I = vint<W>;
@@ -81,6 +81,12 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     const bool gatherable = mesh.mesh->positions.size() < (std::size_t(1) << 27);
 
     std::size_t written = 0;
+    // The scalar path for triangle t, its records' summaries after them.
+    const auto assemble = [&](std::uint32_t t) {
+        const int made = assembleTriangle(frame, mesh, job.vertices, job.screen, job.outcodes, t, *job.clipped,
+                                          out + written, counters);
+        for (int m = 0; m < made; ++m, ++written) summary[written] = {nearestDepth(out[written]), t};
+    };
     std::uint32_t t = first;
     for (; t < end; t += W) {
         if (capacity - written < std::size_t(W) * kMaxRasterTrianglesPerTriangle) break;
@@ -89,9 +95,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
             // No lanes to gain from at W = 1 (where plain int32 arithmetic on
             // a triangle the lane path would reject could overflow); vertex
             // indices too large for 32-bit gather offsets.
-            for (int k = 0; k < n; ++k)
-                written += std::size_t(assembleTriangle(frame, mesh, job.vertices, job.screen, job.outcodes,
-                                                        t + std::uint32_t(k), *job.clipped, out + written, counters));
+            for (int k = 0; k < n; ++k) assemble(t + std::uint32_t(k));
             continue;
         }
         // The lanes' vertices: a full group's index triangles are W packed
@@ -144,7 +148,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
         // Set-up results per lane; all but box, vi and area are filled only
         // when some lane is drawn, and read for drawn lanes only.
         alignas(64) std::int32_t box[4][W], stepX[3][W], stepY[3][W], edge[3][W], bias[3][W], areaLanes[W];
-        alignas(64) float plane[12][W], flat[3][W];
+        alignas(64) float plane[12][W], flat[3][W], nearestLanes[W];
         alignas(64) std::uint32_t vi[3][W];
         index[0].store(vi[0]), index[1].store(vi[1]), index[2].store(vi[2]);
         minX.store(box[0]), minY.store(box[1]), maxX.store(box[2]), maxY.store(box[3]);
@@ -193,6 +197,14 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 }
             }
 
+            {
+                // nearestDepth(), the same operations on the float planes.
+                const F a = F::load(plane[0]), b = F::load(plane[1]), c = F::load(plane[2]);
+                const F ax = a * toFloat(maxX - minX), by = b * toFloat(maxY - minY);
+                const F size = (abs(c) + abs(ax)) + abs(by);
+                const F lo = ((c + min(ax, F(0.0f))) + min(by, F(0.0f))) - (size * F(0x1p-19f) + F(0x1p-100f));
+                select(lo <= F(0.0f), F(0.0f), select(lo >= F(1.0f), F(1.0f), lo)).store(nearestLanes);
+            }
             if (!interpolates) {
                 // flatColor(): lit at the centroid ((a + b) + c) / 3 with the unit
                 // normal of (b - a) x (c - a), submitted vertex order.
@@ -213,14 +225,14 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
         for (int k = 0; k < n; ++k) {
             const std::uint32_t bit = 1u << k;
             if (!(simpleBits & bit)) {
-                written += std::size_t(assembleTriangle(frame, mesh, job.vertices, job.screen, job.outcodes,
-                                                        t + std::uint32_t(k), *job.clipped, out + written, counters));
+                assemble(t + std::uint32_t(k));
                 continue;
             }
             if (!(drawnBits & bit)) {
                 ++counters.culled;
                 continue;
             }
+            summary[written] = {nearestLanes[k], t + std::uint32_t(k)};
             RasterTriangle& r = out[written++];
             ++counters.rasterized;
             for (int i = 0; i < 3; ++i) {
