@@ -634,8 +634,8 @@ template<class Body> inline decltype(auto) withShading(Shading s, Body&& body)
 // shows to be hidden behind the tile's depth bound (counted, never read),
 // prefetching the first Lines (1 or 2) cache lines of each a few triangles
 // ahead, and bounds the tile's depth every kBoundEvery triangles and after
-// the last of a long bin (so a second call, say the back faces after the
-// front ones, starts with a tight bound). The visibility pass reads each
+// the last (so a second call, say the back faces after the front ones,
+// starts with a tight bound; a scan stops at the first empty pixel). The visibility pass reads each
 // triangle's first line, the forward pass both.
 template<int W, SlotOrder O, int Lines, class Draw>
 [[gnu::always_inline]] inline void drawBin(const TileBin& bin, TileBuffers& tile, TileCounters& counters,
@@ -657,7 +657,7 @@ template<int W, SlotOrder O, int Lines, class Draw>
         else draw(i);
         if ((n + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
     }
-    if (count > kBoundEvery && count % kBoundEvery != 0) boundTileDepth<W>(tile);
+    if (count % kBoundEvery != 0) boundTileDepth<W>(tile);
 }
 
 // Calls body(std::integral_constant<SlotOrder, o>{}): one switch from the
