@@ -8,6 +8,8 @@
 // where the depth test would have hidden the second cover.
 #include "geometry/triangle_setup.h"
 #include "phongrast/error.h"
+#include "random_soup.h"
+#include "raster/single_tile_driver.h"
 #include "reference_test_util.h"
 
 #include <gtest/gtest.h>
@@ -451,4 +453,40 @@ TEST(Rasterization, SetUpEdgesFollowTheirDefinition)
         EXPECT_GT(area2, 0) << "triangle " << n << ": the interior is positive";
     }
     EXPECT_GT(checked, 500);
+}
+
+// nearestDepth and depthLowerBound bound from below the depth every path
+// computes (depthAt) at every pixel centre of the box they cover: the tiles
+// skip a triangle on them without reading it. Random soups of every size
+// class, so planes of every slope and sign, at and beyond the near and far
+// planes (clamped), on sub-boxes too.
+TEST(DepthLowerBound, BelowEveryDepthOfItsBox)
+{
+    const RenderOptions o = test::smallOptions(160, 120, Shading::Phong);
+    const KernelTable& scalar = kernelTable(Isa::Scalar);
+    int checked = 0;
+    for (const float size : {0.004f, 0.05f, 0.4f, 3.0f}) {
+        const Scene soup = phongrast::testing::randomSoup(unsigned(size * 1000) + 5, 300, size, o.width, o.height);
+        SingleTileFrame f;
+        prepareSingleTile(soup, o, scalar, f);
+        for (const RasterTriangle& t : f.triangles) {
+            const float nearest = nearestDepth(t);
+            // An inner sub-box: its bound may be higher, and must still hold.
+            const int w = t.maxX - t.minX, h = t.maxY - t.minY;
+            const int sx0 = w / 3, sy0 = h / 4, sx1 = w - w / 5, sy1 = h - h / 3;
+            const float inner = depthLowerBound(t, sx0, sy0, sx1, sy1);
+            EXPECT_LE(nearest, inner);
+            for (int y = t.minY; y <= t.maxY; ++y)
+                for (int x = t.minX; x <= t.maxX; ++x) {
+                    const float z = depthAt(t, x, y);
+                    ASSERT_LE(nearest, z) << "triangle " << t.triangleId << " at (" << x << ", " << y << ")";
+                    const int dx = x - t.minX, dy = y - t.minY;
+                    if (dx >= sx0 && dx <= sx1 && dy >= sy0 && dy <= sy1) {
+                        ASSERT_LE(inner, z) << "triangle " << t.triangleId << " at (" << x << ", " << y << ")";
+                    }
+                    ++checked;
+                }
+        }
+    }
+    EXPECT_GT(checked, 100000);
 }

@@ -426,8 +426,9 @@ TEST_P(TiledRendererIsa, TinyTrianglesAroundTileEdgesMatchTheReference)
 // depth test that compares slots on a tie (SlotOrder::Any): a back face
 // submitted earlier must still keep a pixel it ties with a front face.
 // Overlapping quads of both windings, at equal eye depths: first all at one
-// depth (the front faces drawn in submission order), then nearer with each
-// pair (later in front: the front faces drawn last to first).
+// depth (the front faces drawn in submission order), then nearer every two
+// pairs (later in front: the front faces drawn last to first, where two
+// front faces at one depth must also keep the earlier's pixels).
 TEST_P(TiledRendererIsa, BackFacesKeepTheirTiesWithLaterFrontFaces)
 {
     const Isa isa = GetParam();
@@ -441,7 +442,7 @@ TEST_P(TiledRendererIsa, BackFacesKeepTheirTiesWithLaterFrontFaces)
     for (const bool nearing : {false, true}) {
         Mesh m;
         for (int k = 0; k < 8; ++k) {
-            const float z = nearing ? 2.0f - 0.25f * float(k / 2) : 1.5f;
+            const float z = nearing ? 2.0f - 0.25f * float(k / 4) : 1.5f;
             const float x0 = 3.0f + 11.0f * float(k), y0 = 2.0f + 6.0f * float(k % 4), side = 40.0f;
             const auto b = std::uint32_t(m.positions.size());
             m.positions.insert(m.positions.end(), {at(x0, y0, z), at(x0 + side, y0, z), at(x0 + side, y0 + side, z),
@@ -469,6 +470,40 @@ TEST_P(TiledRendererIsa, BackFacesKeepTheirTiesWithLaterFrontFaces)
                     << isaName(isa) << (nearing ? ", nearing" : ", one depth") << ", shading " << int(s) << ", tiles "
                     << tile;
             }
+    }
+}
+
+// The same on the near plane, where depths clamp to 0 and the tile's bound
+// becomes 0 once the later front quad covers it: the earlier back face ties
+// there and must not be skipped by the bound (a skip needs a nearest depth
+// beyond the bound, not at it, when the order is not the submitted one).
+TEST_P(TiledRendererIsa, BackFacesTieOnTheNearPlane)
+{
+    const Isa isa = GetParam();
+    if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
+    const int w = 64, h = 48;
+    const float near = 0.5f, t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
+    const auto quad = [&](float grow, bool clockwise) {
+        Mesh m;
+        const float x = t * aspect * near * grow, y = t * near * grow;
+        m.positions = {{-x, -y, -near}, {x, -y, -near}, {x, y, -near}, {-x, y, -near}};
+        m.normals.assign(4, glm::vec3(0.0f, 0.0f, 1.0f));
+        if (clockwise) m.triangles = {{0, 2, 1}, {0, 3, 2}};
+        else m.triangles = {{0, 1, 2}, {0, 2, 3}};
+        return m;
+    };
+    Scene scene;
+    scene.meshes.push_back(quad(0.7f, true));   // a back face, first: it keeps the pixels the two share
+    scene.meshes.push_back(quad(1.2f, false));  // a front face over the whole image
+    scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, near, 4.0f};
+    for (Shading s : kShadings) {
+        RenderOptions o = options(w, h, s, 2);
+        o.isa = isa;
+        o.tileWidth = o.tileHeight = 16;
+        const Framebuffer ref = renderRef(scene, o);
+        ASSERT_EQ(std::count(ref.depth.begin(), ref.depth.end(), 0.0f), w * h);
+        ASSERT_GT(std::count(ref.objectId.begin(), ref.objectId.end(), 1u), w * h / 4) << "the back face keeps its ties";
+        EXPECT_TRUE(sameImage(ref, renderFast(scene, o), 1)) << isaName(isa) << ", shading " << int(s);
     }
 }
 

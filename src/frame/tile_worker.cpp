@@ -75,8 +75,8 @@ void streamRow(Framebuffer& fb, int x0, int y, std::size_t width, const float* d
 
 // Each row is assembled in the framebuffer's layout (interleaved RGB, ids)
 // in small local buffers by the kernels' packRow, then streamed out
-// (frame/stream_rows.h). The ids come from the per-slot tables drawTile
-// built from the batches' summaries: no triangle record is read for them.
+// (frame/stream_rows.h). The ids come from the per-slot tables
+// gatherTriangles built from the bin entries: no record is read for them.
 void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
 {
     const float background[3] = {job.background.x, job.background.y, job.background.z};

@@ -35,7 +35,8 @@ struct TileBuffers {
     float* blue;
     // An upper bound of every depth stored in the tile (1 when cleared). The
     // kernels lower it once every pixel has a triangle, and skip a triangle
-    // whose depths in the tile all lie beyond it: no pixel of it could win.
+    // whose depths in the tile all lie beyond it (or at it, in ascending slot
+    // order): no pixel of it could win.
     float maxDepth = 1.0f;
 };
 
@@ -47,18 +48,20 @@ struct ShadeParams {
 };
 
 // How a call's visit order relates to slots, which picks the cheapest exact
-// depth test (TileBin). Each is exact only as stated.
+// depth test (TileBin). Ascending and Descending are exact when every
+// triangle drawn into the tile so far (by this call and earlier ones) came
+// in that order; a call after one in another order must use Any.
 enum class SlotOrder {
-    Ascending,  // each triangle drawn after every lower slot, before every higher: "less"
-    Descending, // each drawn after every higher slot, before every lower: "less or equal", below the cleared 1
+    Ascending,  // slots rising: "less"
+    Descending, // slots falling: "less or equal", below the cleared 1
     Any,        // any order: least depth, ties to the lower slot (two more vector operations)
 };
 
 // Triangles for one kernel call on a tile. triangles[i] has slot
 // firstSlot + i, so slots rise in submission order. The kernels draw the
 // triangles visit[0 .. count) names, in that order, and may skip one whose
-// nearest[i] (a lower bound of its depths, nearestDepth()) lies beyond every
-// depth stored in the tile, without reading it. A pixel goes to the least
+// nearest[i] (a lower bound of its depths, nearestDepth()) shows it hidden
+// behind the tile's depth bound, without reading it. A pixel goes to the least
 // depth below the cleared 1, ties to the lowest slot (the reference's "less"
 // in submission order), whatever the order, provided `order` describes it
 // (counting the triangles earlier calls drew into the tile): so a tile can
