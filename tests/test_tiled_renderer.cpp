@@ -37,6 +37,17 @@ Framebuffer renderFast(const Scene& scene, RenderOptions o)
 
 Framebuffer renderRef(const Scene& scene, const RenderOptions& o) { return phongrast::test::render(scene, o); }
 
+// Appends the quad a, b, c, d as two triangles, (a, b, c) and (a, c, d), or
+// wound the other way round when `reversed` (a back face where a, b, c, d run
+// counter-clockwise on screen).
+void addQuad(Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, bool reversed = false)
+{
+    const auto i = std::uint32_t(m.positions.size());
+    m.positions.insert(m.positions.end(), {a, b, c, d});
+    if (reversed) m.triangles.insert(m.triangles.end(), {{i, i + 2, i + 1}, {i, i + 3, i + 2}});
+    else m.triangles.insert(m.triangles.end(), {{i, i + 1, i + 2}, {i, i + 2, i + 3}});
+}
+
 RenderOptions options(int w, int h, Shading s, int threads)
 {
     RenderOptions o = phongrast::test::smallOptions(w, h, s);
@@ -322,13 +333,7 @@ TEST(TiledRenderer, TileDepthBoundOfADenseMeshSkipsItsFarSide)
 TEST(TiledRenderer, TileDepthBoundKeepsAHairNearerLayer)
 {
     Mesh m;
-    for (const float z : {-2.0f, -1.9999f, -2.0001f}) {
-        const unsigned base = unsigned(m.positions.size());
-        for (const glm::vec2 c : {glm::vec2(-5, -5), glm::vec2(5, -5), glm::vec2(5, 5), glm::vec2(-5, 5)})
-            m.positions.push_back({c.x, c.y, z});
-        m.triangles.push_back({base, base + 1, base + 2});
-        m.triangles.push_back({base, base + 2, base + 3});
-    }
+    for (const float z : {-2.0f, -1.9999f, -2.0001f}) addQuad(m, {-5, -5, z}, {5, -5, z}, {5, 5, z}, {-5, 5, z});
     m.normals.assign(m.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));
     Scene scene;
     scene.meshes.push_back(m);
@@ -444,16 +449,10 @@ TEST_P(TiledRendererIsa, BackFacesKeepTheirTiesWithLaterFrontFaces)
         for (int k = 0; k < 8; ++k) {
             const float z = nearing ? 2.0f - 0.25f * float(k / 4) : 1.5f;
             const float x0 = 3.0f + 11.0f * float(k), y0 = 2.0f + 6.0f * float(k % 4), side = 40.0f;
-            const auto b = std::uint32_t(m.positions.size());
-            m.positions.insert(m.positions.end(), {at(x0, y0, z), at(x0 + side, y0, z), at(x0 + side, y0 + side, z),
-                                                   at(x0, y0 + side, z)});
-            if (k % 2 == 0) { // clockwise on screen: a back face, submitted first of its pair
-                m.triangles.push_back({b, b + 1, b + 2});
-                m.triangles.push_back({b, b + 2, b + 3});
-            } else {
-                m.triangles.push_back({b, b + 2, b + 1});
-                m.triangles.push_back({b, b + 3, b + 2});
-            }
+            // at() is y-down: these corners run clockwise on screen, so the
+            // even quads, wound as given, are back faces (first of each pair).
+            addQuad(m, at(x0, y0, z), at(x0 + side, y0, z), at(x0 + side, y0 + side, z), at(x0, y0 + side, z),
+                    k % 2 != 0);
         }
         m.normals.assign(m.positions.size(), glm::vec3(0.2f, 0.1f, 0.97f));
         Scene scene;
@@ -483,13 +482,11 @@ TEST_P(TiledRendererIsa, BackFacesTieOnTheNearPlane)
     if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
     const int w = 64, h = 48;
     const float near = 0.5f, t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
-    const auto quad = [&](float grow, bool clockwise) {
+    const auto quad = [&](float grow, bool backFace) {
         Mesh m;
         const float x = t * aspect * near * grow, y = t * near * grow;
-        m.positions = {{-x, -y, -near}, {x, -y, -near}, {x, y, -near}, {-x, y, -near}};
+        addQuad(m, {-x, -y, -near}, {x, -y, -near}, {x, y, -near}, {-x, y, -near}, backFace);
         m.normals.assign(4, glm::vec3(0.0f, 0.0f, 1.0f));
-        if (clockwise) m.triangles = {{0, 2, 1}, {0, 3, 2}};
-        else m.triangles = {{0, 1, 2}, {0, 2, 3}};
         return m;
     };
     Scene scene;
