@@ -77,6 +77,9 @@ protected:
             GTEST_SKIP() << isaName(GetParam()) << " is not supported by this CPU/OS (CPUID/XGETBV): not tested here";
     }
 
+    // Summaries seen of either kind: in one tile (binned without the record) or not.
+    std::size_t inOneTile = 0, acrossTiles = 0;
+
     void compare(const Scene& scene, const RenderOptions& o, const std::string& what)
     {
         const KernelTable& kernels = kernelTable(GetParam());
@@ -100,8 +103,9 @@ protected:
             // Lanes, in uneven runs and with little room, so that runs end in
             // partial groups and the kernel stops early for room.
             SetUpTriangles lanes;
+            // Tiles of 8 x 16 pixels: many triangles in one, many across several.
             const SetupJob job{&frame, &mesh, vertices.data(), screen.data(), outcodes.data(), &lanes.clipped,
-                               &lanes.counters};
+                               &lanes.counters, 3, 4};
             const std::size_t room = std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
             std::vector<RasterTriangle> buffer(room + 5);
             std::vector<TriangleSummary> summary(buffer.size());
@@ -113,10 +117,15 @@ protected:
                     const SetupProgress p = kernels.setupTriangles(job, t, end, buffer.data(), summary.data(), buffer.size());
                     ASSERT_GT(p.next, t) << what << ": no progress";
                     for (std::uint32_t k = 0; k < p.written; ++k) {
-                        const float expected = nearestDepth(buffer[k]);
-                        ASSERT_EQ(std::memcmp(&summary[k].nearest, &expected, sizeof expected), 0)
-                            << what << ": nearest depth of record " << lanes.triangles.size() + k;
-                        ASSERT_EQ(summary[k].triangleId, buffer[k].triangleId) << what;
+                        const TriangleSummary expected = summarize(buffer[k], job), got = summary[k];
+                        const std::string record = what + ", record " + std::to_string(lanes.triangles.size() + k);
+                        ASSERT_EQ(std::memcmp(&got.nearest, &expected.nearest, sizeof expected.nearest), 0) << record;
+                        ASSERT_EQ(got.triangleId, expected.triangleId) << record;
+                        ASSERT_EQ(got.column, expected.column) << record;
+                        ASSERT_EQ(got.row, expected.row) << record;
+                        ASSERT_EQ(got.area, expected.area) << record;
+                        ASSERT_EQ(got.frontFacing, expected.frontFacing) << record;
+                        (got.column != TriangleSummary::kSeveralTiles ? inOneTile : acrossTiles) += 1;
                     }
                     lanes.triangles.insert(lanes.triangles.end(), buffer.begin(), buffer.begin() + p.written);
                     t = p.next;
@@ -148,6 +157,9 @@ TEST_P(LaneSetup, RandomSoupsMatchTheScalarSetUp)
                         std::to_string(w) + "x" + std::to_string(h) + " size " + std::to_string(sizes[k]) +
                             (s == Shading::Flat ? " flat" : " phong"));
             }
+    // Both kinds of summary were compared with the scalar one.
+    EXPECT_GT(inOneTile, 500u);
+    EXPECT_GT(acrossTiles, 1000u);
 }
 
 TEST_P(LaneSetup, CullModesAndLinearInterpolation)

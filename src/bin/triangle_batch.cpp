@@ -34,7 +34,12 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     // Set up in place, into the lent storage while it has room for a full
     // step of lanes, then into the spill vector.
     const std::size_t step = std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
-    const SetupJob job{&frame, batch.mesh, vertices, screen, outcodes, &batch.clippedVertices, &batch.counters};
+    // Tile of a pixel coordinate: a shift for power-of-two tiles (the
+    // default), else a division.
+    const auto shiftOf = [](int size) { return (size & (size - 1)) == 0 ? __builtin_ctz(unsigned(size)) : -1; };
+    const int shiftX = shiftOf(grid.tileWidth), shiftY = shiftOf(grid.tileHeight);
+    const SetupJob job{&frame, batch.mesh, vertices, screen, outcodes, &batch.clippedVertices, &batch.counters,
+                       shiftX, shiftY};
     if (batch.summary.size() < batch.capacity) batch.summary.resize(batch.capacity);
     for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle;) {
         if (batch.capacity - batch.triangleCount < step) {
@@ -67,16 +72,24 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     batch.binStart.assign(tiles + 1, 0);
     TriangleBatch::BinArea* binArea = batch.binArea.data();
     std::uint32_t* count = batch.binStart.data() + 1;
-    // Tile of a pixel coordinate: a shift for power-of-two tiles (the
-    // default), else a division.
-    const auto shiftOf = [](int size) { return (size & (size - 1)) == 0 ? __builtin_ctz(unsigned(size)) : -1; };
-    const int shiftX = shiftOf(grid.tileWidth), shiftY = shiftOf(grid.tileHeight);
     const auto tileX = [&](int x) { return shiftX >= 0 ? x >> shiftX : x / grid.tileWidth; };
     const auto tileY = [&](int y) { return shiftY >= 0 ? y >> shiftY : y / grid.tileHeight; };
     int boxX0 = grid.columns, boxY0 = grid.rows, boxX1 = -1, boxY1 = -1; // the triangles' tiles
     for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
+        const TriangleSummary& summary = batch.summary[i];
+        const std::uint64_t front = summary.frontFacing;
+        if (summary.column != TriangleSummary::kSeveralTiles) {
+            // In one tile (most of a dense mesh), known from set-up: the record is not read.
+            const std::uint32_t tile = std::uint32_t(summary.row) * std::uint32_t(grid.columns) + summary.column;
+            boxX0 = std::min(boxX0, int(summary.column)), boxX1 = std::max(boxX1, int(summary.column));
+            boxY0 = std::min(boxY0, int(summary.row)), boxY1 = std::max(boxY1, int(summary.row));
+            singleTile[i] = tile;
+            ++count[tile];
+            binArea[tile].all += summary.area;
+            binArea[tile].front += front * summary.area;
+            continue;
+        }
         const RasterTriangle& r = batch.triangles[i];
-        const std::uint64_t front = r.frontFacing ? 1 : 0;
         const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
         const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
         boxX0 = std::min(boxX0, tx0), boxX1 = std::max(boxX1, tx1);
@@ -115,7 +128,8 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     BinEntry* entries = batch.binEntries.data();
     std::size_t pair = 0;
     for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
-        const BinEntry entry{i | (batch.triangles[i].frontFacing ? 0u : BinEntry::kBackFacing), batch.summary[i]};
+        const TriangleSummary& summary = batch.summary[i];
+        const BinEntry entry{i | (summary.frontFacing ? 0u : BinEntry::kBackFacing), summary.nearest, summary.triangleId};
         if (singleTile[i] != kSeveralTiles) {
             entries[cursor[singleTile[i]]++] = entry;
             continue;

@@ -30,7 +30,8 @@ static_assert(std::is_trivially_default_constructible_v<RasterTriangle>, "grown 
 struct BinEntry {
     static constexpr std::uint32_t kBackFacing = 0x80000000u, kIndex = 0x7fffffffu;
     std::uint32_t triangle; // index into TriangleBatch::triangles, | kBackFacing for a back face
-    TriangleSummary summary;
+    float nearest;          // TriangleSummary's
+    std::uint32_t triangleId;
 };
 
 struct TriangleBatch {
@@ -51,8 +52,8 @@ struct TriangleBatch {
     // batch has no triangles.
     std::vector<std::uint32_t> binStart;
     std::vector<BinEntry> binEntries;
-    // summary[i] of triangles[i] (set up with them, room for `capacity`),
-    // copied into the entries.
+    // summary[i] of triangles[i] (set up with them, room for `capacity`):
+    // binning reads it instead of the records where it can.
     std::vector<TriangleSummary> summary;
     // Per tile: the summed areas of its triangles' boxes clipped to the tile,
     // of all and of the front faces (how much per-pixel work the tile's bin

@@ -151,8 +151,8 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
         for (std::uint32_t e = 0; e < count; ++e, ++k) {
             s.triangles[k] = triangles + (entry[e].triangle & BinEntry::kIndex);
             s.params[k] = params;
-            s.nearest[k] = entry[e].summary.nearest;
-            s.triangleIdOfSlot[k + 1] = entry[e].summary.triangleId + 1;
+            s.nearest[k] = entry[e].nearest;
+            s.triangleIdOfSlot[k + 1] = entry[e].triangleId + 1;
             s.objectIdOfSlot[k + 1] = objectId;
             // Branch-free: facing is unpredictable on a closed mesh.
             const bool backFacing = (entry[e].triangle & BinEntry::kBackFacing) != 0;

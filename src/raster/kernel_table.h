@@ -76,13 +76,22 @@ struct TileBin {
     SlotOrder order;
 };
 
-// What the back end needs of a set-up triangle without reading its record
-// (which is far out of cache on a big mesh): to skip it behind a tile's depth
-// bound, and to write its id.
+// What binning and the back end need of a set-up triangle without reading
+// its record (which is far out of cache on a big mesh): its one tile, box
+// area and facing, to bin it; its nearest depth, to skip it behind a tile's
+// depth bound; its id, for the write-out.
 struct TriangleSummary {
+    static constexpr std::uint16_t kSeveralTiles = 0xffff;
     float nearest;            // nearestDepth(record)
     std::uint32_t triangleId; // record.triangleId
+    // The tile holding the record's whole box, or column kSeveralTiles: the
+    // box spans tiles, or the job's tiles are not powers of two (binning then
+    // reads the record's box).
+    std::uint16_t column, row;
+    std::uint32_t area : 31;  // the box's pixels, when in one tile (at most kMaxTileSide^2)
+    std::uint32_t frontFacing : 1; // record.frontFacing
 };
+static_assert(sizeof(TriangleSummary) == 16);
 
 struct TileCounters {
     std::uint64_t pixelsCovered = 0; // pixel-triangle pairs inside the edges
@@ -102,7 +111,22 @@ struct SetupJob {
     const std::uint8_t* outcodes; // readable 3 bytes past the last vertex (kOutcodePadding)
     std::deque<ClipVertex>* clipped;
     AssemblyCounters* counters;
+    int tileShiftX, tileShiftY; // log2 of the bins' tile size, -1 when it is not a power of two
 };
+
+// The summary of a set-up record (the scalar definition; setupTriangles'
+// lanes compute the same integers).
+static inline TriangleSummary summarize(const RasterTriangle& r, const SetupJob& job)
+{
+    TriangleSummary s{nearestDepth(r), r.triangleId, TriangleSummary::kSeveralTiles, 0, 0, r.frontFacing};
+    if (job.tileShiftX < 0 || job.tileShiftY < 0) return s;
+    const int tx0 = r.minX >> job.tileShiftX, tx1 = r.maxX >> job.tileShiftX;
+    const int ty0 = r.minY >> job.tileShiftY, ty1 = r.maxY >> job.tileShiftY;
+    if (tx0 != tx1 || ty0 != ty1) return s;
+    s.column = std::uint16_t(tx0), s.row = std::uint16_t(ty0);
+    s.area = std::uint32_t((r.maxX - r.minX + 1) * (r.maxY - r.minY + 1));
+    return s;
+}
 
 // Bytes after the last vertex's outcode that setupTriangles may read (its
 // gathers load 4 bytes per outcode).

@@ -31,6 +31,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
@@ -85,7 +86,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     const auto assemble = [&](std::uint32_t t) {
         const int made = assembleTriangle(frame, mesh, job.vertices, job.screen, job.outcodes, t, *job.clipped,
                                           out + written, counters);
-        for (int m = 0; m < made; ++m, ++written) summary[written] = {nearestDepth(out[written]), t};
+        for (int m = 0; m < made; ++m, ++written) summary[written] = summarize(out[written], job);
     };
     std::uint32_t t = first;
     for (; t < end; t += W) {
@@ -149,6 +150,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
         // when some lane is drawn, and read for drawn lanes only.
         alignas(64) std::int32_t box[4][W], stepX[3][W], stepY[3][W], edge[3][W], bias[3][W], areaLanes[W];
         alignas(64) float plane[12][W], flat[3][W], nearestLanes[W];
+        alignas(64) std::int32_t tileLanes[2][W]; // see summarize()
         alignas(64) std::uint32_t vi[3][W];
         index[0].store(vi[0]), index[1].store(vi[1]), index[2].store(vi[2]);
         minX.store(box[0]), minY.store(box[1]), maxX.store(box[2]), maxY.store(box[3]);
@@ -198,6 +200,22 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
             }
 
             {
+                // summarize()'s tile and area, kSeveralTiles as column -1.
+                I column(-1), row(0);
+                if (job.tileShiftX >= 0 && job.tileShiftY >= 0) {
+                    const I tx0 = minX >> job.tileShiftX, tx1 = maxX >> job.tileShiftX;
+                    const I ty0 = minY >> job.tileShiftY, ty1 = maxY >> job.tileShiftY;
+                    const B one = (tx0 == tx1) & (ty0 == ty1);
+                    column = select(one, tx0, I(-1)), row = select(one, ty0, I(0));
+                }
+                // TriangleSummary's third and fourth words (little-endian; the
+                // x86-64 ABI puts the first bit-field in the low bits).
+                const B one = column > I(-1);
+                select(one, column | (row << 16), I(TriangleSummary::kSeveralTiles)).store(tileLanes[0]);
+                const I area = select(one, (maxX - minX + I(1)) * (maxY - minY + I(1)), I(0));
+                (area | (select(front, I(1), I(0)) << 31)).store(tileLanes[1]);
+            }
+            {
                 // nearestDepth(), the same operations on the float planes.
                 const F a = F::load(plane[0]), b = F::load(plane[1]), c = F::load(plane[2]);
                 const F ax = a * toFloat(maxX - minX), by = b * toFloat(maxY - minY);
@@ -232,7 +250,13 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 ++counters.culled;
                 continue;
             }
-            summary[written] = {nearestLanes[k], t + std::uint32_t(k)};
+            {
+                std::uint32_t words[4];
+                std::memcpy(&words[0], &nearestLanes[k], 4);
+                words[1] = t + std::uint32_t(k);
+                words[2] = std::uint32_t(tileLanes[0][k]), words[3] = std::uint32_t(tileLanes[1][k]);
+                std::memcpy(&summary[written], words, sizeof words);
+            }
             RasterTriangle& r = out[written++];
             ++counters.rasterized;
             for (int i = 0; i < 3; ++i) {
