@@ -55,13 +55,13 @@ protected:
             Framebuffer ref, fast;
             FrameStats stats;
             renderReference(scene, options, ref, &stats);
-            for (const VisitOrder order : {VisitOrder::Submitted, VisitOrder::Reversed, VisitOrder::Shuffled})
+            for (const SlotOrder order : {SlotOrder::Ascending, SlotOrder::Descending, SlotOrder::Any})
             for (KernelPath path : {KernelPath::Forward, KernelPath::Deferred}) {
                 const TileCounters c = renderSingleTile(scene, options, kernels(), path, fast, tileW, tileH, order);
                 const std::string pathName = std::string(path == KernelPath::Forward ? "forward" : "deferred") +
-                                             (order == VisitOrder::Reversed   ? ", reversed"
-                                              : order == VisitOrder::Shuffled ? ", shuffled"
-                                                                              : "");
+                                             (order == SlotOrder::Descending ? ", reversed"
+                                              : order == SlotOrder::Any      ? ", shuffled"
+                                                                             : "");
                 EXPECT_TRUE(sameImage(ref, fast, 1)) << what << ", " << shadingName(s) << ", " << pathName;
                 // A triangle hidden by the tile's depth bound is never walked
                 // (fewer pixels covered, or as many when its box only met the
@@ -73,7 +73,7 @@ protected:
                 }
                 // Forward, pixels are lit as triangles win them: in order as
                 // the reference does; in another order, at least the final winners.
-                if (path == KernelPath::Forward && order == VisitOrder::Submitted) {
+                if (path == KernelPath::Forward && order == SlotOrder::Ascending) {
                     EXPECT_EQ(c.pixelsShaded, stats.pixelsShaded) << what << ", " << shadingName(s);
                 } else if (path == KernelPath::Forward) {
                     EXPECT_GE(c.pixelsShaded, std::uint64_t(std::count_if(ref.objectId.begin(), ref.objectId.end(),

@@ -75,32 +75,33 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     const auto tileX = [&](int x) { return shiftX >= 0 ? x >> shiftX : x / grid.tileWidth; };
     const auto tileY = [&](int y) { return shiftY >= 0 ? y >> shiftY : y / grid.tileHeight; };
     int boxX0 = grid.columns, boxY0 = grid.rows, boxX1 = -1, boxY1 = -1; // the triangles' tiles
+    const auto extendBox = [&](int tx0, int ty0, int tx1, int ty1) {
+        boxX0 = std::min(boxX0, tx0), boxX1 = std::max(boxX1, tx1);
+        boxY0 = std::min(boxY0, ty0), boxY1 = std::max(boxY1, ty1);
+    };
+    // One more triangle in tile's bin, `area` of its box in the tile.
+    const auto addToTile = [&](std::uint32_t tile, std::uint64_t area, std::uint64_t front) {
+        ++count[tile];
+        binArea[tile].all += area;
+        binArea[tile].front += front * area;
+    };
     for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
         const TriangleSummary& summary = batch.summary[i];
         const std::uint64_t front = summary.frontFacing;
         if (summary.column != TriangleSummary::kSeveralTiles) {
             // In one tile (most of a dense mesh), known from set-up: the record is not read.
-            const std::uint32_t tile = std::uint32_t(summary.row) * std::uint32_t(grid.columns) + summary.column;
-            boxX0 = std::min(boxX0, int(summary.column)), boxX1 = std::max(boxX1, int(summary.column));
-            boxY0 = std::min(boxY0, int(summary.row)), boxY1 = std::max(boxY1, int(summary.row));
-            singleTile[i] = tile;
-            ++count[tile];
-            binArea[tile].all += summary.area;
-            binArea[tile].front += front * summary.area;
+            extendBox(summary.column, summary.row, summary.column, summary.row);
+            singleTile[i] = std::uint32_t(summary.row) * std::uint32_t(grid.columns) + summary.column;
+            addToTile(singleTile[i], summary.area, front);
             continue;
         }
         const RasterTriangle& r = batch.triangles[i];
         const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
         const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
-        boxX0 = std::min(boxX0, tx0), boxX1 = std::max(boxX1, tx1);
-        boxY0 = std::min(boxY0, ty0), boxY1 = std::max(boxY1, ty1);
-        if (tx0 == tx1 && ty0 == ty1) {
-            const std::uint32_t tile = std::uint32_t(ty0 * grid.columns + tx0);
-            singleTile[i] = tile;
-            ++count[tile];
-            const std::uint64_t area = std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1);
-            binArea[tile].all += area;
-            binArea[tile].front += front * area;
+        extendBox(tx0, ty0, tx1, ty1);
+        if (tx0 == tx1 && ty0 == ty1) { // in one tile of a size set-up could not bin (not a power of two)
+            singleTile[i] = std::uint32_t(ty0 * grid.columns + tx0);
+            addToTile(singleTile[i], std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1), front);
             continue;
         }
         singleTile[i] = kSeveralTiles;
@@ -114,10 +115,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
                 const std::uint32_t tile = std::uint32_t(ty * grid.columns + tx);
                 pairTile.push_back(tile);
                 pairTriangle.push_back(i);
-                ++count[tile];
-                const std::uint64_t area = std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1);
-                binArea[tile].all += area;
-                binArea[tile].front += front * area;
+                addToTile(tile, std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1), front);
             }
     }
     batch.tileX0 = boxX0, batch.tileY0 = boxY0, batch.tileX1 = boxX1, batch.tileY1 = boxY1;

@@ -172,14 +172,9 @@ static inline float depthLowerBound(const RasterTriangle& t, int dx0, int dy0, i
 // At most every depth t has at a pixel it covers (its whole box's lower
 // bound): a triangle-tile pair can be skipped on this alone, without
 // reading the triangle, once the tile's stored depths all lie below it.
-// depthLowerBound over the whole box, whose near corner offsets are 0.
 static inline float nearestDepth(const RasterTriangle& t)
 {
-    const float c = t.depth.c, ax = t.depth.a * float(t.maxX - t.minX), by = t.depth.b * float(t.maxY - t.minY);
-    const float axAbs = ax < 0.0f ? -ax : ax, byAbs = by < 0.0f ? -by : by;
-    const float size = ((c < 0.0f ? -c : c) + axAbs) + byAbs;
-    const float lo = ((c + (ax < 0.0f ? ax : 0.0f)) + (by < 0.0f ? by : 0.0f)) - (size * 0x1p-19f + 0x1p-100f);
-    return lo <= 0.0f ? 0.0f : lo >= 1.0f ? 1.0f : lo;
+    return depthLowerBound(t, 0, 0, t.maxX - t.minX, t.maxY - t.minY);
 }
 
 // Depth at a pixel, exactly as every path computes it.

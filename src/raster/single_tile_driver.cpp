@@ -61,7 +61,7 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
 }
 
 TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, KernelPath path, Framebuffer& out,
-                            VisitOrder order)
+                            SlotOrder order)
 {
     const int width = f.frame.viewport.width, height = f.frame.viewport.height;
     if (out.width != width || out.height != height) out.resize(width, height);
@@ -80,13 +80,10 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
             std::fill(f.green.begin(), f.green.end(), f.frame.background.y);
             std::fill(f.blue.begin(), f.blue.end(), f.frame.background.z);
             visit = bin;
-            if (order == VisitOrder::Reversed) std::reverse(visit.begin(), visit.end());
-            if (order == VisitOrder::Shuffled) std::shuffle(visit.begin(), visit.end(), shuffle);
-            const SlotOrder slotOrder = order == VisitOrder::Submitted  ? SlotOrder::Ascending
-                                        : order == VisitOrder::Reversed ? SlotOrder::Descending
-                                                                        : SlotOrder::Any;
+            if (order == SlotOrder::Descending) std::reverse(visit.begin(), visit.end());
+            if (order == SlotOrder::Any) std::shuffle(visit.begin(), visit.end(), shuffle);
             const TileBin drawn{f.bySlot.data(), f.paramsBySlot.data(), f.nearest.data(), visit.data(), visit.size(), 1,
-                                slotOrder};
+                                order};
             if (path == KernelPath::Forward) kernels.rasterizeAndShade(drawn, tile, counters);
             else kernels.rasterizeVisibility(drawn, tile, counters);
             if (path == KernelPath::Deferred) kernels.shadeTile(f.bySlot.data(), f.paramsBySlot.data(), tile, counters);
@@ -108,7 +105,7 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
 }
 
 TileCounters renderSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
-                              KernelPath path, Framebuffer& out, int tileWidth, int tileHeight, VisitOrder order)
+                              KernelPath path, Framebuffer& out, int tileWidth, int tileHeight, SlotOrder order)
 {
     SingleTileFrame frame;
     prepareSingleTile(scene, options, kernels, frame, tileWidth, tileHeight);

@@ -5,8 +5,9 @@
 // (rasterizeVisibility for all triangles, then shadeTile). Used by the
 // kernel equivalence tests and benchmarks to compare every width with the
 // reference; one thread, triangles binned to tiles by their pixel boxes and
-// drawn in submission order, reversed or shuffled (VisitOrder): the image
-// must not depend on it.
+// drawn in the order a SlotOrder names (submission order, reversed, or for
+// Any a fixed pseudo-random shuffle per tile): the image must not depend on
+// it.
 #pragma once
 
 #include "frame/frame_context.h"
@@ -19,10 +20,6 @@
 namespace phongrast {
 
 enum class KernelPath { Forward, Deferred };
-
-// The order each tile's triangles are drawn in (TileBin::visit). Shuffled is
-// a fixed pseudo-random permutation per tile.
-enum class VisitOrder { Submitted, Reversed, Shuffled };
 
 struct SingleTileFrame {
     FrameContext frame;
@@ -51,11 +48,11 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
 // Clears and draws every tile, one kernel call per tile with frame-wide
 // slots, and writes it into out (resized); returns the kernels' counters.
 TileCounters drawSingleTile(SingleTileFrame& frame, const KernelTable& kernels, KernelPath path, Framebuffer& out,
-                            VisitOrder order = VisitOrder::Submitted);
+                            SlotOrder order = SlotOrder::Ascending);
 
 // Both steps.
 TileCounters renderSingleTile(const Scene& scene, const RenderOptions& options, const KernelTable& kernels,
                               KernelPath path, Framebuffer& out, int tileWidth = 0, int tileHeight = 0,
-                              VisitOrder order = VisitOrder::Submitted);
+                              SlotOrder order = SlotOrder::Ascending);
 
 } // namespace phongrast

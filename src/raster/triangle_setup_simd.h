@@ -200,23 +200,24 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
             }
 
             {
-                // summarize()'s tile and area, kSeveralTiles as column -1.
-                I column(-1), row(0);
+                // summarize()'s tile and area, as TriangleSummary's third and
+                // fourth words (little-endian; the x86-64 ABI puts the first
+                // bit-field in the low bits).
+                B one(false);
+                I column(0), row(0);
                 if (job.tileShiftX >= 0 && job.tileShiftY >= 0) {
-                    const I tx0 = minX >> job.tileShiftX, tx1 = maxX >> job.tileShiftX;
-                    const I ty0 = minY >> job.tileShiftY, ty1 = maxY >> job.tileShiftY;
-                    const B one = (tx0 == tx1) & (ty0 == ty1);
-                    column = select(one, tx0, I(-1)), row = select(one, ty0, I(0));
+                    column = minX >> job.tileShiftX, row = minY >> job.tileShiftY;
+                    one = (column == (maxX >> job.tileShiftX)) & (row == (maxY >> job.tileShiftY));
                 }
-                // TriangleSummary's third and fourth words (little-endian; the
-                // x86-64 ABI puts the first bit-field in the low bits).
-                const B one = column > I(-1);
                 select(one, column | (row << 16), I(TriangleSummary::kSeveralTiles)).store(tileLanes[0]);
                 const I area = select(one, (maxX - minX + I(1)) * (maxY - minY + I(1)), I(0));
                 (area | (select(front, I(1), I(0)) << 31)).store(tileLanes[1]);
             }
             {
-                // nearestDepth(), the same operations on the float planes.
+                // nearestDepth(), bit for bit: depthLowerBound's operations on
+                // the float planes, without the near corner's terms (they are
+                // zeros, which change no sum but a zero's sign, and the clamp
+                // maps every zero to +0).
                 const F a = F::load(plane[0]), b = F::load(plane[1]), c = F::load(plane[2]);
                 const F ax = a * toFloat(maxX - minX), by = b * toFloat(maxY - minY);
                 const F size = (abs(c) + abs(ax)) + abs(by);
