@@ -311,6 +311,39 @@ TEST(QuickLook, BoundingSphereIsThePlainLoopsBitForBit)
     }
 }
 
+// The blocks' boxes and distances are found on several workers and combined
+// in order: meshes of many tasks' worth of blocks, with an all-zero axis,
+// NaNs and infinities (which send the identity shortcut back for the exact
+// path), give the plain loop's bits at every thread count.
+TEST(QuickLook, BoundingSphereIsThePlainLoopsAtAnyThreadCount)
+{
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<float> coordinate(-3.0f, 3.0f);
+    for (int kind = 0; kind < 4; ++kind) {
+        Scene s;
+        for (int mi = 0; mi < 3; ++mi) {
+            Mesh m;
+            m.positions.resize(60000 + 17 * std::size_t(mi)); // ~4 tasks of 16 blocks each, and a partial block
+            for (glm::vec3& p : m.positions) {
+                p = {coordinate(rng), kind == 1 ? (rng() % 2 ? 0.0f : -0.0f) : coordinate(rng), coordinate(rng)};
+                if (kind == 2 && rng() % 5000 == 0) p.x = rng() % 2 ? kNaN : kInf;
+            }
+            if (kind == 3 && mi == 1) m.positions[40000].z = kNaN; // the identity shortcut refuses it
+            if (mi == 2) m.model[3] = glm::vec4(1.0f, -2.0f, 0.5f, 1.0f);
+            s.meshes.push_back(std::move(m));
+        }
+        const glm::vec4 expected = plainBoundingSphere(s);
+        for (const int threads : {1, 2, 4, 16}) {
+            glm::vec4 got;
+            tbb::task_arena(threads).execute([&] { got = boundingSphere(s); });
+            EXPECT_EQ(std::memcmp(&expected, &got, sizeof got), 0)
+                << "kind " << kind << ", " << threads << " threads: (" << expected.x << ", " << expected.y << ", "
+                << expected.z << ", " << expected.w << ") vs (" << got.x << ", " << got.y << ", " << got.z << ", "
+                << got.w << ")";
+        }
+    }
+}
+
 // Blocks are checked on all the workers (kBlocksPerTask blocks per task), the
 // first bad element then searched for in order: a later bad element found
 // first by another worker must not be the one named.

@@ -1,11 +1,15 @@
 #include "scene/quick_look.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <emmintrin.h>
 #include <optional>
+#include <vector>
 
 namespace phongrast {
 namespace {
@@ -182,32 +186,70 @@ float blockFarthest(const Transform& world, const glm::vec3* p, std::size_t n, c
     return r;
 }
 
+// One block of one mesh's vertices, with the transform to take them with.
+struct Block {
+    const glm::vec3* p;
+    std::size_t n;
+    bool identity;
+    const Affine* affine;
+};
+
+// Blocks per task of the parallel passes: boundingSphere runs on every frame
+// before anything can be drawn, so on all of the caller's workers (the
+// Renderer calls it in its arena).
+constexpr std::size_t kBlocksPerTask = 16;
+
+// f(b, blocks[b]) for every block, on the caller's workers; each result is
+// stored by block and combined in block order afterwards, so the sphere is
+// bit for bit the serial loop's at any thread count.
+template <class F> void forEachBlock(const std::vector<Block>& blocks, F&& f)
+{
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), kBlocksPerTask),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t b = r.begin(); b < r.end(); ++b) {
+                              const Block& block = blocks[b];
+                              if (block.identity) f(b, Identity{}, block.p, block.n);
+                              else f(b, *block.affine, block.p, block.n);
+                          }
+                      });
+}
+
 // The sphere, or nothing when the identity shortcut met a vertex that is not
 // finite (or so far out that its squared distance overflows): then the
 // caller asks again without the shortcut, which is exact for any input.
 std::optional<glm::vec4> sphereOf(const Scene& scene, bool identityShortcut)
 {
-    const auto eachBlock = [&](auto&& f) {
-        for (const Mesh& mesh : scene.meshes) {
-            const bool identity = identityShortcut && Identity::is(mesh.model);
-            const Affine affine(mesh.model);
-            for (std::size_t i = 0; i < mesh.positions.size(); i += kBlock) {
-                const std::size_t n = std::min(kBlock, mesh.positions.size() - i);
-                if (identity) f(Identity{}, mesh.positions.data() + i, n);
-                else f(affine, mesh.positions.data() + i, n);
-            }
-        }
-    };
+    std::vector<Affine> affines;
+    affines.reserve(scene.meshes.size());
+    std::vector<Block> blocks;
+    for (const Mesh& mesh : scene.meshes) {
+        affines.emplace_back(mesh.model);
+        const bool identity = identityShortcut && Identity::is(mesh.model);
+        for (std::size_t i = 0; i < mesh.positions.size(); i += kBlock)
+            blocks.push_back({mesh.positions.data() + i, std::min(kBlock, mesh.positions.size() - i), identity,
+                              &affines.back()});
+    }
+    std::vector<Box> boxes(blocks.size());
+    forEachBlock(blocks, [&](std::size_t b, const auto& world, const glm::vec3* p, std::size_t n) {
+        boxes[b] = blockBox(world, p, n);
+    });
     Box box;
-    eachBlock([&](const auto& world, const glm::vec3* p, std::size_t n) { const Box b = blockBox(world, p, n);
-        box.add(b.lo, b.hi); });
+    for (const Box& b : boxes) box.add(b.lo, b.hi);
     if (box.lo.x > box.hi.x) return glm::vec4(0.0f, 0.0f, 0.0f, 1.0f); // no vertices: the unit sphere
     const glm::vec3 c = 0.5f * (box.lo + box.hi);
+    std::vector<float> farthest(blocks.size());
+    std::vector<std::uint8_t> blockFinite(blocks.size()); // not vector<bool>: written from several threads
+    forEachBlock(blocks, [&](std::size_t b, const auto& world, const glm::vec3* p, std::size_t n) {
+        bool finite = true;
+        farthest[b] = blockFarthest(world, p, n, c, finite);
+        blockFinite[b] = finite;
+    });
     float r2 = 0.0f;
     bool finite = true;
-    eachBlock([&](const auto& world, const glm::vec3* p, std::size_t n) {
-        r2 = higher(r2, blockFarthest(world, p, n, c, finite));
-    });
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+        r2 = higher(r2, farthest[b]);
+        finite = finite && blockFinite[b];
+    }
     if (identityShortcut && !finite) return std::nullopt;
     const float r = std::sqrt(r2);
     return glm::vec4(c, r > 0.0f ? r : 1.0f); // a single point still gets a usable camera
