@@ -50,10 +50,6 @@ struct VectorProbe {
     // lanes + 1 into the same window of the planes.
     void (*rows4)(float* plane, std::uint32_t* planeInt, std::size_t at, std::size_t stride, float* out,
                   std::uint32_t* outInt);
-    // storeColumns8 of rows[j n + i] (j < 8, i < n) to out + 16 dest[i] and
-    // storeColumns4 of its first four rows to out + 16 dest[i] + 8 (dest[i] <
-    // n; a repeated dest is written by one of its lanes, whole).
-    void (*columns)(const std::int32_t* rows, const std::uint32_t* dest, std::int32_t* out, std::size_t n);
 };
 
 // The probe of a supported instruction set, nullptr otherwise (Auto: the

@@ -171,26 +171,10 @@ template<int W> struct ProbeImpl {
         storeRows4(planeInt + at, stride, vi + I(1));
     }
 
-    static void columns(const std::int32_t* rows, const std::uint32_t* dest, std::int32_t* out, std::size_t n)
-    {
-        for (std::size_t i = 0; i < n; i += W) {
-            I r[8];
-            std::int32_t* to[W];
-            std::int32_t* toSecond[W];
-            for (int j = 0; j < 8; ++j) r[j] = I::load(rows + std::size_t(j) * n + i);
-            for (int k = 0; k < W; ++k) {
-                to[k] = out + 16 * std::size_t(dest[i + std::size_t(k)]);
-                toSecond[k] = to[k] + 8;
-            }
-            storeColumns8(to, r);
-            storeColumns4(toSecond, r);
-        }
-    }
-
     static constexpr VectorProbe table()
     {
         return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce,
-                &masked, &triples, &quads, &interleave, &rows4, &columns};
+                &masked, &triples, &quads, &interleave, &rows4};
     }
 };
 

@@ -230,46 +230,6 @@ inline void storeTriples(float* p, vfloat<16> a, vfloat<16> b, vfloat<16> c)
     for (int k = 0; k < 3; ++k) _mm512_storeu_ps(p + 16 * k, permuteThree(a.m, b.m, c.m, kTripleInterleave, k));
 }
 
-// storeColumns4 / storeColumns8: lane k of rows[0 .. N) stored as N
-// consecutive words at dest[k], k < W (N = 4 or 8): a transpose, so that W
-// records whose fields were computed a field per vector are written with
-// whole-vector stores instead of N W scalar ones. dest[k] need not be
-// aligned; a repeated one gets the words of one of its lanes (which is
-// unspecified), but ranges must not overlap otherwise.
-// Within each 128-bit chunk c, the words of lanes 4 c + j (j < 4) for four rows.
-inline void transposeChunks4(const vint<16>* r, __m512i u[4])
-{
-    const __m512i ab0 = _mm512_unpacklo_epi32(r[0].m, r[1].m), ab1 = _mm512_unpackhi_epi32(r[0].m, r[1].m);
-    const __m512i cd0 = _mm512_unpacklo_epi32(r[2].m, r[3].m), cd1 = _mm512_unpackhi_epi32(r[2].m, r[3].m);
-    u[0] = _mm512_unpacklo_epi64(ab0, cd0), u[1] = _mm512_unpackhi_epi64(ab0, cd0);
-    u[2] = _mm512_unpacklo_epi64(ab1, cd1), u[3] = _mm512_unpackhi_epi64(ab1, cd1);
-}
-template<int C> inline void storeChunk(std::int32_t* p, __m512i v)
-{
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm512_extracti32x4_epi32(v, C));
-}
-inline void storeColumns4(std::int32_t* const dest[16], const vint<16> rows[4])
-{
-    __m512i u[4];
-    transposeChunks4(rows, u);
-    for (int j = 0; j < 4; ++j) {
-        storeChunk<0>(dest[j], u[j]), storeChunk<1>(dest[4 + j], u[j]);
-        storeChunk<2>(dest[8 + j], u[j]), storeChunk<3>(dest[12 + j], u[j]);
-    }
-}
-inline void storeColumns8(std::int32_t* const dest[16], const vint<16> rows[8])
-{
-    __m512i u[4], v[4];
-    transposeChunks4(rows, u);
-    transposeChunks4(rows + 4, v);
-    for (int j = 0; j < 4; ++j) {
-        storeChunk<0>(dest[j], u[j]), storeChunk<0>(dest[j] + 4, v[j]);
-        storeChunk<1>(dest[4 + j], u[j]), storeChunk<1>(dest[4 + j] + 4, v[j]);
-        storeChunk<2>(dest[8 + j], u[j]), storeChunk<2>(dest[8 + j] + 4, v[j]);
-        storeChunk<3>(dest[12 + j], u[j]), storeChunk<3>(dest[12 + j] + 4, v[j]);
-    }
-}
-
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
 // a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
 // lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one

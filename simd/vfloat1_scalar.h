@@ -19,7 +19,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 
 namespace phongrast::scalar {
 
@@ -133,17 +132,6 @@ inline void loadTriples(const std::uint32_t* p, vint<1> v[3])
 inline void storeTriples(float* p, vfloat<1> a, vfloat<1> b, vfloat<1> c)
 {
     a.store(p), b.store(p + 1), c.store(p + 2);
-}
-
-// storeColumns4 / storeColumns8 (see the SIMD headers): rows[i] stored at
-// dest[0][i].
-inline void storeColumns4(std::int32_t* const dest[1], const vint<1> rows[4])
-{
-    for (int i = 0; i < 4; ++i) std::memcpy(dest[0] + i, &rows[i].m, 4); // dest may be a record of other types
-}
-inline void storeColumns8(std::int32_t* const dest[1], const vint<1> rows[8])
-{
-    for (int i = 0; i < 8; ++i) std::memcpy(dest[0] + i, &rows[i].m, 4);
 }
 
 // loadRows4 / storeRows4 (see the SIMD headers): lane k is

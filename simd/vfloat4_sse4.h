@@ -215,37 +215,6 @@ inline void storeTriples(float* p, vfloat<4> a, vfloat<4> b, vfloat<4> c)
     _mm_storeu_ps(p + 8, _mm_shuffle_ps(caHigh, bcHigh, _MM_SHUFFLE(3, 2, 3, 0)));
 }
 
-// storeColumns4 / storeColumns8: lane k of rows[0 .. N) stored as N
-// consecutive words at dest[k], k < W (N = 4 or 8): a transpose, so that W
-// records whose fields were computed a field per vector are written with
-// whole-vector stores instead of N W scalar ones. dest[k] need not be
-// aligned; a repeated one gets the words of one of its lanes (which is
-// unspecified), but ranges must not overlap otherwise.
-inline void transpose4(__m128i& a, __m128i& b, __m128i& c, __m128i& d)
-{
-    const __m128i ab0 = _mm_unpacklo_epi32(a, b), ab1 = _mm_unpackhi_epi32(a, b); // a0 b0 a1 b1 | a2 b2 a3 b3
-    const __m128i cd0 = _mm_unpacklo_epi32(c, d), cd1 = _mm_unpackhi_epi32(c, d);
-    a = _mm_unpacklo_epi64(ab0, cd0), b = _mm_unpackhi_epi64(ab0, cd0);
-    c = _mm_unpacklo_epi64(ab1, cd1), d = _mm_unpackhi_epi64(ab1, cd1);
-}
-inline void storeColumns4(std::int32_t* const dest[4], const vint<4> rows[4])
-{
-    __m128i r[4] = {rows[0].m, rows[1].m, rows[2].m, rows[3].m};
-    transpose4(r[0], r[1], r[2], r[3]);
-    for (int k = 0; k < 4; ++k) _mm_storeu_si128(reinterpret_cast<__m128i*>(dest[k]), r[k]);
-}
-inline void storeColumns8(std::int32_t* const dest[4], const vint<4> rows[8])
-{
-    __m128i r[8];
-    for (int i = 0; i < 8; ++i) r[i] = rows[i].m;
-    transpose4(r[0], r[1], r[2], r[3]);
-    transpose4(r[4], r[5], r[6], r[7]);
-    for (int k = 0; k < 4; ++k) {
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(dest[k]), r[k]);
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(dest[k] + 4), r[4 + k]);
-    }
-}
-
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
 // a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
 // lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one

@@ -216,40 +216,6 @@ inline void storeTriples(float* p, vfloat<8> a, vfloat<8> b, vfloat<8> c)
     }
 }
 
-// storeColumns4 / storeColumns8: lane k of rows[0 .. N) stored as N
-// consecutive words at dest[k], k < W (N = 4 or 8): a transpose, so that W
-// records whose fields were computed a field per vector are written with
-// whole-vector stores instead of N W scalar ones. dest[k] need not be
-// aligned; a repeated one gets the words of one of its lanes (which is
-// unspecified), but ranges must not overlap otherwise.
-inline void storeColumns4(std::int32_t* const dest[8], const vint<8> rows[4])
-{
-    // Per 128-bit half: u[j] holds lane j's four words, then lane j + 4's.
-    const __m256i ab0 = _mm256_unpacklo_epi32(rows[0].m, rows[1].m), ab1 = _mm256_unpackhi_epi32(rows[0].m, rows[1].m);
-    const __m256i cd0 = _mm256_unpacklo_epi32(rows[2].m, rows[3].m), cd1 = _mm256_unpackhi_epi32(rows[2].m, rows[3].m);
-    const __m256i u[4] = {_mm256_unpacklo_epi64(ab0, cd0), _mm256_unpackhi_epi64(ab0, cd0),
-                          _mm256_unpacklo_epi64(ab1, cd1), _mm256_unpackhi_epi64(ab1, cd1)};
-    for (int j = 0; j < 4; ++j) {
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(dest[j]), _mm256_castsi256_si128(u[j]));
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(dest[j + 4]), _mm256_extracti128_si256(u[j], 1));
-    }
-}
-inline void storeColumns8(std::int32_t* const dest[8], const vint<8> rows[8])
-{
-    __m256i u[8]; // u[j] (u[4 + j]): words 0-3 (4-7) of lane j, then of lane j + 4
-    for (int g = 0; g < 2; ++g) {
-        const vint<8>* r = rows + 4 * g;
-        const __m256i ab0 = _mm256_unpacklo_epi32(r[0].m, r[1].m), ab1 = _mm256_unpackhi_epi32(r[0].m, r[1].m);
-        const __m256i cd0 = _mm256_unpacklo_epi32(r[2].m, r[3].m), cd1 = _mm256_unpackhi_epi32(r[2].m, r[3].m);
-        u[4 * g] = _mm256_unpacklo_epi64(ab0, cd0), u[4 * g + 1] = _mm256_unpackhi_epi64(ab0, cd0);
-        u[4 * g + 2] = _mm256_unpacklo_epi64(ab1, cd1), u[4 * g + 3] = _mm256_unpackhi_epi64(ab1, cd1);
-    }
-    for (int j = 0; j < 4; ++j) {
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(dest[j]), _mm256_permute2x128_si256(u[j], u[4 + j], 0x20));
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(dest[j + 4]), _mm256_permute2x128_si256(u[j], u[4 + j], 0x31));
-    }
-}
-
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
 // a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
 // lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one

@@ -15,10 +15,6 @@
 
 #include <cstring>
 #include <deque>
-#if defined(__linux__)
-#include <sys/mman.h>
-#include <unistd.h>
-#endif
 #include <string>
 #include <vector>
 
@@ -36,21 +32,20 @@ bool sameBits(const void* a, const void* b, std::size_t n) { return std::memcmp(
 
 // Where a vertex pointer leads: an index into the mesh's vertices, or the
 // clipped vertex itself (each path has its own clipper storage).
-::testing::AssertionResult sameVertex(const ClipVertex* a, const ClipVertex* b, const ClipVertex* mesh,
-                                      std::size_t meshSize)
+::testing::AssertionResult sameVertex(const ClipVertex* a, const ClipVertex* b, const std::vector<ClipVertex>& mesh)
 {
-    const auto inMesh = [&](const ClipVertex* v) { return v >= mesh && v < mesh + meshSize; };
+    const auto inMesh = [&](const ClipVertex* v) { return v >= mesh.data() && v < mesh.data() + mesh.size(); };
     if (inMesh(a) != inMesh(b)) return ::testing::AssertionFailure() << "one vertex is a mesh vertex, the other is not";
     if (inMesh(a)) {
         if (a == b) return ::testing::AssertionSuccess();
-        return ::testing::AssertionFailure() << "mesh vertex " << (a - mesh) << " vs " << (b - mesh);
+        return ::testing::AssertionFailure() << "mesh vertex " << (a - mesh.data()) << " vs " << (b - mesh.data());
     }
     if (sameBits(a, b, sizeof(ClipVertex))) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << "clipped vertices differ";
 }
 
-void expectSameTriangle(const RasterTriangle& a, const RasterTriangle& b, bool interpolates, const ClipVertex* mesh,
-                        std::size_t meshSize, const std::string& what)
+void expectSameTriangle(const RasterTriangle& a, const RasterTriangle& b, bool interpolates,
+                        const std::vector<ClipVertex>& mesh, const std::string& what)
 {
     EXPECT_TRUE(sameBits(a.edgeAtOrigin, b.edgeAtOrigin, sizeof a.edgeAtOrigin)) << what << ": edge values";
     EXPECT_TRUE(sameBits(a.stepX01, b.stepX01, sizeof a.stepX01)) << what << ": stepX";
@@ -71,8 +66,7 @@ void expectSameTriangle(const RasterTriangle& a, const RasterTriangle& b, bool i
     }
     EXPECT_EQ(a.triangleId, b.triangleId) << what;
     EXPECT_EQ(a.frontFacing, b.frontFacing) << what;
-    for (int i = 0; i < 3; ++i)
-        EXPECT_TRUE(sameVertex(a.vertex[i], b.vertex[i], mesh, meshSize)) << what << ": vertex " << i;
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(sameVertex(a.vertex[i], b.vertex[i], mesh)) << what << ": vertex " << i;
 }
 
 class LaneSetup : public ::testing::TestWithParam<Isa> {
@@ -85,9 +79,6 @@ protected:
 
     // Summaries seen of either kind: in one tile (binned without the record) or not.
     std::size_t inOneTile = 0, acrossTiles = 0;
-    // Where the mesh's vertices go, when not into a vector of their own.
-    ClipVertex* placedVertices = nullptr;
-    std::size_t placedCapacity = 0;
 
     void compare(const Scene& scene, const RenderOptions& o, const std::string& what)
     {
@@ -95,19 +86,16 @@ protected:
         FrameContext frame;
         makeFrameContext(scene, o, frame);
         for (const MeshFrame& mesh : frame.meshes) {
-            const std::size_t vertexCount = mesh.mesh->positions.size();
-            std::vector<ClipVertex> ownVertices;
-            if (vertexCount > placedCapacity) ownVertices.resize(vertexCount);
-            ClipVertex* const vertices = vertexCount > placedCapacity ? ownVertices.data() : placedVertices;
-            std::vector<ScreenVertex> screen(vertexCount);
-            std::vector<std::uint8_t> outcodes(vertexCount + kOutcodePadding);
-            kernels.transformVertices(frame, mesh, 0, vertexCount, vertices, screen.data(), outcodes.data());
+            std::vector<ClipVertex> vertices(mesh.mesh->positions.size());
+            std::vector<ScreenVertex> screen(vertices.size());
+            std::vector<std::uint8_t> outcodes(vertices.size() + kOutcodePadding);
+            kernels.transformVertices(frame, mesh, 0, vertices.size(), vertices.data(), screen.data(), outcodes.data());
             const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
 
             SetUpTriangles scalar;
             RasterTriangle made[kMaxRasterTrianglesPerTriangle];
             for (std::uint32_t t = 0; t < count; ++t) {
-                const int n = assembleTriangle(frame, mesh, vertices, screen.data(), outcodes.data(), t, scalar.clipped, made,
+                const int n = assembleTriangle(frame, mesh, vertices.data(), screen.data(), outcodes.data(), t, scalar.clipped, made,
                                                scalar.counters);
                 scalar.triangles.insert(scalar.triangles.end(), made, made + n);
             }
@@ -116,7 +104,7 @@ protected:
             // partial groups and the kernel stops early for room.
             SetUpTriangles lanes;
             // Tiles of 8 x 16 pixels: many triangles in one, many across several.
-            const SetupJob job{&frame, &mesh, vertices, screen.data(), outcodes.data(), &lanes.clipped,
+            const SetupJob job{&frame, &mesh, vertices.data(), screen.data(), outcodes.data(), &lanes.clipped,
                                &lanes.counters, 3, 4};
             const std::size_t room = std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
             std::vector<RasterTriangle> buffer(room + 5);
@@ -150,7 +138,7 @@ protected:
             ASSERT_EQ(scalar.triangles.size(), lanes.triangles.size()) << what;
             const bool interpolates = mesh.shading != Shading::Flat;
             for (std::size_t i = 0; i < scalar.triangles.size(); ++i)
-                expectSameTriangle(scalar.triangles[i], lanes.triangles[i], interpolates, vertices, vertexCount,
+                expectSameTriangle(scalar.triangles[i], lanes.triangles[i], interpolates, vertices,
                                    what + ", raster triangle " + std::to_string(i));
         }
     }
@@ -216,33 +204,6 @@ TEST_P(LaneSetup, DegenerateAndOffScreenTriangles)
     add({-0.58f, -0.2f, -1.0f}, {-0.5f, -0.2f, -1.0f}, {-0.58f, -0.1f, -1.0f}); // at the left image edge
     compare(scene, test::smallOptions(200, 150, Shading::Phong), "degenerate and off-screen");
 }
-
-#if defined(__linux__) && defined(MAP_FIXED_NOREPLACE)
-// The lanes write each vertex pointer as two 32-bit halves, with a carry from
-// the low half into the high one: vertices placed across a 4 GiB boundary,
-// where the low half wraps, must give the scalar set-up's pointers.
-TEST_P(LaneSetup, VertexPointersAcrossA4GiBBoundary)
-{
-    const Scene scene = *makeProceduralScene("sphere:3000", 640, 360);
-    const std::size_t count = scene.meshes[0].positions.size();
-    const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE));
-    const std::size_t half = (count / 2 * sizeof(ClipVertex) + page - 1) / page * page;
-    const std::uintptr_t boundary = std::uintptr_t(1) << 32;
-    void* const want = reinterpret_cast<void*>(boundary - half);
-    void* const mapped = mmap(want, 2 * half + page, PROT_READ | PROT_WRITE,
-                              MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED_NOREPLACE, -1, 0);
-    if (mapped == MAP_FAILED || mapped != want) {
-        if (mapped != MAP_FAILED) munmap(mapped, 2 * half + page);
-        GTEST_SKIP() << "no memory could be mapped at " << want;
-    }
-    // Vertex count / 2 is the first above the boundary.
-    placedVertices = reinterpret_cast<ClipVertex*>(boundary - count / 2 * sizeof(ClipVertex));
-    placedCapacity = count;
-    compare(scene, test::smallOptions(640, 360, Shading::Phong), "vertices across 4 GiB");
-    placedVertices = nullptr, placedCapacity = 0;
-    munmap(mapped, 2 * half + page);
-}
-#endif
 
 INSTANTIATE_TEST_SUITE_P(AllIsas, LaneSetup, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& i) { return std::string(isaName(i.param)); });

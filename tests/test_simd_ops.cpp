@@ -383,42 +383,6 @@ TEST_P(SimdOps, LoadTriplesSplitsPackedTriangles)
         for (std::size_t j = 0; j < 3; ++j) ASSERT_EQ(out[j * kN + i], words[3 * i + j]) << "triple " << i << ", word " << j;
 }
 
-TEST_P(SimdOps, StoreColumnsTransposesRowsIntoRecords)
-{
-    const VectorProbe* probe = vectorProbe(GetParam());
-    std::vector<std::int32_t> rows(8 * kN);
-    for (std::size_t w = 0; w < rows.size(); ++w) rows[w] = std::int32_t(std::uint32_t(w) * 2654435761u); // distinct
-    // Each lane to its own record, in a scattered order; then lanes 3 and 5
-    // of every 8 (and of every 4, at W = 4) share one record.
-    for (const bool repeat : {false, true}) {
-        std::vector<std::uint32_t> dest(kN);
-        for (std::size_t i = 0; i < kN; ++i) dest[i] = std::uint32_t((i * 37 + 11) % kN);
-        if (repeat)
-            for (std::size_t i = 0; i + 5 < kN; i += 8) dest[i + 1] = dest[i + 3], dest[i + 5] = dest[i + 7];
-        std::vector<std::int32_t> out(16 * kN, -7);
-        probe->columns(rows.data(), dest.data(), out.data(), kN);
-        std::vector<bool> written(kN, false);
-        for (std::size_t i = 0; i < kN; ++i) {
-            const std::int32_t* record = out.data() + 16 * std::size_t(dest[i]);
-            written[dest[i]] = true;
-            // A shared record holds one of its lanes' words, all of them (each call's).
-            std::size_t from = i, fromSecond = i;
-            for (std::size_t o = i & ~std::size_t(7); o < (i | 7) + 1; ++o) {
-                if (dest[o] == dest[i] && record[0] == rows[o]) from = o;
-                if (dest[o] == dest[i] && record[8] == rows[o]) fromSecond = o;
-            }
-            for (std::size_t j = 0; j < 8; ++j)
-                ASSERT_EQ(record[j], rows[j * kN + from]) << "lane " << i << ", word " << j << (repeat ? ", repeated" : "");
-            for (std::size_t j = 0; j < 4; ++j)
-                ASSERT_EQ(record[8 + j], rows[j * kN + fromSecond]) << "lane " << i << ", second copy, word " << j;
-        }
-        for (std::size_t r = 0; r < kN; ++r) {
-            for (std::size_t j = written[r] ? 12 : 0; j < 16; ++j)
-                ASSERT_EQ(out[16 * r + j], -7) << "record " << r << ", word " << j << " written";
-        }
-    }
-}
-
 INSTANTIATE_TEST_SUITE_P(AllIsas, SimdOps, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& i) { return std::string(isaName(i.param)); });
 

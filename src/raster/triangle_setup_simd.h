@@ -18,11 +18,7 @@
 // normal, computed with the scalar code's operations.
 //
 // Output stays in submission order: lanes are written out in order, a lane
-// that needs the scalar path is handed to assembleTriangle in its place. A
-// group of lanes that all take the lane path (nearly every group of a dense
-// mesh) is written a record word per vector, transposed into the records by
-// whole-vector stores (recordRows, storeColumns8): field by field, the
-// write-out took half of set-up's instructions.
+// that needs the scalar path is handed to assembleTriangle in its place.
 #pragma once
 
 #ifndef PHONGRAST_ISA_NAMESPACE
@@ -36,7 +32,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <limits>
 
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
@@ -56,67 +51,6 @@ template<int W> inline vvec3<W> unitFaceNormals(const vvec3<W> P[3], vfloat<W> o
     const vbool<W> hasLength = len > F(0.0f);
     const F safe = select(hasLength, len, F(1.0f));
     return select(hasLength, vvec3<W>{n.x / safe, n.y / safe, n.z / safe}, vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
-}
-
-// A RasterTriangle as 32 words, and where its fields lie in them.
-inline constexpr int kRecordWords = 32;
-static_assert(sizeof(RasterTriangle) == 4 * kRecordWords);
-static_assert(offsetof(RasterTriangle, edgeAtOrigin) == 0 && offsetof(RasterTriangle, stepX01) == 4 * 6 &&
-              offsetof(RasterTriangle, stepY01) == 4 * 8 && offsetof(RasterTriangle, minX) == 4 * 10 &&
-              offsetof(RasterTriangle, minY) == 4 * 10 + 2 && offsetof(RasterTriangle, maxX) == 4 * 11 &&
-              offsetof(RasterTriangle, maxY) == 4 * 11 + 2 && offsetof(RasterTriangle, depth) == 4 * 12 &&
-              offsetof(RasterTriangle, triangleId) == 4 * 15 && offsetof(RasterTriangle, invW) == 4 * 16 &&
-              offsetof(RasterTriangle, bary1) == 4 * 19 && offsetof(RasterTriangle, bary2) == 4 * 22 &&
-              offsetof(RasterTriangle, flatColor) == 4 * 22 && offsetof(RasterTriangle, bias) == 4 * 25 &&
-              offsetof(RasterTriangle, frontFacing) == 4 * 25 + 3 && offsetof(RasterTriangle, vertex) == 4 * 26,
-              "recordRows' layout");
-static_assert(sizeof(TriangleSummary) == 16 && offsetof(TriangleSummary, nearest) == 0 &&
-              offsetof(TriangleSummary, triangleId) == 4, "the summary's words: see setupTriangles");
-
-// Word w of W records (little-endian, as x86-64 lays them out), lane k's
-// from lane k of setupTriangles' results: the bytes its scalar write-out
-// stores field by field, but for a flat triangle's unset invW and bary1
-// (zeros here). Vertex pointers are vertices + index, in 32-bit halves: the
-// lane path's indices are below 2^27, so 13 words per vertex fit 31 bits.
-template<int W>
-inline void recordRows(vint<W>* rows, const std::int32_t (*edge)[W], const std::int32_t (*bias)[W],
-                       const std::int32_t (*stepX)[W], const std::int32_t (*stepY)[W], vint<W> minX, vint<W> minY,
-                       vint<W> maxX, vint<W> maxY, const float (*plane)[W], const float (*flat)[W], bool interpolates,
-                       std::uint32_t firstTriangle, vbool<W> front, const vint<W> index[3], const ClipVertex* vertices)
-{
-    using F = vfloat<W>;
-    using I = vint<W>;
-    I biasLanes[3];
-    for (int i = 0; i < 3; ++i) {
-        biasLanes[i] = I::load(bias[i]);
-        const I e = I::load(edge[i]) + biasLanes[i]; // |edge| < 2^30: no int32 overflow
-        rows[2 * i] = e, rows[2 * i + 1] = e >> 31;  // sign-extended to int64
-    }
-    rows[6] = I::load(stepX[0]), rows[7] = I::load(stepX[1]);
-    rows[8] = I::load(stepY[0]), rows[9] = I::load(stepY[1]);
-    const I low16(0xffff);
-    rows[10] = (minX & low16) | (minY << 16), rows[11] = (maxX & low16) | (maxY << 16);
-    for (int j = 0; j < 3; ++j) rows[12 + j] = asInt(F::load(plane[j]));
-    rows[15] = I(std::int32_t(firstTriangle)) + I::iota();
-    for (int j = 0; j < 9; ++j) {
-        if (interpolates) rows[16 + j] = asInt(F::load(plane[3 + j]));
-        else rows[16 + j] = j < 6 ? I(0) : asInt(F::load(flat[j - 6]));
-    }
-    const I lowByte(0xff);
-    rows[25] = (biasLanes[0] & lowByte) | ((biasLanes[1] & lowByte) << 8) | ((biasLanes[2] & lowByte) << 16) |
-               (select(front, I(1), I(0)) << 24);
-    const std::uint64_t base = reinterpret_cast<std::uintptr_t>(vertices);
-    const I baseLo{std::int32_t(std::uint32_t(base))}, baseHi{std::int32_t(std::uint32_t(base >> 32))};
-    const I sign(std::numeric_limits<std::int32_t>::min());
-    // Interior-positive order: vertices 1 and 2 of front faces swapped.
-    const I order[3] = {index[0], select(front, index[2], index[1]), select(front, index[1], index[2])};
-    for (int v = 0; v < 3; ++v) {
-        const I words = order[v] * I(std::int32_t(sizeof(ClipVertex) / 4));
-        const I offsetLo = words << 2, offsetHi = srl(words, 30);
-        const I lo = baseLo + offsetLo;
-        const I carry = select((lo ^ sign) < (offsetLo ^ sign), I(1), I(0)); // unsigned lo < offsetLo
-        rows[26 + 2 * v] = lo, rows[27 + 2 * v] = baseHi + offsetHi + carry;
-    }
 }
 
 template<int W>
@@ -304,42 +238,6 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 const vvec3<W> c = shadePoints(lighting, centroid, N);
                 c.x.store(flat[0]), c.y.store(flat[1]), c.z.store(flat[2]);
             }
-        }
-
-        const unsigned live = (1u << n) - 1u; // W <= 16
-        if ((simpleBits & live) == live) {
-            // Every lane set up here: the drawn ones' records go out in order,
-            // a field per vector, transposed (storeColumns8); the others' into
-            // a sink.
-            alignas(64) RasterTriangle sinkRecord;
-            TriangleSummary sinkSummary;
-            std::int32_t* recordAt[W];
-            std::int32_t* summaryAt[W];
-            const unsigned drawnLive = drawnBits & live;
-            std::size_t at = written;
-            for (int k = 0; k < W; ++k) {
-                const bool drawnLane = (drawnLive >> k) & 1u;
-                recordAt[k] = reinterpret_cast<std::int32_t*>(drawnLane ? out + at : &sinkRecord);
-                summaryAt[k] = reinterpret_cast<std::int32_t*>(drawnLane ? summary + at : &sinkSummary);
-                at += drawnLane;
-            }
-            counters.culled += std::uint64_t(__builtin_popcount(live & ~drawnBits));
-            counters.rasterized += std::uint64_t(__builtin_popcount(drawnLive));
-            if (drawnLive) {
-                I rows[kRecordWords];
-                recordRows<W>(rows, edge, bias, stepX, stepY, minX, minY, maxX, maxY, plane, flat, interpolates, t,
-                              front, index, vertices);
-                for (int g = 0; g < kRecordWords / 8; ++g) {
-                    std::int32_t* to[W];
-                    for (int k = 0; k < W; ++k) to[k] = recordAt[k] + 8 * g;
-                    storeColumns8(to, rows + 8 * g);
-                }
-                const I summaryRows[4] = {asInt(F::load(nearestLanes)), rows[15], I::load(tileLanes[0]),
-                                          I::load(tileLanes[1])};
-                storeColumns4(summaryAt, summaryRows);
-            }
-            written = at;
-            continue;
         }
 
         // Write the drawn lanes out; hand the others to the scalar path, in order.
