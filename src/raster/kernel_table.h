@@ -68,7 +68,8 @@ enum class SlotOrder {
 // draw its nearest surfaces first.
 struct TileBin {
     const RasterTriangle* const* triangles;
-    const ShadeParams* const* params; // read by rasterizeAndShade only
+    const ShadeParams* const* params; // lighting for rasterizeAndShade; the visibility pass reads the shading
+                                      // (what the deferred lighting will read, to prefetch it)
     const float* nearest;
     const std::uint32_t* visit;
     std::size_t count; // entries of visit

@@ -632,29 +632,50 @@ template<class Body> inline decltype(auto) withShading(Shading s, Body&& body)
 // reloads of the tile's constants are then paid once per tile. Calls
 // draw(i) for each i = bin.visit[n] in turn but those that bin.nearest
 // shows to be hidden behind the tile's depth bound (counted, never read),
-// prefetching the first Lines (1 or 2) cache lines of each a few triangles
-// ahead, and bounds the tile's depth every kBoundEvery triangles and after
-// the last (so a second call, say the back faces after the front ones,
-// starts with a tight bound; a scan stops at the first empty pixel). The visibility pass reads each
-// triangle's first line, the forward pass both.
-template<int W, SlotOrder O, int Lines, class Draw>
+// prefetching a few triangles ahead, and bounds the tile's depth every
+// kBoundEvery triangles and after the last (so a second call, say the back
+// faces after the front ones, starts with a tight bound; a scan stops at the
+// first empty pixel).
+//
+// What is prefetched: both lines of each record 2 kPrefetchAhead triangles
+// ahead, and kPrefetchAhead ahead, through the by then cached second line,
+// the vertices its lighting reads (not Flat's). The visibility pass itself
+// reads only the first line, but the deferred lighting after it waited on the
+// second line and the vertices of nearly every record it lit (on a dense
+// mesh: a third of its time); the forward pass reads all of them at once.
+template<int W, SlotOrder O, class Draw>
 [[gnu::always_inline]] inline void drawBin(const TileBin& bin, TileBuffers& tile, TileCounters& counters,
                                            Draw&& draw)
 {
-    const auto prefetch = [&](std::size_t n) {
+    constexpr std::size_t recordAhead = 2 * kPrefetchAhead;
+    const auto likelyDrawn = [&](std::uint32_t i) {
+        return !behindBound<O>(bin.nearest[i], tile.maxDepth); // else likely skipped: not worth the bandwidth
+    };
+    const auto prefetchRecord = [&](std::size_t n) {
         const std::uint32_t i = bin.visit[n];
-        if (behindBound<O>(bin.nearest[i], tile.maxDepth)) return; // likely skipped: not worth the bandwidth
+        if (!likelyDrawn(i)) return;
         const char* t = reinterpret_cast<const char*>(bin.triangles[i]);
         __builtin_prefetch(t);
-        if constexpr (Lines > 1) __builtin_prefetch(t + 64);
+        __builtin_prefetch(t + 64);
+    };
+    const auto prefetchVertices = [&](std::size_t n) {
+        const std::uint32_t i = bin.visit[n];
+        if (!likelyDrawn(i) || bin.params[i]->shading == Shading::Flat) return;
+        for (const ClipVertex* v : bin.triangles[i]->vertex) {
+            // eyePos through color: 36 bytes, in at most two lines.
+            const char* first = reinterpret_cast<const char*>(&v->eyePos);
+            __builtin_prefetch(first);
+            __builtin_prefetch(first + (sizeof(ClipVertex) - offsetof(ClipVertex, eyePos) - 1));
+        }
     };
     const std::size_t count = bin.count;
-    for (std::size_t n = 0; n < count && n < kPrefetchAhead; ++n) prefetch(n);
+    for (std::size_t n = 0; n < count && n < recordAhead; ++n) prefetchRecord(n);
     for (std::size_t n = 0; n < count; ++n) {
-        if (n + kPrefetchAhead < count) prefetch(n + kPrefetchAhead);
+        if (n + recordAhead < count) prefetchRecord(n + recordAhead);
+        if (n + kPrefetchAhead < count) prefetchVertices(n + kPrefetchAhead);
         const std::uint32_t i = bin.visit[n];
-        if (behindBound<O>(bin.nearest[i], tile.maxDepth)) ++counters.hiddenByTileDepth;
-        else draw(i);
+        if (likelyDrawn(i)) draw(i);
+        else ++counters.hiddenByTileDepth;
         if ((n + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
     }
     if (count % kBoundEvery != 0) boundTileDepth<W>(tile);
@@ -684,7 +705,7 @@ template<int W> void rasterizeVisibility(const TileBin& bin, TileBuffers& tile, 
         const std::uint32_t firstSlot = bin.firstSlot;
         TileBuffers* const t = &tile;
         TileCounters* const c = &counters;
-        drawBin<W, O, 1>(bin, tile, counters,
+        drawBin<W, O>(bin, tile, counters,
                          [triangles, firstSlot, t, c](std::uint32_t i) __attribute__((always_inline)) {
                              visibilityOf<W, O>(*triangles[i], firstSlot + i, *t, *c);
                          });
@@ -700,7 +721,7 @@ template<int W> void rasterizeAndShade(const TileBin& bin, TileBuffers& tile, Ti
         const std::uint32_t firstSlot = bin.firstSlot;
         TileBuffers* const t = &tile;
         TileCounters* const c = &counters;
-        drawBin<W, O, 2>(bin, tile, counters,
+        drawBin<W, O>(bin, tile, counters,
                          [triangles, params, firstSlot, t, c](std::uint32_t i) __attribute__((always_inline)) {
                              const ShadeParams& p = *params[i];
                              withShading(p.shading, [&](auto s) {
