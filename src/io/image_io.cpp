@@ -28,9 +28,12 @@ bool hasFloat(const std::string& ext) { return ext == ".exr" || ext == ".hdr" ||
 void writeAtomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type, const void* pixels)
 {
     const std::filesystem::path target(path);
-    const std::string temp = (target.parent_path() / ("." + target.stem().string() + ".tmp" +
-                                                      std::to_string(::getpid()) + target.extension().string()))
-                                 .string();
+    // Built by appends: GCC 12 warns (-Wrestrict, a false positive) on "." + std::string&&.
+    std::string name = ".";
+    name += target.stem().string();
+    name += ".tmp" + std::to_string(::getpid());
+    name += target.extension().string();
+    const std::string temp = (target.parent_path() / name).string();
     auto out = OIIO::ImageOutput::create(path);
     if (!out) throw Error(path + ": cannot write this image format (" + OIIO::geterror() + ")");
     if (!out->open(temp, spec)) {
