@@ -124,8 +124,18 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     const TileGrid& grid = *job.grid;
     const int column = tile % grid.columns, row = tile / grid.columns;
     std::size_t total = 0;
-    for (std::size_t bi = 0; bi < job.batchCount; ++bi)
-        if (job.batches[bi].mayTouch(column, row)) total += job.batches[bi].binSize(tile);
+    for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
+        const TriangleBatch& batch = job.batches[bi];
+        if (!batch.mayTouch(column, row)) continue;
+        const std::uint32_t count = batch.binSize(tile);
+        total += count;
+        // Each batch's bin of this tile and its area were written by the front
+        // end long ago: cache misses, a few per batch, that the copy below
+        // would take one after another (a fifth of this function's time).
+        if (count == 0) continue;
+        __builtin_prefetch(&batch.binArea[std::size_t(tile)]);
+        __builtin_prefetch(batch.binEntries.data() + batch.binStart[std::size_t(tile)]);
+    }
     s.triangles.resize(total);
     s.params.resize(total);
     s.nearest.resize(total);
