@@ -85,14 +85,36 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         binArea[tile].all += area;
         binArea[tile].front += front * area;
     };
+    // Consecutive one-tile triangles of a dense mesh mostly share their tile
+    // (a few dozen in a row): their counts and areas are summed in registers
+    // and added to the tile when the run ends, not read back from memory
+    // after every triangle (a store-to-load chain through the tile's count
+    // and areas: the hottest instructions of binning).
+    std::uint32_t runTile = 0, runCount = 0;
+    std::uint64_t runArea = 0, runFront = 0;
+    int runColumn = 0, runRow = 0;
+    const auto endRun = [&] {
+        if (runCount == 0) return;
+        count[runTile] += runCount;
+        binArea[runTile].all += runArea;
+        binArea[runTile].front += runFront;
+        extendBox(runColumn, runRow, runColumn, runRow);
+        runCount = 0, runArea = runFront = 0;
+    };
     for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
         const TriangleSummary& summary = batch.summary[i];
         const std::uint64_t front = summary.frontFacing;
         if (summary.column != TriangleSummary::kSeveralTiles) {
             // In one tile (most of a dense mesh), known from set-up: the record is not read.
-            extendBox(summary.column, summary.row, summary.column, summary.row);
-            singleTile[i] = std::uint32_t(summary.row) * std::uint32_t(grid.columns) + summary.column;
-            addToTile(singleTile[i], summary.area, front);
+            const std::uint32_t tile = std::uint32_t(summary.row) * std::uint32_t(grid.columns) + summary.column;
+            singleTile[i] = tile;
+            if (tile != runTile || runCount == 0) {
+                endRun();
+                runTile = tile, runColumn = summary.column, runRow = summary.row;
+            }
+            ++runCount;
+            runArea += summary.area;
+            runFront += front * summary.area;
             continue;
         }
         const RasterTriangle& r = batch.triangles[i];
@@ -118,6 +140,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
                 addToTile(tile, std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1), front);
             }
     }
+    endRun();
     batch.tileX0 = boxX0, batch.tileY0 = boxY0, batch.tileX1 = boxX1, batch.tileY1 = boxY1;
     for (std::size_t k = 0; k < tiles; ++k) batch.binStart[k + 1] += batch.binStart[k];
     batch.binEntries.resize(batch.binStart[tiles]);
