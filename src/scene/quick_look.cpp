@@ -198,20 +198,25 @@ struct Block {
 // before anything can be drawn, so on all of the caller's workers (the
 // Renderer calls it in its arena).
 constexpr std::size_t kBlocksPerTask = 16;
+constexpr std::size_t kParallelBlocks = 4 * kBlocksPerTask; // fewer: on the calling thread
 
 // f(b, blocks[b]) for every block, on the caller's workers; each result is
 // stored by block and combined in block order afterwards, so the sphere is
 // bit for bit the serial loop's at any thread count.
 template <class F> void forEachBlock(const std::vector<Block>& blocks, F&& f)
 {
+    const auto run = [&](std::size_t begin, std::size_t end) {
+        for (std::size_t b = begin; b < end; ++b) {
+            const Block& block = blocks[b];
+            if (block.identity) f(b, Identity{}, block.p, block.n);
+            else f(b, *block.affine, block.p, block.n);
+        }
+    };
+    // A small mesh on this thread: handing it to the workers cost more than
+    // it saved (0.1 ms a frame of Wuson.ply's ~2 ms, one thread).
+    if (blocks.size() < kParallelBlocks) return run(0, blocks.size());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), kBlocksPerTask),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t b = r.begin(); b < r.end(); ++b) {
-                              const Block& block = blocks[b];
-                              if (block.identity) f(b, Identity{}, block.p, block.n);
-                              else f(b, *block.affine, block.p, block.n);
-                          }
-                      });
+                      [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
 }
 
 // The sphere, or nothing when the identity shortcut met a vertex that is not
