@@ -90,7 +90,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     // and added to the tile when the run ends, not read back from memory
     // after every triangle (a store-to-load chain through the tile's count
     // and areas: the hottest instructions of binning).
-    std::uint32_t runTile = 0, runCount = 0;
+    std::uint32_t runTile = kSeveralTiles, runCount = 0; // no run yet
     std::uint64_t runArea = 0, runFront = 0;
     int runColumn = 0, runRow = 0;
     const auto endRun = [&] {
@@ -108,7 +108,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
             // In one tile (most of a dense mesh), known from set-up: the record is not read.
             const std::uint32_t tile = std::uint32_t(summary.row) * std::uint32_t(grid.columns) + summary.column;
             singleTile[i] = tile;
-            if (tile != runTile || runCount == 0) {
+            if (tile != runTile) {
                 endRun();
                 runTile = tile, runColumn = summary.column, runRow = summary.row;
             }

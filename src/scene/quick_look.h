@@ -7,9 +7,9 @@
 namespace phongrast {
 
 // Centre of the world-space axis-aligned box of all vertices and the distance
-// from it to the farthest vertex (xyz = centre, w = radius). Runs on the
-// calling thread's oneTBB workers (blocks of vertices in parallel, combined
-// in order): the same bits at any thread count.
+// from it to the farthest vertex (xyz = centre, w = radius). A big scene's
+// blocks of vertices run on the calling thread's oneTBB workers, combined in
+// order: the same bits at any thread count.
 glm::vec4 boundingSphere(const Scene& scene);
 
 // Eye at c + (0, 0, d), d = r / sin 22.5 deg, looking down -Z, +Y up,
