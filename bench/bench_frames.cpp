@@ -6,6 +6,15 @@
 //
 //   build/phongrast_bench --benchmark_filter=Frame/ --benchmark_min_time=0.5
 //
+// Scaling/ gives the scaling ratio itself: it alternates frames at N threads
+// and at one thread, so that both see the same phases of a drifting machine,
+// and reports the N-thread frame's time and `speedup`, the one-thread time
+// over it. Both vCPUs of a shared VM must be free for a two-thread frame, one
+// for a one-thread frame, so the ratio still varies between runs there:
+// repeat it.
+//
+//   build/phongrast_bench --benchmark_filter=Scaling/ --benchmark_min_time=2 --benchmark_repetitions=3
+//
 // FirstFrame/ times a new Renderer's first frame instead.
 #include "phongrast/renderer.h"
 #include "scene/load_scene.h"
@@ -13,6 +22,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -43,16 +54,22 @@ Isa benchIsa()
     return Isa::Auto;
 }
 
-// tile: square tile side, 0 = the default.
-void frame(benchmark::State& state, const std::string& sceneName, Shading shading, int threads, int tile)
+RenderOptions benchOptions(Shading shading, int threads)
 {
-    const Scene& scene = benchScene(sceneName);
     RenderOptions o;
     o.width = kWidth;
     o.height = kHeight;
     o.shading = shading;
     o.threads = threads;
     o.isa = benchIsa();
+    return o;
+}
+
+// tile: square tile side, 0 = the default.
+void frame(benchmark::State& state, const std::string& sceneName, Shading shading, int threads, int tile)
+{
+    const Scene& scene = benchScene(sceneName);
+    RenderOptions o = benchOptions(shading, threads);
     if (tile > 0) o.tileWidth = o.tileHeight = tile;
     Renderer renderer(o);
     Framebuffer fb;
@@ -73,17 +90,42 @@ void frame(benchmark::State& state, const std::string& sceneName, Shading shadin
     state.SetLabel(stats.isa);
 }
 
+// Frames at `threads` and at one thread in turn (manual time: the former's).
+void scaling(benchmark::State& state, const std::string& sceneName, Shading shading, int threads)
+{
+    const Scene& scene = benchScene(sceneName);
+    Renderer many(benchOptions(shading, threads)), one(benchOptions(shading, 1));
+    Framebuffer fb;
+    FrameStats stats;
+    many.render(scene, fb); // warm-up, as in frame()
+    one.render(scene, fb);
+    const auto seconds = [&](Renderer& r) {
+        const auto start = std::chrono::steady_clock::now();
+        r.render(scene, fb, &stats);
+        benchmark::DoNotOptimize(fb.color.data());
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    double sumMany = 0.0, sumOne = 0.0;
+    for (auto _ : state) {
+        const double t = seconds(many);
+        state.SetIterationTime(t);
+        sumMany += t;
+        sumOne += seconds(one);
+    }
+    state.counters["triangles/s"] = benchmark::Counter(double(stats.trianglesIn), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["pixels/s"] = benchmark::Counter(double(stats.pixelsShaded), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["threads"] = double(many.threads());
+    state.counters["speedup"] = sumMany > 0.0 ? sumOne / sumMany : 0.0;
+    state.counters["ms_1thread"] = 1e3 * sumOne / double(std::max<benchmark::IterationCount>(state.iterations(), 1));
+    state.SetLabel(stats.isa);
+}
+
 // A new Renderer's first frame (what a one-shot render pays): its storage is
 // allocated and first touched, the arena started, normals derived.
 void firstFrame(benchmark::State& state, const std::string& sceneName, int threads)
 {
     const Scene& scene = benchScene(sceneName);
-    RenderOptions o;
-    o.width = kWidth;
-    o.height = kHeight;
-    o.shading = Shading::Phong;
-    o.threads = threads;
-    o.isa = benchIsa();
+    const RenderOptions o = benchOptions(Shading::Phong, threads);
     for (auto _ : state) {
         Renderer renderer(o);
         Framebuffer fb;
@@ -107,6 +149,16 @@ int registerFrames()
                 const std::string label = scene == kWuson ? "Wuson.ply" : scene;
                 const std::string name = "Frame/" + label + "/" + shadingName(s) + "/threads:" + std::to_string(t);
                 benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t, 0)->Unit(benchmark::kMillisecond)->UseRealTime();
+            }
+    // The scaling ratio: Scaling/<scene>/<shading>/threads:N, N = 2 and
+    // nproc, after N = 1, the control (two one-thread Renderers in turn: its
+    // speedup, ideally 1, shows the method's own noise).
+    for (const std::string& scene : scenes)
+        for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+            for (int t : threadCounts) {
+                const std::string label = scene == kWuson ? "Wuson.ply" : scene;
+                const std::string name = "Scaling/" + label + "/" + shadingName(s) + "/threads:" + std::to_string(t);
+                benchmark::RegisterBenchmark(name.c_str(), scaling, scene, s, t)->Unit(benchmark::kMillisecond)->UseManualTime();
             }
     // Tile size: FrameTile/<scene>/phong/tile:N at 1 and 2 threads.
     for (const std::string scene : {"sphere:1000000", "quads:16"})
