@@ -6,12 +6,12 @@
 //
 //   build/phongrast_bench --benchmark_filter=Frame/ --benchmark_min_time=0.5
 //
-// Scaling/ gives the scaling ratio itself: it alternates frames at N threads
-// and at one thread, so that both see the same phases of a drifting machine,
-// and reports the N-thread frame's time and `speedup`, the one-thread time
-// over it. Both vCPUs of a shared VM must be free for a two-thread frame, one
-// for a one-thread frame, so the ratio still varies between runs there:
-// repeat it.
+// Scaling/ gives the scaling ratio itself: it alternates runs of four frames
+// at N threads and at one thread, so that both see the same phases of a
+// drifting machine, and reports the N-thread frame's time and `speedup`, the
+// median one-thread frame's time over the median N-thread frame's. A
+// two-thread frame needs both vCPUs of a shared VM free, a one-thread frame
+// one, so the ratio still varies between runs there: repeat it.
 //
 //   build/phongrast_bench --benchmark_filter=Scaling/ --benchmark_min_time=2 --benchmark_repetitions=3
 //
@@ -29,6 +29,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 using namespace phongrast;
 
@@ -90,7 +91,8 @@ void frame(benchmark::State& state, const std::string& sceneName, Shading shadin
     state.SetLabel(stats.isa);
 }
 
-// Frames at `threads` and at one thread in turn (manual time: the former's).
+// Runs of frames at `threads` and at one thread in turn (manual time: the
+// former's, per frame).
 void scaling(benchmark::State& state, const std::string& sceneName, Shading shading, int threads)
 {
     const Scene& scene = benchScene(sceneName);
@@ -105,18 +107,34 @@ void scaling(benchmark::State& state, const std::string& sceneName, Shading shad
         benchmark::DoNotOptimize(fb.color.data());
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
-    double sumMany = 0.0, sumOne = 0.0;
+    // An iteration is a run of frames at each count: the first frame after a
+    // switch finds the other Renderer's data in the caches and, at N threads,
+    // workers that went to sleep during the one-thread frames (alternating
+    // single frames made two-thread frames 1.5 ms slower on quads:16).
+    constexpr int kRun = 4;
+    std::vector<double> timesMany, timesOne;
     for (auto _ : state) {
-        const double t = seconds(many);
-        state.SetIterationTime(t);
-        sumMany += t;
-        sumOne += seconds(one);
+        double run = 0.0;
+        for (int f = 0; f < kRun; ++f) {
+            timesMany.push_back(seconds(many));
+            run += timesMany.back();
+        }
+        state.SetIterationTime(run / kRun); // so the reported time is per frame
+        for (int f = 0; f < kRun; ++f) timesOne.push_back(seconds(one));
     }
+    // Medians, not means: a frame that lost a vCPU to the host for a while
+    // (a two-thread frame needs both) says nothing about how the code scales.
+    const auto median = [](std::vector<double>& v) {
+        if (v.empty()) return 0.0;
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+        return v[v.size() / 2];
+    };
+    const double medianMany = median(timesMany), medianOne = median(timesOne);
     state.counters["triangles/s"] = benchmark::Counter(double(stats.trianglesIn), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["pixels/s"] = benchmark::Counter(double(stats.pixelsShaded), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["threads"] = double(many.threads());
-    state.counters["speedup"] = sumMany > 0.0 ? sumOne / sumMany : 0.0;
-    state.counters["ms_1thread"] = 1e3 * sumOne / double(std::max<benchmark::IterationCount>(state.iterations(), 1));
+    state.counters["speedup"] = medianMany > 0.0 ? medianOne / medianMany : 0.0;
+    state.counters["ms_1thread"] = 1e3 * medianOne; // the median one-thread frame
     state.SetLabel(stats.isa);
 }
 
