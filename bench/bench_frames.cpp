@@ -11,7 +11,9 @@
 // drifting machine, and reports the N-thread frame's time and `speedup`, the
 // median one-thread frame's time over the median N-thread frame's. A
 // two-thread frame needs both vCPUs of a shared VM free, a one-thread frame
-// one, so the ratio still varies between runs there: repeat it.
+// one, so the ratio still varies between runs there: repeat it. The manual
+// time counts only the N-thread frames, so a run takes ~(1 + N) times the
+// min_time it is given, 4 frames per count at least.
 //
 //   build/phongrast_bench --benchmark_filter=Scaling/ --benchmark_min_time=2 --benchmark_repetitions=3
 //
