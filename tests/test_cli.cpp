@@ -41,10 +41,11 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir); }
 
-    // Runs the CLI in the test's directory with no stdin.
-    CliRun run(const std::string& args)
+    // Runs the CLI in the test's directory with no stdin, after `shellPrefix`
+    // (say, a ulimit) in the same shell.
+    CliRun run(const std::string& args, const std::string& shellPrefix = "")
     {
-        const std::string cmd = "cd '" + dir.string() + "' && '" PHONGRAST_CLI_PATH "' " + args +
+        const std::string cmd = "cd '" + dir.string() + "' && " + shellPrefix + "'" PHONGRAST_CLI_PATH "' " + args +
                                 " > stdout.txt 2> stderr.txt < /dev/null";
         const int status = std::system(cmd.c_str());
         return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout.txt"), slurp(dir / "stderr.txt")};
@@ -188,6 +189,22 @@ TEST_F(Cli, BadInputIsAClearErrorAndLeavesNoFile)
     }
     EXPECT_FALSE(fs::exists(dir / "out.png"));
     // No temporary files left behind either.
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+// An image the machine has no memory for (the largest allowed, 16384 a side,
+// needs 6 GiB of framebuffer): an error that says what was asked for, exit 1,
+// no file. The address-space limit makes the allocation fail at once, whatever
+// the machine's memory.
+TEST_F(Cli, OutOfMemoryNamesTheFrameAndLeavesNoFile)
+{
+    const CliRun r = run("render sphere:100 --size 16384x16384 -o out.png", "ulimit -v 3000000 && ");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("out of memory rendering a 16384x16384 frame (its framebuffer alone is 6144 MiB) of 120 triangles"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }

@@ -86,6 +86,19 @@ RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const 
     return job;
 }
 
+// "a 16384x16384 frame (its framebuffer alone is 6144 MiB) of 12 triangles":
+// what an out-of-memory error names, so that the user sees which request was
+// too big.
+std::string describeFrame(const Scene& scene, int width, int height)
+{
+    constexpr std::size_t kBytesPerPixel = 3 * sizeof(float) + sizeof(float) + 2 * sizeof(std::uint32_t);
+    const std::size_t mib = (std::size_t(width) * std::size_t(height) * kBytesPerPixel + (1u << 20) - 1) >> 20;
+    std::size_t triangles = 0;
+    for (const Mesh& mesh : scene.meshes) triangles += mesh.triangles.size();
+    return "a " + std::to_string(width) + "x" + std::to_string(height) + " frame (its framebuffer alone is " +
+           std::to_string(mib) + " MiB) of " + std::to_string(triangles) + " triangles";
+}
+
 int runJob(const Scene& scene, const RenderJob& job)
 {
     // Refuse unwritable outputs before rendering, so that either every
@@ -96,16 +109,26 @@ int runJob(const Scene& scene, const RenderJob& job)
     Framebuffer fb;
     FrameStats stats;
     std::vector<double> ms;
-    Renderer renderer(job.options);
-    for (int i = 0; i < job.frames; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        if (job.reference) renderReference(scene, job.options, fb, &stats);
-        else renderer.render(scene, fb, &stats);
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    try {
+        Renderer renderer(job.options);
+        for (int i = 0; i < job.frames; ++i) {
+            const auto start = std::chrono::steady_clock::now();
+            if (job.reference) renderReference(scene, job.options, fb, &stats);
+            else renderer.render(scene, fb, &stats);
+            ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+    } catch (const std::bad_alloc&) {
+        throw Error("out of memory rendering " + describeFrame(scene, job.options.width, job.options.height));
     }
-    writeColorImage(fb, job.output);
-    if (!job.depthOutput.empty()) writeDepthImage(fb, job.depthOutput);
-    if (!job.idOutput.empty()) writeIdImage(fb, job.idOutput);
+    try {
+        writeColorImage(fb, job.output);
+        if (!job.depthOutput.empty()) writeDepthImage(fb, job.depthOutput);
+        if (!job.idOutput.empty()) writeIdImage(fb, job.idOutput);
+    } catch (const std::bad_alloc&) {
+        // Each image goes through a temporary file (image_io), so the one
+        // that failed leaves no partial file; those written before it stay.
+        throw Error("out of memory writing the images of " + describeFrame(scene, fb.width, fb.height));
+    }
 
     std::printf("wrote %s (%dx%d, %s", job.output.c_str(), fb.width, fb.height, stats.isa.c_str());
     if (!job.reference) std::printf(", %d thread%s", stats.threads, stats.threads == 1 ? "" : "s");
