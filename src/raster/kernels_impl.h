@@ -559,7 +559,10 @@ template<int W, SlotOrder O>
     if constexpr (W >= kWindowSide) {
         if (fitsWindow(s, tile)) {
             windowVisibilityOf<W, O>(t, slot, tile, s, counters);
-            afterTriangle<W>(t, tile);
+            // A span of at most 4 x 4 covers the whole tile only if the tile
+            // is that small too (an edge tile): most tiny triangles skip even
+            // afterTriangle's box test.
+            if (tile.width <= kWindowSide && tile.height <= kWindowSide) afterTriangle<W>(t, tile);
             return;
         }
     }
