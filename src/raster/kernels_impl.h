@@ -469,12 +469,17 @@ template<int W> inline void boundTileDepth(TileBuffers& tile)
     if (bound < tile.maxDepth) tile.maxDepth = bound;
 }
 
-// After t is drawn: the first triangle that covers the whole tile gives it
-// a bound (drawn front to back, where skipping pays, that is the nearest
-// surface already).
-template<int W> inline void afterTriangle(const RasterTriangle& t, TileBuffers& tile)
+// After t is drawn (its span in the tile s): the first triangle that covers
+// the whole tile gives it a bound (drawn front to back, where skipping pays,
+// that is the nearest surface already). Only a span that is the whole tile
+// (a box containing it, coversWholeTile's first test) can cover it: checked
+// here from the span in hand, so that a tiny triangle pays four compares of
+// locals, not a call.
+template<int W> [[gnu::always_inline]] inline void afterTriangle(const RasterTriangle& t, TileBuffers& tile, const TileSpan& s)
 {
-    if (!(tile.maxDepth < 1.0f) && coversWholeTile(t, tile)) boundTileDepth<W>(tile);
+    if (tile.maxDepth < 1.0f) return;
+    if (s.x0 != 0 || s.y0 != 0 || s.x1 != tile.width - 1 || s.y1 != tile.height - 1) return;
+    if (coversWholeTile(t, tile)) boundTileDepth<W>(tile);
 }
 
 // The bins' triangles were set up long ago (a big mesh's are far out of
@@ -559,10 +564,7 @@ template<int W, SlotOrder O>
     if constexpr (W >= kWindowSide) {
         if (fitsWindow(s, tile)) {
             windowVisibilityOf<W, O>(t, slot, tile, s, counters);
-            // A span of at most 4 x 4 covers the whole tile only if the tile
-            // is that small too (an edge tile): most tiny triangles skip even
-            // afterTriangle's box test.
-            if (tile.width <= kWindowSide && tile.height <= kWindowSide) afterTriangle<W>(t, tile);
+            afterTriangle<W>(t, tile, s);
             return;
         }
     }
@@ -579,7 +581,7 @@ template<int W, SlotOrder O>
         select(pass, z, old).store(depthPlane + o);
         select(pass, slotLanes, oldSlot).store(slotPlane + o);
     });
-    afterTriangle<W>(t, tile);
+    afterTriangle<W>(t, tile, s);
 }
 
 template<Shading S, int W, SlotOrder O>
@@ -616,7 +618,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
-    afterTriangle<W>(t, tile);
+    afterTriangle<W>(t, tile, s);
 }
 
 // Calls body(std::integral_constant<Shading, s>{}): one switch from the
