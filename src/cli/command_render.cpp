@@ -91,7 +91,10 @@ RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const 
 // too big.
 std::string describeFrame(const Scene& scene, int width, int height)
 {
-    constexpr std::size_t kBytesPerPixel = 3 * sizeof(float) + sizeof(float) + 2 * sizeof(std::uint32_t);
+    // From Framebuffer's planes (colour holds 3 elements a pixel), so that it follows their types.
+    constexpr std::size_t kBytesPerPixel =
+        3 * sizeof(decltype(Framebuffer::color)::value_type) + sizeof(decltype(Framebuffer::depth)::value_type) +
+        sizeof(decltype(Framebuffer::triangleId)::value_type) + sizeof(decltype(Framebuffer::objectId)::value_type);
     const std::size_t mib = (std::size_t(width) * std::size_t(height) * kBytesPerPixel + (1u << 20) - 1) >> 20;
     std::size_t triangles = 0;
     for (const Mesh& mesh : scene.meshes) triangles += mesh.triangles.size();
