@@ -68,6 +68,16 @@ RenderOptions benchOptions(Shading shading, int threads)
     return o;
 }
 
+// The counters and label every frame benchmark reports: rates per reported
+// (per-frame) time, the thread count, the ISA.
+void reportFrame(benchmark::State& state, const FrameStats& stats, int threads)
+{
+    state.counters["triangles/s"] = benchmark::Counter(double(stats.trianglesIn), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["pixels/s"] = benchmark::Counter(double(stats.pixelsShaded), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["threads"] = double(threads);
+    state.SetLabel(stats.isa);
+}
+
 // tile: square tile side, 0 = the default.
 void frame(benchmark::State& state, const std::string& sceneName, Shading shading, int threads, int tile)
 {
@@ -82,15 +92,12 @@ void frame(benchmark::State& state, const std::string& sceneName, Shading shadin
         renderer.render(scene, fb, &stats);
         benchmark::DoNotOptimize(fb.color.data());
     }
-    state.counters["triangles/s"] = benchmark::Counter(double(stats.trianglesIn), benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["pixels/s"] = benchmark::Counter(double(stats.pixelsShaded), benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["threads"] = double(renderer.threads());
+    reportFrame(state, stats, renderer.threads());
     // Where the time goes (last frame): front end (vertex stage, set-up,
     // binning) and back end (tiles), and the work done.
     state.counters["setup_ms"] = stats.msSetup;
     state.counters["raster_ms"] = stats.msRaster;
     state.counters["binned"] = double(stats.trianglesBinned);
-    state.SetLabel(stats.isa);
 }
 
 // Runs of frames at `threads` and at one thread in turn (manual time: the
@@ -132,12 +139,9 @@ void scaling(benchmark::State& state, const std::string& sceneName, Shading shad
         return v[v.size() / 2];
     };
     const double medianMany = median(timesMany), medianOne = median(timesOne);
-    state.counters["triangles/s"] = benchmark::Counter(double(stats.trianglesIn), benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["pixels/s"] = benchmark::Counter(double(stats.pixelsShaded), benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["threads"] = double(many.threads());
+    reportFrame(state, stats, many.threads());
     state.counters["speedup"] = medianMany > 0.0 ? medianOne / medianMany : 0.0;
     state.counters["ms_1thread"] = 1e3 * medianOne; // the median one-thread frame
-    state.SetLabel(stats.isa);
 }
 
 // A new Renderer's first frame (what a one-shot render pays): its storage is
