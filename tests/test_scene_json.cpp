@@ -11,6 +11,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <sys/stat.h> // mkfifo
+
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -258,4 +260,54 @@ TEST(SceneJson, NumberOverflowIsAnError)
     // JSON itself cannot say NaN; a literal beyond double range is refused by the parser.
     const std::string path = writeTemp("overflow.json", R"({"background": 1e400, "meshes": [{"source": "sphere:10"}]})");
     EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48); }), {path + ": ", "1e400"}));
+}
+
+// nlohmann gives a number overflow no position; the message names the value's
+// JSON path instead.
+TEST(SceneJson, NumberOverflowNamesItsJsonPath)
+{
+    const std::string path = writeTemp("overflow_path.json",
+                                       R"({"meshes": [{"source": "sphere:10"}, {"source": "torus:10", "crease": -1e400}]})");
+    EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48); }), {path + ": meshes[1].crease: ", "1e400"}));
+    const std::string inArray = writeTemp("overflow_array.json", R"({"meshes": [{"source": "sphere:10"}], "background": [0, 1e999, 0]})");
+    EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(inArray, 64, 48); }), {inArray + ": background[1]: "}));
+}
+
+// A scene file needs 6 levels of nesting; deeper JSON is refused with the
+// byte offset of the bracket beyond 32 levels (the parser keeps a path per
+// open level, so 200k levels took minutes).
+TEST(SceneJson, DeepNestingIsAnErrorWithItsByteOffset)
+{
+    const std::string prefix = R"({"meshes": [{"source": "sphere:10"}], "camera": )";
+    const std::string path =
+        writeTemp("nested.json", prefix + std::string(200000, '[') + std::string(200000, ']') + "}");
+    // The root object is level 1, so the 32nd '[' opens level 33.
+    EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48); }),
+                         {path + ": byte " + std::to_string(prefix.size() + 31) + ": JSON nested deeper than 32 levels"}));
+    // Brackets inside strings do not count.
+    const std::string quoted = writeTemp("quoted.json", R"({"meshes": [{"source": "sphere:10", "name": ")" +
+                                                            std::string(100, '[') + R"("}]})");
+    EXPECT_EQ(loadSceneJson(quoted, 64, 48).meshes.at(0).name, std::string(100, '['));
+}
+
+// Duplicate keys are found with a set: an object with 200k keys (a 3 MB file)
+// took minutes with the linear search. 20k keys keep the test fast.
+TEST(SceneJson, AnObjectWithVeryManyKeysIsAnErrorQuickly)
+{
+    std::string text = R"({"meshes": [{"source": "sphere:10"}])";
+    for (int i = 0; i < 20000; ++i) text += ", \"k" + std::to_string(i) + "\": 1";
+    const std::string path = writeTemp("many_keys.json", text + "}");
+    EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48); }), {path + ": k0: unknown key"}));
+}
+
+// Only regular files are read: a FIFO would block forever.
+TEST(SceneJson, MeshSourceThatIsAFifoIsAnError)
+{
+    const std::string fifo = ::testing::TempDir() + "phongrast_scene_fifo.obj";
+    std::filesystem::remove(fifo);
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    const std::string path = writeTemp("fifo_source.json", R"({"meshes": [{"source": ")" + fifo + R"("}]})");
+    EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48); }),
+                         {path + ": meshes[0].source: " + fifo + ": is not a regular file"}));
+    std::filesystem::remove(fifo);
 }

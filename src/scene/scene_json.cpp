@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -69,9 +70,18 @@ private:
     struct OpenValue {
         bool object;
         std::string path;
-        std::vector<std::string> keys; // few per object: a linear search is fine
+        std::set<std::string> keys; // a set: a hostile file may give an object 100k keys
+        std::string lastKey;
         int nextIndex = 0;
     };
+
+    // Where the parser is: the path of the value being read.
+    static std::string currentPath(const std::vector<OpenValue>& open)
+    {
+        if (open.empty()) return "scene";
+        const OpenValue& top = open.back();
+        return top.object ? child(top.path, top.lastKey) : top.path + "[" + std::to_string(top.nextIndex) + "]";
+    }
 
     Json::parser_callback_t duplicateKeyCheck(std::vector<OpenValue>& open) const
     {
@@ -80,20 +90,20 @@ private:
             const auto childPath = [&] {
                 if (open.empty()) return std::string();
                 OpenValue& top = open.back();
-                return top.object ? child(top.path, top.keys.empty() ? std::string() : top.keys.back())
+                return top.object ? child(top.path, top.lastKey)
                                   : top.path + "[" + std::to_string(top.nextIndex++) + "]";
             };
             switch (event) {
             case E::object_start:
-            case E::array_start: open.push_back({event == E::object_start, childPath(), {}, 0}); break;
+            case E::array_start: open.push_back({event == E::object_start, childPath(), {}, {}, 0}); break;
             case E::object_end:
             case E::array_end: open.pop_back(); break;
             case E::key: {
                 OpenValue& top = open.back();
                 const std::string key = parsed.get<std::string>();
-                if (std::find(top.keys.begin(), top.keys.end(), key) != top.keys.end())
+                if (!top.keys.insert(key).second)
                     fail(child(top.path, key), "duplicate key (each key may appear once per object)");
-                top.keys.push_back(key);
+                top.lastKey = key;
                 break;
             }
             case E::value:
@@ -110,6 +120,11 @@ private:
     Json parse() const
     {
         const std::string text = readWholeFile(path_);
+        // Every open level keeps its path, so deep nesting costs its depth
+        // squared; a scene file needs 6 levels (meshes[0].transform.rotate.axis).
+        if (const std::size_t at = jsonNestingBeyond(text, kMaxDepth); at != std::string::npos)
+            throw Error(path_ + ": byte " + std::to_string(at) + ": JSON nested deeper than " +
+                        std::to_string(kMaxDepth) + " levels");
         std::vector<OpenValue> open;
         try {
             return Json::parse(text, duplicateKeyCheck(open));
@@ -119,7 +134,9 @@ private:
             // keeps nlohmann's line and column.
             throw Error(path_ + ": byte " + std::to_string(e.byte > 0 ? e.byte - 1 : 0) + ": " + e.what());
         } catch (const Json::exception& e) {
-            throw Error(path_ + ": " + e.what());
+            // Not a syntax error (a number beyond double range): nlohmann
+            // gives no position, the open values say which value it was.
+            throw Error(path_ + ": " + currentPath(open) + ": " + e.what());
         }
     }
 
@@ -387,6 +404,8 @@ private:
         if (!(c.far > c.near)) fail(where, "far (" + std::to_string(c.far) + ") must be greater than near (" + std::to_string(c.near) + ")");
         return c;
     }
+
+    static constexpr std::size_t kMaxDepth = 32;
 
     const std::string& path_;
     int width_, height_;

@@ -21,7 +21,12 @@ bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' ||
 std::string readWholeFile(const std::string& path)
 {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a file");
+    const std::filesystem::file_status status = std::filesystem::status(path, ec);
+    if (std::filesystem::is_directory(status)) throw Error(path + ": is a directory, not a file");
+    // Opening a FIFO blocks until a writer comes, a device may never end:
+    // only regular files are read (symbolic links to them are fine).
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+        throw Error(path + ": is not a regular file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path + ": cannot open: " + std::strerror(errno));
     in.seekg(0, std::ios::end);
@@ -105,6 +110,26 @@ std::string printable(std::string_view text)
         else out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
     }
     return out;
+}
+
+std::size_t jsonNestingBeyond(std::string_view json, std::size_t maxDepth)
+{
+    std::size_t depth = 0;
+    bool inString = false;
+    for (std::size_t i = 0; i < json.size(); ++i) {
+        const char c = json[i];
+        if (inString) {
+            if (c == '\\') ++i; // the escaped character cannot end the string
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > maxDepth) return i;
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return std::string_view::npos;
 }
 
 bool parseDouble(std::string_view token, double& value)

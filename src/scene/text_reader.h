@@ -27,8 +27,9 @@ constexpr std::size_t kMaxLoadedTriangles = 100'000'000;
 // about this size).
 constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(4) << 30;
 
-// The whole file as bytes. Throws Error "path: cannot open ..." or "path: file
-// is larger than ..." .
+// The whole file as bytes. Throws Error "path: cannot open ...", "path: is not
+// a regular file" (a FIFO would block forever, a device never ends) or "path:
+// file is larger than ..." .
 std::string readWholeFile(const std::string& path);
 
 // The last component of path ("models/a.obj" -> "a.obj").
@@ -72,6 +73,12 @@ std::string_view trimSpace(std::string_view s);
 // text made safe for an error message: at most 40 characters, bytes outside
 // printable ASCII as \xNN (binary garbage, UTF-16 files).
 std::string printable(std::string_view text);
+
+// JSON nesting: the byte offset of the first '[' or '{' that opens a level
+// deeper than maxDepth, or npos. Strings are skipped; syntax is not checked
+// (the JSON parser reports that). Parsers that recurse per level, or keep a
+// path per open level, are only given text that passes this.
+std::size_t jsonNestingBeyond(std::string_view json, std::size_t maxDepth);
 
 // Exact parses of a whole token; false on anything else (garbage, overflow).
 bool parseDouble(std::string_view token, double& value);
