@@ -13,14 +13,19 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <sys/stat.h> // mkfifo
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 using namespace phongrast;
 using phongrast::testing::errorOf;
@@ -486,4 +491,100 @@ TEST(LoadRobustness, CorruptBinaryPlyIsAnErrorOrAValidMesh)
             EXPECT_NE(std::string(e.what()).find(path + ": byte "), std::string::npos) << e.what();
         }
     }
+}
+
+// A FIFO would block the loader forever and a device never ends (or claims
+// no size): only regular files are read, for every format.
+TEST(LoadRobustness, NonRegularFilesAreErrorsNotHangs)
+{
+    const std::string link = ::testing::TempDir() + "phongrast_loaders_null.obj";
+    std::filesystem::remove(link);
+    std::filesystem::create_symlink("/dev/null", link);
+    EXPECT_TRUE(mentions(errorOf([&] { loadObj(link); }), {link + ": is not a regular file"}));
+
+    const std::string fifo = ::testing::TempDir() + "phongrast_loaders_fifo.ply";
+    std::filesystem::remove(fifo);
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+    EXPECT_TRUE(mentions(errorOf([&] { loadPly(fifo); }), {fifo + ": is not a regular file"}));
+    std::filesystem::remove(fifo);
+}
+
+namespace {
+
+// A .gltf with one triangle (embedded buffer) as mesh 0, the given nodes
+// and scene roots, and `extra` members at the end.
+std::string gltfWithNodes(const std::string& nodes, const std::string& extra = "", const std::string& roots = "[0]")
+{
+    return R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": )" + roots + R"(}], "nodes": )" + nodes +
+           R"(, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
+ "bufferViews": [{"buffer": 0, "byteLength": 36}],
+ "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}])" +
+           extra + "}";
+}
+
+} // namespace
+
+// Node hierarchies: the walk uses no recursion (a 30k-node chain loads; the
+// recursive walk overflowed the stack from 20k), and
+// a node with two parents is an error (a chain where each node lists the
+// next twice would otherwise take 2^40 steps).
+TEST(LoadGltf, DeepAndSharedNodeHierarchies)
+{
+    std::string chain = "[";
+    const int depth = 30000;
+    for (int i = 0; i + 1 < depth; ++i) chain += R"({"children": [)" + std::to_string(i + 1) + "]},";
+    chain += R"({"mesh": 0}])";
+    const std::vector<Mesh> deep = loadGltf(writeTemp("chain.gltf", gltfWithNodes(chain)));
+    ASSERT_EQ(deep.size(), 1u);
+    EXPECT_EQ(deep[0].triangles.size(), 1u);
+
+    std::string doubled = "[";
+    for (int i = 0; i < 39; ++i) doubled += "{\"children\": [" + std::to_string(i + 1) + ", " + std::to_string(i + 1) + "]},";
+    doubled += R"({"mesh": 0}])";
+    const std::string path = writeTemp("doubled.gltf", gltfWithNodes(doubled));
+    EXPECT_TRUE(mentions(errorOf([&] { loadGltf(path); }),
+                         {path + ": node 1 is reached a second time as a child of node 0", "two parents"}));
+
+    const std::string twice = writeTemp("root_twice.gltf", gltfWithNodes(R"([{"mesh": 0}])", "", "[0, 0]"));
+    EXPECT_TRUE(mentions(errorOf([&] { loadGltf(twice); }), {twice + ": node 0 is reached a second time as a scene root"}));
+}
+
+// tinygltf converts extras and extensions by recursion: deep JSON nesting
+// is refused, with its byte offset, before tinygltf sees it (.gltf and .glb).
+TEST(LoadGltf, DeeplyNestedJsonIsAnError)
+{
+    const std::string nested = std::string(100000, '[') + std::string(100000, ']');
+    const std::string text = gltfWithNodes(R"([{"mesh": 0}])", R"(, "extras": )" + nested);
+    const std::size_t offset = text.find('[', text.find("\"extras\"")) + 63; // the 65th level (root object is 1)
+    const std::string path = writeTemp("nested.gltf", text);
+    EXPECT_TRUE(mentions(errorOf([&] { loadGltf(path); }),
+                         {path + ": byte " + std::to_string(offset) + ": JSON nested deeper than 64 levels"}));
+
+    std::string json = text;
+    json.append((4 - json.size() % 4) % 4, ' ');
+    const auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    const std::string glb = "glTF" + u32(2) + u32(std::uint32_t(20 + json.size())) + u32(std::uint32_t(json.size())) +
+                            "JSON" + json;
+    const std::string glbPath = writeTemp("nested.glb", glb);
+    EXPECT_TRUE(mentions(errorOf([&] { loadGltf(glbPath); }),
+                         {glbPath + ": byte " + std::to_string(20 + offset) + ": JSON nested deeper"}));
+}
+
+// Buffers are read like every other file: a directory is named as such
+// (tinygltf's reader took a directory stream's size and ran out of memory),
+// and a node matrix beyond float range is an error at the node.
+TEST(LoadGltf, BufferUrisAndMatricesAreChecked)
+{
+    std::string text = gltfWithNodes(R"([{"mesh": 0}])");
+    const std::string dir = "phongrast_loaders_buffer_dir"; // next to the .gltf
+    std::filesystem::create_directories(::testing::TempDir() + dir);
+    const std::size_t uri = text.find("data:");
+    text.replace(uri, text.find('"', uri) - uri, dir);
+    const std::string path = writeTemp("dir_buffer.gltf", text);
+    EXPECT_TRUE(mentions(errorOf([&] { loadGltf(path); }), {path + ": cannot load glTF: ", dir + ": is a directory"}));
+
+    const std::string huge =
+        writeTemp("huge_matrix.gltf", gltfWithNodes(R"([{"mesh": 0, "matrix": [1e300, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}])"));
+    EXPECT_TRUE(mentions(errorOf([&] { loadGltf(huge); }), {huge + ": node 0: matrix is not finite"}));
 }

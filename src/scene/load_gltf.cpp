@@ -1,7 +1,8 @@
 // glTF 2.0 (.gltf with external or embedded buffers, .glb) through tinygltf.
 //
 // What is read: the default scene (or scene 0, or, with no scenes at all,
-// every root node) walked through its node hierarchy; each triangle primitive
+// every root node) walked through its node hierarchy (strict trees, as glTF
+// requires: a node reached twice is an error); each triangle primitive
 // (list, strip or fan; indexed or not) becomes one Mesh with the node's world
 // matrix (T * R * S, or "matrix") as Mesh.model. POSITION and NORMAL must be
 // float VEC3 (the core glTF rule); indices are unsigned byte/short/int.
@@ -26,10 +27,13 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include <cerrno>
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace phongrast {
@@ -49,9 +53,7 @@ public:
     std::vector<Mesh> read()
     {
         load();
-        const std::vector<int> roots = rootNodes();
-        std::vector<bool> onPath(model_.nodes.size(), false);
-        for (int n : roots) visit(n, glm::mat4(1.0f), onPath);
+        visitScene(rootNodes());
         std::size_t triangles = 0;
         for (const Mesh& m : meshes_) triangles += m.triangles.size();
         if (triangles == 0) throw Error(path_ + ": no triangle primitives in the scene");
@@ -61,28 +63,78 @@ public:
 private:
     [[noreturn]] void fail(const std::string& what) const { throw Error(path_ + ": " + what); }
 
+    // tinygltf turns JSON values (extras, extensions) into its own values by
+    // recursion, so deeply nested JSON overflows the stack; glTF itself needs
+    // a handful of levels.
+    static constexpr std::size_t kMaxJsonDepth = 64;
+
     void load()
     {
-        // tinygltf reads the file itself; check it is there first so that the
-        // message is the same as for the other formats.
-        checkReadable();
+        // The file is read here, and buffers and images through fileSystem(),
+        // so that a directory, FIFO or device is an error, not a hang or an
+        // allocation of the size a directory's stream claims.
+        const std::string bytes = readWholeFile(path_);
+        if (bytes.size() > UINT32_MAX) fail("file is larger than the 4 GiB tinygltf can read");
+        const bool binary = lowerExtension(path_) == ".glb";
+        checkJsonDepth(bytes, binary);
         tinygltf::TinyGLTF loader;
         loader.SetImageLoader(ignoreImage, nullptr);
+        loader.SetFsCallbacks(fileSystem());
         std::string err, warn;
-        const bool binary = lowerExtension(path_) == ".glb";
-        const bool ok = binary ? loader.LoadBinaryFromFile(&model_, &err, &warn, path_)
-                               : loader.LoadASCIIFromFile(&model_, &err, &warn, path_);
+        const std::string baseDir = std::filesystem::path(path_).parent_path().string();
+        const bool ok = binary ? loader.LoadBinaryFromMemory(&model_, &err, &warn,
+                                                             reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                             unsigned(bytes.size()), baseDir)
+                               : loader.LoadASCIIFromString(&model_, &err, &warn, bytes.data(), unsigned(bytes.size()),
+                                                            baseDir);
         if (!ok || !err.empty()) {
             while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
             fail("cannot load glTF: " + (err.empty() ? std::string("unknown error") : err));
         }
     }
 
-    void checkReadable() const
+    // The JSON of a .gltf is the whole file; that of a .glb its first chunk
+    // (12-byte header, then chunk length and type). A malformed .glb header
+    // is left to tinygltf to report.
+    void checkJsonDepth(const std::string& bytes, bool binary) const
     {
-        std::FILE* f = std::fopen(path_.c_str(), "rb");
-        if (!f) fail(std::string("cannot open: ") + std::strerror(errno));
-        std::fclose(f);
+        std::string_view json = bytes;
+        std::size_t base = 0;
+        if (binary) {
+            if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) return;
+            std::uint32_t length;
+            std::memcpy(&length, bytes.data() + 12, 4); // little-endian, as glTF requires
+            base = 20;
+            json = json.substr(base, std::min<std::size_t>(length, bytes.size() - base));
+        }
+        if (const std::size_t at = jsonNestingBeyond(json, kMaxJsonDepth); at != std::string_view::npos)
+            throwByteError(path_, base + at, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    }
+
+    static tinygltf::FsCallbacks fileSystem()
+    {
+        tinygltf::FsCallbacks fs{};
+        // tinygltf's own FileExists opens the file, which blocks on a FIFO.
+        fs.FileExists = [](const std::string& path, void*) {
+            std::error_code ec;
+            return std::filesystem::exists(path, ec);
+        };
+        fs.ExpandFilePath = [](const std::string& path, void*) { return path; };
+        fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+            try {
+                const std::string bytes = readWholeFile(path);
+                out->assign(bytes.begin(), bytes.end());
+                return true;
+            } catch (const Error& e) {
+                if (err) *err += e.what();
+                return false;
+            }
+        };
+        fs.WriteWholeFile = [](std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+            if (err) *err += "the glTF loader does not write files";
+            return false;
+        };
+        return fs;
     }
 
     std::vector<int> rootNodes() const
@@ -110,6 +162,8 @@ private:
             if (node.matrix.size() != 16) fail(where + "matrix needs 16 numbers");
             glm::mat4 m;
             for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = float(node.matrix[std::size_t(i)]); // column-major
+            for (int i = 0; i < 16; ++i)
+                if (!std::isfinite(glm::value_ptr(m)[i])) fail(where + "matrix is not finite in single precision");
             return m;
         }
         glm::mat4 m(1.0f);
@@ -135,20 +189,40 @@ private:
         return m;
     }
 
-    void visit(int index, const glm::mat4& parent, std::vector<bool>& onPath)
+    // Walks the hierarchy with an explicit stack (a chain of 100k nodes would
+    // overflow the call stack). glTF nodes form disjoint strict trees: a node
+    // reached a second time has two parents or is its own ancestor, and
+    // walking such a graph could take exponential time (each node listing
+    // the next one twice), so it is an error.
+    void visitScene(const std::vector<int>& roots)
     {
-        if (index < 0 || std::size_t(index) >= model_.nodes.size()) fail("node " + std::to_string(index) + " does not exist");
-        if (onPath[std::size_t(index)]) fail("node " + std::to_string(index) + " is its own ancestor (cyclic hierarchy)");
-        onPath[std::size_t(index)] = true;
-        const tinygltf::Node& node = model_.nodes[std::size_t(index)];
-        const glm::mat4 world = parent * localMatrix(node, index);
-        if (node.mesh >= 0) {
-            if (std::size_t(node.mesh) >= model_.meshes.size())
-                fail("node " + std::to_string(index) + " uses mesh " + std::to_string(node.mesh) + ", which does not exist");
-            addMesh(node.mesh, world);
+        std::vector<bool> reached(model_.nodes.size(), false);
+        std::vector<std::pair<int, glm::mat4>> stack;
+        const auto push = [&](int index, const glm::mat4& parent, const std::string& via) {
+            if (index < 0 || std::size_t(index) >= model_.nodes.size())
+                fail("node " + std::to_string(index) + " does not exist");
+            if (reached[std::size_t(index)])
+                fail("node " + std::to_string(index) + " is reached a second time " + via +
+                     " (cyclic hierarchy, or a node with two parents)");
+            reached[std::size_t(index)] = true;
+            stack.emplace_back(index, parent);
+        };
+        // Reversed, so that meshes come out in depth-first, child-list order.
+        for (auto r = roots.rbegin(); r != roots.rend(); ++r) push(*r, glm::mat4(1.0f), "as a scene root");
+        while (!stack.empty()) {
+            const auto [index, parent] = stack.back();
+            stack.pop_back();
+            const tinygltf::Node& node = model_.nodes[std::size_t(index)];
+            const glm::mat4 world = parent * localMatrix(node, index);
+            if (node.mesh >= 0) {
+                if (std::size_t(node.mesh) >= model_.meshes.size())
+                    fail("node " + std::to_string(index) + " uses mesh " + std::to_string(node.mesh) +
+                         ", which does not exist");
+                addMesh(node.mesh, world);
+            }
+            for (auto c = node.children.rbegin(); c != node.children.rend(); ++c)
+                push(*c, world, "as a child of node " + std::to_string(index));
         }
-        for (int c : node.children) visit(c, world, onPath);
-        onPath[std::size_t(index)] = false;
     }
 
     // ---- accessors ------------------------------------------------------
