@@ -588,3 +588,40 @@ TEST(LoadGltf, BufferUrisAndMatricesAreChecked)
         writeTemp("huge_matrix.gltf", gltfWithNodes(R"([{"mesh": 0, "matrix": [1e300, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}])"));
     EXPECT_TRUE(mentions(errorOf([&] { loadGltf(huge); }), {huge + ": node 0: matrix is not finite"}));
 }
+
+// Normals are normalised in double: a float's square overflows for
+// components beyond 1.8e19 and vanishes below 1e-19, and such normals were
+// refused as "zero" (OBJ, PLY) or became zero (glTF).
+TEST(LoadRobustness, HugeAndTinyNormalsKeepTheirDirection)
+{
+    const float h = std::sqrt(0.5f);
+    const Mesh obj = loadObj(writeTemp("extreme_normals.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 3e38 3e38 0\nvn 1e-30 0 0\n"
+                                                              "f 1//1 2//2 3//1\n"));
+    ASSERT_EQ(obj.normals.size(), 3u);
+    EXPECT_NEAR(obj.normals[0].x, h, 1e-6f);
+    EXPECT_NEAR(obj.normals[0].y, h, 1e-6f);
+    EXPECT_EQ(obj.normals[1], glm::vec3(1, 0, 0));
+
+    const Mesh ply = loadPly(writeTemp("extreme_normals.ply",
+                                       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                       "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+                                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                       "0 0 0 3e38 3e38 0\n1 0 0 1e-30 0 0\n0 1 0 0 0 1\n3 0 1 2\n"));
+    ASSERT_EQ(ply.normals.size(), 3u);
+    EXPECT_NEAR(ply.normals[0].x, h, 1e-6f);
+    EXPECT_EQ(ply.normals[1], glm::vec3(1, 0, 0));
+
+    const float values[18] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 3e38f, 3e38f, 0, 1e-30f, 0, 0, 0, 0, 1};
+    writeTemp("extreme_normals.bin", std::string(reinterpret_cast<const char*>(values), sizeof values));
+    const std::string text = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+ "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}}]}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+               {"bufferView": 0, "byteOffset": 36, "componentType": 5126, "count": 3, "type": "VEC3"}],
+ "bufferViews": [{"buffer": 0, "byteLength": 72}],
+ "buffers": [{"byteLength": 72, "uri": "phongrast_loaders_extreme_normals.bin"}]})";
+    const std::vector<Mesh> gltf = loadGltf(writeTemp("extreme_normals.gltf", text));
+    ASSERT_EQ(gltf.size(), 1u);
+    ASSERT_EQ(gltf[0].normals.size(), 3u);
+    EXPECT_NEAR(gltf[0].normals[0].x, h, 1e-6f);
+    EXPECT_EQ(gltf[0].normals[1], glm::vec3(1, 0, 0));
+}

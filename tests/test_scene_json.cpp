@@ -311,3 +311,18 @@ TEST(SceneJson, MeshSourceThatIsAFifoIsAnError)
                          {path + ": meshes[0].source: " + fifo + ": is not a regular file"}));
     std::filesystem::remove(fifo);
 }
+
+// Directions are normalised in double: huge and tiny ones keep their
+// direction instead of becoming zero (inf length) or being refused as zero.
+TEST(SceneJson, HugeAndTinyDirectionsAreNormalised)
+{
+    const std::string path = writeTemp("extreme_directions.json", R"({"meshes": [{"source": "sphere:10",
+      "transform": {"rotate": {"axis": [0, 0, 1e-30], "degrees": 90}}}],
+      "lights": {"directional": [{"direction": [3e38, 3e38, 0]}, {"direction": [0, 1e-30, 0]}]}})");
+    const Scene s = loadSceneJson(path, 64, 48);
+    ASSERT_TRUE(s.lighting.has_value());
+    ASSERT_EQ(s.lighting->directionals.size(), 2u);
+    expectNear(s.lighting->directionals[0].towardsLight, glm::normalize(glm::vec3(1, 1, 0)));
+    EXPECT_EQ(s.lighting->directionals[1].towardsLight, glm::vec3(0, 1, 0));
+    expectNear(glm::vec3(s.meshes.at(0).model * glm::vec4(1, 0, 0, 0)), {0, 1, 0});
+}

@@ -377,9 +377,12 @@ private:
                     fail(where + ": " + std::to_string(mesh.normals.size()) + " normals for " +
                          std::to_string(mesh.positions.size()) + " positions");
                 for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
-                    const float len = glm::length(mesh.normals[i]);
-                    if (!(len > 0.0f)) fail(where + " NORMAL: element " + std::to_string(i) + " is zero");
-                    mesh.normals[i] /= len;
+                    // In double: the float length of (3e38, 3e38, 0) is inf,
+                    // which would turn the normal into zero.
+                    const glm::dvec3 n(mesh.normals[i]);
+                    const double len = glm::length(n);
+                    if (!(len > 0.0)) fail(where + " NORMAL: element " + std::to_string(i) + " is zero");
+                    mesh.normals[i] = glm::vec3(n / len);
                 }
             }
             std::vector<std::uint32_t> indices;

@@ -109,10 +109,12 @@ private:
     void readNormal(TokenCursor& tokens)
     {
         if (normals_.size() >= kMaxLoadedVertices) fail("more than " + std::to_string(kMaxLoadedVertices) + " normals");
-        const glm::vec3 n = readVec3(tokens, "normal", false);
-        const float len = glm::length(n);
-        if (!(len > 0.0f) || !std::isfinite(len)) fail("normal has zero length");
-        normals_.push_back(n / len);
+        // In double: the float square of a component beyond 1.8e19 overflows,
+        // below 1e-19 it vanishes, yet such a normal has a direction.
+        const glm::dvec3 n(readVec3(tokens, "normal", false));
+        const double len = glm::length(n);
+        if (!(len > 0.0)) fail("normal has zero length");
+        normals_.push_back(glm::vec3(n / len));
     }
 
     // A 1-based or negative (relative to the count so far) index into count items.

@@ -273,11 +273,13 @@ private:
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return "position is not finite";
         mesh_.positions.push_back(p);
         if (layout_.hasNormals()) {
-            const glm::vec3 n(float(values[layout_.normal[0]]), float(values[layout_.normal[1]]),
-                              float(values[layout_.normal[2]]));
-            const float len = glm::length(n);
-            if (!std::isfinite(len) || !(len > 0.0f)) return "normal is zero or not finite";
-            mesh_.normals.push_back(n / len);
+            // In double, from the float values (what a float file means): a
+            // float's square overflows beyond 1.8e19 and vanishes below 1e-19.
+            const glm::dvec3 n(float(values[layout_.normal[0]]), float(values[layout_.normal[1]]),
+                               float(values[layout_.normal[2]]));
+            const double len = glm::length(n);
+            if (!std::isfinite(len) || !(len > 0.0)) return "normal is zero or not finite";
+            mesh_.normals.push_back(glm::vec3(n / len));
         }
         return nullptr;
     }

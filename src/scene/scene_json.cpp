@@ -169,6 +169,17 @@ private:
         return {number(j[0], where + "[0]"), number(j[1], where + "[1]"), number(j[2], where + "[2]")};
     }
 
+    // 3 numbers, not all zero, normalised in double: the float length of
+    // (3e38, 3e38, 0) is inf and that of (1e-30, 0, 0) is 0, yet both have a
+    // direction.
+    glm::vec3 unitDirection(const Json& j, const std::string& where) const
+    {
+        const glm::dvec3 d(vec3(j, where));
+        const double len = glm::length(d);
+        if (!(len > 0.0)) fail(where, "must not be zero");
+        return glm::vec3(d / len);
+    }
+
     // A number means grey (all three channels equal).
     glm::vec3 colour(const Json& j, const std::string& where) const
     {
@@ -306,9 +317,8 @@ private:
         const auto axis = j.find("axis");
         const auto degrees = j.find("degrees");
         if (axis == j.end() || degrees == j.end()) fail(where, "expected \"axis\" and \"degrees\", or \"euler\"");
-        const glm::vec3 a = vec3(*axis, child(where, "axis"));
-        if (glm::length(a) == 0.0f) fail(child(where, "axis"), "must not be zero");
-        return glm::rotate(glm::mat4(1.0f), glm::radians(number(*degrees, child(where, "degrees"))), glm::normalize(a));
+        const glm::vec3 a = unitDirection(*axis, child(where, "axis"));
+        return glm::rotate(glm::mat4(1.0f), glm::radians(number(*degrees, child(where, "degrees"))), a);
     }
 
     void applyMaterial(const Json& j, const std::string& where, Material& m) const
@@ -363,9 +373,7 @@ private:
                 checkKeys(e, w, {"direction", "intensity", "space"});
                 DirectionalLight light;
                 if (!e.contains("direction")) fail(w, "missing key \"direction\"");
-                light.towardsLight = vec3(e["direction"], child(w, "direction"));
-                if (glm::length(light.towardsLight) == 0.0f) fail(child(w, "direction"), "must not be zero");
-                light.towardsLight = glm::normalize(light.towardsLight);
+                light.towardsLight = unitDirection(e["direction"], child(w, "direction"));
                 if (e.contains("intensity")) light.intensity = nonNegativeColour(e["intensity"], child(w, "intensity"));
                 if (e.contains("space")) light.space = space(e["space"], child(w, "space"));
                 l.directionals.push_back(light);
