@@ -2,6 +2,8 @@
 // Error whose message names the mesh and the element, before anything is
 // drawn — through validateScene and through renderReference alike.
 #include "phongrast/error.h"
+#include "phongrast/pick.h"
+#include "phongrast/renderer.h"
 #include "reference_test_util.h"
 #include "scene/quick_look.h"
 
@@ -358,4 +360,100 @@ TEST(Validation, ParallelChecksNameTheFirstBadElement)
         expectBigError([](Mesh& m) { m.triangles[290000].x = 400000, m.triangles[66000].z = 300000; },
                        {"triangle 66000 uses vertex 300000 of 300000"}, kVertices, threads);
     }
+}
+
+// Finite values that pass the range checks but make the camera's matrices
+// overflow or underflow: named, not a blank image, and not an Embree
+// assertion (abort) in the Picker, which inverts the projection.
+TEST(Validation, CameraValuesWhoseMatricesOverflowOrUnderflow)
+{
+    const auto withCamera = [](const std::function<void(Camera&)>& spoil) {
+        Scene s = goodScene();
+        spoil(*s.camera);
+        return s;
+    };
+    const RenderOptions o = test::smallOptions(32, 32);
+    expectError(withCamera([](Camera& c) { c.eye = {0.0f, 0.0f, 1e38f}; }), o, {"camera eye and target are too far apart"});
+    expectError(withCamera([](Camera& c) { c.up = {3e38f, 3e38f, 0.0f}; }), o, {"camera up is too long"});
+    const Scene tinyFovy = withCamera([](Camera& c) { c.fovyDegrees = 1e-40f; });
+    expectError(tinyFovy, o, {"camera projection (fovy ", "is not finite"});
+    const Scene tinyDepthRange = withCamera([](Camera& c) { c.near = 1e-38f, c.far = 2e-38f; });
+    expectError(tinyDepthRange, o, {"camera projection", "near 1e-38, far 2e-38", "singular"});
+    for (const Scene* s : {&tinyFovy, &tinyDepthRange}) {
+        try {
+            Picker picker(*s, PickOptions{32, 32, 1});
+            ADD_FAILURE() << "the Picker accepted it";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("camera projection"), std::string::npos) << e.what();
+        }
+    }
+}
+
+// A scene without a camera is drawn with the quick-look camera fitted to its
+// bounding sphere; when that camera is unusable the error says so. Vertices
+// 3e7 apart put the eye so far out that eye - (0, 0, 1) rounds back to the
+// eye; 1e20 apart the sphere's radius overflows.
+TEST(Validation, TheQuickLookCameraIsCheckedLikeAGivenOne)
+{
+    const auto scaled = [](float scale) {
+        Scene s = goodScene();
+        s.camera.reset();
+        for (glm::vec3& p : s.meshes[0].positions) p *= scale;
+        return s;
+    };
+    const RenderOptions o = test::smallOptions(32, 32);
+    EXPECT_NO_THROW(validateScene(scaled(1e6f), o));
+    expectError(scaled(3e7f), o,
+                {"quick-look camera eye and target are the same point", "scene's bounding sphere (centre (",
+                 "give the scene a camera"});
+    expectError(scaled(1e20f), o, {"scene's bounding sphere", "radius inf) is not a finite sphere"});
+    for (const float r : {0.0f, -1.0f, kNaN, kInf}) {
+        Scene s = goodScene();
+        s.camera.reset();
+        s.quickLookSphere = glm::vec4(0.0f, 0.0f, 0.0f, r);
+        SCOPED_TRACE(r);
+        expectError(s, o, {"scene's quickLookSphere", "is not a finite sphere of positive radius"});
+        // Once an Embree assertion (abort) on NaN rays.
+        EXPECT_THROW(Picker(s, PickOptions{32, 32, 1}), Error);
+    }
+    // With a camera but no lights the quick-look lighting uses the override.
+    Scene unlit = goodScene();
+    unlit.lighting.reset();
+    unlit.quickLookSphere = glm::vec4(0.0f, kNaN, 0.0f, 1.0f);
+    expectError(unlit, o, {"the scene's quickLookSphere (centre (0, nan, 0), radius 1) is not a finite sphere"});
+}
+
+// The renderer multiplies by the whole model matrix, the Picker's Embree
+// instances and the normal transform only by its affine part.
+TEST(Validation, AProjectiveModelMatrixIsAnError)
+{
+    expectMeshError([](Mesh& m) { m.model[0][3] = 1.0f; }, {"model matrix is not affine", "last row must be 0 0 0 1"});
+    expectMeshError([](Mesh& m) { m.model[3][3] = 0.5f; }, {"model matrix is not affine"});
+}
+
+// The checks run before any kernel: the same first error at any thread count
+// and on every instruction set.
+TEST(Validation, TheSameErrorAtAnyThreadCountAndOnEveryIsa)
+{
+    Scene s = goodScene();
+    s.camera.reset();
+    for (glm::vec3& p : s.meshes[0].positions) p *= 3e7f;
+    s.meshes[0].triangles.push_back({0, 1, 7});
+    std::string first;
+    for (const Isa isa : {Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512, Isa::Auto})
+        for (const int threads : {1, 2}) {
+            RenderOptions o = test::smallOptions(32, 32);
+            o.isa = isa;
+            o.threads = threads;
+            try {
+                Renderer renderer(o);
+                Framebuffer fb;
+                renderer.render(s, fb);
+                ADD_FAILURE() << isaName(isa) << ", " << threads << " threads: accepted";
+            } catch (const Error& e) {
+                if (first.empty()) first = e.what();
+                EXPECT_EQ(e.what(), first) << isaName(isa) << ", " << threads << " threads";
+            }
+        }
+    EXPECT_NE(first.find("mesh 0 'tri': triangle 1 uses vertex 7 of 3"), std::string::npos) << first;
 }

@@ -3,11 +3,15 @@
 #include "phongrast/error.h"
 #include "phongrast/render.h"
 #include "scene/camera_up.h"
+#include "scene/quick_look.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -120,9 +124,9 @@ std::string meshLabel(const Mesh& mesh, std::size_t index)
     return s.str();
 }
 
-void requireFinite(const glm::vec3& v, const std::string& what)
+void requireFinite(const glm::vec3& v, const std::string& what, const std::string& hint = "")
 {
-    if (!finite(v)) throw Error(what + " is not finite");
+    if (!finite(v)) throw Error(what + " is not finite" + hint);
 }
 
 // Light is never negative: the illumination equation's terms are all >= 0
@@ -143,6 +147,61 @@ void validateMaterial(const Material& m, const std::string& where)
             throw Error(where + ": material " + names[i] + " is negative");
     }
     if (!(m.n >= 1.0f && m.n <= 1e6f)) throw Error(where + ": material exponent n must be in [1, 1e6]");
+}
+
+// Frame setup (frame/frame_context.cpp) builds its matrices from the camera
+// exactly like this; the checks below make sure they are finite and the
+// projection invertible (the Picker inverts it), which the plain range checks
+// alone miss for huge or tiny values: an eye at 1e38 whose distance to the
+// target overflows, a denormal near plane or field of view.
+void validateCamera(const Camera& c, const std::string& what, const RenderOptions& o, const std::string& hint = "")
+{
+    requireFinite(c.eye, what + " eye", hint);
+    requireFinite(c.target, what + " target", hint);
+    requireFinite(c.up, what + " up", hint);
+    const glm::vec3 forward = c.target - c.eye;
+    if (glm::length(forward) == 0.0f) throw Error(what + " eye and target are the same point" + hint);
+    if (!std::isfinite(glm::dot(forward, forward)))
+        throw Error(what + " eye and target are too far apart (their squared distance overflows a float)" + hint);
+    if (!std::isfinite(glm::dot(c.up, c.up))) throw Error(what + " up is too long (its squared length overflows a float)" + hint);
+    if (upIsDegenerate(forward, c.up)) throw Error(what + " up is zero or parallel to the view direction" + hint);
+    if (!(c.fovyDegrees > 0.0f && c.fovyDegrees < 180.0f)) throw Error(what + " fovy must be in (0, 180) degrees" + hint);
+    if (!(c.near > 0.0f && c.far > c.near && std::isfinite(c.far)))
+        throw Error(what + " needs 0 < near < far (finite)" + hint);
+    const glm::mat4 view = glm::lookAtRH(c.eye, c.target, c.up);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            if (!std::isfinite(view[i][j])) throw Error(what + " view matrix is not finite" + hint);
+    const glm::mat4 p = glm::perspectiveRH_ZO(glm::radians(c.fovyDegrees), float(o.width) / float(o.height), c.near, c.far);
+    std::ostringstream params;
+    params << " (fovy " << c.fovyDegrees << " degrees, near " << c.near << ", far " << c.far << ")";
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            if (!std::isfinite(p[i][j])) throw Error(what + " projection" + params.str() + " is not finite" + hint);
+    // Its determinant is p00 p11 p32 (p23 = -1); a factor below FLT_MIN (a
+    // denormal, which SIMD code flushes to zero) makes it singular.
+    if (!(std::abs(p[0][0]) >= FLT_MIN && std::abs(p[1][1]) >= FLT_MIN && std::abs(p[3][2]) >= FLT_MIN))
+        throw Error(what + " projection" + params.str() + " is singular (near * far underflows)" + hint);
+}
+
+void validateLighting(const Lighting& l)
+{
+    requireLight(l.ambient, "ambient light");
+    for (std::size_t i = 0; i < l.points.size(); ++i) {
+        const PointLight& p = l.points[i];
+        const std::string where = "point light " + std::to_string(i);
+        requireFinite(p.position, where + " position");
+        requireLight(p.intensity, where + " intensity");
+        if (!(p.c1 >= 0.0f && p.c2 >= 0.0f && p.c3 >= 0.0f && std::isfinite(p.c1 + p.c2 + p.c3)))
+            throw Error(where + ": attenuation c1, c2, c3 must be finite and >= 0");
+    }
+    for (std::size_t i = 0; i < l.directionals.size(); ++i) {
+        const DirectionalLight& d = l.directionals[i];
+        const std::string where = "directional light " + std::to_string(i);
+        requireFinite(d.towardsLight, where + " direction");
+        requireLight(d.intensity, where + " intensity");
+        if (glm::length(d.towardsLight) == 0.0f) throw Error(where + ": direction is zero");
+    }
 }
 
 } // namespace
@@ -195,42 +254,41 @@ void validateScene(const Scene& scene, const RenderOptions& o)
                 if (!std::isfinite(mesh.model[c][r])) throw Error(where + ": model matrix is not finite");
         if (std::abs(glm::determinant(glm::mat3(mesh.model))) < 1e-30f)
             throw Error(where + ": model matrix is singular (normals cannot be transformed)");
+        // The Picker's Embree instances and the normal transform are affine.
+        if (mesh.model[0][3] != 0.0f || mesh.model[1][3] != 0.0f || mesh.model[2][3] != 0.0f || mesh.model[3][3] != 1.0f)
+            throw Error(where + ": model matrix is not affine (its last row must be 0 0 0 1)");
         if (!(mesh.creaseDegrees >= 0.0f && mesh.creaseDegrees <= 180.0f))
             throw Error(where + ": crease angle must be in [0, 180] degrees");
         validateMaterial(mesh.material, where);
     }
 
+    // A scene without a camera gets the quick-look one, fitted to its
+    // bounding sphere: it must pass the same checks, or a scene whose extent
+    // overflows (or a bad quickLookSphere) would render a blank image and make
+    // Embree assert in the Picker. (The quick-look lights cope with any
+    // radius, even an infinite one.)
+    const auto describe = [&](const glm::vec4& sphere) {
+        std::ostringstream s;
+        s << "the scene's " << (scene.quickLookSphere ? "quickLookSphere" : "bounding sphere") << " (centre ("
+          << sphere.x << ", " << sphere.y << ", " << sphere.z << "), radius " << sphere.w << ")";
+        return s.str();
+    };
+    const auto usable = [](const glm::vec4& sphere) {
+        return finite(glm::vec3(sphere)) && sphere.w > 0.0f && sphere.w <= FLT_MAX;
+    };
+    if (scene.quickLookSphere && (!scene.camera || !scene.lighting) && !usable(*scene.quickLookSphere))
+        throw Error(describe(*scene.quickLookSphere) + " is not a finite sphere of positive radius");
     if (scene.camera) {
-        const Camera& c = *scene.camera;
-        requireFinite(c.eye, "camera eye");
-        requireFinite(c.target, "camera target");
-        requireFinite(c.up, "camera up");
-        const glm::vec3 forward = c.target - c.eye;
-        if (glm::length(forward) == 0.0f) throw Error("camera eye and target are the same point");
-        if (upIsDegenerate(forward, c.up)) throw Error("camera up is zero or parallel to the view direction");
-        if (!(c.fovyDegrees > 0.0f && c.fovyDegrees < 180.0f)) throw Error("camera fovy must be in (0, 180) degrees");
-        if (!(c.near > 0.0f && c.far > c.near && std::isfinite(c.far)))
-            throw Error("camera needs 0 < near < far (finite)");
+        validateCamera(*scene.camera, "camera", o);
+    } else {
+        const glm::vec4 sphere = boundingSphere(scene);
+        if (!usable(sphere))
+            throw Error(describe(sphere) + " is not a finite sphere of positive radius, which the quick-look camera "
+                                           "needs; give the scene a camera");
+        validateCamera(quickLookCamera(sphere), "quick-look camera", o,
+                       " (it is fitted to " + describe(sphere) + "; give the scene a camera)");
     }
-    if (scene.lighting) {
-        const Lighting& l = *scene.lighting;
-        requireLight(l.ambient, "ambient light");
-        for (std::size_t i = 0; i < l.points.size(); ++i) {
-            const PointLight& p = l.points[i];
-            const std::string where = "point light " + std::to_string(i);
-            requireFinite(p.position, where + " position");
-            requireLight(p.intensity, where + " intensity");
-            if (!(p.c1 >= 0.0f && p.c2 >= 0.0f && p.c3 >= 0.0f && std::isfinite(p.c1 + p.c2 + p.c3)))
-                throw Error(where + ": attenuation c1, c2, c3 must be finite and >= 0");
-        }
-        for (std::size_t i = 0; i < l.directionals.size(); ++i) {
-            const DirectionalLight& d = l.directionals[i];
-            const std::string where = "directional light " + std::to_string(i);
-            requireFinite(d.towardsLight, where + " direction");
-            requireLight(d.intensity, where + " intensity");
-            if (glm::length(d.towardsLight) == 0.0f) throw Error(where + ": direction is zero");
-        }
-    }
+    if (scene.lighting) validateLighting(*scene.lighting);
     requireFinite(scene.background, "background colour");
 }
 
