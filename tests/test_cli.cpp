@@ -208,3 +208,93 @@ TEST_F(Cli, OutOfMemoryNamesTheFrameAndLeavesNoFile)
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
+
+namespace {
+
+void expectNoTemporaryFiles(const fs::path& dir)
+{
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+} // namespace
+
+// "--reference=no" once meant --reference.
+TEST_F(Cli, FlagsTakeNoValue)
+{
+    for (const char* flag : {"--reference", "--linear"}) {
+        const CliRun r = run(std::string("render sphere:10 --size 8x8 -o out.png ") + flag + "=no");
+        EXPECT_EQ(r.exitCode, 2) << flag;
+        EXPECT_NE(r.err.find(std::string(flag) + " takes no value"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+// The depth image once silently replaced the colour image.
+TEST_F(Cli, TwoImagesToOneFileAreRefused)
+{
+    const CliRun r = run("render sphere:10 --size 8x8 -o same.exr --depth ./same.exr");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("-o 'same.exr' and --depth './same.exr' name the same file"), std::string::npos) << r.err;
+    const CliRun ids = run("render sphere:10 --size 8x8 -o c.png --depth sub/../same.tif --ids same.tif");
+    EXPECT_EQ(ids.exitCode, 2);
+    EXPECT_NE(ids.err.find("name the same file"), std::string::npos) << ids.err;
+    EXPECT_FALSE(fs::exists(dir / "same.exr"));
+    EXPECT_FALSE(fs::exists(dir / "c.png"));
+}
+
+// An output the format cannot hold (one channel in .hdr, 16-bit depth in an
+// 8-bit .jpg) or a directory nothing can be created in is
+// refused before rendering: the colour image is not written either.
+TEST_F(Cli, AnUnwritableOutputIsRefusedBeforeAnyImageIsWritten)
+{
+    const std::pair<const char*, const char*> cases[] = {
+        {"--depth d.hdr", "d.hdr: cannot write this image: HDR can only support 3-channel images"},
+        {"--depth d.jpg", "d.jpg: this format would store the depth as uint8, not uint16: use .png, .tif or .exr"},
+        {"--ids /proc/ids.tif", "/proc/ids.tif: cannot create a file in /proc: "},
+    };
+    for (const auto& [args, message] : cases) {
+        const CliRun r = run(std::string("render sphere:10 --size 8x8 -o c.png ") + args);
+        EXPECT_EQ(r.exitCode, 1) << args;
+        EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+    EXPECT_FALSE(fs::exists(dir / "c.png"));
+    expectNoTemporaryFiles(dir);
+}
+
+// A write past the file-size limit once died of SIGXFSZ, with no message and
+// its temporary file left behind.
+TEST_F(Cli, AFileSizeLimitIsAnErrorAndLeavesNoFile)
+{
+    const CliRun r = run("render sphere:1000 --size 512x512 -o big.tif", "ulimit -f 16 && ");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("big.tif: write failed"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "big.tif"));
+    expectNoTemporaryFiles(dir);
+}
+
+// --rect is picked in bands of 65536 pixels (a whole 16384 x 16384 rectangle
+// of hits would need 21 GB): 320 x 240 is two bands, whose counts add up to
+// those of the rectangle's halves, split elsewhere.
+TEST_F(Cli, PickRectCountsAcrossBands)
+{
+    const auto counts = [&](const std::string& rect) {
+        const CliRun r = run("pick torus:200 --size 320x240 --threads 2 --rect " + rect);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return nlohmann::json::parse(r.out)["rect"];
+    };
+    const nlohmann::json whole = counts("0,0,320,240"), top = counts("0,0,320,101"), bottom = counts("0,101,320,240");
+    EXPECT_EQ(whole["pixels"], 320 * 240);
+    EXPECT_GT(whole["pixelsHit"].get<int>(), 0);
+    EXPECT_EQ(whole["pixelsHit"].get<int>(), top["pixelsHit"].get<int>() + bottom["pixelsHit"].get<int>());
+    ASSERT_EQ(whole["objects"].size(), 1u);
+    EXPECT_EQ(whole["objects"][0]["pixels"], whole["pixelsHit"]);
+}
+
+TEST_F(Cli, PickCoordinatesBeyondAnyImageNameWhatWasTyped)
+{
+    const CliRun r = run("pick sphere:10 --size 16x16 --at 1e300,0");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--at: '1e300,0' is outside every image"), std::string::npos) << r.err;
+}

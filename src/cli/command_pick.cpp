@@ -16,15 +16,21 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace phongrast::cli {
 namespace {
+
+// Pixels per pickRect call for --rect: 5 MB of hits, and rays enough to keep
+// many threads busy.
+constexpr int kRectBandPixels = 1 << 16;
 
 struct PickJob {
     std::string scene;
@@ -52,7 +58,12 @@ PickJob parseJob(const std::vector<std::string>& args)
     while (!cursor.done()) {
         const std::string arg = cursor.next();
         if (arg == "--at") {
-            const std::vector<double> xy = parseNumbers(arg, cursor.value(arg), 2);
+            const std::string text = cursor.value(arg);
+            const std::vector<double> xy = parseNumbers(arg, text, 2);
+            // Not "(inf, 0) is outside the image" for 1e300: name what was typed.
+            if (std::abs(xy[0]) > double(kMaxImageSide) || std::abs(xy[1]) > double(kMaxImageSide))
+                throw UsageError(arg + ": '" + text + "' is outside every image (at most " +
+                                 std::to_string(kMaxImageSide) + " pixels a side)");
             job.points.emplace_back(float(xy[0]), float(xy[1]));
         } else if (arg == "--rect") {
             if (job.rect) throw UsageError("--rect: only one rectangle per call");
@@ -117,14 +128,26 @@ int runPick(const std::vector<std::string>& args)
     }
     if (job.rect) {
         const auto [x0, y0, x1, y1] = *job.rect;
-        const RectPick rect = picker.pickRect(x0, y0, x1, y1);
+        // Band by band: a RectPick holds every pixel's hit (~80 bytes each),
+        // 21 GB for a 16384 x 16384 rectangle, and only the counts are printed.
+        const bool inside = 0 <= x0 && x0 < x1 && x1 <= picker.width() && 0 <= y0 && y0 < y1 && y1 <= picker.height();
+        if (!inside) {
+            picker.pickRect(x0, y0, x1, y1); // throws the Picker's error naming the whole rectangle
+            throw Error("--rect: the rectangle is empty or not inside the image");
+        }
+        std::map<std::uint32_t, std::uint64_t> counts;
+        const int bandRows = std::max(1, kRectBandPixels / (x1 - x0));
+        for (int y = y0; y < y1; y += bandRows) {
+            const RectPick band = picker.pickRect(x0, y, x1, std::min(y + bandRows, y1));
+            for (std::size_t i = 0; i < band.objects.size(); ++i) counts[band.objects[i]] += band.objectPixels[i];
+        }
         nlohmann::ordered_json objects = nlohmann::ordered_json::array();
         std::uint64_t hitPixels = 0;
-        for (std::size_t i = 0; i < rect.objects.size(); ++i) {
-            nlohmann::ordered_json o{{"object", rect.objects[i]}, {"pixels", rect.objectPixels[i]}};
-            if (!scene.meshes[rect.objects[i]].name.empty()) o["name"] = scene.meshes[rect.objects[i]].name;
+        for (const auto& [object, pixels] : counts) {
+            nlohmann::ordered_json o{{"object", object}, {"pixels", pixels}};
+            if (!scene.meshes[object].name.empty()) o["name"] = scene.meshes[object].name;
             objects.push_back(std::move(o));
-            hitPixels += rect.objectPixels[i];
+            hitPixels += pixels;
         }
         out["rect"] = {{"x0", x0}, {"y0", y0}, {"x1", x1}, {"y1", y1},
                        {"pixels", std::uint64_t(x1 - x0) * std::uint64_t(y1 - y0)},

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,24 @@ Cull parseCull(const std::string& text)
     throw UsageError("--cull: '" + text + "' is not none, back or front");
 }
 
+// "--reference=no" must not quietly mean --reference.
+void requireNoValue(const ArgumentCursor& cursor, const std::string& option)
+{
+    if (cursor.hasInlineValue()) throw UsageError(option + " takes no value");
+}
+
+// Through symbolic links and "dir/../", as far as the path exists.
+bool sameFile(const std::string& a, const std::string& b)
+{
+    const auto normal = [](const std::string& p) {
+        std::error_code ec;
+        const std::filesystem::path absolute = std::filesystem::absolute(p, ec).lexically_normal();
+        const std::filesystem::path canonical = std::filesystem::weakly_canonical(absolute, ec);
+        return ec ? absolute : canonical;
+    };
+    return normal(a) == normal(b);
+}
+
 RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const std::string& defaultOutput)
 {
     RenderJob job;
@@ -75,14 +94,28 @@ RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const 
             const auto isa = parseIsa(text);
             if (!isa) throw UsageError("--isa: '" + text + "' is not scalar, sse4, avx2, avx512 or auto");
             job.options.isa = *isa;
-        } else if (arg == "--reference") job.reference = true;
-        else if (arg == "--cull") job.options.cull = parseCull(cursor.value(arg));
-        else if (arg == "--linear") job.options.interpolation = Interpolation::Linear;
+        } else if (arg == "--reference") {
+            requireNoValue(cursor, arg);
+            job.reference = true;
+        } else if (arg == "--cull") job.options.cull = parseCull(cursor.value(arg));
+        else if (arg == "--linear") {
+            requireNoValue(cursor, arg);
+            job.options.interpolation = Interpolation::Linear;
+        }
         else if (!arg.empty() && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
         else if (wantsScene && !job.scene) job.scene = arg;
         else throw UsageError("unexpected argument '" + arg + "'");
     }
     if (wantsScene && !job.scene) throw UsageError("render needs a SCENE (a .json, .obj, .ply, .gltf file or sphere:N, torus:N, quads:K)");
+    // Two images to one file: the second would silently replace the first.
+    const std::pair<const char*, const std::string*> outputs[] = {
+        {"-o", &job.output}, {"--depth", &job.depthOutput}, {"--ids", &job.idOutput}};
+    for (std::size_t a = 0; a < 3; ++a)
+        for (std::size_t b = a + 1; b < 3; ++b)
+            if (!outputs[a].second->empty() && !outputs[b].second->empty() &&
+                sameFile(*outputs[a].second, *outputs[b].second))
+                throw UsageError(std::string(outputs[a].first) + " '" + *outputs[a].second + "' and " + outputs[b].first +
+                                 " '" + *outputs[b].second + "' name the same file");
     return job;
 }
 

@@ -7,6 +7,7 @@
 
 #include "phongrast/error.h"
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -14,6 +15,10 @@
 
 int main(int argc, char** argv)
 {
+    // Past a file-size limit (ulimit -f) a write then fails with EFBIG, which
+    // image_io reports and cleans up after, instead of SIGXFSZ killing the
+    // process and leaving its temporary file behind.
+    std::signal(SIGXFSZ, SIG_IGN);
     std::vector<std::string> args(argv + 1, argv + argc);
     for (const std::string& a : args)
         if (a == "--help" || a == "-h" || a == "help") {

@@ -13,7 +13,7 @@ namespace phongrast {
 // (.exr, .hdr, .pfm, .tif) keep the unclamped linear values.
 void writeColorImage(const Framebuffer& fb, const std::string& path);
 // Window depth in [0, 1] (1 = far and background): float where the format has
-// it, else 16-bit.
+// it, else 16-bit; a format that would narrow it (.jpg, .bmp, .fits) is an Error.
 void writeDepthImage(const Framebuffer& fb, const std::string& path);
 // Two 32-bit unsigned channels: triangle id + 1 and object id + 1 (0 =
 // background). Needs a format with 32-bit integers: .tif, .tiff or .exr.
@@ -21,8 +21,10 @@ void writeIdImage(const Framebuffer& fb, const std::string& path);
 
 enum class ImageKind { Color, Depth, Ids };
 // Throws Error when `path` cannot be written as that kind of image (unknown
-// format, ids in a format without 32-bit integers, missing directory), so a
-// caller can refuse before it spends time rendering, and write all or nothing.
+// format, a format without the channels or the pixel type, ids in a format
+// without 32-bit integers, a missing or unwritable directory), so a caller
+// can refuse before it spends time rendering, and write all or nothing. It
+// writes and removes a 1x1 image at the temporary name the write would use.
 void checkImageOutput(const std::string& path, ImageKind kind);
 
 // The 8-bit value of one channel: uint8(clamp(c, 0, 1) 255 + 0.5).
