@@ -1,6 +1,7 @@
 // Vertex normals for meshes without any (scene/vertex_normals.h): angle-
 // weighted averages of the face normals around a vertex, split at creases.
 #include "scene/procedural.h"
+#include "error_matchers.h"
 #include "scene/vertex_normals.h"
 
 #include <gtest/gtest.h>
@@ -172,3 +173,91 @@ TEST(Normals, CreaseAngleDecidesPerEdge)
         }
     EXPECT_EQ(ridge.size(), 2u);
 }
+
+// Output vertices are numbered in the order the triangles first use them,
+// and no two of them have equal positions and normals (corners that agree
+// share one), at any crease.
+TEST(Normals, OutputVerticesAreDistinctAndNumberedByFirstUse)
+{
+    for (float crease : {0.0f, 30.0f, 180.0f}) {
+        Mesh m = makeTorus(2000);
+        m.normals.clear();
+        computeVertexNormals(m, crease);
+        unsigned next = 0;
+        for (const glm::uvec3& t : m.triangles)
+            for (int k = 0; k < 3; ++k) {
+                ASSERT_LE(t[k], next) << "crease " << crease;
+                if (t[k] == next) ++next;
+            }
+        EXPECT_EQ(next, m.positions.size());
+        std::set<std::tuple<float, float, float, float, float, float>> vertices;
+        for (std::size_t i = 0; i < m.positions.size(); ++i) {
+            const glm::vec3 p = m.positions[i], n = m.normals[i];
+            EXPECT_TRUE(vertices.insert({p.x, p.y, p.z, n.x, n.y, n.z}).second) << "vertex " << i << ", crease " << crease;
+        }
+    }
+}
+
+// A fan of coplanar triangles around one vertex (a big polygon, triangulated):
+// its centre has as many faces as the fan, all with one normal, averaged
+// once rather than once per face (which took hours for a million).
+TEST(Normals, ACoplanarFanOfManyFacesGetsItsPlaneNormal)
+{
+    constexpr int kFaces = 100000;
+    Mesh m;
+    m.positions.push_back({0.0f, 0.0f, 0.0f});
+    for (int i = 0; i <= kFaces; ++i) {
+        const double a = 2.0 * kPi * i / (kFaces + 1);
+        m.positions.push_back({float(std::cos(a)), float(std::sin(a)), 0.0f});
+    }
+    for (unsigned i = 0; i < unsigned(kFaces); ++i) m.triangles.push_back({0u, i + 1, i + 2});
+    computeVertexNormals(m, 30.0f);
+    EXPECT_EQ(m.positions.size(), std::size_t(kFaces + 2));
+    for (const glm::vec3& n : m.normals) ASSERT_EQ(n, glm::vec3(0.0f, 0.0f, 1.0f));
+}
+
+// Degenerate faces (no area, a zero normal) at one vertex each keep the
+// fallback normal, without looking at one another.
+TEST(Normals, ManyDegenerateFacesAtOneVertexGetTheFallbackNormal)
+{
+    Mesh m;
+    m.positions.push_back({1.0f, 2.0f, 3.0f});
+    m.triangles.assign(20000, glm::uvec3(0u));
+    computeVertexNormals(m, 30.0f);
+    ASSERT_EQ(m.positions.size(), 1u);
+    EXPECT_EQ(m.normals[0], glm::vec3(0.0f, 0.0f, 1.0f));
+    for (const glm::uvec3& t : m.triangles) ASSERT_EQ(t, glm::uvec3(0u));
+}
+
+namespace {
+
+// A cone of `sides` triangles around its apex, vertex 0, and no normals.
+Mesh cone(int sides)
+{
+    Mesh m;
+    m.name = "cone";
+    m.positions.push_back({0.0f, 0.0f, 1.0f});
+    for (int i = 0; i <= sides; ++i) {
+        const double a = 2.0 * kPi * i / sides;
+        m.positions.push_back({float(std::cos(a)), float(std::sin(a)), 0.0f});
+    }
+    for (unsigned i = 0; i < unsigned(sides); ++i) m.triangles.push_back({0u, i + 1, i + 2});
+    return m;
+}
+
+} // namespace
+
+// A cone's apex with tens of thousands of different face normals would take
+// their number squared steps to average: refused with an error naming the
+// vertex instead of a long hang.
+TEST(Normals, AVertexWithTooManyDifferentFaceNormalsIsAnError)
+{
+    constexpr int kSides = 60000;
+    Mesh m = cone(kSides);
+    const std::string message = phongrast::testing::errorOf([&] { computeVertexNormals(m, 30.0f); });
+    EXPECT_EQ(message.rfind("averaged normals: vertex 0 has 60000 face corners with ", 0), 0u) << message;
+    EXPECT_TRUE(phongrast::testing::mentions(message, {"different face normals, too many to average"}));
+    EXPECT_EQ(m.positions.size(), std::size_t(kSides + 2)); // the mesh is left as it was
+    EXPECT_TRUE(m.normals.empty());
+}
+
