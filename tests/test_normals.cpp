@@ -2,6 +2,8 @@
 // weighted averages of the face normals around a vertex, split at creases.
 #include "scene/procedural.h"
 #include "error_matchers.h"
+#include "phongrast/pick.h"
+#include "phongrast/renderer.h"
 #include "scene/vertex_normals.h"
 
 #include <gtest/gtest.h>
@@ -261,3 +263,21 @@ TEST(Normals, AVertexWithTooManyDifferentFaceNormalsIsAnError)
     EXPECT_TRUE(m.normals.empty());
 }
 
+// The renderer and the picker, which average the normals of a mesh that has
+// none, name the mesh in that error.
+TEST(Normals, TheRendererAndThePickerNameTheMeshWhoseNormalsCannotBeAveraged)
+{
+    Scene scene;
+    scene.meshes = {cube(), cone(60000)};
+    RenderOptions options;
+    options.width = 64;
+    options.height = 48;
+    options.threads = 2;
+    Renderer renderer(options);
+    Framebuffer out;
+    const std::string prefix = "mesh 1 'cone': averaged normals: vertex 0 has 60000 face corners with ";
+    const std::string rendering = phongrast::testing::errorOf([&] { renderer.render(scene, out); });
+    EXPECT_EQ(rendering.rfind(prefix, 0), 0u) << rendering;
+    const std::string picking = phongrast::testing::errorOf([&] { Picker picker(scene, PickOptions{64, 48, 2}); });
+    EXPECT_EQ(picking.rfind(prefix, 0), 0u) << picking;
+}

@@ -1,10 +1,14 @@
 #include "frame/frame_context.h"
 
+#include "frame/validate_scene.h"
+#include "phongrast/error.h"
 #include "scene/geometry_hash.h"
 #include "scene/quick_look.h"
 #include "scene/vertex_normals.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include <optional>
 
 namespace phongrast {
 
@@ -37,8 +41,11 @@ const Mesh& deriveNormals(const Mesh& source, DerivedNormals& d)
 
 void makeFrameContext(const Scene& scene, const RenderOptions& options, FrameContext& f)
 {
-    validateScene(scene, options);
-    const glm::vec4 sphere = (scene.camera && scene.lighting) ? glm::vec4(0, 0, 0, 1) : boundingSphere(scene);
+    std::optional<glm::vec4> fittedSphere;
+    validateScene(scene, options, fittedSphere);
+    const glm::vec4 sphere = (scene.camera && scene.lighting) ? glm::vec4(0, 0, 0, 1)
+                             : fittedSphere                   ? *fittedSphere
+                                                              : boundingSphere(scene);
     f.camera = scene.camera ? *scene.camera : quickLookCamera(sphere);
     const Lighting lighting = scene.lighting ? *scene.lighting : quickLookLighting(sphere.w);
 
@@ -63,7 +70,11 @@ void makeFrameContext(const Scene& scene, const RenderOptions& options, FrameCon
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh* mesh = &scene.meshes[i];
         if (mesh->normals.empty() && !mesh->triangles.empty()) {
-            mesh = &deriveNormals(*mesh, f.derivedNormals[i]);
+            try {
+                mesh = &deriveNormals(*mesh, f.derivedNormals[i]);
+            } catch (const Error& e) {
+                throw Error(meshLabel(*mesh, i) + ": " + e.what());
+            }
         }
         MeshFrame m;
         m.mesh = mesh;

@@ -1,5 +1,7 @@
 // Checks a scene and render options before anything is drawn, so that bad
 // input is an Error naming the mesh and element, never a crash or NaN image.
+#include "frame/validate_scene.h"
+
 #include "phongrast/error.h"
 #include "phongrast/render.h"
 #include "scene/camera_up.h"
@@ -116,13 +118,6 @@ bool allBelow(const glm::uvec3* t, std::size_t count, std::size_t n)
     return over == 0;
 }
 
-std::string meshLabel(const Mesh& mesh, std::size_t index)
-{
-    std::ostringstream s;
-    s << "mesh " << index;
-    if (!mesh.name.empty()) s << " '" << mesh.name << "'";
-    return s.str();
-}
 
 void requireFinite(const glm::vec3& v, const std::string& what, const std::string& hint = "")
 {
@@ -206,8 +201,23 @@ void validateLighting(const Lighting& l)
 
 } // namespace
 
+std::string meshLabel(const Mesh& mesh, std::size_t index)
+{
+    std::ostringstream s;
+    s << "mesh " << index;
+    if (!mesh.name.empty()) s << " '" << mesh.name << "'";
+    return s.str();
+}
+
 void validateScene(const Scene& scene, const RenderOptions& o)
 {
+    std::optional<glm::vec4> fittedSphere;
+    validateScene(scene, o, fittedSphere);
+}
+
+void validateScene(const Scene& scene, const RenderOptions& o, std::optional<glm::vec4>& fittedSphere)
+{
+    fittedSphere.reset();
     if (o.width < 1 || o.height < 1 || o.width > kMaxImageSide || o.height > kMaxImageSide)
         throw Error("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                     " is outside 1x1 .. " + std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide));
@@ -287,6 +297,7 @@ void validateScene(const Scene& scene, const RenderOptions& o)
                                            "needs; give the scene a camera");
         validateCamera(quickLookCamera(sphere), "quick-look camera", o,
                        " (it is fitted to " + describe(sphere) + "; give the scene a camera)");
+        fittedSphere = sphere;
     }
     if (scene.lighting) validateLighting(*scene.lighting);
     requireFinite(scene.background, "background colour");

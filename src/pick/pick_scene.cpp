@@ -1,5 +1,8 @@
 #include "pick/pick_scene.h"
 
+#include "frame/validate_scene.h"
+#include "phongrast/error.h"
+
 namespace phongrast {
 
 PickScene::PickScene(EmbreeDevice& device) : device_(device)
@@ -26,7 +29,11 @@ std::size_t PickScene::update(const Scene& scene, const glm::mat4& eyeFromWorld)
         if (i < instances_.size() && instances_[i].mesh && instances_[i].mesh->sameGeometry(mesh)) {
             meshes[i] = instances_[i].mesh;
         } else {
-            meshes[i] = std::make_shared<const PickMesh>(device_, mesh);
+            try {
+                meshes[i] = std::make_shared<const PickMesh>(device_, mesh);
+            } catch (const Error& e) {
+                throw Error(meshLabel(mesh, i) + ": " + e.what()); // averaged normals it could not compute
+            }
             ++rebuilt;
         }
     }
