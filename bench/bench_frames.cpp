@@ -17,6 +17,12 @@
 //
 //   build/phongrast_bench --benchmark_filter=Scaling/ --benchmark_min_time=2 --benchmark_repetitions=3
 //
+// PhongCost/ alternates Phong and Gouraud frames the same way and reports
+// their ratio and difference (Machine/, bench_machine.cpp, gives the FMA
+// peak to hold the difference against).
+//
+//   build/phongrast_bench --benchmark_filter='PhongCost/|Machine/' --benchmark_min_time=2
+//
 // FirstFrame/ times a new Renderer's first frame instead.
 #include "phongrast/renderer.h"
 #include "scene/load_scene.h"
@@ -100,48 +106,74 @@ void frame(benchmark::State& state, const std::string& sceneName, Shading shadin
     state.counters["binned"] = double(stats.trianglesBinned);
 }
 
-// Runs of frames at `threads` and at one thread in turn (manual time: the
-// former's, per frame).
-void scaling(benchmark::State& state, const std::string& sceneName, Shading shading, int threads)
+// The median frame times of two Renderers drawing one scene in alternating
+// runs of frames, so that both see the same phases of a drifting machine
+// (manual time: the first's, per frame; `stats` from the first's frames).
+struct Medians {
+    double first, second; // seconds
+};
+Medians alternate(benchmark::State& state, const Scene& scene, Renderer& first, Renderer& second, FrameStats& stats)
 {
-    const Scene& scene = benchScene(sceneName);
-    Renderer many(benchOptions(shading, threads)), one(benchOptions(shading, 1));
     Framebuffer fb;
-    FrameStats stats;
-    many.render(scene, fb); // warm-up, as in frame()
-    one.render(scene, fb);
-    const auto seconds = [&](Renderer& r) {
+    first.render(scene, fb); // warm-up, as in frame()
+    second.render(scene, fb);
+    FrameStats ignored;
+    const auto seconds = [&](Renderer& r, FrameStats& s) {
         const auto start = std::chrono::steady_clock::now();
-        r.render(scene, fb, &stats);
+        r.render(scene, fb, &s);
         benchmark::DoNotOptimize(fb.color.data());
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
-    // An iteration is a run of frames at each count: the first frame after a
+    // An iteration is a run of frames of each: the first frame after a
     // switch finds the other Renderer's data in the caches and, at N threads,
     // workers that went to sleep during the one-thread frames (alternating
     // single frames made two-thread frames 1.5 ms slower on quads:16).
     constexpr int kRun = 4;
-    std::vector<double> timesMany, timesOne;
+    std::vector<double> timesFirst, timesSecond;
     for (auto _ : state) {
         double run = 0.0;
         for (int f = 0; f < kRun; ++f) {
-            timesMany.push_back(seconds(many));
-            run += timesMany.back();
+            timesFirst.push_back(seconds(first, stats));
+            run += timesFirst.back();
         }
         state.SetIterationTime(run / kRun); // so the reported time is per frame
-        for (int f = 0; f < kRun; ++f) timesOne.push_back(seconds(one));
+        for (int f = 0; f < kRun; ++f) timesSecond.push_back(seconds(second, ignored));
     }
     // Medians, not means: a frame that lost a vCPU to the host for a while
-    // (a two-thread frame needs both) says nothing about how the code scales.
+    // (a two-thread frame needs both) says nothing about the code.
     const auto median = [](std::vector<double>& v) {
         if (v.empty()) return 0.0;
         std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
         return v[v.size() / 2];
     };
-    const double medianMany = median(timesMany), medianOne = median(timesOne);
+    return {median(timesFirst), median(timesSecond)};
+}
+
+// Frames at `threads` and at one thread in turn.
+void scaling(benchmark::State& state, const std::string& sceneName, Shading shading, int threads)
+{
+    const Scene& scene = benchScene(sceneName);
+    Renderer many(benchOptions(shading, threads)), one(benchOptions(shading, 1));
+    FrameStats stats;
+    const Medians m = alternate(state, scene, many, one, stats);
     reportFrame(state, stats, many.threads());
-    state.counters["speedup"] = medianMany > 0.0 ? medianOne / medianMany : 0.0;
-    state.counters["ms_1thread"] = 1e3 * medianOne; // the median one-thread frame
+    state.counters["speedup"] = m.first > 0.0 ? m.second / m.first : 0.0;
+    state.counters["ms_1thread"] = 1e3 * m.second; // the median one-thread frame
+}
+
+// Phong and Gouraud frames in turn: what the per-pixel lighting adds to a
+// frame (`phong_over_gouraud`, `extra_ms`), the same on quads:1 and quads:16
+// when overdraw costs no lighting.
+void phongCost(benchmark::State& state, const std::string& sceneName, int threads)
+{
+    const Scene& scene = benchScene(sceneName);
+    Renderer phong(benchOptions(Shading::Phong, threads)), gouraud(benchOptions(Shading::Gouraud, threads));
+    FrameStats stats;
+    const Medians m = alternate(state, scene, phong, gouraud, stats);
+    reportFrame(state, stats, phong.threads());
+    state.counters["phong_over_gouraud"] = m.second > 0.0 ? m.first / m.second : 0.0;
+    state.counters["extra_ms"] = 1e3 * (m.first - m.second);
+    state.counters["ms_gouraud"] = 1e3 * m.second;
 }
 
 // A new Renderer's first frame (what a one-shot render pays): its storage is
@@ -184,6 +216,12 @@ int registerFrames()
                 const std::string name = "Scaling/" + label + "/" + shadingName(s) + "/threads:" + std::to_string(t);
                 benchmark::RegisterBenchmark(name.c_str(), scaling, scene, s, t)->Unit(benchmark::kMillisecond)->UseManualTime();
             }
+    // PhongCost/<scene>/threads:N: Phong against Gouraud, one layer and 16.
+    for (const std::string scene : {"quads:1", "quads:16"})
+        for (int t : {1, 2}) {
+            const std::string name = "PhongCost/" + scene + "/threads:" + std::to_string(t);
+            benchmark::RegisterBenchmark(name.c_str(), phongCost, scene, t)->Unit(benchmark::kMillisecond)->UseManualTime();
+        }
     // Tile size: FrameTile/<scene>/phong/tile:N at 1 and 2 threads.
     for (const std::string scene : {"sphere:1000000", "quads:16"})
         for (int tile : {32, 64, 128})
