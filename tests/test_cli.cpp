@@ -148,6 +148,22 @@ TEST_F(Cli, BadArgumentsAreUsageErrors)
     }
 }
 
+// A malformed size names the whole value and, when one side is wrong, which.
+TEST_F(Cli, ABadSizeSaysWhichSideIsWrong)
+{
+    const std::pair<const char*, const char*> cases[] = {
+        {"3x", "--size: '3x' is not WIDTHxHEIGHT (e.g. 1920x1080)"},
+        {"x3", "--size: 'x3' is not WIDTHxHEIGHT (e.g. 1920x1080)"},
+        {"0x10", "--size: the width in '0x10' is not a whole number from 1 to 16384"},
+        {"64x1e3", "--size: the height in '64x1e3' is not a whole number from 1 to 16384"},
+    };
+    for (const auto& [size, message] : cases) {
+        const CliRun r = run(std::string("render sphere:10 -o s.png --size ") + size);
+        EXPECT_EQ(r.exitCode, 2) << size;
+        EXPECT_NE(r.err.find(std::string("phongrast: ") + message), std::string::npos) << size << ": " << r.err;
+    }
+}
+
 TEST_F(Cli, BadInputIsAClearErrorAndLeavesNoFile)
 {
     {

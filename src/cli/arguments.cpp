@@ -44,8 +44,18 @@ int parseInt(const std::string& option, const std::string& text, int lo, int hi)
 std::pair<int, int> parseSize(const std::string& option, const std::string& text, int lo, int hi)
 {
     const auto x = text.find('x');
-    if (x == std::string::npos) throw UsageError(option + ": '" + text + "' is not WIDTHxHEIGHT (e.g. 1920x1080)");
-    return {parseInt(option, text.substr(0, x), lo, hi), parseInt(option, text.substr(x + 1), lo, hi)};
+    if (x == std::string::npos || x == 0 || x + 1 == text.size())
+        throw UsageError(option + ": '" + text + "' is not WIDTHxHEIGHT (e.g. 1920x1080)");
+    // Each side's error quotes the whole value: "'3xy' is not..." alone would not say which side.
+    const auto side = [&](const std::string& part, const char* name) {
+        try {
+            return parseInt(option, part, lo, hi);
+        } catch (const UsageError&) {
+            throw UsageError(option + ": the " + name + " in '" + text + "' is not a whole number from " +
+                             std::to_string(lo) + " to " + std::to_string(hi));
+        }
+    };
+    return {side(text.substr(0, x), "width"), side(text.substr(x + 1), "height")};
 }
 
 std::vector<double> parseNumbers(const std::string& option, const std::string& text, std::size_t count)
