@@ -31,6 +31,14 @@ Scene goodScene()
     return s;
 }
 
+// goodScene with its camera spoilt.
+Scene withCamera(const std::function<void(Camera&)>& spoil)
+{
+    Scene s = goodScene();
+    spoil(*s.camera);
+    return s;
+}
+
 // Both entry points throw Error, and the message contains every fragment.
 void expectError(const Scene& scene, const RenderOptions& options, const std::vector<std::string>& fragments)
 {
@@ -133,11 +141,6 @@ TEST(Validation, TheSecondMeshIsNamedByIndex)
 
 TEST(Validation, BadCamera)
 {
-    const auto withCamera = [](const std::function<void(Camera&)>& spoil) {
-        Scene s = goodScene();
-        spoil(*s.camera);
-        return s;
-    };
     const RenderOptions o = test::smallOptions(32, 32);
     expectError(withCamera([](Camera& c) { c.target = c.eye; }), o, {"camera eye and target"});
     expectError(withCamera([](Camera& c) { c.near = 2.0f, c.far = 2.0f; }), o, {"near < far"});
@@ -367,11 +370,6 @@ TEST(Validation, ParallelChecksNameTheFirstBadElement)
 // assertion (abort) in the Picker, which inverts the projection.
 TEST(Validation, CameraValuesWhoseMatricesOverflowOrUnderflow)
 {
-    const auto withCamera = [](const std::function<void(Camera&)>& spoil) {
-        Scene s = goodScene();
-        spoil(*s.camera);
-        return s;
-    };
     const RenderOptions o = test::smallOptions(32, 32);
     expectError(withCamera([](Camera& c) { c.eye = {0.0f, 0.0f, 1e38f}; }), o, {"camera eye and target are too far apart"});
     expectError(withCamera([](Camera& c) { c.up = {3e38f, 3e38f, 0.0f}; }), o, {"camera up is too long"});
