@@ -51,6 +51,18 @@ protected:
         return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout.txt"), slurp(dir / "stderr.txt")};
     }
 
+    // Each of `cases` (arguments, a part of the message) fails with
+    // exitCode and says so on stderr, with nothing on stdout.
+    void expectFailures(std::initializer_list<std::pair<std::string, std::string>> cases, int exitCode)
+    {
+        for (const auto& [args, message] : cases) {
+            const CliRun r = run(args);
+            EXPECT_EQ(r.exitCode, exitCode) << args;
+            EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+            EXPECT_TRUE(r.out.empty()) << args << ": " << r.out;
+        }
+    }
+
     fs::path dir;
 };
 
@@ -151,17 +163,12 @@ TEST_F(Cli, BadArgumentsAreUsageErrors)
 // A malformed size names the whole value and, when one side is wrong, which.
 TEST_F(Cli, ABadSizeSaysWhichSideIsWrong)
 {
-    const std::pair<const char*, const char*> cases[] = {
-        {"3x", "--size: '3x' is not WIDTHxHEIGHT (e.g. 1920x1080)"},
-        {"x3", "--size: 'x3' is not WIDTHxHEIGHT (e.g. 1920x1080)"},
-        {"0x10", "--size: the width in '0x10' is not a whole number from 1 to 16384"},
-        {"64x1e3", "--size: the height in '64x1e3' is not a whole number from 1 to 16384"},
-    };
-    for (const auto& [size, message] : cases) {
-        const CliRun r = run(std::string("render sphere:10 -o s.png --size ") + size);
-        EXPECT_EQ(r.exitCode, 2) << size;
-        EXPECT_NE(r.err.find(std::string("phongrast: ") + message), std::string::npos) << size << ": " << r.err;
-    }
+    const std::string render = "render sphere:10 -o s.png --size ";
+    expectFailures({{render + "3x", "phongrast: --size: '3x' is not WIDTHxHEIGHT (e.g. 1920x1080)"},
+                    {render + "x3", "phongrast: --size: 'x3' is not WIDTHxHEIGHT (e.g. 1920x1080)"},
+                    {render + "0x10", "phongrast: --size: the width in '0x10' is not a whole number from 1 to 16384"},
+                    {render + "64x1e3", "phongrast: --size: the height in '64x1e3' is not a whole number from 1 to 16384"}},
+                   2);
 }
 
 TEST_F(Cli, BadInputIsAClearErrorAndLeavesNoFile)
@@ -264,17 +271,12 @@ TEST_F(Cli, TwoImagesToOneFileAreRefused)
 // refused before rendering: the colour image is not written either.
 TEST_F(Cli, AnUnwritableOutputIsRefusedBeforeAnyImageIsWritten)
 {
-    const std::pair<const char*, const char*> cases[] = {
-        {"--depth d.hdr", "d.hdr: cannot write this image: HDR can only support 3-channel images"},
-        {"--depth d.jpg", "d.jpg: this format would store the depth as uint8, not uint16: use .png, .tif or .exr"},
-        {"--ids /proc/ids.tif", "/proc/ids.tif: cannot create a file in /proc: "},
-    };
-    for (const auto& [args, message] : cases) {
-        const CliRun r = run(std::string("render sphere:10 --size 8x8 -o c.png ") + args);
-        EXPECT_EQ(r.exitCode, 1) << args;
-        EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
-        EXPECT_TRUE(r.out.empty()) << r.out;
-    }
+    const std::string render = "render sphere:10 --size 8x8 -o c.png ";
+    expectFailures({{render + "--depth d.hdr", "d.hdr: cannot write this image: HDR can only support 3-channel images"},
+                    {render + "--depth d.jpg",
+                     "d.jpg: this format would store the depth as uint8, not uint16: use .png, .tif or .exr"},
+                    {render + "--ids /proc/ids.tif", "/proc/ids.tif: cannot create a file in /proc: "}},
+                   1);
     EXPECT_FALSE(fs::exists(dir / "c.png"));
     expectNoTemporaryFiles(dir);
 }
