@@ -2,6 +2,7 @@
 // weighted averages of the face normals around a vertex, split at creases.
 #include "scene/procedural.h"
 #include "error_matchers.h"
+#include "geometry/face_normal.h"
 #include "phongrast/pick.h"
 #include "phongrast/renderer.h"
 #include "scene/vertex_normals.h"
@@ -10,6 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <map>
+#include <random>
 #include <set>
 #include <tuple>
 
@@ -250,17 +254,58 @@ Mesh cone(int sides)
 } // namespace
 
 // A cone's apex with tens of thousands of different face normals would take
-// their number squared steps to average: refused with an error naming the
-// vertex instead of a long hang.
+// their number squared steps to average under a crease narrower than the
+// cone: refused with an error naming the vertex instead of a long hang. Under
+// a crease wider than the cone every face takes every other, one sum.
 TEST(Normals, AVertexWithTooManyDifferentFaceNormalsIsAnError)
 {
     constexpr int kSides = 60000;
     Mesh m = cone(kSides);
     const std::string message = phongrast::testing::errorOf([&] { computeVertexNormals(m, 30.0f); });
-    EXPECT_EQ(message.rfind("averaged normals: vertex 0 has 60000 face corners with ", 0), 0u) << message;
-    EXPECT_TRUE(phongrast::testing::mentions(message, {"different face normals, too many to average"}));
+    EXPECT_EQ(message.rfind("averaged normals: too much work (", 0), 0u) << message;
+    EXPECT_TRUE(phongrast::testing::mentions(message, {"the most at vertex 0, whose 60000 face corners need ",
+                                                       " separate sums", "give the mesh its own normals"}));
     EXPECT_EQ(m.positions.size(), std::size_t(kSides + 2)); // the mesh is left as it was
     EXPECT_TRUE(m.normals.empty());
+
+    computeVertexNormals(m, 180.0f); // the faces lean 45 degrees: any two within 90
+    EXPECT_LT(angleDegrees(m.normals[0], glm::vec3(0.0f, 0.0f, 1.0f)), 1e-3);
+}
+
+// The bound is on the whole mesh: many cones, each cheap, add up.
+TEST(Normals, TheWorkBoundCountsEveryBigVertex)
+{
+    Mesh m;
+    for (int k = 0; k < 1001; ++k) {
+        Mesh one = cone(1000);
+        const unsigned base = unsigned(m.positions.size());
+        for (glm::vec3 p : one.positions) m.positions.push_back(p + glm::vec3(0.0f, 0.0f, 3.0f * float(k)));
+        for (glm::uvec3 t : one.triangles) m.triangles.push_back(t + glm::uvec3(base));
+    }
+    const std::string message = phongrast::testing::errorOf([&] { computeVertexNormals(m, 30.0f); });
+    EXPECT_TRUE(phongrast::testing::mentions(message, {"too much work (1001000000 steps", "whose 1000 face corners"}));
+}
+
+// A fan in a tilted plane: its face normals differ in their last bits, yet
+// they are within any crease of one another, so the centre is averaged once.
+TEST(Normals, ATiltedFanOfManyFacesIsAveragedOnce)
+{
+    constexpr int kFaces = 100000;
+    const glm::vec3 u = glm::normalize(glm::vec3(1.0f, 0.0f, 0.3f)), v = glm::normalize(glm::vec3(0.2f, 1.0f, -0.4f));
+    Mesh m;
+    m.positions.push_back(glm::vec3(0.0f));
+    for (int i = 0; i <= kFaces; ++i) {
+        const double a = 2.0 * kPi * i / (kFaces + 1);
+        m.positions.push_back(float(std::cos(a)) * u + float(std::sin(a)) * v);
+    }
+    for (unsigned i = 0; i < unsigned(kFaces); ++i) m.triangles.push_back({0u, i + 1, i + 2});
+    const glm::vec3 plane = glm::normalize(glm::cross(u, v));
+    computeVertexNormals(m, 45.0f);
+    EXPECT_EQ(m.positions.size(), std::size_t(kFaces + 2)); // one vertex at the centre
+    EXPECT_LT(angleDegrees(m.normals[0], plane), 1e-3);
+    // A sliver's own float normal is off by up to ~0.05 degrees (its edges
+    // nearly cancel in the cross product); the rim averages two of them.
+    for (const glm::vec3& n : m.normals) ASSERT_LT(angleDegrees(n, plane), 0.2);
 }
 
 // The renderer and the picker, which average the normals of a mesh that has
@@ -275,9 +320,105 @@ TEST(Normals, TheRendererAndThePickerNameTheMeshWhoseNormalsCannotBeAveraged)
     options.threads = 2;
     Renderer renderer(options);
     Framebuffer out;
-    const std::string prefix = "mesh 1 'cone': averaged normals: vertex 0 has 60000 face corners with ";
+    const std::string prefix = "mesh 1 'cone': averaged normals: too much work (";
     const std::string rendering = phongrast::testing::errorOf([&] { renderer.render(scene, out); });
     EXPECT_EQ(rendering.rfind(prefix, 0), 0u) << rendering;
     const std::string picking = phongrast::testing::errorOf([&] { Picker picker(scene, PickOptions{64, 48, 2}); });
     EXPECT_EQ(picking.rfind(prefix, 0), 0u) << picking;
+}
+
+namespace {
+
+// The definition, as plainly as it can be written (the first implementation,
+// quadratic in a vertex's faces): corner (f, k) sums over the faces g at its
+// welded vertex w, with g == f or dot(n_f, n_g) >= cos(crease), g's angle at
+// each of its corners at w times n_g; equal normals at equal positions share
+// an output vertex, numbered by first use.
+Mesh definitionNormals(const Mesh& in, float creaseDegrees)
+{
+    const auto cornerAngle = [](const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
+        const glm::vec3 u = a - p, v = b - p;
+        if (!(glm::length(u) > 0.0f && glm::length(v) > 0.0f)) return 0.0f;
+        return std::atan2(glm::length(glm::cross(u, v)), glm::dot(u, v));
+    };
+    std::vector<unsigned> weld(in.positions.size());
+    std::map<std::tuple<float, float, float>, unsigned> first;
+    for (std::size_t i = 0; i < in.positions.size(); ++i)
+        weld[i] = first.emplace(std::make_tuple(in.positions[i].x, in.positions[i].y, in.positions[i].z), unsigned(i)).first->second;
+    const std::size_t faces = in.triangles.size();
+    std::vector<glm::vec3> faceNormal(faces), angle(faces);
+    std::vector<std::vector<std::size_t>> facesOf(in.positions.size());
+    for (std::size_t f = 0; f < faces; ++f) {
+        const glm::uvec3 t = in.triangles[f];
+        const glm::vec3 a = in.positions[t.x], b = in.positions[t.y], c = in.positions[t.z];
+        faceNormal[f] = unitFaceNormal(a, b, c, glm::vec3(0.0f));
+        angle[f] = {cornerAngle(a, b, c), cornerAngle(b, c, a), cornerAngle(c, a, b)};
+        for (int k = 0; k < 3; ++k) facesOf[weld[t[k]]].push_back(f);
+    }
+    const float cosCrease = std::cos(glm::radians(std::clamp(creaseDegrees, 0.0f, 180.0f)));
+    Mesh out;
+    out.triangles.resize(faces);
+    std::vector<std::vector<unsigned>> made(in.positions.size()); // per welded vertex: its output vertices
+    for (std::size_t f = 0; f < faces; ++f)
+        for (int k = 0; k < 3; ++k) {
+            const unsigned original = in.triangles[f][k], w = weld[original];
+            glm::vec3 sum(0.0f);
+            for (std::size_t g : facesOf[w]) {
+                if (g != f && glm::dot(faceNormal[f], faceNormal[g]) < cosCrease) continue;
+                for (int kg = 0; kg < 3; ++kg)
+                    if (weld[in.triangles[g][kg]] == w) sum += angle[g][kg] * faceNormal[g];
+            }
+            const float len = glm::length(sum);
+            glm::vec3 n = len > 0.0f ? sum / len : faceNormal[f];
+            if (!(glm::length(n) > 0.0f)) n = {0.0f, 0.0f, 1.0f};
+            unsigned index = ~0u; // the first output vertex of w with this normal and position
+            for (unsigned v : made[w])
+                if (index == ~0u && out.normals[v] == n && out.positions[v] == in.positions[original]) index = v;
+            if (index == ~0u) {
+                index = unsigned(out.positions.size());
+                out.positions.push_back(in.positions[original]);
+                out.normals.push_back(n);
+                made[w].push_back(index);
+            }
+            out.triangles[f][k] = index;
+        }
+    return out;
+}
+
+bool sameBits(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b)
+{
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec3)) == 0;
+}
+
+} // namespace
+
+// The grouped computation gives the definition's output bit for bit: random
+// lattice soups (shared positions, repeated indices, degenerate faces, signed
+// zeros, huge coordinates whose normals overflow), a cone, a tilted fan and a
+// sphere, at creases from 0 to 180.
+TEST(Normals, TheFastComputationIsTheDefinitionBitForBit)
+{
+    std::vector<Mesh> meshes;
+    std::mt19937 rng(12345);
+    for (float scale : {0.25f, 1e19f}) {
+        std::uniform_int_distribution<int> coordinate(-2, 2);
+        Mesh soup;
+        for (int i = 0; i < 300; ++i)
+            soup.positions.push_back({float(coordinate(rng)) * scale, i % 5 ? float(coordinate(rng)) * scale : -0.0f,
+                                      float(coordinate(rng)) * scale * 0.5f});
+        for (int i = 0; i < 2000; ++i) soup.triangles.push_back({unsigned(rng() % 300), unsigned(rng() % 300), unsigned(rng() % 300)});
+        meshes.push_back(soup);
+    }
+    meshes.push_back(cone(300));
+    meshes.push_back(makeSphere(2000));
+    meshes.back().normals.clear();
+    for (const Mesh& mesh : meshes)
+        for (float crease : {0.0f, 0.01f, 30.0f, 89.9f, 90.0f, 120.0f, 180.0f}) {
+            const Mesh expected = definitionNormals(mesh, crease);
+            Mesh fast = mesh;
+            computeVertexNormals(fast, crease);
+            ASSERT_EQ(fast.triangles, expected.triangles) << "crease " << crease;
+            EXPECT_TRUE(sameBits(fast.positions, expected.positions)) << "crease " << crease;
+            EXPECT_TRUE(sameBits(fast.normals, expected.normals)) << "crease " << crease;
+        }
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <string>
 #include <tuple>
@@ -16,16 +17,21 @@
 namespace phongrast {
 namespace {
 
+// The angle at p between its edges to a and b, 0 for a zero-length edge.
+// atan2 of sine and cosine (both scaled by |u| |v|) rather than acos of the
+// cosine: acos loses the small angles of slivers (below ~3e-4 radians the
+// float cosine is 1), and a fan of them around one vertex would weigh 0.
 float cornerAngle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b)
 {
     const glm::vec3 u = a - p, v = b - p;
-    const float lu = glm::length(u), lv = glm::length(v);
-    if (!(lu > 0.0f && lv > 0.0f)) return 0.0f;
-    return std::acos(std::clamp(glm::dot(u, v) / (lu * lv), -1.0f, 1.0f));
+    if (!(glm::length(u) > 0.0f && glm::length(v) > 0.0f)) return 0.0f;
+    return std::atan2(glm::length(glm::cross(u, v)), glm::dot(u, v));
 }
 
-// A vector's bits with -0 made +0, so that keys are equal exactly when the
-// vectors compare equal with float == (the vectors here are not NaN).
+// A vector's bits with -0 made +0: for vectors without NaN, keys are equal
+// exactly when the vectors compare equal with float ==. (A face normal can be
+// NaN, for a triangle whose cross product overflows; such normals group by
+// their bits, which is exact too: a NaN normal takes every face, see below.)
 using VecKey = std::array<std::uint32_t, 3>;
 VecKey keyOf(const glm::vec3& v)
 {
@@ -37,118 +43,213 @@ VecKey keyOf(const glm::vec3& v)
     return k;
 }
 
-// The averaging scans every corner around a vertex once per distinct face
-// normal there: a fan of coplanar faces (a polygon of a million corners,
-// triangulated) costs one scan, but a cone's apex with a million different
-// face normals would cost 10^12 steps. Past this many steps in all (2-4 s
-// here; a cone of 30 000 sides), the mesh is refused instead.
+// The averaging makes one pass over a vertex's corners per sum it needs,
+// and a vertex needs one sum per distinct face normal there unless all its
+// faces lie within the crease of one another. A cone's apex with a million
+// different face normals would take 10^12 steps: past kMaxScanSteps in a
+// mesh (2-4 s here, a cone of ~30 000 sides), the mesh is refused instead.
+// Vertices of at most kSmallVertex corners are not counted: their cost is
+// linear in the mesh, however big.
 constexpr std::uint64_t kMaxScanSteps = 1'000'000'000;
+constexpr std::size_t kSmallVertex = 64;
+
+// The mesh welded (vertices at identical positions are one), with what the
+// averaging reads of each face and each welded vertex's corners.
+struct Corners {
+    std::vector<unsigned> weld;              // per position: its welded vertex (the first at its position)
+    std::vector<glm::vec3> faceNormal;       // per face: unit, or 0 for a triangle without area
+    std::vector<glm::vec3> angle;            // per face: its angle at corners 0, 1, 2
+    std::vector<std::vector<std::uint32_t>> at; // per welded vertex: its corners, 3 face + k, in face order
+};
+
+Corners collectCorners(const Mesh& mesh)
+{
+    const std::size_t faceCount = mesh.triangles.size();
+    if (faceCount > std::numeric_limits<std::uint32_t>::max() / 3)
+        throw Error("averaged normals: " + std::to_string(faceCount) + " triangles are more than 32-bit corner numbers hold");
+    Corners c;
+    c.weld.resize(mesh.positions.size());
+    {
+        std::map<std::tuple<float, float, float>, unsigned> first;
+        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+            const glm::vec3& p = mesh.positions[i];
+            c.weld[i] = first.emplace(std::make_tuple(p.x, p.y, p.z), unsigned(i)).first->second;
+        }
+    }
+    c.faceNormal.resize(faceCount);
+    c.angle.resize(faceCount);
+    c.at.resize(mesh.positions.size());
+    for (std::size_t f = 0; f < faceCount; ++f) {
+        const glm::uvec3 t = mesh.triangles[f];
+        const glm::vec3 a = mesh.positions[t.x], b = mesh.positions[t.y], p = mesh.positions[t.z];
+        c.faceNormal[f] = unitFaceNormal(a, b, p, glm::vec3(0.0f));
+        c.angle[f] = {cornerAngle(a, b, p), cornerAngle(b, p, a), cornerAngle(p, a, b)};
+        for (int k = 0; k < 3; ++k) c.at[c.weld[t[k]]].push_back(std::uint32_t(3 * f + std::size_t(k)));
+    }
+    return c;
+}
+
+// How the corners of one welded vertex get their sums.
+class VertexSums {
+public:
+    VertexSums(const Mesh& mesh, const Corners& corners, float creaseDegrees)
+        : mesh_(mesh), c_(corners), cosCrease_(std::cos(glm::radians(std::clamp(creaseDegrees, 0.0f, 180.0f))))
+    {
+    }
+
+    // The definition: corner (f, k) at w sums the angle-weighted normals of
+    // the faces at w within the crease of f's own normal (f itself always),
+    // each face once per corner it has at w, times its corners at w.
+    glm::vec3 scan(std::size_t w, std::size_t f) const
+    {
+        glm::vec3 sum(0.0f);
+        for (std::uint32_t corner : c_.at[w]) {
+            const std::size_t g = corner / 3;
+            if (g != f && glm::dot(c_.faceNormal[f], c_.faceNormal[g]) < cosCrease_) continue;
+            const glm::uvec3 tg = mesh_.triangles[g];
+            for (int kg = 0; kg < 3; ++kg)
+                if (c_.weld[tg[kg]] == w) sum += c_.angle[g][kg] * c_.faceNormal[g];
+        }
+        return sum;
+    }
+
+    // True when every face at w passes every other one's crease test, as
+    // scan() computes it: then every corner sums every face, and one scan
+    // serves them all (a smooth vertex; a flat fan in any plane, whose
+    // normals differ by rounding; a cone's apex under a crease wider than
+    // its opening). Shown without comparing every pair: all normals lie
+    // within an angle a of their mean direction, so any two within 2a, and
+    // the float dot of two unit-length (to 1e-6) normals 2a apart is at least
+    // cos 2a - 1.2e-6 (lengths and rounding), checked with a margin.
+    bool everyFaceTakesEveryOther(std::size_t w) const
+    {
+        const std::vector<std::uint32_t>& corners = c_.at[w];
+        glm::dvec3 mean(0.0);
+        for (std::uint32_t corner : corners) {
+            const glm::dvec3 n(c_.faceNormal[corner / 3]);
+            if (!(std::abs(glm::length(n) - 1.0) < 1e-6)) return false; // zero, NaN or inf: no bound
+            mean += n;
+        }
+        const double meanLength = glm::length(mean);
+        if (!(meanLength > 0.0)) return false;
+        double leastCos = 1.0;
+        for (std::uint32_t corner : corners) {
+            const glm::dvec3 n(c_.faceNormal[corner / 3]);
+            leastCos = std::min(leastCos, glm::dot(mean, n) / (meanLength * glm::length(n)));
+        }
+        return leastCos >= 0.0 && 2.0 * leastCos * leastCos - 1.0 - 1e-5 >= double(cosCrease_);
+    }
+
+    // Corners whose face normal passes its own crease test (all but zero
+    // normals, or a crease of ~0) take the faces within the crease of that
+    // normal, in the same order: one scan serves every such corner of one
+    // normal at w.
+    bool sharesSum(const glm::vec3& n) const { return !(glm::dot(n, n) < cosCrease_); }
+
+    // A degenerate face's zero normal, under a crease below 90 degrees, needs
+    // no scan: a finite normal's dot with it, 0, is below the crease's
+    // cosine, so the sum is zero, or NaN if some face's normal is NaN (its
+    // dot passes). Either way the corner gets the fallback normal.
+    bool alone(const glm::vec3& n) const { return cosCrease_ > 0.0f && n == glm::vec3(0.0f); }
+
+    // The scans that the corners of w need.
+    std::uint64_t scansNeeded(std::size_t w, std::vector<VecKey>& keys) const
+    {
+        if (everyFaceTakesEveryOther(w)) return 1;
+        keys.clear();
+        std::uint64_t scans = 0;
+        for (std::uint32_t corner : c_.at[w]) {
+            const glm::vec3& n = c_.faceNormal[corner / 3];
+            if (sharesSum(n)) keys.push_back(keyOf(n));
+            else scans += !alone(n);
+        }
+        std::sort(keys.begin(), keys.end());
+        return scans + std::uint64_t(std::unique(keys.begin(), keys.end()) - keys.begin());
+    }
+
+private:
+    const Mesh& mesh_;
+    const Corners& c_;
+    float cosCrease_;
+};
+
+// Refuses (before any averaging) a mesh whose big vertices would need more
+// than kMaxScanSteps, naming the costliest.
+void checkWork(const Corners& c, const VertexSums& sums)
+{
+    std::uint64_t total = 0, worstCost = 0;
+    std::size_t worst = 0, worstScans = 0;
+    std::vector<VecKey> keys;
+    for (std::size_t w = 0; w < c.at.size(); ++w) {
+        const std::size_t count = c.at[w].size();
+        if (count <= kSmallVertex) continue;
+        const std::uint64_t scans = sums.scansNeeded(w, keys);
+        const std::uint64_t cost = scans * count;
+        total += cost;
+        if (cost > worstCost) worstCost = cost, worst = w, worstScans = scans;
+    }
+    if (total > kMaxScanSteps)
+        throw Error("averaged normals: too much work (" + std::to_string(total) + " steps, the limit is " +
+                    std::to_string(kMaxScanSteps) + "); the most at vertex " + std::to_string(worst) + ", whose " +
+                    std::to_string(c.at[worst].size()) + " face corners need " + std::to_string(worstScans) +
+                    " separate sums, their faces' normals differing beyond the crease (give the mesh its own normals)");
+}
 
 } // namespace
 
 void computeVertexNormals(Mesh& mesh, float creaseDegrees)
 {
-    const std::size_t faceCount = mesh.triangles.size();
-    // Weld vertices at identical positions.
-    std::vector<unsigned> weld(mesh.positions.size());
-    {
-        std::map<std::tuple<float, float, float>, unsigned> first;
-        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-            const glm::vec3& p = mesh.positions[i];
-            weld[i] = first.emplace(std::make_tuple(p.x, p.y, p.z), unsigned(i)).first->second;
-        }
-    }
-    std::vector<glm::vec3> faceNormal(faceCount);
-    std::vector<glm::vec3> angle(faceCount);
-    // The corners (3 face + k) at each welded vertex, in face order.
-    std::vector<std::vector<std::uint32_t>> cornersOf(mesh.positions.size());
-    for (std::size_t f = 0; f < faceCount; ++f) {
-        const glm::uvec3 t = mesh.triangles[f];
-        const glm::vec3 a = mesh.positions[t.x], b = mesh.positions[t.y], c = mesh.positions[t.z];
-        faceNormal[f] = unitFaceNormal(a, b, c, glm::vec3(0.0f));
-        angle[f] = {cornerAngle(a, b, c), cornerAngle(b, c, a), cornerAngle(c, a, b)};
-        for (int k = 0; k < 3; ++k) cornersOf[weld[t[k]]].push_back(std::uint32_t(3 * f + std::size_t(k)));
-    }
-    const float cosCrease = std::cos(glm::radians(std::clamp(creaseDegrees, 0.0f, 180.0f)));
-
-    // Corner c's normal: the angle-weighted sum of the normals of the faces
-    // at its vertex w within the crease of its own face f (f always), each
-    // face once per corner it has at w, times its corners at w.
-    const auto cornerSum = [&](std::size_t w, std::size_t f) {
-        glm::vec3 sum(0.0f);
-        for (std::uint32_t corner : cornersOf[w]) {
-            const std::size_t g = corner / 3;
-            if (g != f && glm::dot(faceNormal[f], faceNormal[g]) < cosCrease) continue;
-            const glm::uvec3 tg = mesh.triangles[g];
-            for (int kg = 0; kg < 3; ++kg)
-                if (weld[tg[kg]] == w) sum += angle[g][kg] * faceNormal[g];
-        }
-        return sum;
-    };
-    // That sum depends only on w and f's normal n when n passes its own
-    // crease test (all but zero normals, or a crease of ~0): the faces taken
-    // are then those within the crease of n, in the same order, for every
-    // corner of that normal. Such corners are grouped and summed once.
-    const auto sharesSum = [&](const glm::vec3& n) { return !(glm::dot(n, n) < cosCrease); };
-    // A degenerate face's zero normal, under a crease below 90 degrees, needs
-    // no scan: a finite normal's dot with it, 0, is below the crease's
-    // cosine, so the sum is zero, or NaN if some face's normal is NaN (its
-    // dot passes). Either way the corner gets the fallback normal below.
-    const auto alone = [&](const glm::vec3& n) { return cosCrease > 0.0f && n == glm::vec3(0.0f); };
+    const Corners c = collectCorners(mesh);
+    const VertexSums sums(mesh, c, creaseDegrees);
+    checkWork(c, sums);
 
     // Per welded vertex, its corners' output vertices: corners whose
     // normals and positions compare equal share one ("classes", numbered
     // per vertex from classBase[w]). Each class keeps the normal of its
     // first corner in face order, the one the numbering below meets first.
+    const std::size_t faceCount = mesh.triangles.size();
     std::vector<std::uint32_t> classOf(3 * faceCount);
     std::vector<std::size_t> classBase(mesh.positions.size());
     std::vector<glm::vec3> classNormal;
     std::vector<glm::vec3> normalOf; // per corner of the vertex at hand
     std::vector<std::pair<VecKey, std::uint32_t>> byNormal;
     std::vector<std::tuple<VecKey, VecKey, std::uint32_t>> byVertex;
-    std::uint64_t steps = 0;
-    for (std::size_t w = 0; w < cornersOf.size(); ++w) {
+    for (std::size_t w = 0; w < c.at.size(); ++w) {
         classBase[w] = classNormal.size();
-        const std::vector<std::uint32_t>& corners = cornersOf[w];
+        const std::vector<std::uint32_t>& corners = c.at[w];
         if (corners.empty()) continue;
         const std::size_t count = corners.size();
-        normalOf.assign(count, glm::vec3(0.0f));
-        byNormal.clear();
-        std::uint64_t scans = 0;
-        for (std::uint32_t i = 0; i < count; ++i) {
-            const glm::vec3& n = faceNormal[corners[i] / 3];
-            if (sharesSum(n)) byNormal.push_back({keyOf(n), i});
-            else scans += !alone(n);
-        }
-        std::sort(byNormal.begin(), byNormal.end());
-        for (std::size_t i = 0; i < byNormal.size(); ++i) scans += i == 0 || byNormal[i].first != byNormal[i - 1].first;
-        steps += scans * count;
-        if (steps > kMaxScanSteps)
-            throw Error("averaged normals: vertex " + std::to_string(w) + " has " + std::to_string(count) +
-                        " face corners with " + std::to_string(scans) +
-                        " different face normals, too many to average (give the mesh its own normals)");
+        normalOf.resize(count);
         const auto finish = [&](std::uint32_t i, const glm::vec3& sum) {
-            const glm::vec3& own = faceNormal[corners[i] / 3];
+            const glm::vec3& own = c.faceNormal[corners[i] / 3];
             const float len = glm::length(sum);
             glm::vec3 n = len > 0.0f ? sum / len : own;
             if (!(glm::length(n) > 0.0f)) n = {0.0f, 0.0f, 1.0f}; // a degenerate face alone
             normalOf[i] = n;
         };
-        for (std::size_t i = 0; i < byNormal.size();) {
-            const glm::vec3 sum = cornerSum(w, corners[byNormal[i].second] / 3);
-            std::size_t j = i;
-            for (; j < byNormal.size() && byNormal[j].first == byNormal[i].first; ++j) finish(byNormal[j].second, sum);
-            i = j;
-        }
-        for (std::uint32_t i = 0; i < count; ++i) {
-            const glm::vec3& n = faceNormal[corners[i] / 3];
-            if (!sharesSum(n)) finish(i, alone(n) ? glm::vec3(0.0f) : cornerSum(w, corners[i] / 3));
+        if (sums.everyFaceTakesEveryOther(w)) {
+            const glm::vec3 sum = sums.scan(w, corners[0] / 3);
+            for (std::uint32_t i = 0; i < count; ++i) finish(i, sum);
+        } else {
+            byNormal.clear();
+            for (std::uint32_t i = 0; i < count; ++i) {
+                const glm::vec3& n = c.faceNormal[corners[i] / 3];
+                if (sums.sharesSum(n)) byNormal.push_back({keyOf(n), i});
+                else finish(i, sums.alone(n) ? glm::vec3(0.0f) : sums.scan(w, corners[i] / 3));
+            }
+            std::sort(byNormal.begin(), byNormal.end());
+            for (std::size_t i = 0; i < byNormal.size();) {
+                const glm::vec3 sum = sums.scan(w, corners[byNormal[i].second] / 3);
+                std::size_t j = i;
+                for (; j < byNormal.size() && byNormal[j].first == byNormal[i].first; ++j) finish(byNormal[j].second, sum);
+                i = j;
+            }
         }
 
         byVertex.clear();
         for (std::uint32_t i = 0; i < count; ++i) {
-            const std::uint32_t c = corners[i];
-            byVertex.emplace_back(keyOf(normalOf[i]), keyOf(mesh.positions[mesh.triangles[c / 3][c % 3]]), i);
+            const std::uint32_t corner = corners[i];
+            byVertex.emplace_back(keyOf(normalOf[i]), keyOf(mesh.positions[mesh.triangles[corner / 3][corner % 3]]), i);
         }
         std::sort(byVertex.begin(), byVertex.end()); // a class's corners in face order
         for (std::size_t i = 0; i < count; ++i) {
@@ -166,7 +267,7 @@ void computeVertexNormals(Mesh& mesh, float creaseDegrees)
     for (std::size_t f = 0; f < faceCount; ++f) {
         for (int k = 0; k < 3; ++k) {
             const unsigned original = mesh.triangles[f][k];
-            const std::size_t cls = classBase[weld[original]] + classOf[3 * f + std::size_t(k)];
+            const std::size_t cls = classBase[c.weld[original]] + classOf[3 * f + std::size_t(k)];
             if (indexOfClass[cls] == ~0u) {
                 indexOfClass[cls] = std::uint32_t(positions.size());
                 positions.push_back(mesh.positions[original]);
