@@ -573,7 +573,7 @@ TEST(LoadGltf, DeeplyNestedJsonIsAnError)
 
 // Buffers are read like every other file: a directory is named as such
 // (tinygltf's reader took a directory stream's size and ran out of memory),
-// and a node matrix beyond float range is an error at the node.
+// and a node transform beyond float range is an error at the node.
 TEST(LoadGltf, BufferUrisAndMatricesAreChecked)
 {
     std::string text = gltfWithNodes(R"([{"mesh": 0}])");
@@ -587,6 +587,14 @@ TEST(LoadGltf, BufferUrisAndMatricesAreChecked)
     const std::string huge =
         writeTemp("huge_matrix.gltf", gltfWithNodes(R"([{"mesh": 0, "matrix": [1e300, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}])"));
     EXPECT_TRUE(mentions(errorOf([&] { loadGltf(huge); }), {huge + ": node 0: matrix is not finite"}));
+    // So are the translation, rotation and scale (checked in double: the
+    // conversion of an out-of-range double to float is undefined).
+    for (const char* node : {R"({"mesh": 0, "translation": [0, 1e39, 0]})", R"({"mesh": 0, "rotation": [0, 0, -1e300, 1]})",
+                             R"({"mesh": 0, "scale": [1, 1, 4e38]})"}) {
+        const std::string file = writeTemp("huge_trs.gltf", gltfWithNodes(std::string("[") + node + "]"));
+        EXPECT_TRUE(mentions(errorOf([&] { loadGltf(file); }), {file + ": node 0: ", "is not finite in single precision"}))
+            << node;
+    }
 }
 
 // Normals are normalised in double: a float's square overflows for

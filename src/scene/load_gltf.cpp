@@ -28,6 +28,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -155,34 +156,43 @@ private:
         return roots;
     }
 
+    // A node's number as a float; converting a double beyond float range is
+    // undefined behaviour in C++, so the range is checked in double first.
+    float nodeFloat(const std::vector<double>& values, std::size_t i, const std::string& what) const
+    {
+        const double v = values[i];
+        if (!(std::abs(v) <= double(FLT_MAX))) fail(what + " is not finite in single precision");
+        return float(v);
+    }
+
     glm::mat4 localMatrix(const tinygltf::Node& node, int index) const
     {
         const std::string where = "node " + std::to_string(index) + ": ";
         if (!node.matrix.empty()) {
             if (node.matrix.size() != 16) fail(where + "matrix needs 16 numbers");
             glm::mat4 m;
-            for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = float(node.matrix[std::size_t(i)]); // column-major
-            for (int i = 0; i < 16; ++i)
-                if (!std::isfinite(glm::value_ptr(m)[i])) fail(where + "matrix is not finite in single precision");
+            for (std::size_t i = 0; i < 16; ++i) glm::value_ptr(m)[i] = nodeFloat(node.matrix, i, where + "matrix"); // column-major
             return m;
         }
         glm::mat4 m(1.0f);
         if (!node.translation.empty()) {
             if (node.translation.size() != 3) fail(where + "translation needs 3 numbers");
-            m[3] = glm::vec4(float(node.translation[0]), float(node.translation[1]), float(node.translation[2]), 1.0f);
+            const auto t = [&](std::size_t i) { return nodeFloat(node.translation, i, where + "translation"); };
+            m[3] = glm::vec4(t(0), t(1), t(2), 1.0f);
         }
         if (!node.rotation.empty()) {
             if (node.rotation.size() != 4) fail(where + "rotation needs 4 numbers (a quaternion x, y, z, w)");
-            const glm::quat q(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
-                              float(node.rotation[2]));
+            const auto r = [&](std::size_t i) { return nodeFloat(node.rotation, i, where + "rotation"); };
+            const glm::quat q(r(3), r(0), r(1), r(2));
             const float len = glm::length(q);
             if (!(len > 0.0f) || !std::isfinite(len)) fail(where + "rotation quaternion is zero or not finite");
             m = m * glm::mat4_cast(q / len);
         }
         if (!node.scale.empty()) {
             if (node.scale.size() != 3) fail(where + "scale needs 3 numbers");
-            m = m * glm::mat4(glm::vec4(float(node.scale[0]), 0, 0, 0), glm::vec4(0, float(node.scale[1]), 0, 0),
-                              glm::vec4(0, 0, float(node.scale[2]), 0), glm::vec4(0, 0, 0, 1));
+            const auto c = [&](std::size_t i) { return nodeFloat(node.scale, i, where + "scale"); };
+            m = m * glm::mat4(glm::vec4(c(0), 0, 0, 0), glm::vec4(0, c(1), 0, 0), glm::vec4(0, 0, c(2), 0),
+                              glm::vec4(0, 0, 0, 1));
         }
         for (int i = 0; i < 16; ++i)
             if (!std::isfinite(glm::value_ptr(m)[i])) fail(where + "transform is not finite");
