@@ -137,8 +137,9 @@ std::string describeFrame(const Scene& scene, int width, int height)
 
 int runJob(const Scene& scene, const RenderJob& job)
 {
-    // Refuse unwritable outputs before rendering, so that either every
-    // requested file is written or none is.
+    // Refuse outputs that cannot be written (format, directory) before
+    // rendering, not after the colour image is written. A write that fails
+    // later (a full disk) still leaves the images written before it.
     checkImageOutput(job.output, ImageKind::Color);
     if (!job.depthOutput.empty()) checkImageOutput(job.depthOutput, ImageKind::Depth);
     if (!job.idOutput.empty()) checkImageOutput(job.idOutput, ImageKind::Ids);

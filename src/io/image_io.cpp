@@ -4,15 +4,16 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include <algorithm>
-#include <cstdio>
-#include <filesystem>
-#include <string>
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
-#include <memory>
 #include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace phongrast {
@@ -120,7 +121,9 @@ void checkImageOutput(const std::string& path, ImageKind kind)
     // finds an unwritable directory and a format that cannot hold this kind
     // of image before the caller spends time rendering.
     const std::string temp = temporaryPath(path);
-    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT, 0644);
+    // Created here, not found: a symbolic link planted at the (predictable)
+    // temporary name is refused instead of followed.
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (fd < 0) throw Error(path + ": cannot create a file in " + (parent.empty() ? std::string(".") : parent.string()) +
                             ": " + std::strerror(errno));
     ::close(fd);

@@ -23,8 +23,8 @@ enum class ImageKind { Color, Depth, Ids };
 // Throws Error when `path` cannot be written as that kind of image (unknown
 // format, a format without the channels or the pixel type, ids in a format
 // without 32-bit integers, a missing or unwritable directory), so a caller
-// can refuse before it spends time rendering, and write all or nothing. It
-// writes and removes a 1x1 image at the temporary name the write would use.
+// can refuse before it spends time rendering. It writes and removes a 1x1
+// image at the temporary name the write would use.
 void checkImageOutput(const std::string& path, ImageKind kind);
 
 // The 8-bit value of one channel: uint8(clamp(c, 0, 1) 255 + 0.5).
