@@ -4,6 +4,7 @@
 #include "phongrast/pick.h"
 
 #include "frame/frame_context.h"
+#include "frame/validate_scene.h"
 #include "phongrast/error.h"
 #include "pick/pick_trace.h"
 #include "scene/quick_look.h"
@@ -15,6 +16,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace phongrast {
@@ -32,12 +34,14 @@ RenderOptions renderOptionsFor(const PickOptions& o)
 // The camera exactly as makeFrameContext resolves it, without its per-mesh
 // work (it would copy every mesh that has no normals and average them): a
 // mesh-less scene with the same camera, or with the quick-look sphere of the
-// real scene, resolves to the same matrices.
-void resolveCamera(const Scene& scene, const PickOptions& options, FrameContext& frame)
+// real scene, resolves to the same matrices. fittedSphere: the sphere
+// validation fitted (a scene without a camera), so it is not fitted again.
+void resolveCamera(const Scene& scene, const PickOptions& options, const std::optional<glm::vec4>& fittedSphere,
+                   FrameContext& frame)
 {
     Scene cameraOnly;
     cameraOnly.camera = scene.camera;
-    if (!scene.camera) cameraOnly.quickLookSphere = boundingSphere(scene);
+    if (!scene.camera) cameraOnly.quickLookSphere = fittedSphere ? *fittedSphere : boundingSphere(scene);
     makeFrameContext(cameraOnly, renderOptionsFor(options), frame);
 }
 
@@ -118,9 +122,10 @@ void Picker::update(const Scene& scene)
 {
     Impl& m = *impl_;
     // Validation first: Embree must never see an index out of range or a NaN.
-    validateScene(scene, renderOptionsFor(m.options));
+    std::optional<glm::vec4> fittedSphere;
+    validateScene(scene, renderOptionsFor(m.options), fittedSphere);
     FrameContext frame;
-    resolveCamera(scene, m.options, frame);
+    resolveCamera(scene, m.options, fittedSphere, frame);
     std::size_t rebuilt = 0;
     // Inside the arena, Embree's oneTBB builders use the picker's threads.
     m.arena.execute([&] { rebuilt = m.scene.update(scene, frame.eyeFromWorld); });
