@@ -2,14 +2,16 @@
 
 #include "phongrast/error.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <system_error>
 
 namespace phongrast {
 namespace {
@@ -20,24 +22,32 @@ bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' ||
 
 std::string readWholeFile(const std::string& path)
 {
-    std::error_code ec;
-    const std::filesystem::file_status status = std::filesystem::status(path, ec);
-    if (std::filesystem::is_directory(status)) throw Error(path + ": is a directory, not a file");
-    // Opening a FIFO blocks until a writer comes, a device may never end:
-    // only regular files are read (symbolic links to them are fine).
-    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-        throw Error(path + ": is not a regular file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path + ": cannot open: " + std::strerror(errno));
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    if (size < 0) throw Error(path + ": cannot determine the file size");
-    if (std::uintmax_t(size) > kMaxFileBytes)
-        throw Error(path + ": file is " + std::to_string(size) + " bytes, more than the limit of " +
+    // Opened without blocking, then checked through the descriptor itself:
+    // opening a FIFO would block until a writer comes and a device may never
+    // end, so only regular files are read (symbolic links to them are fine),
+    // and a file swapped in after a check by name cannot slip past it.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) throw Error(path + ": cannot open: " + std::strerror(errno));
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat st;
+    if (::fstat(fd, &st) != 0) throw Error(path + ": cannot open: " + std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) throw Error(path + ": is a directory, not a file");
+    if (!S_ISREG(st.st_mode)) throw Error(path + ": is not a regular file");
+    if (std::uintmax_t(st.st_size) > kMaxFileBytes)
+        throw Error(path + ": file is " + std::to_string(st.st_size) + " bytes, more than the limit of " +
                     std::to_string(kMaxFileBytes));
-    in.seekg(0, std::ios::beg);
-    std::string bytes(std::size_t(size), '\0');
-    if (size > 0 && !in.read(bytes.data(), size)) throw Error(path + ": read error");
+    std::string bytes(std::size_t(st.st_size), '\0');
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) throw Error(path + ": read error: " + std::strerror(errno));
+        if (n == 0) throw Error(path + ": read error: the file shrank while it was read");
+        done += std::size_t(n);
+    }
     return bytes;
 }
 
