@@ -195,6 +195,93 @@ void checkWork(const Corners& c, const VertexSums& sums)
                     " separate sums, their faces' normals differing beyond the crease (give the mesh its own normals)");
 }
 
+// The normals of one welded vertex's corners (in Corners::at order), with
+// the scratch space reused from vertex to vertex.
+class CornerNormals {
+public:
+    CornerNormals(const Corners& corners, const VertexSums& sums) : c_(corners), sums_(sums) {}
+
+    const std::vector<glm::vec3>& of(std::size_t w)
+    {
+        const std::vector<std::uint32_t>& corners = c_.at[w];
+        normals_.resize(corners.size());
+        if (sums_.everyFaceTakesEveryOther(w)) {
+            const glm::vec3 sum = sums_.scan(w, corners[0] / 3);
+            for (std::uint32_t i = 0; i < corners.size(); ++i) finish(w, i, sum);
+            return normals_;
+        }
+        byNormal_.clear();
+        for (std::uint32_t i = 0; i < corners.size(); ++i) {
+            const glm::vec3& n = c_.faceNormal[corners[i] / 3];
+            if (sums_.sharesSum(n)) byNormal_.push_back({keyOf(n), i});
+            else finish(w, i, sums_.alone(n) ? glm::vec3(0.0f) : sums_.scan(w, corners[i] / 3));
+        }
+        std::sort(byNormal_.begin(), byNormal_.end());
+        for (std::size_t i = 0; i < byNormal_.size();) {
+            const glm::vec3 sum = sums_.scan(w, corners[byNormal_[i].second] / 3);
+            std::size_t j = i;
+            for (; j < byNormal_.size() && byNormal_[j].first == byNormal_[i].first; ++j) finish(w, byNormal_[j].second, sum);
+            i = j;
+        }
+        return normals_;
+    }
+
+private:
+    // The unit sum, or the corner's face normal for a zero (or NaN) sum, or
+    // +Z for a degenerate face alone.
+    void finish(std::size_t w, std::uint32_t i, const glm::vec3& sum)
+    {
+        const glm::vec3& own = c_.faceNormal[c_.at[w][i] / 3];
+        const float len = glm::length(sum);
+        glm::vec3 n = len > 0.0f ? sum / len : own;
+        if (!(glm::length(n) > 0.0f)) n = {0.0f, 0.0f, 1.0f};
+        normals_[i] = n;
+    }
+
+    const Corners& c_;
+    const VertexSums& sums_;
+    std::vector<glm::vec3> normals_;
+    std::vector<std::pair<VecKey, std::uint32_t>> byNormal_;
+};
+
+// The output vertices: per welded vertex, corners whose normals and
+// positions compare equal share one ("classes", numbered per vertex from
+// base[w]), which keeps the normal of its first corner in face order, the
+// one the numbering in computeVertexNormals meets first.
+struct CornerClasses {
+    std::vector<std::uint32_t> of;   // per corner: its class within its vertex
+    std::vector<std::size_t> base;   // per welded vertex
+    std::vector<glm::vec3> normal;   // per class
+};
+
+CornerClasses classifyCorners(const Mesh& mesh, const Corners& c, const VertexSums& sums)
+{
+    CornerClasses classes;
+    classes.of.resize(3 * mesh.triangles.size());
+    classes.base.resize(c.at.size());
+    CornerNormals normals(c, sums);
+    std::vector<std::tuple<VecKey, VecKey, std::uint32_t>> byVertex;
+    for (std::size_t w = 0; w < c.at.size(); ++w) {
+        classes.base[w] = classes.normal.size();
+        const std::vector<std::uint32_t>& corners = c.at[w];
+        if (corners.empty()) continue;
+        const std::vector<glm::vec3>& normalOf = normals.of(w);
+        byVertex.clear();
+        for (std::uint32_t i = 0; i < corners.size(); ++i) {
+            const std::uint32_t corner = corners[i];
+            byVertex.emplace_back(keyOf(normalOf[i]), keyOf(mesh.positions[mesh.triangles[corner / 3][corner % 3]]), i);
+        }
+        std::sort(byVertex.begin(), byVertex.end()); // a class's corners in face order
+        for (std::size_t i = 0; i < byVertex.size(); ++i) {
+            const auto& [n, p, k] = byVertex[i];
+            if (i == 0 || n != std::get<0>(byVertex[i - 1]) || p != std::get<1>(byVertex[i - 1]))
+                classes.normal.push_back(normalOf[k]);
+            classes.of[corners[k]] = std::uint32_t(classes.normal.size() - 1 - classes.base[w]);
+        }
+    }
+    return classes;
+}
+
 } // namespace
 
 void computeVertexNormals(Mesh& mesh, float creaseDegrees)
@@ -202,76 +289,21 @@ void computeVertexNormals(Mesh& mesh, float creaseDegrees)
     const Corners c = collectCorners(mesh);
     const VertexSums sums(mesh, c, creaseDegrees);
     checkWork(c, sums);
-
-    // Per welded vertex, its corners' output vertices: corners whose
-    // normals and positions compare equal share one ("classes", numbered
-    // per vertex from classBase[w]). Each class keeps the normal of its
-    // first corner in face order, the one the numbering below meets first.
-    const std::size_t faceCount = mesh.triangles.size();
-    std::vector<std::uint32_t> classOf(3 * faceCount);
-    std::vector<std::size_t> classBase(mesh.positions.size());
-    std::vector<glm::vec3> classNormal;
-    std::vector<glm::vec3> normalOf; // per corner of the vertex at hand
-    std::vector<std::pair<VecKey, std::uint32_t>> byNormal;
-    std::vector<std::tuple<VecKey, VecKey, std::uint32_t>> byVertex;
-    for (std::size_t w = 0; w < c.at.size(); ++w) {
-        classBase[w] = classNormal.size();
-        const std::vector<std::uint32_t>& corners = c.at[w];
-        if (corners.empty()) continue;
-        const std::size_t count = corners.size();
-        normalOf.resize(count);
-        const auto finish = [&](std::uint32_t i, const glm::vec3& sum) {
-            const glm::vec3& own = c.faceNormal[corners[i] / 3];
-            const float len = glm::length(sum);
-            glm::vec3 n = len > 0.0f ? sum / len : own;
-            if (!(glm::length(n) > 0.0f)) n = {0.0f, 0.0f, 1.0f}; // a degenerate face alone
-            normalOf[i] = n;
-        };
-        if (sums.everyFaceTakesEveryOther(w)) {
-            const glm::vec3 sum = sums.scan(w, corners[0] / 3);
-            for (std::uint32_t i = 0; i < count; ++i) finish(i, sum);
-        } else {
-            byNormal.clear();
-            for (std::uint32_t i = 0; i < count; ++i) {
-                const glm::vec3& n = c.faceNormal[corners[i] / 3];
-                if (sums.sharesSum(n)) byNormal.push_back({keyOf(n), i});
-                else finish(i, sums.alone(n) ? glm::vec3(0.0f) : sums.scan(w, corners[i] / 3));
-            }
-            std::sort(byNormal.begin(), byNormal.end());
-            for (std::size_t i = 0; i < byNormal.size();) {
-                const glm::vec3 sum = sums.scan(w, corners[byNormal[i].second] / 3);
-                std::size_t j = i;
-                for (; j < byNormal.size() && byNormal[j].first == byNormal[i].first; ++j) finish(byNormal[j].second, sum);
-                i = j;
-            }
-        }
-
-        byVertex.clear();
-        for (std::uint32_t i = 0; i < count; ++i) {
-            const std::uint32_t corner = corners[i];
-            byVertex.emplace_back(keyOf(normalOf[i]), keyOf(mesh.positions[mesh.triangles[corner / 3][corner % 3]]), i);
-        }
-        std::sort(byVertex.begin(), byVertex.end()); // a class's corners in face order
-        for (std::size_t i = 0; i < count; ++i) {
-            const auto& [n, p, k] = byVertex[i];
-            if (i == 0 || n != std::get<0>(byVertex[i - 1]) || p != std::get<1>(byVertex[i - 1]))
-                classNormal.push_back(normalOf[k]);
-            classOf[corners[k]] = std::uint32_t(classNormal.size() - 1 - classBase[w]);
-        }
-    }
+    const CornerClasses classes = classifyCorners(mesh, c, sums);
 
     // Output vertices numbered in order of first use, face by face.
-    std::vector<std::uint32_t> indexOfClass(classNormal.size(), ~0u);
+    const std::size_t faceCount = mesh.triangles.size();
+    std::vector<std::uint32_t> indexOfClass(classes.normal.size(), ~0u);
     std::vector<glm::vec3> positions, normals;
     std::vector<glm::uvec3> triangles(faceCount);
     for (std::size_t f = 0; f < faceCount; ++f) {
         for (int k = 0; k < 3; ++k) {
             const unsigned original = mesh.triangles[f][k];
-            const std::size_t cls = classBase[c.weld[original]] + classOf[3 * f + std::size_t(k)];
+            const std::size_t cls = classes.base[c.weld[original]] + classes.of[3 * f + std::size_t(k)];
             if (indexOfClass[cls] == ~0u) {
                 indexOfClass[cls] = std::uint32_t(positions.size());
                 positions.push_back(mesh.positions[original]);
-                normals.push_back(classNormal[cls]);
+                normals.push_back(classes.normal[cls]);
             }
             triangles[f][k] = indexOfClass[cls];
         }
