@@ -153,7 +153,8 @@ TEST_F(Cli, BadArgumentsAreUsageErrors)
     for (const char* args : {"render", "render sphere:10 --size 0x10", "render sphere:10 --size 20000x10",
                              "render sphere:10 --size abc", "render sphere:10 --shading glossy",
                              "render sphere:10 --frobnicate", "render sphere:10 --threads -1",
-                             "render sphere:10 --tile 12x12", "render sphere:10 --isa neon", "frobnicate"}) {
+                             "render sphere:10 --tile 12x12", "render sphere:10 --isa neon", "frobnicate",
+                             "pick sphere:10 --at 1,1 --threads 0"}) {
         const CliRun r = run(args);
         EXPECT_EQ(r.exitCode, 2) << args;
         EXPECT_NE(r.err.find("phongrast:"), std::string::npos) << args << ": " << r.err;

@@ -73,7 +73,7 @@ PickJob parseJob(const std::vector<std::string>& args)
             job.options.width = w;
             job.options.height = h;
         } else if (arg == "--threads") {
-            job.options.threads = parseInt(arg, cursor.value(arg), 0, 4096);
+            job.options.threads = parseInt(arg, cursor.value(arg), 1, 4096); // as render: the default is every CPU
         } else if (!arg.empty() && arg[0] == '-') {
             throw UsageError("pick: unknown option '" + arg + "'");
         } else if (job.scene.empty()) {
