@@ -57,7 +57,7 @@ constexpr std::size_t kSmallVertex = 64;
 // averaging reads of each face and each welded vertex's corners.
 struct Corners {
     std::vector<unsigned> weld;              // per position: its welded vertex (the first at its position)
-    std::vector<glm::vec3> faceNormal;       // per face: unit, or 0 for a triangle without area
+    std::vector<glm::vec3> faceNormal;       // per face: unit; 0 without area; 0 or NaN if its cross product overflows
     std::vector<glm::vec3> angle;            // per face: its angle at corners 0, 1, 2
     std::vector<std::vector<std::uint32_t>> at; // per welded vertex: its corners, 3 face + k, in face order
 };
