@@ -26,7 +26,9 @@ constexpr int kChains = 12;               // FMAs per step
 // Twelve chains cover the FMA latency of every x86 core so far (4-5 cycles
 // on 2 pipes needs 8-10) and leave AVX2 two of its 16 registers for the
 // constants. The asm barriers keep the chains in registers and the loop
-// from being folded.
+// from being folded. A macro, not a template: a template's body would be
+// compiled without the caller's target attribute, and the intrinsics would
+// not inline into it.
 #define PHONGRAST_FMA_CHAINS(fma)                                                                                      \
     for (std::int64_t k = 0; k < kSteps; ++k) {                                                                      \
         a0 = fma(a0, m, c), a1 = fma(a1, m, c), a2 = fma(a2, m, c), a3 = fma(a3, m, c);                              \
