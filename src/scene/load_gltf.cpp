@@ -28,11 +28,11 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -156,13 +156,12 @@ private:
         return roots;
     }
 
-    // A node's number as a float; converting a double beyond float range is
-    // undefined behaviour in C++, so the range is checked in double first.
+    // A node's number as a float (checked in double: see toFloatOrNaN).
     float nodeFloat(const std::vector<double>& values, std::size_t i, const std::string& what) const
     {
-        const double v = values[i];
-        if (!(std::abs(v) <= double(FLT_MAX))) fail(what + " is not finite in single precision");
-        return float(v);
+        const float v = toFloatOrNaN(values[i]);
+        if (!std::isfinite(v)) fail(what + " is not finite in single precision");
+        return v;
     }
 
     glm::mat4 localMatrix(const tinygltf::Node& node, int index) const
@@ -387,12 +386,9 @@ private:
                     fail(where + ": " + std::to_string(mesh.normals.size()) + " normals for " +
                          std::to_string(mesh.positions.size()) + " positions");
                 for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
-                    // In double: the float length of (3e38, 3e38, 0) is inf,
-                    // which would turn the normal into zero.
-                    const glm::dvec3 n(mesh.normals[i]);
-                    const double len = glm::length(n);
-                    if (!(len > 0.0)) fail(where + " NORMAL: element " + std::to_string(i) + " is zero");
-                    mesh.normals[i] = glm::vec3(n / len);
+                    const std::optional<glm::vec3> n = unitInDouble(mesh.normals[i]); // finite, checked above
+                    if (!n) fail(where + " NORMAL: element " + std::to_string(i) + " is zero");
+                    mesh.normals[i] = *n;
                 }
             }
             std::vector<std::uint32_t> indices;

@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
@@ -94,7 +95,7 @@ private:
             ++extra;
         }
         if (extra > 0 && (!allowExtra || extra > 4)) fail(std::string(what) + " has too many numbers");
-        const glm::vec3 v{float(xyz[0]), float(xyz[1]), float(xyz[2])};
+        const glm::vec3 v{toFloatOrNaN(xyz[0]), toFloatOrNaN(xyz[1]), toFloatOrNaN(xyz[2])};
         if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) fail(std::string(what) + " is not finite");
         return v;
     }
@@ -109,12 +110,9 @@ private:
     void readNormal(TokenCursor& tokens)
     {
         if (normals_.size() >= kMaxLoadedVertices) fail("more than " + std::to_string(kMaxLoadedVertices) + " normals");
-        // In double: the float square of a component beyond 1.8e19 overflows,
-        // below 1e-19 it vanishes, yet such a normal has a direction.
-        const glm::dvec3 n(readVec3(tokens, "normal", false));
-        const double len = glm::length(n);
-        if (!(len > 0.0)) fail("normal has zero length");
-        normals_.push_back(glm::vec3(n / len));
+        const std::optional<glm::vec3> n = unitInDouble(readVec3(tokens, "normal", false));
+        if (!n) fail("normal has zero length");
+        normals_.push_back(*n);
     }
 
     // A 1-based or negative (relative to the count so far) index into count items.

@@ -269,17 +269,16 @@ private:
     // Stores one vertex; returns an error text or nullptr.
     const char* addVertex(const double* values)
     {
-        glm::vec3 p(float(values[layout_.xyz[0]]), float(values[layout_.xyz[1]]), float(values[layout_.xyz[2]]));
+        const auto value = [&](auto property) { return toFloatOrNaN(values[property]); };
+        const glm::vec3 p(value(layout_.xyz[0]), value(layout_.xyz[1]), value(layout_.xyz[2]));
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return "position is not finite";
         mesh_.positions.push_back(p);
         if (layout_.hasNormals()) {
-            // In double, from the float values (what a float file means): a
-            // float's square overflows beyond 1.8e19 and vanishes below 1e-19.
-            const glm::dvec3 n(float(values[layout_.normal[0]]), float(values[layout_.normal[1]]),
-                               float(values[layout_.normal[2]]));
-            const double len = glm::length(n);
-            if (!std::isfinite(len) || !(len > 0.0)) return "normal is zero or not finite";
-            mesh_.normals.push_back(glm::vec3(n / len));
+            // From the float values (what a float file means).
+            const std::optional<glm::vec3> n =
+                unitInDouble({value(layout_.normal[0]), value(layout_.normal[1]), value(layout_.normal[2])});
+            if (!n) return "normal is zero or not finite";
+            mesh_.normals.push_back(*n);
         }
         return nullptr;
     }

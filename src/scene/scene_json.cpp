@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -169,15 +170,12 @@ private:
         return {number(j[0], where + "[0]"), number(j[1], where + "[1]"), number(j[2], where + "[2]")};
     }
 
-    // 3 numbers, not all zero, normalised in double: the float length of
-    // (3e38, 3e38, 0) is inf and that of (1e-30, 0, 0) is 0, yet both have a
-    // direction.
+    // 3 numbers, not all zero, normalised (in double: unitInDouble).
     glm::vec3 unitDirection(const Json& j, const std::string& where) const
     {
-        const glm::dvec3 d(vec3(j, where));
-        const double len = glm::length(d);
-        if (!(len > 0.0)) fail(where, "must not be zero");
-        return glm::vec3(d / len);
+        const std::optional<glm::vec3> d = unitInDouble(vec3(j, where));
+        if (!d) fail(where, "must not be zero");
+        return *d;
     }
 
     // A number means grey (all three channels equal).

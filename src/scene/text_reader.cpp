@@ -8,10 +8,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cfloat>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 
 namespace phongrast {
 namespace {
@@ -157,6 +160,19 @@ bool parseInteger(std::string_view token, long long& value)
     if (token.empty()) return false;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     return ec == std::errc() && end == token.data() + token.size();
+}
+
+float toFloatOrNaN(double v)
+{
+    return std::abs(v) <= double(FLT_MAX) ? float(v) : std::numeric_limits<float>::quiet_NaN();
+}
+
+std::optional<glm::vec3> unitInDouble(const glm::vec3& v)
+{
+    const glm::dvec3 d(v);
+    const double len = glm::length(d);
+    if (!(len > 0.0) || !std::isfinite(len)) return std::nullopt;
+    return glm::vec3(d / len);
 }
 
 } // namespace phongrast

@@ -1,6 +1,7 @@
 // What the mesh and scene loaders share: reading a whole file under a size
-// limit, walking it line by line, splitting and parsing numbers exactly, and
-// the hard limits that keep absurd input from exhausting memory.
+// limit, walking it line by line, splitting and parsing numbers exactly,
+// turning them into floats and unit vectors, and the hard limits that keep
+// absurd input from exhausting memory.
 //
 // Conventions:
 // - Lines count from 1; byte offsets count from 0 at the start of the file.
@@ -12,8 +13,11 @@
 //   a value is used.
 #pragma once
 
+#include <glm/glm.hpp>
+
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -83,5 +87,15 @@ std::size_t jsonNestingBeyond(std::string_view json, std::size_t maxDepth);
 // Exact parses of a whole token; false on anything else (garbage, overflow).
 bool parseDouble(std::string_view token, double& value);
 bool parseInteger(std::string_view token, long long& value);
+
+// v as a float, or NaN when it lies beyond float range: converting such a
+// double to float is undefined behaviour in C++. Callers' finiteness checks
+// then refuse it.
+float toFloatOrNaN(double v);
+
+// v / |v| with the length taken in double: a float's square overflows beyond
+// 1.8e19 and vanishes below 1e-19, yet such a vector has a direction. Empty
+// when v is zero or not finite.
+std::optional<glm::vec3> unitInDouble(const glm::vec3& v);
 
 } // namespace phongrast
