@@ -118,7 +118,6 @@ bool allBelow(const glm::uvec3* t, std::size_t count, std::size_t n)
     return over == 0;
 }
 
-
 void requireFinite(const glm::vec3& v, const std::string& what, const std::string& hint = "")
 {
     if (!finite(v)) throw Error(what + " is not finite" + hint);
