@@ -50,7 +50,8 @@ Fixture& fixture(const std::string& name, int threads)
 }
 
 // Sets the packet width for one benchmark; false (and the benchmark skipped)
-// where this CPU has no native packets of that width.
+// where Embree has no ray packets. A width above the CPU's native one runs
+// split by Embree: slower, and measured as such.
 bool usePacketWidth(benchmark::State& state, Picker& picker, int width)
 {
     try {

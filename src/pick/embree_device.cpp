@@ -71,10 +71,9 @@ void EmbreeDevice::check(const char* what)
     throw Error(text);
 }
 
-bool EmbreeDevice::supportsPacketWidth(int width) const
+bool EmbreeDevice::nativePacketWidth(int width) const
 {
     switch (width) {
-    case 1: return true;
     case 4: return rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED) != 0;
     case 8: return rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) != 0;
     case 16: return rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) != 0;
@@ -82,10 +81,25 @@ bool EmbreeDevice::supportsPacketWidth(int width) const
     }
 }
 
+bool EmbreeDevice::supportsPacketWidth(int width) const
+{
+    // A packet wider than the CPU's runs emulated (Embree splits it), with
+    // the same hits: only its callbacks would see other packet sizes, and the
+    // picker registers none. Packets of any size need Embree built with them,
+    // which a native 4-wide packet shows.
+    switch (width) {
+    case 1: return true;
+    case 4:
+    case 8:
+    case 16: return nativePacketWidth(4);
+    default: return false;
+    }
+}
+
 int EmbreeDevice::nativePacketWidth() const
 {
     for (int w : {16, 8, 4})
-        if (supportsPacketWidth(w)) return w;
+        if (nativePacketWidth(w)) return w;
     return 1;
 }
 

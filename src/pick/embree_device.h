@@ -34,9 +34,11 @@ public:
 
     // The widest natively supported packet size (16, 8, 4), 1 without packets.
     int nativePacketWidth() const;
+    // Whether rtcIntersect<width> runs here: natively, or split by Embree.
     bool supportsPacketWidth(int width) const;
 
 private:
+    bool nativePacketWidth(int width) const;
     static void onError(void* self, RTCError code, const char* message) noexcept;
 
     RTCDevice device_ = nullptr;

@@ -230,7 +230,7 @@ void Picker::setPacketWidth(int width)
 {
     if (!impl_->device.supportsPacketWidth(width))
         throw Error("picker: packet width " + std::to_string(width) +
-                    " is not supported here (1, or a native Embree packet size: the widest is " +
+                    " is not supported here (1, or 4, 8 or 16 where Embree has ray packets; its native width is " +
                     std::to_string(impl_->device.nativePacketWidth()) + ")");
     impl_->packetWidth = width;
 }
