@@ -1,15 +1,28 @@
 cmake_minimum_required(VERSION 3.25)
-project(phongrast VERSION 0.1.0 LANGUAGES CXX)
+project(phongrast VERSION 0.2.0 DESCRIPTION "A CPU rasterizer that makes per-pixel Phong lighting fast"
+        LANGUAGES C CXX)
 
 # phongrast: a CPU rasterizer for per-pixel Phong lighting.
 #
-# Targets: phongrast::phongrast (library), phongrast (command line),
-# phongrast_tests (GoogleTest, run by ctest), phongrast_bench (Google Benchmark).
+# Libraries an application links (namespaced, as find_package(phongrast) and
+# add_subdirectory give them):
+#   phongrast::phongrast  the renderer: scenes, loaders, Renderer, C API (TBB, tinygltf)
+#   phongrast::io         image files through OpenImageIO (writeColorImage, ...)
+#   phongrast::pick       picking through Embree 3 (Picker, the C API's picker)
+# Static by default; -DBUILD_SHARED_LIBS=ON builds shared libraries with a
+# soname, exporting only what the public headers mark PHONGRAST_API.
+#
+# Other targets: phongrast_cli (the `phongrast` command), phongrast_tests
+# (GoogleTest, run by ctest), phongrast_bench (Google Benchmark),
+# phongrast_bench_llvmpipe (against Mesa's llvmpipe, where OSMesa is found).
+# Tests and benchmarks link phongrast_internal, the same objects as a static
+# library with the private headers on its include path.
 #
 # Switches:
 #   PHONGRAST_SANITIZE  build everything with AddressSanitizer and UBSan.
-#   PHONGRAST_BENCH     build the benchmarks (default ON).
-#   PHONGRAST_TESTS     build the tests (default ON).
+#   PHONGRAST_TESTS     build the tests (default: ON at top level, OFF as a subproject).
+#   PHONGRAST_BENCH     build the benchmarks (likewise).
+#   PHONGRAST_INSTALL   install rules and the package files (default ON).
 #
 # Instruction sets: the library itself is built for baseline x86-64. Kernel
 # sources named *.sse4.cpp, *.avx2.cpp and *.avx512.cpp are compiled with that
@@ -19,13 +32,18 @@ project(phongrast VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+set(CMAKE_C_STANDARD 11)
+# A parent project's build type is its own business.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 option(PHONGRAST_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(PHONGRAST_BENCH "Build the benchmarks" ON)
-option(PHONGRAST_TESTS "Build the tests" ON)
+option(PHONGRAST_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(PHONGRAST_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(PHONGRAST_INSTALL "Generate the install rules and package files" ON)
+
+include(GNUInstallDirs)
 
 find_package(PkgConfig REQUIRED)
 find_package(TBB REQUIRED)
@@ -35,7 +53,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 # Debian 12's OpenImageIO CMake config names paths that do not exist
 # (/usr/include/opencv4, Imath Python files); its pkg-config file is clean.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# The prefix is ours, so that a parent project's own OIIO_* is left alone.
+pkg_check_modules(PHONGRAST_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 # Warnings and floating-point rules for all our code. -ffp-contract=off: GCC
 # would otherwise fuse a*b+c into an FMA where the ISA has one, and depth must
@@ -52,6 +71,8 @@ set(PHONGRAST_ISA_FLAGS_sse4 -msse4.1)
 set(PHONGRAST_ISA_FLAGS_avx2 -mavx2 -mfma -mbmi -mbmi2 -mlzcnt -mf16c)
 set(PHONGRAST_ISA_FLAGS_avx512 -mavx512f -mavx512bw -mavx512dq -mavx512vl -mavx2 -mfma -mbmi -mbmi2 -mlzcnt -mf16c)
 
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/phongrast/version.h @ONLY)
+
 file(GLOB_RECURSE PHONGRAST_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/simd/*.cpp)
 list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/cli/")
@@ -60,30 +81,89 @@ foreach(isa sse4 avx2 avx512)
   list(FILTER isa_sources INCLUDE REGEX "\\.${isa}\\.cpp$")
   set_source_files_properties(${isa_sources} PROPERTIES COMPILE_OPTIONS "${PHONGRAST_ISA_FLAGS_${isa}}")
 endforeach()
-
-# phongrast_core: everything but image files. phongrast (= phongrast::phongrast)
-# adds image I/O through OpenImageIO. The benchmarks link only the core: OIIO
-# drags in dozens of shared libraries (one of them, libhwy, executes rdtscp at
-# load time, which valgrind cannot run), and a benchmark needs none of them.
+# By role: image files (OpenImageIO) and picking (Embree) are libraries of
+# their own, so that a program that only renders links neither.
 set(PHONGRAST_IO_SOURCES ${PHONGRAST_SOURCES})
 list(FILTER PHONGRAST_IO_SOURCES INCLUDE REGEX "/src/io/")
-list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/io/")
+set(PHONGRAST_PICK_SOURCES ${PHONGRAST_SOURCES})
+list(FILTER PHONGRAST_PICK_SOURCES INCLUDE REGEX "/src/pick/")
+list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/(io|pick)/")
 
-add_library(phongrast_core STATIC ${PHONGRAST_SOURCES})
-target_include_directories(phongrast_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-                                                 $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(phongrast_core PUBLIC glm::glm TBB::tbb PRIVATE phongrast_flags embree
-                      nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
-target_compile_definitions(phongrast_core PUBLIC GLM_FORCE_XYZW_ONLY)
+set(PHONGRAST_PUBLIC_INCLUDES $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                              $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
-add_library(phongrast STATIC ${PHONGRAST_IO_SOURCES})
+# Each role's objects are compiled once, with hidden symbols (and as
+# position-independent code for a shared build), and then linked both into the
+# public library and into phongrast_internal.
+function(phongrast_objects name)
+  add_library(${name} OBJECT ${ARGN})
+  target_include_directories(${name} PUBLIC ${PHONGRAST_PUBLIC_INCLUDES}
+                             PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE phongrast_flags)
+  set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden C_VISIBILITY_PRESET hidden
+                        VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ${BUILD_SHARED_LIBS})
+endfunction()
+
+phongrast_objects(phongrast_core_objects ${PHONGRAST_SOURCES})
+target_link_libraries(phongrast_core_objects PUBLIC glm::glm PRIVATE TBB::tbb nlohmann_json::nlohmann_json
+                      TinyGLTF::TinyGLTF)
+phongrast_objects(phongrast_io_objects ${PHONGRAST_IO_SOURCES})
+target_link_libraries(phongrast_io_objects PUBLIC glm::glm PRIVATE PkgConfig::PHONGRAST_OIIO)
+phongrast_objects(phongrast_pick_objects ${PHONGRAST_PICK_SOURCES})
+target_link_libraries(phongrast_pick_objects PUBLIC glm::glm PRIVATE TBB::tbb embree)
+
+# The public libraries. Header-only dependencies stay out of the installed
+# interface ($<BUILD_INTERFACE:...>); a static library's compiled ones are
+# listed there as link-only, and the package config finds them.
+add_library(phongrast $<TARGET_OBJECTS:phongrast_core_objects>)
 add_library(phongrast::phongrast ALIAS phongrast)
-target_link_libraries(phongrast PUBLIC phongrast_core PRIVATE phongrast_flags PkgConfig::OIIO)
+target_include_directories(phongrast PUBLIC ${PHONGRAST_PUBLIC_INCLUDES})
+target_link_libraries(phongrast PUBLIC glm::glm PRIVATE TBB::tbb TinyGLTF::TinyGLTF)
 
+add_library(phongrast_io $<TARGET_OBJECTS:phongrast_io_objects>)
+add_library(phongrast::io ALIAS phongrast_io)
+target_link_libraries(phongrast_io PUBLIC phongrast PRIVATE PkgConfig::PHONGRAST_OIIO)
+
+add_library(phongrast_pick $<TARGET_OBJECTS:phongrast_pick_objects>)
+add_library(phongrast::pick ALIAS phongrast_pick)
+target_link_libraries(phongrast_pick PUBLIC phongrast PRIVATE TBB::tbb embree)
+
+# Before 1.0 every minor version may change the ABI, so the soname carries
+# MAJOR.MINOR (libphongrast.so.0.2); from 1.0 on it would be MAJOR alone.
+foreach(lib phongrast phongrast_io phongrast_pick)
+  set_target_properties(${lib} PROPERTIES VERSION ${PROJECT_VERSION}
+                        SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+endforeach()
+set_target_properties(phongrast_io PROPERTIES EXPORT_NAME io)
+set_target_properties(phongrast_pick PROPERTIES EXPORT_NAME pick)
+
+# The same objects for our own tests and benchmarks, which reach the internals.
+# The benchmarks take phongrast_internal alone: OpenImageIO drags in dozens of
+# shared libraries (one of them, libhwy, executes rdtscp at load time, which
+# valgrind cannot run), and a benchmark needs none of them.
+add_library(phongrast_internal STATIC $<TARGET_OBJECTS:phongrast_core_objects> $<TARGET_OBJECTS:phongrast_pick_objects>)
+target_include_directories(phongrast_internal PUBLIC ${PHONGRAST_PUBLIC_INCLUDES} ${PROJECT_SOURCE_DIR}/src
+                           ${PROJECT_SOURCE_DIR})
+target_link_libraries(phongrast_internal PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
+                      embree)
+add_library(phongrast_internal_io STATIC $<TARGET_OBJECTS:phongrast_io_objects>)
+target_link_libraries(phongrast_internal_io PUBLIC phongrast_internal PkgConfig::PHONGRAST_OIIO)
+
+# The command line is a client of the public libraries only.
 file(GLOB PHONGRAST_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(phongrast_cli ${PHONGRAST_CLI_SOURCES})
 set_target_properties(phongrast_cli PROPERTIES OUTPUT_NAME phongrast)
-target_link_libraries(phongrast_cli PRIVATE phongrast phongrast_flags nlohmann_json::nlohmann_json)
+target_include_directories(phongrast_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(phongrast_cli PRIVATE phongrast phongrast_io phongrast_pick phongrast_flags
+                      nlohmann_json::nlohmann_json)
+if(BUILD_SHARED_LIBS)
+  set_target_properties(phongrast_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+
+if(PHONGRAST_INSTALL)
+  include(cmake/install.cmake)
+endif()
 
 if(PHONGRAST_TESTS)
   enable_testing()
@@ -91,8 +171,7 @@ if(PHONGRAST_TESTS)
   include(GoogleTest)
   file(GLOB PHONGRAST_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)
   add_executable(phongrast_tests ${PHONGRAST_TEST_SOURCES})
-  target_link_libraries(phongrast_tests PRIVATE phongrast phongrast_flags GTest::gtest_main
-                        nlohmann_json::nlohmann_json embree PkgConfig::OIIO)
+  target_link_libraries(phongrast_tests PRIVATE phongrast_internal_io phongrast_flags GTest::gtest_main)
   target_compile_definitions(phongrast_tests PRIVATE
     PHONGRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PHONGRAST_CLI_PATH="$<TARGET_FILE:phongrast_cli>")
@@ -110,14 +189,14 @@ if(PHONGRAST_BENCH)
   if(PHONGRAST_BENCH_SOURCES)
     add_executable(phongrast_bench ${PHONGRAST_BENCH_SOURCES})
     # main() comes from benchmark_main: no bench file defines one.
-    target_link_libraries(phongrast_bench PRIVATE phongrast_core phongrast_flags benchmark::benchmark benchmark::benchmark_main)
+    target_link_libraries(phongrast_bench PRIVATE phongrast_internal phongrast_flags benchmark::benchmark
+                          benchmark::benchmark_main)
   endif()
   # Mesa llvmpipe comparison, only where Debian's OSMesa is installed.
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
   file(GLOB PHONGRAST_OSMESA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/osmesa_*.cpp)
   if(OSMESA_FOUND AND PHONGRAST_OSMESA_SOURCES)
     add_executable(phongrast_bench_llvmpipe ${PHONGRAST_OSMESA_SOURCES})
-    target_link_libraries(phongrast_bench_llvmpipe PRIVATE phongrast phongrast_flags PkgConfig::OSMESA
-                          nlohmann_json::nlohmann_json)
+    target_link_libraries(phongrast_bench_llvmpipe PRIVATE phongrast_internal_io phongrast_flags PkgConfig::OSMESA)
   endif()
 endif()

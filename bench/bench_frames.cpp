@@ -25,8 +25,8 @@
 //
 // FirstFrame/ times a new Renderer's first frame instead.
 #include "phongrast/renderer.h"
-#include "scene/load_scene.h"
-#include "scene/procedural.h"
+#include "phongrast/load_scene.h"
+#include "phongrast/procedural.h"
 
 #include <benchmark/benchmark.h>
 

@@ -10,7 +10,7 @@
 //
 //   build/phongrast_bench --benchmark_filter='Kernel|Reference' --benchmark_min_time=0.05
 #include "raster/single_tile_driver.h"
-#include "scene/load_scene.h"
+#include "phongrast/load_scene.h"
 
 #include <benchmark/benchmark.h>
 

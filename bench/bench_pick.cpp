@@ -9,7 +9,7 @@
 // corners miss), the same for every run.
 #include "phongrast/error.h"
 #include "phongrast/pick.h"
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 
 #include <benchmark/benchmark.h>
 #include <glm/gtc/matrix_transform.hpp>

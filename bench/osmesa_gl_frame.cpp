@@ -41,9 +41,11 @@ GlFrame::GlFrame(const OsMesaContext& context, const FrameContext& frame, FlatMe
     if (context.clipControl()) {
         gl.clipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     } else {
-        clipFromEye = glm::perspectiveRH_NO(glm::radians(frame.camera.fovyDegrees),
-                                            float(context.width()) / float(context.height()),
-                                            frame.camera.near, frame.camera.far);
+        // OpenGL's depth runs from -1 at the near plane: z' = 2 z - w.
+        glm::mat4 depthToMinusOne(1.0f);
+        depthToMinusOne[2][2] = 2.0f;
+        depthToMinusOne[3][2] = -1.0f;
+        clipFromEye = depthToMinusOne * frame.clipFromEye;
     }
     for (const MeshFrame& m : frame.meshes) {
         const Mesh& mesh = *m.mesh;

@@ -11,10 +11,10 @@
 #include "bench/osmesa_gl_frame.h"
 #include "bench/osmesa_phongrast.h"
 #include "frame/frame_context.h"
-#include "io/image_io.h"
+#include "phongrast/image_io.h"
 #include "phongrast/error.h"
-#include "scene/load_scene.h"
-#include "scene/procedural.h"
+#include "phongrast/load_scene.h"
+#include "phongrast/procedural.h"
 
 #include <nlohmann/json.hpp>
 

@@ -3,7 +3,7 @@
 // operations), colour within a number of 8-bit units per channel.
 #pragma once
 
-#include "io/image_io.h"
+#include "phongrast/image_io.h"
 #include "phongrast/render.h"
 
 #include <gtest/gtest.h>

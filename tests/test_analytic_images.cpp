@@ -2,9 +2,9 @@
 // lights (exact per pixel, perspective-correct interpolation included), the
 // quick-look sphere's highlights where geometry puts them, and the 8-bit
 // conversion round(clamp(c) 255).
-#include "io/image_io.h"
+#include "phongrast/image_io.h"
 #include "reference_test_util.h"
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 #include "scene/quick_look.h"
 
 #include <OpenImageIO/imageio.h>

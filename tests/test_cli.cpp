@@ -223,9 +223,10 @@ TEST_F(Cli, BadInputIsAClearErrorAndLeavesNoFile)
 // the machine's memory.
 TEST_F(Cli, OutOfMemoryNamesTheFrameAndLeavesNoFile)
 {
-    const CliRun r = run("render sphere:100 --size 16384x16384 -o out.png", "ulimit -v 3000000 && ");
+    // The colour plane alone (RGBA8, what -o out.png renders) is 1 GiB.
+    const CliRun r = run("render sphere:100 --size 16384x16384 -o out.png", "ulimit -v 1000000 && ");
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.err.find("out of memory rendering a 16384x16384 frame (its framebuffer alone is 6144 MiB) of 120 triangles"),
+    EXPECT_NE(r.err.find("out of memory rendering a 16384x16384 frame (its images alone are 1024 MiB) of 120 triangles"),
               std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(dir / "out.png"));

@@ -5,7 +5,7 @@
 // (a camera inside a sphere, the near plane cutting a sphere).
 #include "geometry/clip_triangle.h"
 #include "reference_test_util.h"
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 
 #include <gtest/gtest.h>
 

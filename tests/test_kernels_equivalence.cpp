@@ -13,8 +13,8 @@
 #include "geometry/vertex_stage.h"
 #include "phongrast/renderer.h"
 #include "raster/single_tile_driver.h"
-#include "scene/load_scene.h"
-#include "scene/procedural.h"
+#include "phongrast/load_scene.h"
+#include "phongrast/procedural.h"
 #include "scene/quick_look.h"
 #include "shade/phong_lighting.h"
 

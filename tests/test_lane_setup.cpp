@@ -9,7 +9,7 @@
 #include "frame/frame_context.h"
 #include "geometry/primitive_assembly.h"
 #include "raster/kernel_table.h"
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 
 #include <gtest/gtest.h>
 

@@ -6,9 +6,9 @@
 // viewer "at angle a" lies in the XZ plane at angle a from N. The viewer is the
 // eye-space origin, so V = -P / |P|: a point P = -5 (sin a, 0, cos a) sees the
 // viewer at angle a.
-#include "io/image_io.h"
+#include "phongrast/image_io.h"
 #include "reference_test_util.h"
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 #include "shade/phong_lighting.h"
 
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
 // Vertex normals for meshes without any (scene/vertex_normals.h): angle-
 // weighted averages of the face normals around a vertex, split at creases.
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 #include "error_matchers.h"
 #include "geometry/face_normal.h"
 #include "phongrast/pick.h"
 #include "phongrast/renderer.h"
-#include "scene/vertex_normals.h"
+#include "phongrast/vertex_normals.h"
 
 #include <gtest/gtest.h>
 

@@ -7,8 +7,8 @@
 #include "phongrast/pick.h"
 #include "phongrast/render.h"
 #include "pick/embree_device.h"
-#include "scene/load_scene.h"
-#include "scene/procedural.h"
+#include "phongrast/load_scene.h"
+#include "phongrast/procedural.h"
 #include "scene/quick_look.h"
 
 #include <gtest/gtest.h>

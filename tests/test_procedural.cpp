@@ -1,6 +1,6 @@
 // The procedural meshes of BENCH_SCENES.md: counts, first vertices and
 // triangle order exactly as defined there.
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 
 #include "phongrast/error.h"
 

@@ -4,7 +4,7 @@
 #include "error_matchers.h"
 
 #include "phongrast/error.h"
-#include "scene/load_scene.h"
+#include "phongrast/load_scene.h"
 #include "scene/quick_look.h"
 
 #include <gtest/gtest.h>

@@ -6,7 +6,7 @@
 
 #include "phongrast/renderer.h"
 #include "raster/kernel_table.h"
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -48,10 +48,14 @@ void addQuad(Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, bool r
     else m.triangles.insert(m.triangles.end(), {{i, i + 1, i + 2}, {i, i + 2, i + 3}});
 }
 
+// More threads than this machine's CPUs run as real threads (the opt-in
+// raises oneTBB's process-wide limit while the Renderer lives), so that the
+// work is really split and interleaved that many ways.
 RenderOptions options(int w, int h, Shading s, int threads)
 {
     RenderOptions o = phongrast::test::smallOptions(w, h, s);
     o.threads = threads;
+    o.raiseThreadLimit = true;
     return o;
 }
 

@@ -12,7 +12,7 @@
 #include "phongrast/error.h"
 #include "phongrast/pick.h"
 #include "phongrast/render.h"
-#include "scene/load_scene.h"
+#include "phongrast/load_scene.h"
 
 #include <nlohmann/json.hpp>
 
@@ -73,7 +73,7 @@ PickJob parseJob(const std::vector<std::string>& args)
             job.options.width = w;
             job.options.height = h;
         } else if (arg == "--threads") {
-            job.options.threads = parseInt(arg, cursor.value(arg), 1, 4096); // as render: the default is every CPU
+            job.options.threads = parseInt(arg, cursor.value(arg), 1, kMaxThreads); // as render: the default is every CPU
         } else if (!arg.empty() && arg[0] == '-') {
             throw UsageError("pick: unknown option '" + arg + "'");
         } else if (job.scene.empty()) {

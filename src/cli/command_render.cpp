@@ -3,11 +3,11 @@
 #include "cli/commands.h"
 #include "cli/stats_report.h"
 
-#include "io/image_io.h"
 #include "phongrast/error.h"
+#include "phongrast/image_io.h"
 #include "phongrast/renderer.h"
-#include "scene/demo_scene.h"
-#include "scene/load_scene.h"
+#include "phongrast/demo_scene.h"
+#include "phongrast/load_scene.h"
 
 #include <algorithm>
 #include <chrono>
@@ -83,7 +83,7 @@ RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const 
         else if (arg == "--stats") {
             job.stats = cursor.hasInlineValue() ? cursor.value(arg) : "text";
             if (job.stats != "text" && job.stats != "json") throw UsageError("--stats: use --stats=text or --stats=json");
-        } else if (arg == "--threads") job.options.threads = parseInt(arg, cursor.value(arg), 1, 4096);
+        } else if (arg == "--threads") job.options.threads = parseInt(arg, cursor.value(arg), 1, kMaxThreads);
         else if (arg == "--tile") {
             const auto [w, h] = parseSize(arg, cursor.value(arg), 8, 1024);
             if (w % 8 || h % 8) throw UsageError("--tile: both sides must be multiples of 8");
@@ -119,20 +119,54 @@ RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const 
     return job;
 }
 
-// "a 16384x16384 frame (its framebuffer alone is 6144 MiB) of 12 triangles":
+// The planes the outputs need, in memory of their own: -o alone renders the
+// colour (8 bits, or floats for a float file format) and nothing else.
+struct OutputPlanes {
+    PixelFormat colorFormat;
+    ImagePlane<std::uint32_t> color8;
+    ImagePlane<float> colorFloat, depth;
+    ImagePlane<std::uint32_t> triangleIds, objectIds;
+    RenderTarget target;
+
+    OutputPlanes(const RenderJob& job, int width, int height) : colorFormat(colorFormatFor(job.output))
+    {
+        const std::size_t w = std::size_t(width), n = w * std::size_t(height);
+        target.colorFormat = colorFormat;
+        if (colorFormat == PixelFormat::RgbFloat) {
+            colorFloat.resize(3 * n);
+            target.color = {colorFloat.data(), 3 * w * sizeof(float), 3 * n * sizeof(float)};
+        } else {
+            color8.resize(n);
+            target.color = {color8.data(), w * 4, n * 4};
+        }
+        if (!job.depthOutput.empty()) {
+            depth.resize(n);
+            target.depth = {depth.data(), w * sizeof(float), n * sizeof(float)};
+        }
+        if (!job.idOutput.empty()) {
+            triangleIds.resize(n);
+            objectIds.resize(n);
+            target.triangleIds = {triangleIds.data(), w * 4, n * 4};
+            target.objectIds = {objectIds.data(), w * 4, n * 4};
+        }
+    }
+};
+
+// "a 16384x16384 frame (its images alone are 1024 MiB) of 12 triangles":
 // what an out-of-memory error names, so that the user sees which request was
 // too big.
-std::string describeFrame(const Scene& scene, int width, int height)
+std::string describeFrame(const Scene& scene, const RenderJob& job)
 {
-    // From Framebuffer's planes (colour holds 3 elements a pixel), so that it follows their types.
-    constexpr std::size_t kBytesPerPixel =
-        3 * sizeof(decltype(Framebuffer::color)::value_type) + sizeof(decltype(Framebuffer::depth)::value_type) +
-        sizeof(decltype(Framebuffer::triangleId)::value_type) + sizeof(decltype(Framebuffer::objectId)::value_type);
-    const std::size_t mib = (std::size_t(width) * std::size_t(height) * kBytesPerPixel + (1u << 20) - 1) >> 20;
+    const std::size_t pixels = std::size_t(job.options.width) * std::size_t(job.options.height);
+    std::size_t bytesPerPixel = colorFormatFor(job.output) == PixelFormat::RgbFloat ? 12 : 4;
+    if (!job.depthOutput.empty()) bytesPerPixel += 4;
+    if (!job.idOutput.empty()) bytesPerPixel += 8;
+    const std::size_t mib = (pixels * bytesPerPixel + (1u << 20) - 1) >> 20;
     std::size_t triangles = 0;
     for (const Mesh& mesh : scene.meshes) triangles += mesh.triangles.size();
-    return "a " + std::to_string(width) + "x" + std::to_string(height) + " frame (its framebuffer alone is " +
-           std::to_string(mib) + " MiB) of " + std::to_string(triangles) + " triangles";
+    return "a " + std::to_string(job.options.width) + "x" + std::to_string(job.options.height) +
+           " frame (its images alone are " + std::to_string(mib) + " MiB) of " + std::to_string(triangles) +
+           " triangles";
 }
 
 int runJob(const Scene& scene, const RenderJob& job)
@@ -143,31 +177,33 @@ int runJob(const Scene& scene, const RenderJob& job)
     checkImageOutput(job.output, ImageKind::Color);
     if (!job.depthOutput.empty()) checkImageOutput(job.depthOutput, ImageKind::Depth);
     if (!job.idOutput.empty()) checkImageOutput(job.idOutput, ImageKind::Ids);
-    Framebuffer fb;
+    const int width = job.options.width, height = job.options.height;
+    std::optional<OutputPlanes> planes;
     FrameStats stats;
     std::vector<double> ms;
     try {
+        planes.emplace(job, width, height);
         Renderer renderer(job.options);
         for (int i = 0; i < job.frames; ++i) {
             const auto start = std::chrono::steady_clock::now();
-            if (job.reference) renderReference(scene, job.options, fb, &stats);
-            else renderer.render(scene, fb, &stats);
+            if (job.reference) renderReference(scene, job.options, planes->target, &stats);
+            else renderer.render(scene, planes->target, &stats);
             ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
     } catch (const std::bad_alloc&) {
-        throw Error("out of memory rendering " + describeFrame(scene, job.options.width, job.options.height));
+        throw Error("out of memory rendering " + describeFrame(scene, job));
     }
     try {
-        writeColorImage(fb, job.output);
-        if (!job.depthOutput.empty()) writeDepthImage(fb, job.depthOutput);
-        if (!job.idOutput.empty()) writeIdImage(fb, job.idOutput);
+        writeColorImage(planes->target, width, height, job.output);
+        if (!job.depthOutput.empty()) writeDepthImage(planes->target, width, height, job.depthOutput);
+        if (!job.idOutput.empty()) writeIdImage(planes->target, width, height, job.idOutput);
     } catch (const std::bad_alloc&) {
         // Each image goes through a temporary file (image_io), so the one
         // that failed leaves no partial file; those written before it stay.
-        throw Error("out of memory writing the images of " + describeFrame(scene, fb.width, fb.height));
+        throw Error("out of memory writing the images of " + describeFrame(scene, job));
     }
 
-    std::printf("wrote %s (%dx%d, %s", job.output.c_str(), fb.width, fb.height, stats.isa.c_str());
+    std::printf("wrote %s (%dx%d, %s", job.output.c_str(), width, height, stats.isa.c_str());
     if (!job.reference) std::printf(", %d thread%s", stats.threads, stats.threads == 1 ? "" : "s");
     std::printf(")\n");
     if (job.frames > 1) {

@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 
 #include "phongrast/error.h"
+#include "phongrast/version.h"
 
 #include <csignal>
 #include <cstdio>
@@ -20,11 +21,16 @@ int main(int argc, char** argv)
     // process and leaving its temporary file behind.
     std::signal(SIGXFSZ, SIG_IGN);
     std::vector<std::string> args(argv + 1, argv + argc);
-    for (const std::string& a : args)
+    for (const std::string& a : args) {
         if (a == "--help" || a == "-h" || a == "help") {
             std::fputs(phongrast::cli::kUsage, stdout);
             return 0;
         }
+        if (a == "--version") {
+            std::printf("phongrast %s\n", phongrast::version());
+            return 0;
+        }
+    }
     try {
         if (args.empty()) return phongrast::cli::runDemo({});
         const std::string command = args.front();

@@ -31,6 +31,7 @@ Render options:
   --cull none|back|front  face culling (default none)
   --linear              screen-space (not perspective-correct) interpolation
   -h, --help            this text
+  --version             the library's version
 
 Pick options (JSON on stdout):
   --at X,Y              pick pixel (X, Y) through its centre; fractions allowed

@@ -1,6 +1,6 @@
 // Everything one frame needs that does not depend on the renderer: the
-// resolved camera and lights (quick-look defaults filled in), the matrices
-// connecting the spaces, and the meshes with their normals.
+// resolved camera (View) and lights (quick-look defaults filled in), the
+// matrices connecting the spaces, and the meshes with their normals.
 //
 // Spaces: object --model--> world --view--> eye --projection--> clip.
 // The projection maps eye z in [-near, -far] to clip depth z/w in [0, 1].
@@ -37,8 +37,8 @@ struct DerivedNormals {
 };
 
 struct FrameContext {
-    Camera camera;
-    glm::mat4 eyeFromWorld, clipFromEye;
+    View view;
+    glm::mat4 eyeFromWorld, clipFromEye; // view's
     EyeLights lights;
     std::vector<MeshFrame> meshes;
     Viewport viewport;
@@ -50,5 +50,8 @@ struct FrameContext {
 // Validates scene and options (throws Error naming what and where) and
 // resolves the frame.
 void makeFrameContext(const Scene& scene, const RenderOptions& options, FrameContext& out);
+// The same for a prepared scene, which holds only valid meshes: options and
+// camera are checked, nothing per vertex.
+void makeFrameContext(const PreparedScene& scene, const RenderOptions& options, FrameContext& out);
 
 } // namespace phongrast

@@ -7,6 +7,7 @@
 #include "bin/triangle_batch.h"
 #include "frame/frame_context.h"
 #include "frame/tile_worker.h"
+#include "frame/validate_scene.h"
 #include "memory/huge_pages.h"
 #include "raster/kernel_table.h"
 
@@ -58,34 +59,63 @@ struct Renderer::Impl {
 
     void configure(const RenderOptions& o)
     {
+        validateOptions(o);
+        const int wanted = o.threads > 0 ? o.threads : availableCpus();
+        const bool sameWorkers = arena && wanted == threads && o.raiseThreadLimit == options.raiseThreadLimit;
         options = o;
         isa = resolveIsa(o.isa);
-        threads = o.threads > 0 ? o.threads : availableCpus();
+        if (sameWorkers) return;
+        threads = wanted;
         arena.reset();
         parallelism.reset();
-        if (threads > tbb::this_task_arena::max_concurrency())
+        if (o.raiseThreadLimit && threads > tbb::this_task_arena::max_concurrency())
             parallelism = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
         arena = std::make_unique<tbb::task_arena>(threads);
     }
 
-    void render(const Scene& scene, Framebuffer& fb, FrameStats* statsOut);
+    // Resolves the frame (validating what it must) on the workers.
+    template <class AnyScene> void prepareFrame(const AnyScene& scene)
+    {
+        arena->execute([&] { makeFrameContext(scene, options, frame); });
+    }
+    template <class AnyScene> void render(const AnyScene& scene, const RenderTarget& target, FrameStats* stats)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        prepareFrame(scene);
+        validateTarget(target, options.width, options.height); // before a byte is written
+        draw(target, start, stats);
+    }
+    template <class AnyScene> void render(const AnyScene& scene, Framebuffer& fb, FrameStats* stats)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        prepareFrame(scene);
+        fb.resize(options.width, options.height); // every pixel is written by its tile
+        draw(targetOf(fb), start, stats);
+    }
+    // The frame resolved in `frame`, into a validated target.
+    void draw(const RenderTarget& target, std::chrono::steady_clock::time_point start, FrameStats* stats);
 };
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>()) { impl_->configure(options); }
 Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 void Renderer::setOptions(const RenderOptions& options) { impl_->configure(options); }
 const RenderOptions& Renderer::options() const { return impl_->options; }
 Isa Renderer::isa() const { return impl_->isa; }
 int Renderer::threads() const { return impl_->threads; }
-void Renderer::render(const Scene& scene, Framebuffer& out, FrameStats* stats) { impl_->render(scene, out, stats); }
-
-void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* statsOut)
+void Renderer::render(const Scene& scene, const RenderTarget& target, FrameStats* stats) { impl_->render(scene, target, stats); }
+void Renderer::render(const PreparedScene& scene, const RenderTarget& target, FrameStats* stats)
 {
-    const auto start = std::chrono::steady_clock::now();
-    arena->execute([&] { makeFrameContext(scene, options, frame); }); // validation runs on the workers
+    impl_->render(scene, target, stats);
+}
+void Renderer::render(const Scene& scene, Framebuffer& out, FrameStats* stats) { impl_->render(scene, out, stats); }
+void Renderer::render(const PreparedScene& scene, Framebuffer& out, FrameStats* stats) { impl_->render(scene, out, stats); }
+
+void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock::time_point start, FrameStats* statsOut)
+{
     const KernelTable& kernels = kernelTable(isa);
     const TileGrid grid(options.width, options.height, options.tileWidth, options.tileHeight);
-    fb.resize(options.width, options.height); // every pixel is written by its tile
 
     // Batches: consecutive triangles of one mesh, in scene order.
     std::size_t batchCount = 0;
@@ -132,6 +162,8 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
             // Vertex stage.
             for (std::size_t m = 0; m < frame.meshes.size(); ++m) {
                 const MeshFrame& mesh = frame.meshes[m];
+                // A mesh without triangles draws nothing (and may lack normals).
+                if (mesh.mesh->triangles.empty()) continue;
                 vertices[m].resize(mesh.mesh->positions.size());
                 outcodes[m].resize(mesh.mesh->positions.size() + kOutcodePadding);
                 std::fill_n(outcodes[m].end() - kOutcodePadding, kOutcodePadding, std::uint8_t(0));
@@ -159,7 +191,8 @@ void Renderer::Impl::render(const Scene& scene, Framebuffer& fb, FrameStats* sta
     }();
 
     // batches may hold more than batchCount from an earlier, larger frame.
-    const TileJob job{&grid, batches.data(), batchCount, &params, &kernels, frame.background, &fb};
+    const TileOutput output(target, frame.background);
+    const TileJob job{&grid, batches.data(), batchCount, &params, &kernels, &output};
     arena->execute([&] {
         tbb::parallel_for(tbb::blocked_range<int>(0, grid.count(), 1), [&](const tbb::blocked_range<int>& r) {
             TileScratch& s = scratch.local();

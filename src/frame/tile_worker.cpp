@@ -1,5 +1,6 @@
 #include "frame/tile_worker.h"
 
+#include "frame/srgb_table.h"
 #include "frame/stream_rows.h"
 
 #include <algorithm>
@@ -57,54 +58,98 @@ void clearTile(TileBuffers& b, TileScratch& s)
     std::fill_n(s.slot.begin(), n, 0u);
 }
 
-// Room for a tile row in the framebuffer's layout: the width rounded up to
-// whole vectors of 16 (packRow writes whole vectors).
+// Room for a tile row in the local rows: the width rounded up to whole
+// vectors of 16 (the packers write whole vectors).
 constexpr std::size_t kRow = (kMaxTileSide + 15) / 16 * 16;
 
-// Streams one tile row (image row y, width pixels from x0) into the
-// framebuffer's planes.
-void streamRow(Framebuffer& fb, int x0, int y, std::size_t width, const float* depth, const float* color,
-               const std::uint32_t* triangleId, const std::uint32_t* objectId)
+// Row y of a plane, from pixel x on.
+template <class T> T* planeRow(const PlaneView& plane, int x, int y, std::size_t elementsPerPixel = 1)
 {
-    const std::size_t p0 = fb.index(x0, y);
-    streamFloats(fb.depth.data() + p0, depth, width);
-    streamFloats(fb.color.data() + 3 * p0, color, 3 * width);
-    streamWords(fb.triangleId.data() + p0, triangleId, width);
-    streamWords(fb.objectId.data() + p0, objectId, width);
+    return reinterpret_cast<T*>(static_cast<unsigned char*>(plane.data) + std::size_t(y) * plane.rowBytes) +
+           std::size_t(x) * elementsPerPixel;
 }
 
-// Each row is assembled in the framebuffer's layout (interleaved RGB, ids)
-// in small local buffers by the kernels' packRow, then streamed out
-// (frame/stream_rows.h). The ids come from the per-slot tables
+// Interleaved floats to 8-bit sRGB pixels, through the exact table.
+void encodeSrgb(const float* color, std::size_t width, const PixelLayout8& layout, std::uint32_t* pixels)
+{
+    const SrgbTable& table = srgbTable();
+    for (std::size_t x = 0; x < width; ++x, color += 3) {
+        std::uint32_t p = 0xff000000u;
+        for (int c = 0; c < 3; ++c) p |= std::uint32_t(srgbByte(table, color[c])) << (8 * layout.offset[c]);
+        pixels[x] = p;
+    }
+}
+
+// Each plane the target has is written row by row: the kernels pack a tile
+// row of it in the target's format into a small local row, which is then
+// streamed out (frame/stream_rows.h). The ids come from the per-slot tables
 // gatherTriangles built from the bin entries: no record is read for them.
 void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
 {
-    const float background[3] = {job.background.x, job.background.y, job.background.z};
+    const TileOutput& out = *job.output;
+    const RenderTarget& t = out.target;
+    const KernelTable& kernels = *job.kernels;
     alignas(64) float color[3 * kRow];
-    alignas(64) std::uint32_t triangleId[kRow], objectId[kRow];
+    alignas(64) std::uint32_t words[kRow];
+    const std::size_t width = std::size_t(b.width);
     for (int y = 0; y < b.height; ++y) {
-        job.kernels->packRow(b, y, s.triangleIdOfSlot.data(), s.objectIdOfSlot.data(), background, color, triangleId,
-                             objectId);
-        streamRow(*job.out, b.x0, b.y0 + y, std::size_t(b.width), s.depth.data() + std::size_t(y) * std::size_t(b.stride),
-                  color, triangleId, objectId);
+        const int iy = b.y0 + y;
+        if (t.color.data) {
+            if (t.colorFormat == PixelFormat::RgbFloat) {
+                kernels.packColorFloat(b, y, out.background, color);
+                streamFloats(planeRow<float>(t.color, b.x0, iy, 3), color, 3 * width);
+            } else {
+                if (out.layout.srgb) {
+                    kernels.packColorFloat(b, y, out.background, color);
+                    encodeSrgb(color, width, out.layout, words);
+                } else {
+                    kernels.packColor8(b, y, out.background8, out.layout.offset, words);
+                }
+                streamWords(planeRow<std::uint32_t>(t.color, b.x0, iy), words, width);
+            }
+        }
+        if (t.depth.data)
+            streamFloats(planeRow<float>(t.depth, b.x0, iy), s.depth.data() + std::size_t(y) * std::size_t(b.stride), width);
+        if (t.triangleIds.data) {
+            kernels.packIds(b, y, s.triangleIdOfSlot.data(), words);
+            streamWords(planeRow<std::uint32_t>(t.triangleIds, b.x0, iy), words, width);
+        }
+        if (t.objectIds.data) {
+            kernels.packIds(b, y, s.objectIdOfSlot.data(), words);
+            streamWords(planeRow<std::uint32_t>(t.objectIds, b.x0, iy), words, width);
+        }
     }
     streamFence();
 }
 
 // A tile no triangle touches (most of the image around a small model): one
-// row of background colour, depth 1 and ids 0, made once and streamed into
-// every row, instead of clearing, packing and copying the tile's planes.
+// row of each plane's background (colour, depth 1, ids 0), made once and
+// streamed into every row, instead of clearing, packing and copying the
+// tile's planes.
 void writeEmptyTile(const TileBuffers& b, const TileJob& job)
 {
+    const TileOutput& out = *job.output;
+    const RenderTarget& t = out.target;
     alignas(64) float color[3 * kRow], depth[kRow];
-    alignas(64) std::uint32_t ids[kRow];
+    alignas(64) std::uint32_t pixels[kRow], ids[kRow];
     const std::size_t width = std::size_t(b.width);
     for (std::size_t x = 0; x < width; ++x) {
-        color[3 * x] = job.background.x, color[3 * x + 1] = job.background.y, color[3 * x + 2] = job.background.z;
+        for (int c = 0; c < 3; ++c) color[3 * x + std::size_t(c)] = out.background[c];
+        pixels[x] = out.background8;
         depth[x] = 1.0f;
         ids[x] = 0;
     }
-    for (int y = 0; y < b.height; ++y) streamRow(*job.out, b.x0, b.y0 + y, width, depth, color, ids, ids);
+    const bool floats = t.colorFormat == PixelFormat::RgbFloat;
+    for (int y = 0; y < b.height; ++y) {
+        const int iy = b.y0 + y;
+        if (t.color.data) {
+            if (floats) streamFloats(planeRow<float>(t.color, b.x0, iy, 3), color, 3 * width);
+            else streamWords(planeRow<std::uint32_t>(t.color, b.x0, iy), pixels, width);
+        }
+        if (t.depth.data) streamFloats(planeRow<float>(t.depth, b.x0, iy), depth, width);
+        if (t.triangleIds.data) streamWords(planeRow<std::uint32_t>(t.triangleIds, b.x0, iy), ids, width);
+        if (t.objectIds.data) streamWords(planeRow<std::uint32_t>(t.objectIds, b.x0, iy), ids, width);
+    }
     streamFence();
 }
 
@@ -207,6 +252,19 @@ int planVisits(TileScratch& s, const Gathered& g, std::uint64_t tileArea, TileBi
 
 } // namespace
 
+TileOutput::TileOutput(const RenderTarget& t, const glm::vec3& bg)
+    : target(t), background{bg.x, bg.y, bg.z}, background8(0), layout(pixelLayout8(t.colorFormat)),
+      shade(t.color.data != nullptr)
+{
+    if (isEightBit(t.colorFormat)) {
+        const SrgbTable& table = srgbTable();
+        background8 = 0xff000000u;
+        for (int c = 0; c < 3; ++c)
+            background8 |= std::uint32_t(layout.srgb ? srgbByte(table, background[c]) : toByte(background[c]))
+                           << (8 * layout.offset[c]);
+    }
+}
+
 bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counters)
 {
     const TileGrid& grid = *job.grid;
@@ -240,12 +298,15 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     const std::uint64_t tileArea = std::uint64_t(b.width) * std::uint64_t(b.height);
     TileBin bins[2];
     const int calls = planVisits(s, g, tileArea, bins);
-    const bool deferred = g.perPixelArea > kDeferredOverdraw * double(tileArea);
+    // Without a colour plane the tile resolves visibility alone: depth and
+    // slots are exactly those of either shading path.
+    const bool shade = job.output->shade;
+    const bool deferred = !shade || g.perPixelArea > kDeferredOverdraw * double(tileArea);
     for (int c = 0; c < calls; ++c) {
         if (deferred) kernels.rasterizeVisibility(bins[c], b, counters);
         else kernels.rasterizeAndShade(bins[c], b, counters);
     }
-    if (deferred) kernels.shadeTile(s.triangles.data(), s.params.data(), b, counters);
+    if (deferred && shade) kernels.shadeTile(s.triangles.data(), s.params.data(), b, counters);
     writeTile(b, s, job);
     return true;
 }

@@ -11,6 +11,7 @@
 
 #include "bin/tile_grid.h"
 #include "bin/triangle_batch.h"
+#include "frame/render_target.h"
 #include "raster/kernel_table.h"
 
 #include <cstdint>
@@ -31,14 +32,25 @@ struct TileScratch {
     std::vector<std::uint32_t> triangleIdOfSlot, objectIdOfSlot; // id + 1 of slot k, entry 0 the background's 0
 };
 
+// Where and how the tiles write the frame: the caller's planes (validated),
+// and the background in each form a plane takes.
+struct TileOutput {
+    RenderTarget target;
+    float background[3];
+    std::uint32_t background8; // the background pixel in target.colorFormat, when that has 8 bits
+    PixelLayout8 layout;       // of target.colorFormat, when that has 8 bits
+    bool shade;                // colour wanted: without it the tiles resolve visibility only
+
+    TileOutput(const RenderTarget& target, const glm::vec3& background);
+};
+
 struct TileJob {
     const TileGrid* grid;
     const TriangleBatch* batches; // this frame's batches, in submission order
     std::size_t batchCount;
     const std::vector<ShadeParams>* paramsPerMesh; // indexed by objectId
     const KernelTable* kernels;
-    glm::vec3 background;
-    Framebuffer* out;
+    const TileOutput* output;
 };
 
 // Draws tile `tile`; returns false when no triangle touches it (it is then

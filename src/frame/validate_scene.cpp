@@ -125,11 +125,16 @@ void requireFinite(const glm::vec3& v, const std::string& what, const std::strin
 
 // Light is never negative: the illumination equation's terms are all >= 0
 // (the kernels' error bounds rely on it), as scene files already require.
+// What the quick-look camera can be fitted to.
+bool usableSphere(const glm::vec4& s) { return finite(glm::vec3(s)) && s.w > 0.0f && s.w <= FLT_MAX; }
+
 void requireLight(const glm::vec3& v, const std::string& what)
 {
     requireFinite(v, what);
     if (v.x < 0.0f || v.y < 0.0f || v.z < 0.0f) throw Error(what + " is negative");
 }
+
+} // namespace
 
 void validateMaterial(const Material& m, const std::string& where)
 {
@@ -143,13 +148,16 @@ void validateMaterial(const Material& m, const std::string& where)
     if (!(m.n >= 1.0f && m.n <= 1e6f)) throw Error(where + ": material exponent n must be in [1, 1e6]");
 }
 
-// Frame setup (frame/frame_context.cpp) builds its matrices from the camera
-// exactly like this; the checks below make sure they are finite and the
-// projection invertible (the Picker inverts it), which the plain range checks
-// alone miss for huge or tiny values: an eye at 1e38 whose distance to the
-// target overflows, a denormal near plane or field of view.
-void validateCamera(const Camera& c, const std::string& what, const RenderOptions& o, const std::string& hint = "")
+void validateCameraShape(const Camera& c, const std::string& what, const std::string& hint)
 {
+    if (c.matrices) {
+        for (const auto& [m, name] : {std::pair{&c.matrices->eyeFromWorld, "eyeFromWorld"},
+                                      std::pair{&c.matrices->clipFromEye, "clipFromEye"}})
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j)
+                    if (!std::isfinite((*m)[i][j])) throw Error(what + " " + name + " matrix is not finite" + hint);
+        return;
+    }
     requireFinite(c.eye, what + " eye", hint);
     requireFinite(c.target, what + " target", hint);
     requireFinite(c.up, what + " up", hint);
@@ -159,23 +167,98 @@ void validateCamera(const Camera& c, const std::string& what, const RenderOption
         throw Error(what + " eye and target are too far apart (their squared distance overflows a float)" + hint);
     if (!std::isfinite(glm::dot(c.up, c.up))) throw Error(what + " up is too long (its squared length overflows a float)" + hint);
     if (upIsDegenerate(forward, c.up)) throw Error(what + " up is zero or parallel to the view direction" + hint);
-    if (!(c.fovyDegrees > 0.0f && c.fovyDegrees < 180.0f)) throw Error(what + " fovy must be in (0, 180) degrees" + hint);
-    if (!(c.near > 0.0f && c.far > c.near && std::isfinite(c.far)))
-        throw Error(what + " needs 0 < near < far (finite)" + hint);
-    const glm::mat4 view = glm::lookAtRH(c.eye, c.target, c.up);
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j)
-            if (!std::isfinite(view[i][j])) throw Error(what + " view matrix is not finite" + hint);
-    const glm::mat4 p = glm::perspectiveRH_ZO(glm::radians(c.fovyDegrees), float(o.width) / float(o.height), c.near, c.far);
+    if (c.projection == Projection::Perspective) {
+        if (!(c.fovyDegrees > 0.0f && c.fovyDegrees < 180.0f))
+            throw Error(what + " fovy must be in (0, 180) degrees" + hint);
+        if (!(c.near > 0.0f && c.far > c.near && std::isfinite(c.far)))
+            throw Error(what + " needs 0 < near < far (finite)" + hint);
+    } else if (c.projection == Projection::Orthographic) {
+        if (!(c.orthoHeight > 0.0f && std::isfinite(c.orthoHeight)))
+            throw Error(what + " orthoHeight must be finite and positive" + hint);
+        if (!(std::isfinite(c.near) && c.far > c.near && std::isfinite(c.far)))
+            throw Error(what + " needs near < far (finite)" + hint);
+    } else {
+        throw Error(what + " projection " + std::to_string(int(c.projection)) + " is neither perspective nor orthographic" + hint);
+    }
+}
+
+namespace {
+
+// Builds the matrices exactly as every frame uses them (this View is the one
+// the frame, the reference and the picker are given), then checks that they
+// are finite and invertible (the picker inverts them), which the range checks
+// alone miss for huge or tiny values: an eye at 1e38 whose distance to the
+// target overflows, a denormal near plane or field of view.
+View buildView(const Camera& c, int width, int height, const std::string& what, const std::string& hint)
+{
+    View v;
+    v.width = width;
+    v.height = height;
+    const float aspect = float(width) / float(height);
     std::ostringstream params;
-    params << " (fovy " << c.fovyDegrees << " degrees, near " << c.near << ", far " << c.far << ")";
+    if (c.matrices) {
+        v.eyeFromWorld = c.matrices->eyeFromWorld;
+        v.clipFromEye = c.matrices->clipFromEye;
+    } else {
+        v.eyeFromWorld = glm::lookAtRH(c.eye, c.target, c.up);
+        if (c.projection == Projection::Perspective) {
+            v.clipFromEye = glm::perspectiveRH_ZO(glm::radians(c.fovyDegrees), aspect, c.near, c.far);
+            params << " (fovy " << c.fovyDegrees << " degrees, near " << c.near << ", far " << c.far << ")";
+        } else {
+            const float h = 0.5f * c.orthoHeight, w = h * aspect;
+            v.clipFromEye = glm::orthoRH_ZO(-w, w, -h, h, c.near, c.far);
+            params << " (orthoHeight " << c.orthoHeight << ", near " << c.near << ", far " << c.far << ")";
+        }
+    }
     for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j)
-            if (!std::isfinite(p[i][j])) throw Error(what + " projection" + params.str() + " is not finite" + hint);
-    // Its determinant is p00 p11 p32 (p23 = -1); a factor below FLT_MIN (a
-    // denormal, which SIMD code flushes to zero) makes it singular.
-    if (!(std::abs(p[0][0]) >= FLT_MIN && std::abs(p[1][1]) >= FLT_MIN && std::abs(p[3][2]) >= FLT_MIN))
-        throw Error(what + " projection" + params.str() + " is singular (near * far underflows)" + hint);
+        for (int j = 0; j < 4; ++j) {
+            if (!std::isfinite(v.eyeFromWorld[i][j])) throw Error(what + " view matrix is not finite" + hint);
+            if (!std::isfinite(v.clipFromEye[i][j]))
+                throw Error(what + " projection" + params.str() + " is not finite" + hint);
+        }
+    const glm::mat4& p = v.clipFromEye;
+    // w = -z_eye with a depth that depends on z alone: a perspective
+    // projection, whose rays meet at the eye-space origin.
+    v.perspective = p[0][3] == 0.0f && p[1][3] == 0.0f && p[2][3] == -1.0f && p[3][3] == 0.0f && p[0][2] == 0.0f &&
+                    p[1][2] == 0.0f;
+    if (c.matrices) {
+        // Invertible in float terms: a determinant far from underflow, of a
+        // product whose rows are all of ordinary size.
+        const double det = glm::determinant(glm::dmat4(p) * glm::dmat4(v.eyeFromWorld));
+        if (!(std::abs(det) >= 1e-30 && std::isfinite(det)))
+            throw Error(what + " matrices are singular (clipFromEye * eyeFromWorld has determinant " +
+                        std::to_string(det) + ")" + hint);
+        if (v.perspective) {
+            // Depth z/w = (p22 z + p32) / -z is 0 at z = -p32 / p22 and 1 at z = -p32 / (p22 + 1).
+            const double nearDepth = double(p[3][2]) / double(p[2][2]);
+            const double farDepth = double(p[3][2]) / (double(p[2][2]) + 1.0);
+            if (!(nearDepth > 0.0 && farDepth > nearDepth && std::isfinite(farDepth) && farDepth <= FLT_MAX))
+                throw Error(what + " clipFromEye is a perspective projection without 0 < near < far in front of the eye" +
+                            hint);
+            v.near = float(nearDepth);
+            v.far = float(farDepth);
+        }
+        return v;
+    }
+    if (c.projection == Projection::Perspective) {
+        // Its determinant is p00 p11 p32 (p23 = -1); a factor below FLT_MIN (a
+        // denormal, which SIMD code flushes to zero) makes it singular.
+        if (!(std::abs(p[0][0]) >= FLT_MIN && std::abs(p[1][1]) >= FLT_MIN && std::abs(p[3][2]) >= FLT_MIN))
+            throw Error(what + " projection" + params.str() + " is singular (near * far underflows)" + hint);
+        v.near = c.near;
+        v.far = c.far;
+    } else if (!(std::abs(p[0][0]) >= FLT_MIN && std::abs(p[1][1]) >= FLT_MIN && std::abs(p[2][2]) >= FLT_MIN)) {
+        throw Error(what + " projection" + params.str() + " is singular" + hint);
+    }
+    return v;
+}
+
+} // namespace
+
+View cameraView(const Camera& camera, int width, int height, const std::string& what, const std::string& hint)
+{
+    validateCameraShape(camera, what, hint);
+    return buildView(camera, width, height, what, hint);
 }
 
 void validateLighting(const Lighting& l)
@@ -198,25 +281,10 @@ void validateLighting(const Lighting& l)
     }
 }
 
-} // namespace
+void validateBackground(const glm::vec3& background) { requireFinite(background, "background colour"); }
 
-std::string meshLabel(const Mesh& mesh, std::size_t index)
+void validateOptions(const RenderOptions& o)
 {
-    std::ostringstream s;
-    s << "mesh " << index;
-    if (!mesh.name.empty()) s << " '" << mesh.name << "'";
-    return s.str();
-}
-
-void validateScene(const Scene& scene, const RenderOptions& o)
-{
-    std::optional<glm::vec4> fittedSphere;
-    validateScene(scene, o, fittedSphere);
-}
-
-void validateScene(const Scene& scene, const RenderOptions& o, std::optional<glm::vec4>& fittedSphere)
-{
-    fittedSphere.reset();
     if (o.width < 1 || o.height < 1 || o.width > kMaxImageSide || o.height > kMaxImageSide)
         throw Error("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                     " is outside 1x1 .. " + std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide));
@@ -224,82 +292,113 @@ void validateScene(const Scene& scene, const RenderOptions& o, std::optional<glm
         o.tileWidth % 8 != 0 || o.tileHeight % 8 != 0)
         throw Error("tile size " + std::to_string(o.tileWidth) + "x" + std::to_string(o.tileHeight) +
                     " must be a multiple of 8 from 8 to 1024 on each side");
-    if (o.threads < 0 || o.threads > 4096) throw Error("thread count " + std::to_string(o.threads) + " is outside 0 .. 4096");
+    if (o.threads < 0 || o.threads > kMaxThreads)
+        throw Error("thread count " + std::to_string(o.threads) + " is outside 0 .. " + std::to_string(kMaxThreads));
+}
 
+void validateMeshGeometry(const Mesh& mesh, const std::string& where)
+{
+    const glm::vec3* positions = mesh.positions.data();
+    if (const auto i = firstBad(
+            mesh.positions.size(), [&](std::size_t first, std::size_t n) { return allFinite(positions + first, n); },
+            [&](std::size_t i) { return !finite(positions[i]); }))
+        throw Error(where + ": position " + std::to_string(*i) + " is not finite");
+    if (!mesh.normals.empty()) {
+        if (mesh.normals.size() != mesh.positions.size())
+            throw Error(where + ": " + std::to_string(mesh.normals.size()) + " normals for " +
+                        std::to_string(mesh.positions.size()) + " positions");
+        const glm::vec3* normals = mesh.normals.data();
+        if (const auto i = firstBad(
+                mesh.normals.size(),
+                [&](std::size_t first, std::size_t n) { return allFiniteNonZero(normals + first, n); },
+                [&](std::size_t i) { return !finite(normals[i]) || glm::length(normals[i]) == 0.0f; }))
+            throw Error(where + ": normal " + std::to_string(*i) + " is not a finite non-zero vector");
+    }
+    const glm::uvec3* triangles = mesh.triangles.data();
+    const std::size_t vertexCount = mesh.positions.size();
+    const auto badVertex = [&](std::size_t t) {
+        for (int k = 0; k < 3; ++k)
+            if (triangles[t][k] >= vertexCount) return k;
+        return -1;
+    };
+    if (const auto t = firstBad(
+            mesh.triangles.size(),
+            [&](std::size_t first, std::size_t n) { return allBelow(triangles + first, n, vertexCount); },
+            [&](std::size_t t) { return badVertex(t) >= 0; }))
+        throw Error(where + ": triangle " + std::to_string(*t) + " uses vertex " +
+                    std::to_string(triangles[*t][badVertex(*t)]) + " of " + std::to_string(vertexCount));
+}
+
+void validateModel(const glm::mat4& model, const std::string& where)
+{
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(model[c][r])) throw Error(where + ": model matrix is not finite");
+    if (std::abs(glm::determinant(glm::mat3(model))) < 1e-30f)
+        throw Error(where + ": model matrix is singular (normals cannot be transformed)");
+    // The Picker's Embree instances and the normal transform are affine.
+    if (model[0][3] != 0.0f || model[1][3] != 0.0f || model[2][3] != 0.0f || model[3][3] != 1.0f)
+        throw Error(where + ": model matrix is not affine (its last row must be 0 0 0 1)");
+}
+
+void validateCrease(float creaseDegrees, const std::string& where)
+{
+    if (!(creaseDegrees >= 0.0f && creaseDegrees <= 180.0f))
+        throw Error(where + ": crease angle must be in [0, 180] degrees");
+}
+
+void validateMeshSettings(const Mesh& mesh, const std::string& where)
+{
+    validateModel(mesh.model, where);
+    validateCrease(mesh.creaseDegrees, where);
+    validateMaterial(mesh.material, where);
+}
+
+View sceneView(const std::optional<Camera>& camera, const glm::vec4& sphere, bool sphereGiven, int width, int height)
+{
+    if (camera) return cameraView(*camera, width, height, "camera");
+    // Without a camera the quick-look one is fitted to the bounding sphere: it
+    // must pass the same checks, or a scene whose extent overflows (or a bad
+    // quickLookSphere) would render a blank image and make Embree assert in
+    // the Picker. (The quick-look lights cope with any radius, even an
+    // infinite one.)
+    std::ostringstream s;
+    s << "the scene's " << (sphereGiven ? "quickLookSphere" : "bounding sphere") << " (centre (" << sphere.x << ", "
+      << sphere.y << ", " << sphere.z << "), radius " << sphere.w << ")";
+    const std::string described = s.str();
+    if (!usableSphere(sphere)) {
+        if (sphereGiven) throw Error(described + " is not a finite sphere of positive radius");
+        throw Error(described + " is not a finite sphere of positive radius, which the quick-look camera needs; give "
+                                "the scene a camera");
+    }
+    return cameraView(quickLookCamera(sphere), width, height, "quick-look camera",
+                      " (it is fitted to " + described + "; give the scene a camera)");
+}
+
+View validateScene(const Scene& scene, const RenderOptions& o)
+{
+    std::optional<glm::vec4> fittedSphere;
+    return validateScene(scene, o, fittedSphere);
+}
+
+View validateScene(const Scene& scene, const RenderOptions& o, std::optional<glm::vec4>& fittedSphere)
+{
+    fittedSphere.reset();
+    validateOptions(o);
     for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
         const Mesh& mesh = scene.meshes[mi];
         const std::string where = meshLabel(mesh, mi);
-        const glm::vec3* positions = mesh.positions.data();
-        if (const auto i = firstBad(
-                mesh.positions.size(), [&](std::size_t first, std::size_t n) { return allFinite(positions + first, n); },
-                [&](std::size_t i) { return !finite(positions[i]); }))
-            throw Error(where + ": position " + std::to_string(*i) + " is not finite");
-        if (!mesh.normals.empty()) {
-            if (mesh.normals.size() != mesh.positions.size())
-                throw Error(where + ": " + std::to_string(mesh.normals.size()) + " normals for " +
-                            std::to_string(mesh.positions.size()) + " positions");
-            const glm::vec3* normals = mesh.normals.data();
-            if (const auto i = firstBad(
-                    mesh.normals.size(),
-                    [&](std::size_t first, std::size_t n) { return allFiniteNonZero(normals + first, n); },
-                    [&](std::size_t i) { return !finite(normals[i]) || glm::length(normals[i]) == 0.0f; }))
-                throw Error(where + ": normal " + std::to_string(*i) + " is not a finite non-zero vector");
-        }
-        const glm::uvec3* triangles = mesh.triangles.data();
-        const std::size_t vertexCount = mesh.positions.size();
-        const auto badVertex = [&](std::size_t t) {
-            for (int k = 0; k < 3; ++k)
-                if (triangles[t][k] >= vertexCount) return k;
-            return -1;
-        };
-        if (const auto t = firstBad(
-                mesh.triangles.size(),
-                [&](std::size_t first, std::size_t n) { return allBelow(triangles + first, n, vertexCount); },
-                [&](std::size_t t) { return badVertex(t) >= 0; }))
-            throw Error(where + ": triangle " + std::to_string(*t) + " uses vertex " +
-                        std::to_string(triangles[*t][badVertex(*t)]) + " of " + std::to_string(vertexCount));
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r)
-                if (!std::isfinite(mesh.model[c][r])) throw Error(where + ": model matrix is not finite");
-        if (std::abs(glm::determinant(glm::mat3(mesh.model))) < 1e-30f)
-            throw Error(where + ": model matrix is singular (normals cannot be transformed)");
-        // The Picker's Embree instances and the normal transform are affine.
-        if (mesh.model[0][3] != 0.0f || mesh.model[1][3] != 0.0f || mesh.model[2][3] != 0.0f || mesh.model[3][3] != 1.0f)
-            throw Error(where + ": model matrix is not affine (its last row must be 0 0 0 1)");
-        if (!(mesh.creaseDegrees >= 0.0f && mesh.creaseDegrees <= 180.0f))
-            throw Error(where + ": crease angle must be in [0, 180] degrees");
-        validateMaterial(mesh.material, where);
+        validateMeshGeometry(mesh, where);
+        validateMeshSettings(mesh, where);
     }
-
-    // A scene without a camera gets the quick-look one, fitted to its
-    // bounding sphere: it must pass the same checks, or a scene whose extent
-    // overflows (or a bad quickLookSphere) would render a blank image and make
-    // Embree assert in the Picker. (The quick-look lights cope with any
-    // radius, even an infinite one.)
-    const auto describe = [&](const glm::vec4& sphere) {
-        std::ostringstream s;
-        s << "the scene's " << (scene.quickLookSphere ? "quickLookSphere" : "bounding sphere") << " (centre ("
-          << sphere.x << ", " << sphere.y << ", " << sphere.z << "), radius " << sphere.w << ")";
-        return s.str();
-    };
-    const auto usable = [](const glm::vec4& sphere) {
-        return finite(glm::vec3(sphere)) && sphere.w > 0.0f && sphere.w <= FLT_MAX;
-    };
-    if (scene.quickLookSphere && (!scene.camera || !scene.lighting) && !usable(*scene.quickLookSphere))
-        throw Error(describe(*scene.quickLookSphere) + " is not a finite sphere of positive radius");
-    if (scene.camera) {
-        validateCamera(*scene.camera, "camera", o);
-    } else {
-        const glm::vec4 sphere = boundingSphere(scene);
-        if (!usable(sphere))
-            throw Error(describe(sphere) + " is not a finite sphere of positive radius, which the quick-look camera "
-                                           "needs; give the scene a camera");
-        validateCamera(quickLookCamera(sphere), "quick-look camera", o,
-                       " (it is fitted to " + describe(sphere) + "; give the scene a camera)");
-        fittedSphere = sphere;
-    }
+    if (scene.quickLookSphere && needsSphere(scene.camera, scene.lighting) && !usableSphere(*scene.quickLookSphere))
+        sceneView(std::nullopt, *scene.quickLookSphere, true, o.width, o.height); // throws, naming it
+    if (needsSphere(scene.camera, scene.lighting)) fittedSphere = boundingSphere(scene);
+    const View view = sceneView(scene.camera, fittedSphere.value_or(glm::vec4(0, 0, 0, 1)),
+                                scene.quickLookSphere.has_value(), o.width, o.height);
     if (scene.lighting) validateLighting(*scene.lighting);
-    requireFinite(scene.background, "background colour");
+    validateBackground(scene.background);
+    return view;
 }
 
 } // namespace phongrast

@@ -1,5 +1,6 @@
-#include "io/image_io.h"
+#include "phongrast/image_io.h"
 
+#include "frame/render_target.h"
 #include "phongrast/error.h"
 
 #include <OpenImageIO/imageio.h>
@@ -80,12 +81,15 @@ std::unique_ptr<OIIO::ImageOutput> openOutput(const std::string& path, const std
     return out;
 }
 
-// Writes through a temporary file, then renames it over the target.
-void writeAtomically(const std::string& path, ImageKind kind, const OIIO::ImageSpec& spec, const void* pixels)
+// Writes through a temporary file, then renames it over the target. pixels
+// holds spec.format values, xstride bytes from one pixel to the next and
+// ystride from one row to the next (AutoStride: packed).
+void writeAtomically(const std::string& path, ImageKind kind, const OIIO::ImageSpec& spec, const void* pixels,
+                     OIIO::stride_t xstride = OIIO::AutoStride, OIIO::stride_t ystride = OIIO::AutoStride)
 {
     const std::string temp = temporaryPath(path);
     auto out = openOutput(path, temp, spec, kind);
-    const bool ok = out->write_image(spec.format, pixels) && out->close();
+    const bool ok = out->write_image(spec.format, pixels, xstride, ystride) && out->close();
     if (!ok) {
         const std::string why = out->geterror();
         std::remove(temp.c_str());
@@ -136,41 +140,115 @@ void checkImageOutput(const std::string& path, ImageKind kind)
     if (!ok) throw Error(path + ": cannot write this image: " + why);
 }
 
-void writeColorImage(const Framebuffer& fb, const std::string& path)
+PixelFormat colorFormatFor(const std::string& path)
 {
-    const std::string ext = lowerExtension(path);
-    if (hasFloat(ext)) {
-        writeAtomically(path, ImageKind::Color, specFor(path, ImageKind::Color, fb.width, fb.height), fb.color.data());
+    return hasFloat(lowerExtension(path)) ? PixelFormat::RgbFloat : PixelFormat::Rgba8;
+}
+
+namespace {
+
+// Row y of a plane.
+template <class T> const T* row(const PlaneView& plane, int y)
+{
+    return reinterpret_cast<const T*>(static_cast<const unsigned char*>(plane.data) + std::size_t(y) * plane.rowBytes);
+}
+
+// The plane a writer needs, checked for a width x height frame.
+void requirePlane(const char* name, const PlaneView& plane, const RenderTarget& target, int width, int height,
+                  const std::string& path)
+{
+    if (!plane.data) throw Error(path + ": the frame has no " + name + " plane to write");
+    validateTarget(target, width, height);
+}
+
+} // namespace
+
+void writeColorImage(const RenderTarget& t, int width, int height, const std::string& path)
+{
+    requirePlane("colour", t.color, t, width, height, path);
+    OIIO::ImageSpec spec = specFor(path, ImageKind::Color, width, height);
+    const auto rowBytes = OIIO::stride_t(t.color.rowBytes);
+    if (t.colorFormat == PixelFormat::RgbFloat) {
+        if (spec.format == OIIO::TypeDesc::FLOAT) {
+            writeAtomically(path, ImageKind::Color, spec, t.color.data, 3 * sizeof(float), rowBytes);
+            return;
+        }
+        // PHONG_SPEC.md's 8-bit conversion, as the tiles do it for Rgba8.
+        std::vector<unsigned char> bytes(3 * std::size_t(width) * std::size_t(height));
+        for (int y = 0; y < height; ++y)
+            std::transform(row<float>(t.color, y), row<float>(t.color, y) + 3 * width,
+                           bytes.begin() + std::ptrdiff_t(3 * std::size_t(width) * std::size_t(y)), toByte);
+        writeAtomically(path, ImageKind::Color, spec, bytes.data());
         return;
     }
-    std::vector<unsigned char> bytes(fb.color.size());
-    std::transform(fb.color.begin(), fb.color.end(), bytes.begin(), toByte);
-    writeAtomically(path, ImageKind::Color, specFor(path, ImageKind::Color, fb.width, fb.height), bytes.data());
+    // 8-bit pixels: R G B straight from the plane (alpha skipped by the
+    // stride); B G R A reordered first. A float file gets them as bytes / 255.
+    const PixelLayout8 layout = pixelLayout8(t.colorFormat);
+    spec.format = OIIO::TypeDesc::UINT8;
+    if (layout.srgb) spec.attribute("oiio:ColorSpace", "sRGB");
+    if (layout.offset[0] == 0) {
+        writeAtomically(path, ImageKind::Color, spec, t.color.data, 4, rowBytes);
+        return;
+    }
+    std::vector<unsigned char> rgb(3 * std::size_t(width) * std::size_t(height));
+    for (int y = 0; y < height; ++y) {
+        const unsigned char* in = row<unsigned char>(t.color, y);
+        unsigned char* out = rgb.data() + 3 * std::size_t(width) * std::size_t(y);
+        for (int x = 0; x < width; ++x, in += 4, out += 3)
+            for (int c = 0; c < 3; ++c) out[c] = in[layout.offset[c]];
+    }
+    writeAtomically(path, ImageKind::Color, spec, rgb.data());
+}
+
+void writeDepthImage(const RenderTarget& t, int width, int height, const std::string& path)
+{
+    requirePlane("depth", t.depth, t, width, height, path);
+    const OIIO::ImageSpec spec = specFor(path, ImageKind::Depth, width, height);
+    if (spec.format == OIIO::TypeDesc::FLOAT) {
+        writeAtomically(path, ImageKind::Depth, spec, t.depth.data, sizeof(float), OIIO::stride_t(t.depth.rowBytes));
+        return;
+    }
+    std::vector<unsigned short> words(std::size_t(width) * std::size_t(height));
+    for (int y = 0; y < height; ++y)
+        std::transform(row<float>(t.depth, y), row<float>(t.depth, y) + width,
+                       words.begin() + std::ptrdiff_t(std::size_t(width) * std::size_t(y)), [](float z) {
+                           return static_cast<unsigned short>(std::clamp(z, 0.0f, 1.0f) * 65535.0f + 0.5f);
+                       });
+    writeAtomically(path, ImageKind::Depth, spec, words.data());
+}
+
+void writeIdImage(const RenderTarget& t, int width, int height, const std::string& path)
+{
+    requireIdFormat(path);
+    requirePlane("triangle id", t.triangleIds, t, width, height, path);
+    requirePlane("object id", t.objectIds, t, width, height, path);
+    std::vector<std::uint32_t> ids(2 * std::size_t(width) * std::size_t(height));
+    for (int y = 0; y < height; ++y) {
+        const std::uint32_t* triangles = row<std::uint32_t>(t.triangleIds, y);
+        const std::uint32_t* objects = row<std::uint32_t>(t.objectIds, y);
+        std::uint32_t* out = ids.data() + 2 * std::size_t(width) * std::size_t(y);
+        for (int x = 0; x < width; ++x) {
+            out[2 * x] = triangles[x];
+            out[2 * x + 1] = objects[x];
+        }
+    }
+    writeAtomically(path, ImageKind::Ids, specFor(path, ImageKind::Ids, width, height), ids.data());
+}
+
+// A Framebuffer is a target of all four planes; the writers only read it.
+void writeColorImage(const Framebuffer& fb, const std::string& path)
+{
+    writeColorImage(targetOf(const_cast<Framebuffer&>(fb)), fb.width, fb.height, path);
 }
 
 void writeDepthImage(const Framebuffer& fb, const std::string& path)
 {
-    const std::string ext = lowerExtension(path);
-    if (hasFloat(ext)) {
-        writeAtomically(path, ImageKind::Depth, specFor(path, ImageKind::Depth, fb.width, fb.height), fb.depth.data());
-        return;
-    }
-    std::vector<unsigned short> words(fb.depth.size());
-    std::transform(fb.depth.begin(), fb.depth.end(), words.begin(), [](float z) {
-        return static_cast<unsigned short>(std::clamp(z, 0.0f, 1.0f) * 65535.0f + 0.5f);
-    });
-    writeAtomically(path, ImageKind::Depth, specFor(path, ImageKind::Depth, fb.width, fb.height), words.data());
+    writeDepthImage(targetOf(const_cast<Framebuffer&>(fb)), fb.width, fb.height, path);
 }
 
 void writeIdImage(const Framebuffer& fb, const std::string& path)
 {
-    requireIdFormat(path);
-    std::vector<std::uint32_t> ids(2 * fb.triangleId.size());
-    for (std::size_t i = 0; i < fb.triangleId.size(); ++i) {
-        ids[2 * i] = fb.triangleId[i];
-        ids[2 * i + 1] = fb.objectId[i];
-    }
-    writeAtomically(path, ImageKind::Ids, specFor(path, ImageKind::Ids, fb.width, fb.height), ids.data());
+    writeIdImage(targetOf(const_cast<Framebuffer&>(fb)), fb.width, fb.height, path);
 }
 
 } // namespace phongrast

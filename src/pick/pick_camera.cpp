@@ -2,29 +2,38 @@
 
 namespace phongrast {
 
-PickCamera::PickCamera(const FrameContext& frame, int width, int height)
-    : width_(width), height_(height), eyeFromWorld_(frame.eyeFromWorld), near_(frame.camera.near),
-      far_(frame.camera.far)
+PickCamera::PickCamera(const View& view) : view_(view)
 {
-    const glm::dmat4 worldFromEye = glm::inverse(glm::dmat4(frame.eyeFromWorld));
-    worldFromEyeLinear_ = glm::dmat3(worldFromEye);
-    eye_ = glm::vec3(worldFromEye[3]);
-    eyeFromClip_ = glm::inverse(glm::dmat4(frame.clipFromEye));
+    worldFromEye_ = glm::inverse(glm::dmat4(view.eyeFromWorld));
+    eye_ = glm::vec3(worldFromEye_[3]);
+    eyeFromClip_ = glm::inverse(glm::dmat4(view.clipFromEye));
 }
 
 PickRay PickCamera::rayAt(float x, float y) const
 {
     // Double precision: the direction is the one float rounding away from exact.
     const double sx = double(x) + 0.5, sy = double(y) + 0.5;
-    const glm::dvec4 ndc(2.0 * sx / width_ - 1.0, 1.0 - 2.0 * sy / height_, 0.0, 1.0);
-    const glm::dvec4 onNear = eyeFromClip_ * ndc; // a point on the near plane, homogeneous
-    const glm::dvec3 p = glm::dvec3(onNear) / onNear.w;
-    const glm::dvec3 eyeDirection = p / -p.z; // eye-space z = -1
+    const double nx = 2.0 * sx / view_.width - 1.0, ny = 1.0 - 2.0 * sy / view_.height;
+    const auto eyePoint = [&](double depth) {
+        const glm::dvec4 p = eyeFromClip_ * glm::dvec4(nx, ny, depth, 1.0); // homogeneous
+        return glm::dvec3(p) / p.w;
+    };
     PickRay ray;
-    ray.origin = eye_;
-    ray.direction = glm::vec3(worldFromEyeLinear_ * eyeDirection);
-    ray.tnear = near_;
-    ray.tfar = far_;
+    if (view_.perspective) {
+        const glm::dvec3 onNear = eyePoint(0.0);
+        const glm::dvec3 eyeDirection = onNear / -onNear.z; // eye-space z = -1
+        ray.origin = eye_;
+        ray.direction = glm::vec3(glm::dmat3(worldFromEye_) * eyeDirection);
+        ray.tnear = view_.near;
+        ray.tfar = view_.far;
+    } else {
+        const glm::dvec3 a = glm::dvec3(worldFromEye_ * glm::dvec4(eyePoint(0.0), 1.0));
+        const glm::dvec3 b = glm::dvec3(worldFromEye_ * glm::dvec4(eyePoint(1.0), 1.0));
+        ray.origin = glm::vec3(a);
+        ray.direction = glm::vec3(b - a);
+        ray.tnear = 0.0f;
+        ray.tfar = 1.0f;
+    }
     return ray;
 }
 

@@ -1,6 +1,6 @@
 #include "pick/pick_mesh.h"
 
-#include "scene/vertex_normals.h"
+#include "phongrast/vertex_normals.h"
 
 #include <algorithm>
 #include <cstring>

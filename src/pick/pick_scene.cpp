@@ -1,7 +1,9 @@
 #include "pick/pick_scene.h"
 
-#include "frame/validate_scene.h"
 #include "phongrast/error.h"
+#include "scene/mesh_label.h"
+
+#include <unordered_map>
 
 namespace phongrast {
 
@@ -16,18 +18,33 @@ PickScene::PickScene(EmbreeDevice& device) : device_(device)
     usable_ = true;
 }
 
-std::size_t PickScene::update(const Scene& scene, const glm::mat4& eyeFromWorld)
+std::size_t PickScene::update(std::span<const PickSource> sources, const glm::mat4& eyeFromWorld)
 {
-    const std::size_t count = scene.meshes.size();
-
+    const std::size_t count = sources.size();
+    // A prepared mesh keeps its BVH wherever it moved in the order.
+    std::unordered_map<MeshId, const PickInstance*> byId;
+    for (const PickInstance& inst : instances_)
+        if (inst.mesh && inst.revision) byId.emplace(inst.revision->first, &inst);
+    const auto reusable = [&](std::size_t i) -> std::shared_ptr<const PickMesh> {
+        const PickSource& source = sources[i];
+        if (source.revision) {
+            const auto old = byId.find(source.revision->first);
+            if (old != byId.end() && old->second->revision == source.revision) return old->second->mesh;
+            return nullptr;
+        }
+        if (i < instances_.size() && instances_[i].mesh && !instances_[i].revision &&
+            instances_[i].mesh->sameGeometry(*source.mesh))
+            return instances_[i].mesh;
+        return nullptr;
+    };
     // Phase 1, no visible change: reuse or build every mesh's BVH.
     std::vector<std::shared_ptr<const PickMesh>> meshes(count);
     std::size_t rebuilt = 0;
     for (std::size_t i = 0; i < count; ++i) {
-        const Mesh& mesh = scene.meshes[i];
+        const Mesh& mesh = *sources[i].mesh;
         if (mesh.triangles.empty()) continue;
-        if (i < instances_.size() && instances_[i].mesh && instances_[i].mesh->sameGeometry(mesh)) {
-            meshes[i] = instances_[i].mesh;
+        if (auto kept = reusable(i)) {
+            meshes[i] = std::move(kept);
         } else {
             try {
                 meshes[i] = std::make_shared<const PickMesh>(device_, mesh);
@@ -46,7 +63,7 @@ std::size_t PickScene::update(const Scene& scene, const glm::mat4& eyeFromWorld)
     instances_.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
         PickInstance& inst = instances_[i];
-        const Mesh& mesh = scene.meshes[i];
+        const Mesh& mesh = *sources[i].mesh;
         if (!meshes[i]) {
             if (inst.mesh) rtcDetachGeometry(top_.get(), unsigned(i));
             inst = PickInstance{};
@@ -70,6 +87,7 @@ std::size_t PickScene::update(const Scene& scene, const glm::mat4& eyeFromWorld)
                 device_.check("attaching an instance");
             }
             inst.mesh = meshes[i];
+            inst.revision = sources[i].revision;
             inst.model = mesh.model;
             inst.normalToWorld = glm::transpose(glm::inverse(glm::mat3(mesh.model)));
         }

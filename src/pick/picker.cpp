@@ -3,11 +3,9 @@
 // batches of picks over oneTBB workers in packets of the CPU's width.
 #include "phongrast/pick.h"
 
-#include "frame/frame_context.h"
-#include "frame/validate_scene.h"
 #include "phongrast/error.h"
+#include "phongrast/render.h"
 #include "pick/pick_trace.h"
-#include "scene/quick_look.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/blocked_range2d.h>
@@ -29,20 +27,6 @@ RenderOptions renderOptionsFor(const PickOptions& o)
     r.height = o.height;
     r.threads = o.threads;
     return r;
-}
-
-// The camera exactly as makeFrameContext resolves it, without its per-mesh
-// work (it would copy every mesh that has no normals and average them): a
-// mesh-less scene with the same camera, or with the quick-look sphere of the
-// real scene, resolves to the same matrices. fittedSphere: the sphere
-// validation fitted (a scene without a camera), so it is not fitted again.
-void resolveCamera(const Scene& scene, const PickOptions& options, const std::optional<glm::vec4>& fittedSphere,
-                   FrameContext& frame)
-{
-    Scene cameraOnly;
-    cameraOnly.camera = scene.camera;
-    if (!scene.camera) cameraOnly.quickLookSphere = fittedSphere ? *fittedSphere : boundingSphere(scene);
-    makeFrameContext(cameraOnly, renderOptionsFor(options), frame);
 }
 
 std::string describePoint(float x, float y)
@@ -100,6 +84,8 @@ struct Picker::Impl {
         packetWidth = device.nativePacketWidth();
     }
 
+    void mirror(std::span<const PickSource> sources, const View& view);
+
     PickView view() const
     {
         if (!scene.usable()) throw Error("picker: the last update failed inside Embree; update it again");
@@ -114,23 +100,46 @@ Picker::Picker(const Scene& scene, const PickOptions& options)
     update(scene);
 }
 
+Picker::Picker(const PreparedScene& scene, const PickOptions& options)
+{
+    scene.view(options.width, options.height); // checks the size and camera before threads or Embree start
+    impl_ = std::make_unique<Impl>(options);
+    update(scene);
+}
+
 Picker::~Picker() = default;
 Picker::Picker(Picker&&) noexcept = default;
 Picker& Picker::operator=(Picker&&) noexcept = default;
 
-void Picker::update(const Scene& scene)
+void Picker::Impl::mirror(std::span<const PickSource> sources, const View& view)
 {
-    Impl& m = *impl_;
-    // Validation first: Embree must never see an index out of range or a NaN.
-    std::optional<glm::vec4> fittedSphere;
-    validateScene(scene, renderOptionsFor(m.options), fittedSphere);
-    FrameContext frame;
-    resolveCamera(scene, m.options, fittedSphere, frame);
     std::size_t rebuilt = 0;
     // Inside the arena, Embree's oneTBB builders use the picker's threads.
-    m.arena.execute([&] { rebuilt = m.scene.update(scene, frame.eyeFromWorld); });
-    m.camera = PickCamera(frame, m.options.width, m.options.height);
-    m.lastRebuilt = rebuilt;
+    arena.execute([&] { rebuilt = scene.update(sources, view.eyeFromWorld); });
+    camera = PickCamera(view);
+    lastRebuilt = rebuilt;
+}
+
+void Picker::update(const Scene& scene)
+{
+    // Validation first: Embree must never see an index out of range or a NaN.
+    const View view = validateScene(scene, renderOptionsFor(impl_->options));
+    std::vector<PickSource> sources;
+    sources.reserve(scene.meshes.size());
+    for (const Mesh& mesh : scene.meshes) sources.push_back({&mesh, std::nullopt});
+    impl_->mirror(sources, view);
+}
+
+void Picker::update(const PreparedScene& scene)
+{
+    const View view = scene.view(impl_->options.width, impl_->options.height);
+    std::vector<PickSource> sources;
+    sources.reserve(scene.meshCount());
+    for (std::size_t i = 0; i < scene.meshCount(); ++i) {
+        const MeshId id = scene.meshId(i);
+        sources.push_back({&scene.drawnMesh(id), std::pair{id, scene.geometryRevision(id)}});
+    }
+    impl_->mirror(sources, view);
 }
 
 std::optional<PickHit> Picker::pick(float x, float y) const

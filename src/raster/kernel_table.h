@@ -154,13 +154,18 @@ struct KernelTable {
     // Forward path, the same triangles, slots and orders, triangles[i] lit
     // with bin.params[i]: coverage, depth, lighting and all writes in one pass.
     void (*rasterizeAndShade)(const TileBin& bin, TileBuffers& tile, TileCounters& counters);
-    // Tile row y in the framebuffer's layout, into local rows: colour as
-    // interleaved RGB (background where the slot is 0) and the two ids of each
-    // pixel's slot looked up in tables whose entry 0 is the background's. The
-    // rows hold 3 w and w elements, w = the tile width rounded up to 16.
-    void (*packRow)(const TileBuffers& tile, int y, const std::uint32_t* triangleIdOfSlot,
-                    const std::uint32_t* objectIdOfSlot, const float background[3], float* color,
-                    std::uint32_t* triangleId, std::uint32_t* objectId);
+    // The write-out of tile row y, one plane at a time, into local rows that
+    // hold the tile width rounded up to 16 pixels (the caller copies the
+    // tile's width of them out). Pixels whose slot is 0 get the background.
+    // Colour as interleaved linear RGB floats:
+    void (*packColorFloat)(const TileBuffers& tile, int y, const float background[3], float* color);
+    // Colour as 8-bit pixels, toByte of each channel (bit for bit), channel c
+    // in byte offset[c] of the pixel, alpha 255 in byte 3; background is the
+    // whole background pixel.
+    void (*packColor8)(const TileBuffers& tile, int y, std::uint32_t background, const int offset[3],
+                       std::uint32_t* pixels);
+    // Ids: each pixel's slot looked up in idOfSlot, whose entry 0 is the background's.
+    void (*packIds)(const TileBuffers& tile, int y, const std::uint32_t* idOfSlot, std::uint32_t* ids);
     // assembleTriangle for mesh triangles [first, end), in order, into out:
     // the same records, byte for byte, but for flat colours (lit by the SIMD
     // lighting: within its tolerance), and summary[k] of out[k] (its

@@ -71,13 +71,9 @@ void rasterize(const RasterTriangle& t, const MeshFrame& mesh, const FrameContex
     }
 }
 
-} // namespace
-
-void renderReference(const Scene& scene, const RenderOptions& options, Framebuffer& fb, FrameStats* statsOut)
+void draw(const FrameContext& frame, const RenderOptions& options, Framebuffer& fb, FrameStats* statsOut,
+          std::chrono::steady_clock::time_point start)
 {
-    const auto start = std::chrono::steady_clock::now();
-    FrameContext frame;
-    makeFrameContext(scene, options, frame);
     fb.resize(options.width, options.height);
     fb.clear(frame.background);
 
@@ -90,6 +86,7 @@ void renderReference(const Scene& scene, const RenderOptions& options, Framebuff
     std::deque<ClipVertex> clipped;
     RasterTriangle triangles[kMaxRasterTrianglesPerTriangle];
     for (const MeshFrame& mesh : frame.meshes) {
+        if (mesh.mesh->triangles.empty()) continue; // draws nothing (and may lack normals)
         runVertexStage(mesh, frame.lights, vertices);
         outcodes.resize(vertices.size());
         computeOutcodes(frame, vertices.data(), vertices.size(), outcodes.data());
@@ -109,6 +106,35 @@ void renderReference(const Scene& scene, const RenderOptions& options, Framebuff
     stats.trianglesRasterized = counters.rasterized;
     stats.msTotal = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (statsOut) *statsOut = stats;
+}
+
+} // namespace
+
+void renderReference(const Scene& scene, const RenderOptions& options, Framebuffer& fb, FrameStats* stats)
+{
+    const auto start = std::chrono::steady_clock::now();
+    FrameContext frame;
+    makeFrameContext(scene, options, frame);
+    draw(frame, options, fb, stats, start);
+}
+
+void renderReference(const PreparedScene& scene, const RenderOptions& options, Framebuffer& fb, FrameStats* stats)
+{
+    const auto start = std::chrono::steady_clock::now();
+    FrameContext frame;
+    makeFrameContext(scene, options, frame);
+    draw(frame, options, fb, stats, start);
+}
+
+void renderReference(const Scene& scene, const RenderOptions& options, const RenderTarget& target, FrameStats* stats)
+{
+    const auto start = std::chrono::steady_clock::now();
+    FrameContext frame;
+    makeFrameContext(scene, options, frame);
+    validateTarget(target, options.width, options.height); // before a byte is written
+    Framebuffer fb;
+    draw(frame, options, fb, stats, start);
+    copyToTarget(fb, target);
 }
 
 } // namespace phongrast

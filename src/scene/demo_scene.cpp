@@ -1,6 +1,6 @@
-#include "scene/demo_scene.h"
+#include "phongrast/demo_scene.h"
 
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -18,7 +18,7 @@
 // Every accessor is checked against its buffer view and buffer before it is
 // read, so a corrupt file is an Error, never an out-of-bounds read.
 #include "phongrast/error.h"
-#include "scene/load_scene.h"
+#include "phongrast/load_scene.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 

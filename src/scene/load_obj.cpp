@@ -9,7 +9,7 @@
 // dropped and the whole mesh gets averaged normals later (mixing the two would
 // leave seams that are neither the file's nor ours).
 #include "phongrast/error.h"
-#include "scene/load_scene.h"
+#include "phongrast/load_scene.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 

@@ -9,7 +9,7 @@
 // ASCII data is read one element per line, as every writer we know does; this
 // lets a short or long line be reported where it is.
 #include "phongrast/error.h"
-#include "scene/load_scene.h"
+#include "phongrast/load_scene.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 

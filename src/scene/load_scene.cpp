@@ -1,10 +1,10 @@
 // Dispatch for `phongrast render SCENE`: procedural names first, then by file
 // extension (case-insensitive). A mesh file makes a scene without camera and
 // lights, so the quick-look camera and lighting of BENCH_SCENES.md apply.
-#include "scene/load_scene.h"
+#include "phongrast/load_scene.h"
 
 #include "phongrast/error.h"
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 #include "scene/text_reader.h"
 
 namespace phongrast {

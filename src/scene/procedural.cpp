@@ -1,4 +1,4 @@
-#include "scene/procedural.h"
+#include "phongrast/procedural.h"
 
 #include "phongrast/error.h"
 #include "scene/quick_look.h"

@@ -222,14 +222,14 @@ template <class F> void forEachBlock(const std::vector<Block>& blocks, F&& f)
 // The sphere, or nothing when the identity shortcut met a vertex that is not
 // finite (or so far out that its squared distance overflows): then the
 // caller asks again without the shortcut, which is exact for any input.
-std::optional<glm::vec4> sphereOf(const Scene& scene, bool identityShortcut)
+std::optional<glm::vec4> sphereOf(std::span<const PlacedPositions> meshes, bool identityShortcut)
 {
     std::vector<Affine> affines;
-    affines.reserve(scene.meshes.size());
+    affines.reserve(meshes.size());
     std::vector<Block> blocks;
-    for (const Mesh& mesh : scene.meshes) {
-        affines.emplace_back(mesh.model);
-        const bool identity = identityShortcut && Identity::is(mesh.model);
+    for (const PlacedPositions& mesh : meshes) {
+        affines.emplace_back(*mesh.model);
+        const bool identity = identityShortcut && Identity::is(*mesh.model);
         for (std::size_t i = 0; i < mesh.positions.size(); i += kBlock)
             blocks.push_back({mesh.positions.data() + i, std::min(kBlock, mesh.positions.size() - i), identity,
                               &affines.back()});
@@ -262,11 +262,19 @@ std::optional<glm::vec4> sphereOf(const Scene& scene, bool identityShortcut)
 
 } // namespace
 
+glm::vec4 boundingSphere(std::span<const PlacedPositions> meshes)
+{
+    if (const auto sphere = sphereOf(meshes, true)) return *sphere;
+    return *sphereOf(meshes, false);
+}
+
 glm::vec4 boundingSphere(const Scene& scene)
 {
     if (scene.quickLookSphere) return *scene.quickLookSphere;
-    if (const auto sphere = sphereOf(scene, true)) return *sphere;
-    return *sphereOf(scene, false);
+    std::vector<PlacedPositions> meshes;
+    meshes.reserve(scene.meshes.size());
+    for (const Mesh& mesh : scene.meshes) meshes.push_back({mesh.positions, &mesh.model});
+    return boundingSphere(meshes);
 }
 
 Camera quickLookCamera(const glm::vec4& sphere)

@@ -4,13 +4,23 @@
 
 #include "phongrast/scene.h"
 
+#include <span>
+
 namespace phongrast {
 
 // Centre of the world-space axis-aligned box of all vertices and the distance
 // from it to the farthest vertex (xyz = centre, w = radius). A big scene's
 // blocks of vertices run on the calling thread's oneTBB workers, combined in
 // order: the same bits at any thread count.
+// (scene.quickLookSphere instead, when it has one.)
 glm::vec4 boundingSphere(const Scene& scene);
+
+// The same of meshes given by their positions and model matrices.
+struct PlacedPositions {
+    std::span<const glm::vec3> positions;
+    const glm::mat4* model;
+};
+glm::vec4 boundingSphere(std::span<const PlacedPositions> meshes);
 
 // Eye at c + (0, 0, d), d = r / sin 22.5 deg, looking down -Z, +Y up,
 // fovy 45 deg, near = d - 1.01 r, far = d + 1.01 r.

@@ -4,8 +4,8 @@
 // Unknown keys are errors, so a typo never silently falls back to a default.
 #include "phongrast/error.h"
 #include "scene/camera_up.h"
-#include "scene/load_scene.h"
-#include "scene/procedural.h"
+#include "phongrast/load_scene.h"
+#include "phongrast/procedural.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 

@@ -1,4 +1,4 @@
-#include "scene/vertex_normals.h"
+#include "phongrast/vertex_normals.h"
 
 #include "geometry/face_normal.h"
 #include "phongrast/error.h"

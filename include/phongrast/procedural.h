@@ -2,6 +2,7 @@
 // as defined there: sphere:N, torus:N, quads:K.
 #pragma once
 
+#include "phongrast/export.h"
 #include "phongrast/scene.h"
 
 #include <optional>
@@ -9,14 +10,14 @@
 
 namespace phongrast {
 
-Mesh makeSphere(long long n);
-Mesh makeTorus(long long n);
+PHONGRAST_API Mesh makeSphere(long long n);
+PHONGRAST_API Mesh makeTorus(long long n);
 // quads:K depends on the image aspect (half-width = h W / H).
-Mesh makeQuads(long long k, int width, int height);
+PHONGRAST_API Mesh makeQuads(long long k, int width, int height);
 
 // "sphere:N", "torus:N" or "quads:K" as a one-mesh scene with the quick-look
 // material; nullopt when name is not procedural. Throws Error for a
 // procedural name with a bad count.
-std::optional<Scene> makeProceduralScene(const std::string& name, int width, int height);
+PHONGRAST_API std::optional<Scene> makeProceduralScene(const std::string& name, int width, int height);
 
 } // namespace phongrast

@@ -11,7 +11,11 @@
 // centre (x + 1/2, y + 1/2).
 #pragma once
 
+#include "phongrast/export.h"
+#include "phongrast/prepared_scene.h"
 #include "phongrast/scene.h"
+#include "phongrast/target.h"
+#include "phongrast/view.h"
 
 #include <cstdint>
 #include <new>
@@ -36,6 +40,8 @@ enum class Interpolation : std::uint8_t { Perspective, Linear };
 inline constexpr int kMaxImageSide = 16384;
 // Largest tile side (RenderOptions::tileWidth, tileHeight).
 inline constexpr int kMaxTileSide = 1024;
+// Most worker threads a Renderer or Picker accepts (RenderOptions::threads).
+inline constexpr int kMaxThreads = 4096;
 
 struct RenderOptions {
     int width = 1920;
@@ -45,6 +51,13 @@ struct RenderOptions {
     Interpolation interpolation = Interpolation::Perspective;
     Isa isa = Isa::Auto;
     int threads = 0;      // 0: every CPU this process may use
+    // oneTBB runs at most as many threads at once as the machine has CPUs, a
+    // process-wide limit: more threads than that (to test scheduling, say)
+    // need it raised, which this does for as long as the Renderer lives (a
+    // tbb::global_control, felt by every arena in the process). Off, a
+    // Renderer changes no process-wide setting, and threads beyond the CPUs
+    // only split the work finer.
+    bool raiseThreadLimit = false;
     // Screen tile of the fast path. 64x64: its five planes (depth, slot, RGB;
     // 80 KB) stay in L2 while the tile is worked, and a 1080p frame has 510
     // tiles, enough to keep 16+ workers busy with stealing. 128x128 measured
@@ -69,7 +82,7 @@ template<class T> struct LineAlignedAllocator {
 };
 template<class T> using ImagePlane = std::vector<T, LineAlignedAllocator<T>>;
 
-struct Framebuffer {
+struct PHONGRAST_API Framebuffer {
     int width = 0;
     int height = 0;
     ImagePlane<float> color;            // linear RGB, 3 floats per pixel, unclamped
@@ -103,17 +116,23 @@ struct FrameStats {
     int threads = 1;
 };
 
-// Validates the scene, fills in the quick-look camera and lighting where the
-// scene has none and computes missing vertex normals; throws Error naming the
-// mesh and element when the scene is malformed.
-void validateScene(const Scene& scene, const RenderOptions& options);
+// Checks the scene and options as a frame would (throws Error naming the mesh
+// and element when they are malformed) and returns the camera it would be
+// drawn with: the scene's, or the quick-look camera fitted to it.
+PHONGRAST_API View validateScene(const Scene& scene, const RenderOptions& options);
 
-// The scalar reference renderer.
-void renderReference(const Scene& scene, const RenderOptions& options, Framebuffer& out,
-                     FrameStats* stats = nullptr);
+// The scalar reference renderer, into an owning Framebuffer (resized to the
+// options' size) or into a target (drawn into a Framebuffer, then converted
+// by copyToTarget).
+PHONGRAST_API void renderReference(const Scene& scene, const RenderOptions& options, Framebuffer& out,
+                                   FrameStats* stats = nullptr);
+PHONGRAST_API void renderReference(const PreparedScene& scene, const RenderOptions& options, Framebuffer& out,
+                                   FrameStats* stats = nullptr);
+PHONGRAST_API void renderReference(const Scene& scene, const RenderOptions& options, const RenderTarget& target,
+                                   FrameStats* stats = nullptr);
 
 // Name of an instruction set ("scalar", "sse4", "avx2", "avx512", "auto").
-const char* isaName(Isa isa);
-std::optional<Isa> parseIsa(const std::string& name);
+PHONGRAST_API const char* isaName(Isa isa);
+PHONGRAST_API std::optional<Isa> parseIsa(const std::string& name);
 
 } // namespace phongrast

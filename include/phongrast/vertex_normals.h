@@ -10,12 +10,13 @@
 // and corners that end up with equal normals share one output vertex.
 #pragma once
 
+#include "phongrast/export.h"
 #include "phongrast/scene.h"
 
 namespace phongrast {
 
 // Replaces mesh.positions, normals and triangles with a mesh that has one
 // normal per vertex; triangle order and count are kept.
-void computeVertexNormals(Mesh& mesh, float creaseDegrees);
+PHONGRAST_API void computeVertexNormals(Mesh& mesh, float creaseDegrees);
 
 } // namespace phongrast

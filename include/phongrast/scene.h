@@ -16,6 +16,13 @@
 #include <string>
 #include <vector>
 
+// The scene's vectors and matrices are GLM's, which the library was compiled
+// with in their default layout: a program that changes it (for instance with
+// GLM_FORCE_DEFAULT_ALIGNED_GENTYPES, which pads vec3 to 16 bytes) would hand
+// the library arrays it reads differently.
+static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::uvec3) == 12 && sizeof(glm::mat4) == 64,
+              "phongrast needs GLM's default (packed) vector layout");
+
 namespace phongrast {
 
 // How often the illumination equation runs (PHONG_SPEC.md section 3).
@@ -59,7 +66,26 @@ struct Lighting {
     std::vector<DirectionalLight> directionals;
 };
 
-// Perspective camera. near and far are distances along the view direction.
+enum class Projection : std::uint8_t { Perspective, Orthographic };
+
+// A camera's own matrices, for a program that already has them. eyeFromWorld
+// is the view matrix: eye space has the camera at its origin looking down -Z
+// with +Y up, and lighting happens there (V points to the origin). clipFromEye
+// is the projection to clip space, with window depth z/w from 0 at the near
+// plane to 1 at the far plane, as glm::perspectiveRH_ZO and glm::orthoRH_ZO
+// make it (an OpenGL-style projection, whose depth runs from -1, would clip
+// away the near half of its volume).
+struct CameraMatrices {
+    glm::mat4 eyeFromWorld{1.0f};
+    glm::mat4 clipFromEye{1.0f};
+};
+
+// A camera at eye looking at target, with up giving the image's vertical.
+// near and far are distances along the view direction. The projection is
+// perspective (vertical field of view fovyDegrees) or orthographic (a view
+// volume orthoHeight world units high, as wide as the image's aspect makes
+// it). When matrices is set, it alone is the camera and the other fields are
+// not used.
 struct Camera {
     glm::vec3 eye{0.0f, 0.0f, 3.0f};
     glm::vec3 target{0.0f};
@@ -67,6 +93,9 @@ struct Camera {
     float fovyDegrees = 45.0f;
     float near = 0.1f;
     float far = 100.0f;
+    Projection projection = Projection::Perspective;
+    float orthoHeight = 2.0f;
+    std::optional<CameraMatrices> matrices;
 };
 
 // Indexed triangles with optional per-vertex normals.

@@ -5,12 +5,14 @@
 // and where ("scene.json: byte 120: ...", "mesh.obj:12: ...").
 #pragma once
 
+#include "phongrast/export.h"
+
 #include <stdexcept>
 #include <string>
 
 namespace phongrast {
 
-class Error : public std::runtime_error {
+class PHONGRAST_API Error : public std::runtime_error {
 public:
     explicit Error(const std::string& what) : std::runtime_error(what) {}
 };

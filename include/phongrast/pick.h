@@ -14,7 +14,7 @@
 //   ray continuously: (2.25, 3) samples a quarter pixel right of pixel (2, 3)'s
 //   centre. Valid coordinates lie in [-1/2, width - 1/2) x [-1/2, height - 1/2),
 //   i.e. inside the image; others (and NaN) are an Error.
-// - Only surfaces with eye-space depth in [near, far] are hit, as the
+// - Only surfaces between the near and far planes are hit, as the
 //   rasterizer clips at those planes. Both faces of a triangle are hit (the
 //   renderer's default is no culling).
 // - Ids: objectId is the mesh index in the scene, triangleId the triangle's
@@ -28,6 +28,8 @@
 // other; update must not run concurrently with anything.
 #pragma once
 
+#include "phongrast/export.h"
+#include "phongrast/prepared_scene.h"
 #include "phongrast/scene.h"
 
 #include <glm/glm.hpp>
@@ -58,8 +60,8 @@ struct PickHit {
     // renderer computes when it has none), unit length, in world and eye space.
     glm::vec3 worldNormal{0.0f};
     glm::vec3 eyeNormal{0.0f};
-    float distance = 0.0f;        // from the eye to the hit, in world units
-    float depth = 0.0f;           // eye-space depth -eyePosition.z, in [near, far]
+    float distance = 0.0f;        // |eyePosition|: from the eye to the hit (world units for a look-at camera)
+    float depth = 0.0f;           // eye-space depth -eyePosition.z (in [near, far] for a perspective camera)
 };
 
 struct RectPick {
@@ -74,9 +76,12 @@ struct RectPick {
 // instance carrying the mesh's model matrix (see src/pick/pick_scene.h for
 // why). The Picker copies what it needs, so the Scene may change or go away
 // after construction and update.
-class Picker {
+class PHONGRAST_API Picker {
 public:
     Picker(const Scene& scene, const PickOptions& options);
+    // A prepared scene's meshes keep their BVHs across updates for as long as
+    // their geometry revision stays (PreparedScene::geometryRevision).
+    Picker(const PreparedScene& scene, const PickOptions& options);
     ~Picker();
     Picker(Picker&&) noexcept;
     Picker& operator=(Picker&&) noexcept;
@@ -90,6 +95,7 @@ public:
     // their arrays. Throws Error for a malformed scene (the Picker then keeps
     // its previous state).
     void update(const Scene& scene);
+    void update(const PreparedScene& scene);
 
     // What the pixel at (x, y) shows, or nothing.
     std::optional<PickHit> pick(float x, float y) const;
@@ -119,6 +125,6 @@ private:
 };
 
 // Convenience: one Picker for a single batch of picks.
-std::optional<PickHit> pickPixel(const Scene& scene, const PickOptions& options, float x, float y);
+PHONGRAST_API std::optional<PickHit> pickPixel(const Scene& scene, const PickOptions& options, float x, float y);
 
 } // namespace phongrast

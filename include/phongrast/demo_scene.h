@@ -7,15 +7,16 @@
 // caps) and 180 (everything averaged: the cap edges smear).
 #pragma once
 
+#include "phongrast/export.h"
 #include "phongrast/scene.h"
 
 namespace phongrast {
 
-Scene makeDemoScene();
+PHONGRAST_API Scene makeDemoScene();
 
 // A closed cylinder along +Y (radius 1, height 2, centred at the origin) with
 // `segments` sides and no normals: positions shared between side and caps, so
 // the crease angle decides where it looks sharp.
-Mesh makeCylinderWithoutNormals(int segments);
+PHONGRAST_API Mesh makeCylinderWithoutNormals(int segments);
 
 } // namespace phongrast

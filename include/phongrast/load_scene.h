@@ -14,6 +14,7 @@
 // file's size can hold; at most 100M vertices and triangles per mesh.
 #pragma once
 
+#include "phongrast/export.h"
 #include "phongrast/scene.h"
 
 #include <string>
@@ -25,16 +26,16 @@ namespace phongrast {
 // file (.obj, .ply, .gltf, .glb; extensions in any case). width and height
 // are the image size (quads:K depends on the aspect). A mesh file gives a
 // scene without camera and lights, so the quick-look ones apply.
-Scene loadScene(const std::string& scene, int width, int height);
+PHONGRAST_API Scene loadScene(const std::string& scene, int width, int height);
 
 // A mesh file, by extension. glTF files may hold several meshes (node
 // transforms applied as each mesh's model matrix). Normals from the file are
 // kept (renormalised); meshes without normals get averaged ones later.
-std::vector<Mesh> loadMeshFile(const std::string& path);
+PHONGRAST_API std::vector<Mesh> loadMeshFile(const std::string& path);
 
-Mesh loadObj(const std::string& path);
-Mesh loadPly(const std::string& path);              // ASCII, binary little- and big-endian
-std::vector<Mesh> loadGltf(const std::string& path); // .gltf and .glb, through tinygltf
-Scene loadSceneJson(const std::string& path, int width, int height); // docs/SCENE_FORMAT.md
+PHONGRAST_API Mesh loadObj(const std::string& path);
+PHONGRAST_API Mesh loadPly(const std::string& path);              // ASCII, binary little- and big-endian
+PHONGRAST_API std::vector<Mesh> loadGltf(const std::string& path); // .gltf and .glb, through tinygltf
+PHONGRAST_API Scene loadSceneJson(const std::string& path, int width, int height); // docs/SCENE_FORMAT.md
 
 } // namespace phongrast

@@ -1,0 +1,42 @@
+# Install rules: the libraries, the public headers, the command line, a CMake
+# package (find_package(phongrast CONFIG)) and pkg-config files.
+#
+#   cmake --install build --prefix P
+#   find_package(phongrast CONFIG REQUIRED)   # with CMAKE_PREFIX_PATH=P
+#   target_link_libraries(app PRIVATE phongrast::phongrast)   # + phongrast::io, phongrast::pick
+#   pkg-config --cflags --libs phongrast       # phongrast-io, phongrast-pick likewise
+include(CMakePackageConfigHelpers)
+
+set(PHONGRAST_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/phongrast)
+
+install(TARGETS phongrast phongrast_io phongrast_pick EXPORT phongrastTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS phongrast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/phongrast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/phongrast/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/phongrast)
+
+install(EXPORT phongrastTargets NAMESPACE phongrast:: DESTINATION ${PHONGRAST_CMAKE_DIR})
+# The same targets from the build tree, without installing.
+export(EXPORT phongrastTargets NAMESPACE phongrast:: FILE ${PROJECT_BINARY_DIR}/phongrastTargets.cmake)
+
+set(PHONGRAST_STATIC_DEPENDENCIES OFF)
+if(NOT BUILD_SHARED_LIBS)
+  set(PHONGRAST_STATIC_DEPENDENCIES ON)
+endif()
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/phongrastConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/phongrastConfig.cmake INSTALL_DESTINATION ${PHONGRAST_CMAKE_DIR})
+# Before 1.0 a minor version may break the API: only the same MAJOR.MINOR is compatible.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/phongrastConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/phongrastConfig.cmake ${PROJECT_BINARY_DIR}/phongrastConfigVersion.cmake
+        DESTINATION ${PHONGRAST_CMAKE_DIR})
+
+# pkg-config: one file per library. A static library's own dependencies are
+# its Requires.private / Libs.private (pkg-config --static).
+set(PHONGRAST_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+set(PHONGRAST_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+foreach(pc phongrast phongrast-io phongrast-pick)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/${pc}.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/${pc}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
