@@ -4,6 +4,12 @@
 // shaded pixels/s; compare thread counts within one run (the machine is shared
 // and noisy, so ratios mean more than absolute times).
 //
+// Frame/ is what an embedding program draws on every frame: a PreparedScene
+// into an RGBA8 plane of its own memory (display-ready pixels, nothing else).
+// FrameFloat/ is the frame of the earlier interface: a plain Scene (validated
+// whole every frame) into a Framebuffer (float colour, depth, two id planes).
+// bench_output.cpp compares the two directly.
+//
 //   build/phongrast_bench --benchmark_filter=Frame/ --benchmark_min_time=0.5
 //
 // Scaling/ gives the scaling ratio itself: it alternates runs of four frames
@@ -24,9 +30,10 @@
 //   build/phongrast_bench --benchmark_filter='PhongCost/|Machine/' --benchmark_min_time=2
 //
 // FirstFrame/ times a new Renderer's first frame instead.
-#include "phongrast/renderer.h"
+#include "bench/frame_timing.h"
 #include "phongrast/load_scene.h"
 #include "phongrast/procedural.h"
+#include "phongrast/renderer.h"
 
 #include <benchmark/benchmark.h>
 
@@ -53,6 +60,21 @@ const Scene& benchScene(const std::string& name)
     if (!slot) slot = std::make_unique<Scene>(loadScene(name, kWidth, kHeight));
     return *slot;
 }
+
+const PreparedScene& preparedScene(const std::string& name)
+{
+    static std::map<std::string, std::unique_ptr<PreparedScene>> cache;
+    auto& slot = cache[name];
+    if (!slot) slot = std::make_unique<PreparedScene>(benchScene(name));
+    return *slot;
+}
+
+// An RGBA8 plane of the benchmark's size, the embedder's own memory (64-byte
+// aligned, as a texture's or a window's pixels would be).
+struct Rgba8Frame {
+    ImagePlane<std::uint32_t> pixels = ImagePlane<std::uint32_t>(std::size_t(kWidth) * kHeight);
+    RenderTarget target = colorTarget(pixels.data(), kWidth, kHeight);
+};
 
 Isa benchIsa()
 {
@@ -84,19 +106,24 @@ void reportFrame(benchmark::State& state, const FrameStats& stats, int threads)
     state.SetLabel(stats.isa);
 }
 
-// tile: square tile side, 0 = the default.
-void frame(benchmark::State& state, const std::string& sceneName, Shading shading, int threads, int tile)
+// tile: square tile side, 0 = the default. display: Frame/ (a PreparedScene
+// into RGBA8), else FrameFloat/ (a plain Scene into a Framebuffer).
+void frame(benchmark::State& state, const std::string& sceneName, Shading shading, int threads, int tile, bool display)
 {
-    const Scene& scene = benchScene(sceneName);
     RenderOptions o = benchOptions(shading, threads);
     if (tile > 0) o.tileWidth = o.tileHeight = tile;
     Renderer renderer(o);
+    Rgba8Frame rgba;
     Framebuffer fb;
     FrameStats stats;
-    renderer.render(scene, fb, &stats); // warm-up: buffers, normals, arena
+    const auto draw = [&] {
+        if (display) renderer.render(preparedScene(sceneName), rgba.target, &stats);
+        else renderer.render(benchScene(sceneName), fb, &stats);
+    };
+    draw(); // warm-up: buffers, normals, arena
     for (auto _ : state) {
-        renderer.render(scene, fb, &stats);
-        benchmark::DoNotOptimize(fb.color.data());
+        draw();
+        benchmark::ClobberMemory();
     }
     reportFrame(state, stats, renderer.threads());
     // Where the time goes (last frame): front end (vertex stage, set-up,
@@ -107,52 +134,25 @@ void frame(benchmark::State& state, const std::string& sceneName, Shading shadin
 }
 
 // The median frame times of two Renderers drawing one scene in alternating
-// runs of frames, so that both see the same phases of a drifting machine
-// (manual time: the first's, per frame; `stats` from the first's frames).
+// runs of frames (frame_timing.h; manual time: the first's, per frame;
+// `stats` from the first's frames).
 struct Medians {
     double first, second; // seconds
 };
-Medians alternate(benchmark::State& state, const Scene& scene, Renderer& first, Renderer& second, FrameStats& stats)
+Medians alternate(benchmark::State& state, const PreparedScene& scene, Renderer& first, Renderer& second,
+                  FrameStats& stats)
 {
-    Framebuffer fb;
-    first.render(scene, fb); // warm-up, as in frame()
-    second.render(scene, fb);
+    Rgba8Frame rgba;
     FrameStats ignored;
-    const auto seconds = [&](Renderer& r, FrameStats& s) {
-        const auto start = std::chrono::steady_clock::now();
-        r.render(scene, fb, &s);
-        benchmark::DoNotOptimize(fb.color.data());
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    };
-    // An iteration is a run of frames of each: the first frame after a
-    // switch finds the other Renderer's data in the caches and, at N threads,
-    // workers that went to sleep during the one-thread frames (alternating
-    // single frames made two-thread frames 1.5 ms slower on quads:16).
-    constexpr int kRun = 4;
-    std::vector<double> timesFirst, timesSecond;
-    for (auto _ : state) {
-        double run = 0.0;
-        for (int f = 0; f < kRun; ++f) {
-            timesFirst.push_back(seconds(first, stats));
-            run += timesFirst.back();
-        }
-        state.SetIterationTime(run / kRun); // so the reported time is per frame
-        for (int f = 0; f < kRun; ++f) timesSecond.push_back(seconds(second, ignored));
-    }
-    // Medians, not means: a frame that lost a vCPU to the host for a while
-    // (a two-thread frame needs both) says nothing about the code.
-    const auto median = [](std::vector<double>& v) {
-        if (v.empty()) return 0.0;
-        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-        return v[v.size() / 2];
-    };
-    return {median(timesFirst), median(timesSecond)};
+    const std::vector<double> m = bench::alternateFrames(
+        state, {[&] { first.render(scene, rgba.target, &stats); }, [&] { second.render(scene, rgba.target, &ignored); }});
+    return {m[0], m[1]};
 }
 
 // Frames at `threads` and at one thread in turn.
 void scaling(benchmark::State& state, const std::string& sceneName, Shading shading, int threads)
 {
-    const Scene& scene = benchScene(sceneName);
+    const PreparedScene& scene = preparedScene(sceneName);
     Renderer many(benchOptions(shading, threads)), one(benchOptions(shading, 1));
     FrameStats stats;
     const Medians m = alternate(state, scene, many, one, stats);
@@ -166,7 +166,7 @@ void scaling(benchmark::State& state, const std::string& sceneName, Shading shad
 // when overdraw costs no lighting.
 void phongCost(benchmark::State& state, const std::string& sceneName, int threads)
 {
-    const Scene& scene = benchScene(sceneName);
+    const PreparedScene& scene = preparedScene(sceneName);
     Renderer phong(benchOptions(Shading::Phong, threads)), gouraud(benchOptions(Shading::Gouraud, threads));
     FrameStats stats;
     const Medians m = alternate(state, scene, phong, gouraud, stats);
@@ -199,13 +199,17 @@ int registerFrames()
     const int cpus = availableCpus();
     std::vector<int> threadCounts = {1, 2};
     if (cpus > 2) threadCounts.push_back(cpus);
-    for (const std::string& scene : scenes)
-        for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
-            for (int t : threadCounts) {
-                const std::string label = scene == kWuson ? "Wuson.ply" : scene;
-                const std::string name = "Frame/" + label + "/" + shadingName(s) + "/threads:" + std::to_string(t);
-                benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t, 0)->Unit(benchmark::kMillisecond)->UseRealTime();
-            }
+    for (const bool display : {true, false})
+        for (const std::string& scene : scenes)
+            for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+                for (int t : threadCounts) {
+                    const std::string label = scene == kWuson ? "Wuson.ply" : scene;
+                    const std::string name = std::string(display ? "Frame/" : "FrameFloat/") + label + "/" +
+                                             shadingName(s) + "/threads:" + std::to_string(t);
+                    benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t, 0, display)
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime();
+                }
     // The scaling ratio: Scaling/<scene>/<shading>/threads:N, N = 2 and
     // nproc, after N = 1, the control (two one-thread Renderers in turn: its
     // speedup, ideally 1, shows the method's own noise).
@@ -227,7 +231,7 @@ int registerFrames()
         for (int tile : {32, 64, 128})
             for (int t : {1, 2}) {
                 const std::string name = "FrameTile/" + scene + "/phong/tile:" + std::to_string(tile) + "/threads:" + std::to_string(t);
-                benchmark::RegisterBenchmark(name.c_str(), frame, scene, Shading::Phong, t, tile)
+                benchmark::RegisterBenchmark(name.c_str(), frame, scene, Shading::Phong, t, tile, true)
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
             }

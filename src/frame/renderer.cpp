@@ -191,7 +191,7 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
     }();
 
     // batches may hold more than batchCount from an earlier, larger frame.
-    const TileOutput output(target, frame.background);
+    const TileOutput output(target, frame.background, options.width, options.height);
     const TileJob job{&grid, batches.data(), batchCount, &params, &kernels, &output};
     arena->execute([&] {
         tbb::parallel_for(tbb::blocked_range<int>(0, grid.count(), 1), [&](const tbb::blocked_range<int>& r) {

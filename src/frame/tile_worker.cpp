@@ -82,7 +82,7 @@ void encodeSrgb(const float* color, std::size_t width, const PixelLayout8& layou
 
 // Each plane the target has is written row by row: the kernels pack a tile
 // row of it in the target's format into a small local row, which is then
-// streamed out (frame/stream_rows.h). The ids come from the per-slot tables
+// copied out (frame/stream_rows.h). The ids come from the per-slot tables
 // gatherTriangles built from the bin entries: no record is read for them.
 void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
 {
@@ -97,7 +97,7 @@ void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
         if (t.color.data) {
             if (t.colorFormat == PixelFormat::RgbFloat) {
                 kernels.packColorFloat(b, y, out.background, color);
-                streamFloats(planeRow<float>(t.color, b.x0, iy, 3), color, 3 * width);
+                copyFloats(planeRow<float>(t.color, b.x0, iy, 3), color, 3 * width, out.stream);
             } else {
                 if (out.layout.srgb) {
                     kernels.packColorFloat(b, y, out.background, color);
@@ -105,18 +105,19 @@ void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
                 } else {
                     kernels.packColor8(b, y, out.background8, out.layout.offset, words);
                 }
-                streamWords(planeRow<std::uint32_t>(t.color, b.x0, iy), words, width);
+                copyWords(planeRow<std::uint32_t>(t.color, b.x0, iy), words, width, out.stream);
             }
         }
         if (t.depth.data)
-            streamFloats(planeRow<float>(t.depth, b.x0, iy), s.depth.data() + std::size_t(y) * std::size_t(b.stride), width);
+            copyFloats(planeRow<float>(t.depth, b.x0, iy), s.depth.data() + std::size_t(y) * std::size_t(b.stride), width,
+                       out.stream);
         if (t.triangleIds.data) {
             kernels.packIds(b, y, s.triangleIdOfSlot.data(), words);
-            streamWords(planeRow<std::uint32_t>(t.triangleIds, b.x0, iy), words, width);
+            copyWords(planeRow<std::uint32_t>(t.triangleIds, b.x0, iy), words, width, out.stream);
         }
         if (t.objectIds.data) {
             kernels.packIds(b, y, s.objectIdOfSlot.data(), words);
-            streamWords(planeRow<std::uint32_t>(t.objectIds, b.x0, iy), words, width);
+            copyWords(planeRow<std::uint32_t>(t.objectIds, b.x0, iy), words, width, out.stream);
         }
     }
     streamFence();
@@ -124,7 +125,7 @@ void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
 
 // A tile no triangle touches (most of the image around a small model): one
 // row of each plane's background (colour, depth 1, ids 0), made once and
-// streamed into every row, instead of clearing, packing and copying the
+// copied into every row, instead of clearing, packing and copying the
 // tile's planes.
 void writeEmptyTile(const TileBuffers& b, const TileJob& job)
 {
@@ -143,12 +144,12 @@ void writeEmptyTile(const TileBuffers& b, const TileJob& job)
     for (int y = 0; y < b.height; ++y) {
         const int iy = b.y0 + y;
         if (t.color.data) {
-            if (floats) streamFloats(planeRow<float>(t.color, b.x0, iy, 3), color, 3 * width);
-            else streamWords(planeRow<std::uint32_t>(t.color, b.x0, iy), pixels, width);
+            if (floats) copyFloats(planeRow<float>(t.color, b.x0, iy, 3), color, 3 * width, out.stream);
+            else copyWords(planeRow<std::uint32_t>(t.color, b.x0, iy), pixels, width, out.stream);
         }
-        if (t.depth.data) streamFloats(planeRow<float>(t.depth, b.x0, iy), depth, width);
-        if (t.triangleIds.data) streamWords(planeRow<std::uint32_t>(t.triangleIds, b.x0, iy), ids, width);
-        if (t.objectIds.data) streamWords(planeRow<std::uint32_t>(t.objectIds, b.x0, iy), ids, width);
+        if (t.depth.data) copyFloats(planeRow<float>(t.depth, b.x0, iy), depth, width, out.stream);
+        if (t.triangleIds.data) copyWords(planeRow<std::uint32_t>(t.triangleIds, b.x0, iy), ids, width, out.stream);
+        if (t.objectIds.data) copyWords(planeRow<std::uint32_t>(t.objectIds, b.x0, iy), ids, width, out.stream);
     }
     streamFence();
 }
@@ -252,10 +253,13 @@ int planVisits(TileScratch& s, const Gathered& g, std::uint64_t tileArea, TileBi
 
 } // namespace
 
-TileOutput::TileOutput(const RenderTarget& t, const glm::vec3& bg)
+TileOutput::TileOutput(const RenderTarget& t, const glm::vec3& bg, int width, int height)
     : target(t), background{bg.x, bg.y, bg.z}, background8(0), layout(pixelLayout8(t.colorFormat)),
       shade(t.color.data != nullptr)
 {
+    std::size_t bytesPerPixel = t.color.data ? phongrast::bytesPerPixel(t.colorFormat) : 0;
+    for (const PlaneView* p : {&t.depth, &t.triangleIds, &t.objectIds}) bytesPerPixel += p->data ? 4 : 0;
+    stream = std::size_t(width) * std::size_t(height) * bytesPerPixel >= streamingThreshold();
     if (isEightBit(t.colorFormat)) {
         const SrgbTable& table = srgbTable();
         background8 = 0xff000000u;

@@ -40,8 +40,9 @@ struct TileOutput {
     std::uint32_t background8; // the background pixel in target.colorFormat, when that has 8 bits
     PixelLayout8 layout;       // of target.colorFormat, when that has 8 bits
     bool shade;                // colour wanted: without it the tiles resolve visibility only
+    bool stream;               // non-temporal stores: the frame is too big to stay in cache (stream_rows.h)
 
-    TileOutput(const RenderTarget& target, const glm::vec3& background);
+    TileOutput(const RenderTarget& target, const glm::vec3& background, int width, int height);
 };
 
 struct TileJob {
