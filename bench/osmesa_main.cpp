@@ -4,9 +4,16 @@
 //
 // Timing: every frame is clear + draw + glFinish for llvmpipe (static vertex
 // and index buffers uploaded once, programs compiled and JIT-warmed in the
-// warm-up frames) and one render() call for phongrast, which includes
-// resolving the frame. Each result is the median of --frames frames after
-// --warmup frames. See docs/LLVMPIPE.md.
+// warm-up frames, into its RGBA8 colour buffer) and one render() call for
+// phongrast (a PreparedScene, built once, into an RGBA8 plane), which
+// includes resolving the frame. Each result is the median of --frames frames
+// after --warmup frames. See docs/LLVMPIPE.md.
+//
+// glibc's malloc is tuned by default: llvmpipe allocates its per-frame
+// buffers afresh, and above glibc's mmap threshold each comes back from mmap
+// as fresh pages that fault in every frame. The process re-executes itself
+// with GLIBC_TUNABLES keeping freed memory (see kMallocTunables), so that
+// llvmpipe is measured at its best; --untuned-malloc keeps glibc's defaults.
 #include "bench/osmesa_gl.h"
 #include "bench/osmesa_gl_frame.h"
 #include "bench/osmesa_phongrast.h"
@@ -27,6 +34,10 @@
 #include <functional>
 #include <iostream>
 #include <sched.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,6 +46,7 @@ namespace phongrast::bench {
 namespace {
 
 const char* kDefaultMesh = "/usr/share/assimp/models/PLY/Wuson.ply";
+const char* kMallocTunables = "glibc.malloc.mmap_threshold=1073741824:glibc.malloc.trim_threshold=4294967295";
 
 struct Options {
     int width = 1920, height = 1080;
@@ -45,6 +57,7 @@ struct Options {
     PhongrastPath path = PhongrastPath::Renderer;
     FlatMethod flat = FlatMethod::Vertex;
     std::string dumpDir, jsonPath;
+    bool untunedMalloc = false;
 };
 
 struct Result {
@@ -81,7 +94,8 @@ void usage()
         "                   lights it, default) or geometry (a geometry shader)\n"
         "  --reference      compare with phongrast's scalar reference instead of its Renderer\n"
         "  --dump DIR       write llvmpipe_*.png and phongrast_*.png of every frame\n"
-        "  --json FILE      also write the results as JSON\n";
+        "  --json FILE      also write the results as JSON\n"
+        "  --untuned-malloc glibc's malloc defaults (default: GLIBC_TUNABLES=" << kMallocTunables << ")\n";
 }
 
 int parseInt(const std::string& flag, const std::string& value, int lo, int hi)
@@ -153,6 +167,8 @@ Options parseOptions(int argc, char** argv)
             o.dumpDir = value();
         } else if (flag == "--json") {
             o.jsonPath = value();
+        } else if (flag == "--untuned-malloc") {
+            o.untunedMalloc = true;
         } else {
             throw Error("unknown option '" + flag + "' (see --help)");
         }
@@ -211,27 +227,27 @@ double medianMs(int warmup, int frames, const std::function<void()>& frame)
     return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
 }
 
-// Fraction of pixels where some 8-bit channel differs by more than tolerance units.
-double differingFraction(const std::vector<std::uint8_t>& gl, const Framebuffer& fb, int tolerance)
+// Fraction of pixels where some 8-bit channel differs by more than tolerance
+// units, between llvmpipe's RGB rows and phongrast's RGBA8 pixels.
+double differingFraction(const std::vector<std::uint8_t>& gl, const std::vector<std::uint8_t>& rgba, int tolerance)
 {
     std::size_t differing = 0;
-    const std::size_t pixels = std::size_t(fb.width) * std::size_t(fb.height);
+    const std::size_t pixels = rgba.size() / 4;
     for (std::size_t p = 0; p < pixels; ++p) {
         bool differs = false;
-        for (int c = 0; c < 3; ++c)
-            differs = differs || std::abs(int(gl[3 * p + c]) - int(toByte(fb.color[3 * p + c]))) > tolerance;
+        for (int c = 0; c < 3; ++c) differs = differs || std::abs(int(gl[3 * p + c]) - int(rgba[4 * p + c])) > tolerance;
         differing += differs;
     }
     return double(differing) / double(pixels);
 }
 
-Framebuffer framebufferFromBytes(const std::vector<std::uint8_t>& rgb, int width, int height)
+// llvmpipe's RGB rows as an RGBA8 plane, for writing.
+std::vector<std::uint8_t> rgbaFromRgb(const std::vector<std::uint8_t>& rgb)
 {
-    Framebuffer fb;
-    fb.resize(width, height);
-    fb.clear(glm::vec3(0.0f));
-    for (std::size_t i = 0; i < rgb.size(); ++i) fb.color[i] = float(rgb[i]) / 255.0f;
-    return fb;
+    std::vector<std::uint8_t> rgba(rgb.size() / 3 * 4, 255);
+    for (std::size_t p = 0; p < rgb.size() / 3; ++p)
+        for (int c = 0; c < 3; ++c) rgba[4 * p + c] = rgb[3 * p + c];
+    return rgba;
 }
 
 void printTable(const std::vector<Result>& results, const std::string& phongrastName)
@@ -255,8 +271,11 @@ int run(const Options& o)
                 context.renderer().c_str(), context.version().c_str(), context.glslVersion().c_str(), threads,
                 countLlvmpipeThreads());
     std::printf("phongrast: %s\n", phongrast.description().c_str());
-    std::printf("frames: %dx%d, median of %d after %d warm-up; nproc = %d\n", o.width, o.height, o.frames,
+    std::printf("frames: %dx%d RGBA8, median of %d after %d warm-up; nproc = %d\n", o.width, o.height, o.frames,
                 o.warmup, nproc());
+    const char* tunables = std::getenv("GLIBC_TUNABLES");
+    std::printf("malloc: %s\n", tunables ? (std::string("GLIBC_TUNABLES=") + tunables).c_str()
+                                          : "glibc's defaults (--untuned-malloc)");
     if (o.path == PhongrastPath::Reference)
         std::printf("note: comparing with the scalar reference, not the tiled Renderer\n");
     if (!o.dumpDir.empty()) std::filesystem::create_directories(o.dumpDir);
@@ -265,6 +284,7 @@ int run(const Options& o)
     for (const std::string& name : o.scenes) {
         const std::optional<Scene> scene = loadBenchScene(name, o.width, o.height);
         if (!scene) continue;
+        const PreparedScene prepared(*scene);
         for (Shading shading : o.shadings) {
             RenderOptions options;
             options.width = o.width;
@@ -283,12 +303,14 @@ int run(const Options& o)
             checkGl("drawing");
             const std::vector<std::uint8_t> image = context.readColor();
 
-            Framebuffer fb;
-            const double phongrastMs = medianMs(o.warmup, o.frames, [&] { phongrast.render(*scene, shading, fb); });
+            std::vector<std::uint8_t> rgba(4 * std::size_t(o.width) * std::size_t(o.height));
+            const RenderTarget target = colorTarget(rgba.data(), o.width, o.height);
+            const double phongrastMs =
+                medianMs(o.warmup, o.frames, [&] { phongrast.render(*scene, prepared, shading, target); });
 
             const std::string shown = std::filesystem::path(name).filename().string();
             const Result r{shown, triangles, shading, llvmpipeMs, phongrastMs,
-                           differingFraction(image, fb, 2), differingFraction(image, fb, 0)};
+                           differingFraction(image, rgba, 2), differingFraction(image, rgba, 0)};
             results.push_back(r);
             std::printf("%-16s %-8s llvmpipe %9.2f ms  phongrast %9.2f ms  %6.2fx  differ >2: %.3f%%, >0: %.3f%%\n",
                         r.scene.c_str(), shadingName(shading), llvmpipeMs, phongrastMs, llvmpipeMs / phongrastMs,
@@ -296,8 +318,9 @@ int run(const Options& o)
             std::fflush(stdout);
             if (!o.dumpDir.empty()) {
                 const std::string stem = fileStem(name) + "_" + shadingName(shading) + ".png";
-                writeColorImage(framebufferFromBytes(image, o.width, o.height), o.dumpDir + "/llvmpipe_" + stem);
-                writeColorImage(fb, o.dumpDir + "/phongrast_" + stem);
+                std::vector<std::uint8_t> gl = rgbaFromRgb(image);
+                writeColorImage(colorTarget(gl.data(), o.width, o.height), o.width, o.height, o.dumpDir + "/llvmpipe_" + stem);
+                writeColorImage(target, o.width, o.height, o.dumpDir + "/phongrast_" + stem);
             }
         }
     }
@@ -313,6 +336,7 @@ int run(const Options& o)
         j["width"] = o.width;
         j["height"] = o.height;
         j["frames"] = o.frames;
+        j["malloc"] = tunables ? tunables : "default";
         j["warmup"] = o.warmup;
         for (const Result& r : results)
             j["results"].push_back({{"scene", r.scene}, {"triangles", r.triangles},
@@ -333,7 +357,14 @@ int run(const Options& o)
 int main(int argc, char** argv)
 {
     try {
-        return phongrast::bench::run(phongrast::bench::parseOptions(argc, argv));
+        const phongrast::bench::Options options = phongrast::bench::parseOptions(argc, argv);
+        // Tunables are read when the process starts: set them and start again.
+        if (!options.untunedMalloc && !std::getenv("GLIBC_TUNABLES")) {
+            setenv("GLIBC_TUNABLES", phongrast::bench::kMallocTunables, 1);
+            execv("/proc/self/exe", argv);
+            throw phongrast::Error(std::string("cannot re-execute with GLIBC_TUNABLES: ") + std::strerror(errno));
+        }
+        return phongrast::bench::run(options);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "phongrast_bench_llvmpipe: %s\n", e.what());
         return 1;

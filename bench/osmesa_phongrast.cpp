@@ -11,7 +11,7 @@ PhongrastSide::PhongrastSide(PhongrastPath path, int width, int height, int thre
     if (path == PhongrastPath::Renderer) renderer_ = std::make_unique<Renderer>(options_);
 }
 
-void PhongrastSide::render(const Scene& scene, Shading shading, Framebuffer& out)
+void PhongrastSide::render(const Scene& scene, const PreparedScene& prepared, Shading shading, const RenderTarget& out)
 {
     options_.shading = shading;
     if (path_ == PhongrastPath::Reference) {
@@ -20,7 +20,7 @@ void PhongrastSide::render(const Scene& scene, Shading shading, Framebuffer& out
     }
     if (configured_ != shading) renderer_->setOptions(options_); // once per shading, in the warm-up frames
     configured_ = shading;
-    renderer_->render(scene, out);
+    renderer_->render(prepared, out);
 }
 
 std::string PhongrastSide::description() const

@@ -1,6 +1,8 @@
 // phongrast's side of the llvmpipe comparison: the same scene, shading and
 // image size through phongrast, either the fast tiled Renderer (at the same
-// thread count as llvmpipe) or the scalar reference (one thread).
+// thread count as llvmpipe, drawing a PreparedScene, as llvmpipe draws
+// vertex buffers uploaded once) or the scalar reference (one thread), into
+// an RGBA8 plane, as llvmpipe draws into its RGBA8 colour buffer.
 #pragma once
 
 #include "phongrast/render.h"
@@ -18,7 +20,8 @@ class PhongrastSide {
 public:
     PhongrastSide(PhongrastPath path, int width, int height, int threads);
 
-    void render(const Scene& scene, Shading shading, Framebuffer& out);
+    // prepared holds the same content as scene (the reference draws scene).
+    void render(const Scene& scene, const PreparedScene& prepared, Shading shading, const RenderTarget& out);
     PhongrastPath path() const { return path_; }
     // "renderer (avx2, 2 threads)" or "reference (scalar, 1 thread)".
     std::string description() const;
