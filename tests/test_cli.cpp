@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -34,8 +36,11 @@ class Cli : public ::testing::Test {
 protected:
     void SetUp() override
     {
-        dir = fs::temp_directory_path() /
-              ("phongrast-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        // Suite, test and process: tests of the same name in other suites, or
+        // another run of the suite at the same time, get directories of their own.
+        const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir = fs::temp_directory_path() / ("phongrast-cli-" + std::string(test->test_suite_name()) + "." +
+                                           test->name() + "-" + std::to_string(::getpid()));
         fs::remove_all(dir);
         fs::create_directories(dir);
     }

@@ -38,6 +38,7 @@ void setView(FrameContext& f, const View& view, const Lighting& lighting, const 
     f.clipFromEye = view.clipFromEye;
     f.lights = {};
     f.lights.ambient = lighting.ambient;
+    f.lights.eyeFromPixel = makeEyeFromPixel(view);
     for (const PointLight& p : lighting.points) {
         const glm::vec3 pos = p.space == Space::Eye ? p.position : glm::vec3(f.eyeFromWorld * glm::vec4(p.position, 1.0f));
         f.lights.points.push_back({pos, p.intensity, p.c1, p.c2, p.c3});

@@ -217,10 +217,17 @@ View buildView(const Camera& c, int width, int height, const std::string& what, 
                 throw Error(what + " projection" + params.str() + " is not finite" + hint);
         }
     const glm::mat4& p = v.clipFromEye;
-    // w = -z_eye with a depth that depends on z alone: a perspective
-    // projection, whose rays meet at the eye-space origin.
+    // Two kinds of projection: perspective, w = -z_eye with a depth that
+    // depends on z alone (its rays meet at the eye-space origin and its near
+    // and far planes face the eye), and affine, w = 1 (orthographic and
+    // oblique). The lighting finds a pixel's eye-space point from its depth
+    // by one of these two forms (shade/eye_from_pixel.h), the picker its rays.
     v.perspective = p[0][3] == 0.0f && p[1][3] == 0.0f && p[2][3] == -1.0f && p[3][3] == 0.0f && p[0][2] == 0.0f &&
                     p[1][2] == 0.0f;
+    const bool affine = p[0][3] == 0.0f && p[1][3] == 0.0f && p[2][3] == 0.0f && p[3][3] == 1.0f;
+    if (!v.perspective && !affine)
+        throw Error(what + " clipFromEye is neither a perspective projection (clip w = -z, depth from z alone) nor an "
+                           "affine one (clip w = 1)" + hint);
     if (c.matrices) {
         // Invertible in float terms: a determinant far from underflow, of a
         // product whose rows are all of ordinary size.

@@ -150,6 +150,8 @@ template<int W> struct ShadeInputs {
     vvec3<W> attribute[2][3];          // Gouraud: [0][v] colour; Phong: [0][v] eye position, [1][v] normal
     vvec3<W> flat;                     // Flat: the colour
     vfloat<W> orientation;             // Phong: -1 where set-up swapped vertices 1 and 2, else 1
+    vfloat<W> vertexW[3];              // Phong: the vertices' clip w (eye depth)
+    vfloat<W> px, py, depth;           // Phong: pixel centres in the image, and their window depth
 };
 
 // Colour of W pixels from their inputs; `lighting` (Phong only) holds the
@@ -171,7 +173,10 @@ template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in,
         if constexpr (S == Shading::Gouraud) {
             return lerp3(in.attribute[0]);
         } else {
-            const vvec3<W> P = lerp3(in.attribute[0]);
+            // The lit point from the pixel and its eye depth (shade/eye_from_pixel.h),
+            // not from the vertices' eye positions.
+            const F w = interpolate(b0, b1, b2, in.vertexW[0], in.vertexW[1], in.vertexW[2]);
+            const vvec3<W> P = lighting.eyeFromPixel.at(in.px, in.py, w, in.depth);
             const vvec3<W> n = lerp3(in.attribute[1]);
             const F len2 = dot(n, n);
             const vbool<W> hasLength = len2 > F(0.0f);
@@ -207,6 +212,7 @@ template<Shading S, int W, class Field> inline void forEachInput(const RasterTri
             } else {
                 f(in.attribute[0][v], t.vertex[v]->eyePos);
                 f(in.attribute[1][v], t.vertex[v]->eyeNormal);
+                f(in.vertexW[v], t.vertex[v]->clip.w);
             }
         }
         if constexpr (S == Shading::Phong) f(in.orientation, t.frontFacing ? -1.0f : 1.0f);
@@ -243,6 +249,15 @@ template<int W> struct LightingCache {
     }
 };
 
+// The pixel inputs of Phong lighting: pixels x + lane at row y (integer image
+// coordinates, exact in float), their centres half a pixel on.
+template<int W> inline void setPixels(ShadeInputs<W>& in, vfloat<W> x, float y, vfloat<W> depth)
+{
+    in.px = x + vfloat<W>(0.5f);
+    in.py = vfloat<W>(y + 0.5f);
+    in.depth = depth;
+}
+
 // Colour of the W pixels at image pixels (px[k], py) whose lanes hold
 // several triangles: lane k of the triangle of slot[k], for the lanes of
 // `group` (the others, if any, are lit as group's first lane's triangle and
@@ -254,7 +269,7 @@ template<int W> struct LightingCache {
 // neighbours.
 template<Shading S, int W>
 inline vvec3<W> shadeBlended(const RasterTriangle* const* bySlot, vint<W> slots, const std::uint32_t* slot,
-                             unsigned group, const LightingLanes<W>& lighting, vint<W> px, int py)
+                             unsigned group, const LightingLanes<W>& lighting, vint<W> px, int py, vfloat<W> depth)
 {
     using I = vint<W>;
     ShadeInputs<W> in;
@@ -274,6 +289,7 @@ inline vvec3<W> shadeBlended(const RasterTriangle* const* bySlot, vint<W> slots,
     // Exact integer offsets, converted like DepthLanes::dx: the same floats as shadeRun's.
     in.dx = toFloat(px - originX);
     in.dy = toFloat(I(py) - originY);
+    if constexpr (S == Shading::Phong) setPixels(in, toFloat(px), float(py), depth);
     return shadeInputs<S, W>(in, lighting);
 }
 
@@ -614,6 +630,8 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         select(pass, slotLanes, oldSlot).store(tile.slot + o);
         in.dx = dx;
         in.dy = F(dy);
+        if constexpr (S == Shading::Phong)
+            setPixels(in, toFloat(I(tile.x0 + x) + I::iota()), float(tile.y0 + y), z);
         storeColor<W>(tile, o, pass, shadeInputs<S, W>(in, lighting.of(p)));
         shaded += std::uint64_t(popcount(pass));
     });
@@ -762,6 +780,8 @@ template<Shading S, int W>
         if (any(active & (slots != mine))) break;
         if (none(active)) continue;
         in.dx = toFloat(I(offsetX + x) + I::iota());
+        if constexpr (S == Shading::Phong)
+            setPixels(in, toFloat(I(tile.x0 + x) + I::iota()), float(tile.y0 + y), vfloat<W>::load(tile.depth + o));
         storeColor<W>(tile, o, active, shadeInputs<S, W>(in, lighting));
         shaded += std::uint64_t(popcount(active));
     }
@@ -821,7 +841,7 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
                 const LightingLanes<W>& lanes = lighting.of(*p);
                 storeColor<W>(tile, o, mask, withShading(p->shading, [&](auto c) {
                                   return shadeBlended<decltype(c)::value, W>(bySlot, slots, slot, group, lanes, px,
-                                                                             tile.y0 + y);
+                                                                             tile.y0 + y, vfloat<W>::load(tile.depth + o));
                               }));
                 todo &= ~group;
             }

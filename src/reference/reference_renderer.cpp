@@ -17,7 +17,7 @@ namespace phongrast {
 namespace {
 
 glm::vec3 shadePixel(const RasterTriangle& t, const MeshFrame& mesh, const FrameContext& frame,
-                     const std::int64_t e[3])
+                     const std::int64_t e[3], int x, int y, float depth)
 {
     if (mesh.shading == Shading::Flat) return t.flatColor;
     // Unbiased edge values: the bias only decides ownership of edge pixels.
@@ -36,7 +36,10 @@ glm::vec3 shadePixel(const RasterTriangle& t, const MeshFrame& mesh, const Frame
     };
     const ClipVertex &v0 = *t.vertex[0], &v1 = *t.vertex[1], &v2 = *t.vertex[2];
     if (mesh.shading == Shading::Gouraud) return mix(v0.color, v1.color, v2.color);
-    const glm::vec3 P = mix(v0.eyePos, v1.eyePos, v2.eyePos);
+    // The lit point: on the pixel's view ray, at its interpolated eye depth
+    // w (shade/eye_from_pixel.h).
+    const double w = (lambda[0] * v0.clip.w + lambda[1] * v1.clip.w + lambda[2] * v2.clip.w) / sum;
+    const glm::vec3 P = frame.lights.eyeFromPixel.at(float(x) + 0.5f, float(y) + 0.5f, float(w), depth);
     const glm::vec3 n = mix(v0.eyeNormal, v1.eyeNormal, v2.eyeNormal);
     const float len = glm::length(n);
     const glm::vec3 N = len > 0.0f ? n / len : geometricNormal(t);
@@ -59,7 +62,7 @@ void rasterize(const RasterTriangle& t, const MeshFrame& mesh, const FrameContex
             const float z = depthAt(t, x, y);
             const std::size_t p = fb.index(x, y);
             if (!(z < fb.depth[p])) continue;
-            const glm::vec3 c = shadePixel(t, mesh, frame, e);
+            const glm::vec3 c = shadePixel(t, mesh, frame, e, x, y, z);
             ++stats.pixelsShaded;
             fb.depth[p] = z;
             fb.color[3 * p + 0] = c.x;

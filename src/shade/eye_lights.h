@@ -2,6 +2,8 @@
 // coordinates (PHONG_SPEC.md section 2), where the viewer sits at the origin.
 #pragma once
 
+#include "shade/eye_from_pixel.h"
+
 #include <glm/glm.hpp>
 
 #include <vector>
@@ -19,10 +21,13 @@ struct EyeDirectionalLight {
     glm::vec3 intensity;
 };
 
+// What per-pixel lighting needs of the frame: the lights, and where in eye
+// space each pixel's lit point lies.
 struct EyeLights {
     glm::vec3 ambient{0.0f};
     std::vector<EyePointLight> points;
     std::vector<EyeDirectionalLight> directionals;
+    EyeFromPixel eyeFromPixel;
 };
 
 } // namespace phongrast

@@ -71,9 +71,40 @@ inline constexpr int kLaneLights = 4;
 // triangle by the kernels, then reused for every vector lit with that
 // material (the kernels' stores to float planes could alias the material's
 // and lights' floats, so the compiler cannot hoist these itself).
+// EyeFromPixel broadcast: a pixel's lit point (shade/eye_from_pixel.h).
+template<int W> struct EyeFromPixelLanes {
+    bool perspective;
+    vvec3<W> rx, ry;   // perspective
+    vfloat<W> shiftX, shiftY;
+    vfloat<W> row[3][4]; // affine
+
+    void prepare(const EyeFromPixel& e)
+    {
+        perspective = e.perspective;
+        rx = broadcast<W>(e.rx);
+        ry = broadcast<W>(e.ry);
+        shiftX = vfloat<W>(e.shift.x);
+        shiftY = vfloat<W>(e.shift.y);
+        for (int k = 0; k < 3; ++k)
+            for (int c = 0; c < 4; ++c) row[k][c] = vfloat<W>(e.row[k][c]);
+    }
+
+    // EyeFromPixel::at for W pixels centred at (px, py), at eye depth w
+    // (perspective) or window depth d (affine).
+    vvec3<W> at(vfloat<W> px, vfloat<W> py, vfloat<W> w, vfloat<W> d) const
+    {
+        if (perspective)
+            return {madd(w, madd(rx.x, px, madd(rx.y, py, rx.z)), shiftX),
+                    madd(w, madd(ry.x, px, madd(ry.y, py, ry.z)), shiftY), -w};
+        const auto component = [&](int k) { return madd(row[k][0], px, madd(row[k][1], py, madd(row[k][2], d, row[k][3]))); };
+        return {component(0), component(1), component(2)};
+    }
+};
+
 template<int W> struct LightingLanes {
     const Material* material;
     const EyeLights* lights;
+    EyeFromPixelLanes<W> eyeFromPixel;
     vvec3<W> base; // ke + Ia ka
     PowExponent n;
     int points, directionals;           // lights held below: min(count, kLaneLights)
@@ -86,6 +117,7 @@ template<int W> struct LightingLanes {
     {
         material = &m;
         lights = &l;
+        eyeFromPixel.prepare(l.eyeFromPixel);
         base = {vfloat<W>(m.ke.x + l.ambient.x * m.ka.x), vfloat<W>(m.ke.y + l.ambient.y * m.ka.y),
                 vfloat<W>(m.ke.z + l.ambient.z * m.ka.z)};
         n = powExponent(m.n);
