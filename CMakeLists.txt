@@ -180,6 +180,13 @@ if(PHONGRAST_TESTS)
   # ctest, never as a silent pass.
   gtest_discover_tests(phongrast_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  # The C API's header through a C compiler (warnings are errors: they would
+  # be every C embedder's), linked as a C program links the libraries.
+  add_executable(phongrast_c_api_c ${PROJECT_SOURCE_DIR}/tests/c/c_api_compiles.c)
+  set_target_properties(phongrast_c_api_c PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(phongrast_c_api_c PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(phongrast_c_api_c PRIVATE phongrast phongrast_pick)
+  add_test(NAME CApi.CompilesAsC11AndRuns COMMAND phongrast_c_api_c)
 endif()
 
 if(PHONGRAST_BENCH)
