@@ -33,7 +33,17 @@ install(FILES ${PROJECT_BINARY_DIR}/phongrastConfig.cmake ${PROJECT_BINARY_DIR}/
         DESTINATION ${PHONGRAST_CMAKE_DIR})
 
 # pkg-config: one file per library. A static library's own dependencies are
-# its Requires.private / Libs.private (pkg-config --static).
+# its Requires.private / Libs.private (pkg-config --static). Each file finds
+# its prefix from where it lies (${pcfiledir}, as the CMake package does from
+# its own directory), so that `cmake --install --prefix P` and a moved tree
+# give files naming P rather than the prefix configured at build time.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(PHONGRAST_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH phongrast_pc_up "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+  string(REGEX REPLACE "/$" "" phongrast_pc_up "${phongrast_pc_up}")
+  set(PHONGRAST_PC_PREFIX "\${pcfiledir}/${phongrast_pc_up}")
+endif()
 set(PHONGRAST_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
 set(PHONGRAST_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
 foreach(pc phongrast phongrast-io phongrast-pick)
