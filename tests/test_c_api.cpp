@@ -348,6 +348,15 @@ TEST(CApi, LoadedSceneAndEveryOptionMatchTheCppApi)
     std::size_t count = 0;
     ASSERT_C_OK(phongrast_scene_mesh_count(c.get(), &count));
     ASSERT_EQ(count, cpp.meshCount());
+    // A loaded mesh has its handle from the start: the same one every time.
+    phongrast_mesh* first = nullptr;
+    phongrast_mesh* again = nullptr;
+    ASSERT_C_OK(phongrast_scene_get_mesh(c.get(), 0, &first));
+    ASSERT_C_OK(phongrast_scene_get_mesh(c.get(), 0, &again));
+    EXPECT_EQ(first, again);
+    std::size_t vertices = 0;
+    ASSERT_C_OK(phongrast_mesh_vertex_count(first, &vertices));
+    EXPECT_EQ(vertices, cpp.mesh(cpp.meshId(0)).positions.size());
 
     phongrast_render_options o = cOptions();
     o.override_shading = 1;

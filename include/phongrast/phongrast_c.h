@@ -30,8 +30,10 @@
  * MAJOR.MINOR).
  *
  * Thread safety: as the C++ classes. Functions that only read a scene
- * (rendering it, picking, counts) may run concurrently; an edit of a scene
- * must not run concurrently with anything else on that scene. One renderer
+ * (rendering it, creating or updating a picker of it, counts, getting a
+ * mesh's handle) may run concurrently; an edit of a scene (adding, removing or
+ * changing a mesh, camera, lights, background) must not run concurrently with
+ * anything else on that scene. One renderer
  * renders one frame at a time; separate renderers are independent.
  */
 #ifndef PHONGRAST_PHONGRAST_C_H

@@ -35,9 +35,11 @@ struct phongrast_scene {
     std::vector<std::unique_ptr<phongrast_mesh>> handles;
     std::unordered_map<phongrast::MeshId, phongrast_mesh*> live;
 
-    // The handle of a mesh of the scene, made on first request (meshes that
-    // came with a loaded scene get theirs here).
-    phongrast_mesh* handleOf(phongrast::MeshId id);
+    // A handle for a mesh just added to the scene (or loaded with it).
+    // Handles are made eagerly, so that finding one (handleOf) only reads
+    // and may run concurrently with other reads of the scene.
+    phongrast_mesh* addHandle(phongrast::MeshId id);
+    phongrast_mesh* handleOf(phongrast::MeshId id) const;
 };
 
 namespace phongrast::capi {

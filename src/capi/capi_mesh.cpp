@@ -85,7 +85,7 @@ phongrast_error phongrast_scene_add_mesh(phongrast_scene* scene, const phongrast
         const MeshId id = s.prepared.addMesh(toMesh(deref(desc, "desc")));
         phongrast_mesh* handle;
         try {
-            handle = s.handleOf(id);
+            handle = s.addHandle(id);
         } catch (...) {
             s.prepared.removeMesh(id); // a failed call leaves the scene as it was
             throw;

@@ -13,9 +13,8 @@ static_assert(int(Projection::Perspective) == PHONGRAST_PROJECTION_PERSPECTIVE &
               int(Projection::Orthographic) == PHONGRAST_PROJECTION_ORTHOGRAPHIC);
 static_assert(int(Space::World) == PHONGRAST_SPACE_WORLD && int(Space::Eye) == PHONGRAST_SPACE_EYE);
 
-phongrast_mesh* phongrast_scene::handleOf(MeshId id)
+phongrast_mesh* phongrast_scene::addHandle(MeshId id)
 {
-    if (const auto it = live.find(id); it != live.end()) return it->second;
     auto handle = std::make_unique<phongrast_mesh>();
     handle->scene = this;
     handle->id = id;
@@ -24,6 +23,13 @@ phongrast_mesh* phongrast_scene::handleOf(MeshId id)
     live.emplace(id, handle.get());
     handles.push_back(std::move(handle));
     return handles.back().get();
+}
+
+phongrast_mesh* phongrast_scene::handleOf(MeshId id) const
+{
+    const auto it = live.find(id);
+    if (it == live.end()) throw std::logic_error("mesh id " + std::to_string(id) + " has no handle"); // a bug
+    return it->second;
 }
 
 namespace {
@@ -95,6 +101,7 @@ phongrast_error phongrast_scene_load(const char* scene, int width, int height, p
         notNull(scene, "scene");
         auto s = std::make_unique<phongrast_scene>();
         s->prepared = PreparedScene(loadScene(scene, width, height));
+        for (std::size_t i = 0; i < s->prepared.meshCount(); ++i) s->addHandle(s->prepared.meshId(i));
         o = s.release();
     });
 }
