@@ -126,6 +126,9 @@ add_library(phongrast $<TARGET_OBJECTS:phongrast_core_objects>)
 add_library(phongrast::phongrast ALIAS phongrast)
 target_include_directories(phongrast PUBLIC ${PHONGRAST_PUBLIC_INCLUDES})
 target_link_libraries(phongrast PUBLIC glm::glm PRIVATE TBB::tbb TinyGLTF::TinyGLTF)
+# The C++ headers use C++20 (std::span): an embedder's C++ gets it with the
+# target (C sources are unaffected).
+target_compile_features(phongrast PUBLIC cxx_std_20)
 
 add_library(phongrast_io $<TARGET_OBJECTS:phongrast_io_objects>)
 add_library(phongrast::io ALIAS phongrast_io)
