@@ -196,6 +196,15 @@ if(PHONGRAST_TESTS)
   target_compile_options(phongrast_c_api_c PRIVATE -Wall -Wextra -Wpedantic -Werror)
   target_link_libraries(phongrast_c_api_c PRIVATE phongrast phongrast_pick)
   add_test(NAME CApi.CompilesAsC11AndRuns COMMAND phongrast_c_api_c)
+  # The install as an embedder meets it: the tree, both examples/ built
+  # against the package with CMake (and embed_c with pkg-config), a parent
+  # project taking phongrast by add_subdirectory. A minute or so of compiling.
+  if(PHONGRAST_INSTALL)
+    add_test(NAME Install.ExamplesBuildAgainstThePackage
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/check_install.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR})
+    set_tests_properties(Install.ExamplesBuildAgainstThePackage PROPERTIES TIMEOUT 900)
+  endif()
 endif()
 
 if(PHONGRAST_BENCH)

@@ -25,6 +25,13 @@ set(PHONGRAST_STATIC_DEPENDENCIES OFF)
 if(NOT BUILD_SHARED_LIBS)
   set(PHONGRAST_STATIC_DEPENDENCIES ON)
 endif()
+# What the C++ compiler driver links beyond the C driver's (stdc++ and m with
+# GCC): a C program linking the static libraries needs it named, as the
+# package config does for it (pkg-config's Libs.private likewise).
+set(PHONGRAST_CXX_RUNTIME ${CMAKE_CXX_IMPLICIT_LINK_LIBRARIES})
+if(PHONGRAST_CXX_RUNTIME AND CMAKE_C_IMPLICIT_LINK_LIBRARIES)
+  list(REMOVE_ITEM PHONGRAST_CXX_RUNTIME ${CMAKE_C_IMPLICIT_LINK_LIBRARIES})
+endif()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/phongrastConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/phongrastConfig.cmake INSTALL_DESTINATION ${PHONGRAST_CMAKE_DIR})
 # Before 1.0 a minor version may break the API: only the same MAJOR.MINOR is compatible.

@@ -1,0 +1,166 @@
+#!/usr/bin/env bash
+# The install as an embedder meets it: installs BUILD_DIR into a fresh prefix,
+# checks the tree (public headers only, each compiling on its own; libraries
+# with their soname when shared; the CMake package and pkg-config files), then
+# builds and runs examples/embed_cpp and examples/embed_c against the prefix
+# with CMake, and embed_c again through pkg-config, checks that an
+# embedder's glm::vec4::r still compiles beside <phongrast/phongrast.h>, and
+# configures a parent project that takes the source tree by add_subdirectory.
+#
+#   tests/install/check_install.sh BUILD_DIR SOURCE_DIR
+#
+# BUILD_DIR must have its install targets built (the libraries and the
+# `phongrast` command). Works for shared and static builds (BUILD_SHARED_LIBS
+# from BUILD_DIR's cache). Needs no network and no root: everything goes
+# under BUILD_DIR/install-check.XXXXXX, removed on success, kept on failure.
+set -euo pipefail
+
+if [[ $# -ne 2 ]]; then
+    echo "usage: $0 BUILD_DIR SOURCE_DIR" >&2
+    exit 2
+fi
+build=$(cd "$1" && pwd)
+source=$(cd "$2" && pwd)
+[[ -f $build/CMakeCache.txt ]] || { echo "check_install: $build has no CMakeCache.txt" >&2; exit 2; }
+
+cache() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt"; }
+shared=$(cache BUILD_SHARED_LIBS)
+libdir=$(cache CMAKE_INSTALL_LIBDIR)
+generator=$(cache CMAKE_GENERATOR)
+cc=$(cache CMAKE_C_COMPILER)
+cxx=$(cache CMAKE_CXX_COMPILER)
+version=$(sed -n 's/^#define PHONGRAST_VERSION_STRING "\(.*\)"$/\1/p' "$build/include/phongrast/version.h")
+[[ -n $version ]] || { echo "check_install: no version in $build/include/phongrast/version.h" >&2; exit 2; }
+case "${shared^^}" in ON | 1 | TRUE | YES | Y) shared=1 ;; *) shared=0 ;; esac
+
+work=$(mktemp -d "$build/install-check.XXXXXX")
+prefix=$work/prefix
+step="setting up"
+trap 'status=$?; if [[ $status -ne 0 ]]; then echo "check_install: FAILED while $step; the files are in $work" >&2; else rm -rf "$work"; fi' EXIT
+fail() {
+    echo "check_install: $step: $*" >&2
+    exit 1
+}
+# Runs a command with its output in a log, shown only when it fails.
+logged() {
+    local log=$1
+    shift
+    "$@" >"$log" 2>&1 || { cat "$log" >&2; fail "'$*' failed (log $log)"; }
+}
+
+step="installing $build into $prefix"
+logged "$work/install.log" cmake --install "$build" --prefix "$prefix"
+
+step="checking the installed headers"
+expected=$( (cd "$source/include" && ls phongrast/*.h; echo phongrast/version.h) | sort -u)
+installed=$(cd "$prefix/include" && find . -type f | sed 's|^\./||' | sort)
+[[ $installed == "$expected" ]] ||
+    fail "include/ is not the public headers (< missing, > not public): $(diff <(echo "$expected") <(echo "$installed") | grep '^[<>]' | tr '\n' ' ')"
+# Each header alone, as an embedder may include it: a private include (or a
+# missing one) fails here. The C header through the C compiler as well.
+for h in $expected; do
+    echo "#include <$h>" >"$work/header.cpp"
+    "$cxx" -std=c++20 -fsyntax-only -I"$prefix/include" "$work/header.cpp" 2>"$work/header.log" ||
+        { cat "$work/header.log" >&2; fail "$h does not compile on its own against the prefix"; }
+done
+echo "#include <phongrast/phongrast_c.h>" >"$work/header.c"
+"$cc" -std=c11 -Wall -Wextra -Wpedantic -Werror -fsyntax-only -I"$prefix/include" "$work/header.c" ||
+    fail "phongrast/phongrast_c.h does not compile as C11"
+
+step="checking the installed libraries"
+lib=$prefix/$libdir
+for name in phongrast phongrast_io phongrast_pick; do
+    if [[ $shared == 1 ]]; then
+        [[ -f $lib/lib$name.so.$version ]] || fail "$lib/lib$name.so.$version is missing"
+        soname=$(readelf -d "$lib/lib$name.so" | sed -n 's/.*Library soname: \[\(.*\)\]/\1/p')
+        [[ $soname == "lib$name.so.${version%.*}" ]] || fail "lib$name.so has soname '$soname', not lib$name.so.${version%.*}"
+        [[ ! -e $lib/lib$name.a ]] || fail "a shared build installed lib$name.a"
+    else
+        [[ -f $lib/lib$name.a ]] || fail "$lib/lib$name.a is missing"
+        [[ ! -e $lib/lib$name.so ]] || fail "a static build installed lib$name.so"
+    fi
+done
+for f in cmake/phongrast/phongrastConfig.cmake cmake/phongrast/phongrastConfigVersion.cmake \
+         cmake/phongrast/phongrastTargets.cmake pkgconfig/phongrast.pc pkgconfig/phongrast-io.pc \
+         pkgconfig/phongrast-pick.pc; do
+    [[ -f $lib/$f ]] || fail "$lib/$f is missing"
+done
+# The command line finds its libraries from the prefix (its rpath).
+"$prefix/bin/phongrast" --version >"$work/version.txt" 2>&1 || fail "$prefix/bin/phongrast --version failed: $(cat "$work/version.txt")"
+grep -q "$version" "$work/version.txt" || fail "phongrast --version says '$(cat "$work/version.txt")', not $version"
+
+# Each example as its own CMake project against the prefix, run, its PPM
+# checked (header and size of a 320x240 frame).
+for example in embed_cpp embed_c; do
+    step="building examples/$example against the CMake package"
+    logged "$work/$example.configure.log" cmake -S "$source/examples/$example" -B "$work/$example" -G "$generator" \
+        -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx"
+    logged "$work/$example.build.log" cmake --build "$work/$example"
+    step="running examples/$example"
+    "$work/$example/$example" "$work/$example.ppm" || fail "$example exited with status $?"
+    [[ $(head -c 15 "$work/$example.ppm" | tr '\n' ' ') == "P6 320 240 255 " ]] || fail "$example.ppm has no 320x240 PPM header"
+    [[ $(stat -c %s "$work/$example.ppm") -eq $((15 + 320 * 240 * 3)) ]] || fail "$example.ppm has the wrong size"
+done
+
+step="building examples/embed_c through pkg-config"
+export PKG_CONFIG_PATH=$lib/pkgconfig${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}
+static=()
+[[ $shared == 1 ]] || static=(--static)
+pc_include=$(pkg-config --variable=includedir phongrast)
+[[ $(realpath "$pc_include") == "$(realpath "$prefix/include")" ]] || fail "phongrast.pc names includedir $pc_include, not the prefix's"
+# shellcheck disable=SC2046 # the flags are words
+"$cc" -std=c11 -Wall -Wextra -Wpedantic -o "$work/embed_c_pkgconfig" "$source/examples/embed_c/main.c" \
+    $(pkg-config "${static[@]}" --cflags --libs phongrast) -lm -Wl,-rpath,"$lib" 2>"$work/pkgconfig.log" ||
+    { cat "$work/pkgconfig.log" >&2; fail "cc with pkg-config's flags failed"; }
+step="running examples/embed_c built through pkg-config"
+"$work/embed_c_pkgconfig" || fail "embed_c (pkg-config) exited with status $?"
+if [[ $shared == 1 ]]; then
+    ldd "$work/embed_c_pkgconfig" | grep -q "libphongrast.so.${version%.*} => $lib/" ||
+        fail "embed_c (pkg-config) does not load the prefix's libphongrast: $(ldd "$work/embed_c_pkgconfig" | grep phongrast)"
+fi
+
+# phongrast's headers leave GLM's configuration to the embedder: colour
+# swizzles (.r, .g, ...) that GLM_FORCE_XYZW_ONLY would remove still exist.
+step="compiling an embedder's glm::vec4::r beside <phongrast/phongrast.h>"
+cat >"$work/rgba.cpp" <<'CPP'
+#include <phongrast/phongrast.h>
+int main() { glm::vec4 c(0.25f, 0.5f, 0.75f, 1.0f); return c.r == 0.25f && c.a == 1.0f ? 0 : 1; }
+CPP
+# shellcheck disable=SC2046
+"$cxx" -std=c++20 $(pkg-config --cflags phongrast) -o "$work/rgba" "$work/rgba.cpp" 2>"$work/rgba.log" ||
+    { cat "$work/rgba.log" >&2; fail "it does not compile"; }
+"$work/rgba" || fail "glm::vec4::r did not read the first component"
+
+# As a subproject, phongrast builds neither tests nor benchmarks (GTest and
+# Google Benchmark are made unfindable: requiring either fails the configure)
+# and leaves the parent's build type alone: unset stays unset, Debug stays
+# Debug. Configuring is enough to see that.
+mkdir -p "$work/parent"
+cat >"$work/parent/CMakeLists.txt" <<CMAKE
+cmake_minimum_required(VERSION 3.25)
+project(parent LANGUAGES C CXX)
+add_subdirectory("$source" phongrast)
+foreach(option PHONGRAST_TESTS PHONGRAST_BENCH)
+  if(\${option})
+    message(FATAL_ERROR "\${option} is ON in a subproject")
+  endif()
+endforeach()
+if(TARGET phongrast_tests OR NOT TARGET phongrast::phongrast OR NOT TARGET phongrast::pick)
+  message(FATAL_ERROR "the subproject's targets are not those of a library")
+endif()
+file(WRITE "\${CMAKE_BINARY_DIR}/build_type.txt" "[\${CMAKE_BUILD_TYPE}]")
+CMAKE
+for given in "" Debug; do
+    step="configuring a parent project that adds phongrast by add_subdirectory (build type '${given}')"
+    logged "$work/parent-$given.log" cmake -S "$work/parent" -B "$work/parent-build-$given" -G "$generator" \
+        -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON \
+        -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON ${given:+-DCMAKE_BUILD_TYPE=$given}
+    [[ $(cat "$work/parent-build-$given/build_type.txt") == "[$given]" ]] ||
+        fail "the parent's CMAKE_BUILD_TYPE became $(cat "$work/parent-build-$given/build_type.txt")"
+    cached=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$work/parent-build-$given/CMakeCache.txt")
+    [[ $cached == "$given" ]] || fail "the parent's cached CMAKE_BUILD_TYPE is '$cached', not '$given'"
+done
+
+kind=static
+[[ $shared == 0 ]] || kind=shared
+echo "check_install: $kind phongrast $version: installed tree, both examples (CMake), embed_c (pkg-config), glm::vec4::r and add_subdirectory all as expected"
