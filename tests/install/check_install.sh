@@ -115,8 +115,11 @@ pc_include=$(pkg-config --variable=includedir phongrast)
 step="running examples/embed_c built through pkg-config"
 "$work/embed_c_pkgconfig" || fail "embed_c (pkg-config) exited with status $?"
 if [[ $shared == 1 ]]; then
-    ldd "$work/embed_c_pkgconfig" | grep -q "libphongrast.so.${version%.*} => $lib/" ||
-        fail "embed_c (pkg-config) does not load the prefix's libphongrast: $(ldd "$work/embed_c_pkgconfig" | grep phongrast)"
+    # Not `ldd | grep -q`: grep leaving early can kill ldd by SIGPIPE, which
+    # pipefail turns into a failure.
+    loaded=$(ldd "$work/embed_c_pkgconfig")
+    [[ $loaded == *"libphongrast.so.${version%.*} => $lib/"* ]] ||
+        fail "embed_c (pkg-config) does not load the prefix's libphongrast: $(grep phongrast <<<"$loaded")"
 fi
 
 # phongrast's headers leave GLM's configuration to the embedder: colour
