@@ -97,12 +97,18 @@ set(PHONGRAST_PUBLIC_INCLUDES $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
 # position-independent code for a shared build), and then linked both into the
 # public library and into phongrast_internal.
 function(phongrast_objects name)
+  # BUILD_SHARED_LIBS may be unset (a static build, or a parent project that
+  # never mentions it): an empty value would drop the property's argument.
+  set(pic OFF)
+  if(BUILD_SHARED_LIBS)
+    set(pic ON)
+  endif()
   add_library(${name} OBJECT ${ARGN})
   target_include_directories(${name} PUBLIC ${PHONGRAST_PUBLIC_INCLUDES}
                              PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE phongrast_flags)
   set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden C_VISIBILITY_PRESET hidden
-                        VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ${BUILD_SHARED_LIBS})
+                        VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ${pic})
 endfunction()
 
 phongrast_objects(phongrast_core_objects ${PHONGRAST_SOURCES})
@@ -120,6 +126,9 @@ add_library(phongrast $<TARGET_OBJECTS:phongrast_core_objects>)
 add_library(phongrast::phongrast ALIAS phongrast)
 target_include_directories(phongrast PUBLIC ${PHONGRAST_PUBLIC_INCLUDES})
 target_link_libraries(phongrast PUBLIC glm::glm PRIVATE TBB::tbb TinyGLTF::TinyGLTF)
+# The C++ headers use C++20 (std::span): an embedder's C++ gets it with the
+# target (C sources are unaffected).
+target_compile_features(phongrast PUBLIC cxx_std_20)
 
 add_library(phongrast_io $<TARGET_OBJECTS:phongrast_io_objects>)
 add_library(phongrast::io ALIAS phongrast_io)
@@ -180,6 +189,22 @@ if(PHONGRAST_TESTS)
   # ctest, never as a silent pass.
   gtest_discover_tests(phongrast_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  # The C API's header through a C compiler (warnings are errors: they would
+  # be every C embedder's), linked as a C program links the libraries.
+  add_executable(phongrast_c_api_c ${PROJECT_SOURCE_DIR}/tests/c/c_api_compiles.c)
+  set_target_properties(phongrast_c_api_c PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(phongrast_c_api_c PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(phongrast_c_api_c PRIVATE phongrast phongrast_pick)
+  add_test(NAME CApi.CompilesAsC11AndRuns COMMAND phongrast_c_api_c)
+  # The install as an embedder meets it: the tree, both examples/ built
+  # against the package with CMake (and embed_c with pkg-config), a parent
+  # project taking phongrast by add_subdirectory. A minute or so of compiling.
+  if(PHONGRAST_INSTALL)
+    add_test(NAME Install.ExamplesBuildAgainstThePackage
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/check_install.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR})
+    set_tests_properties(Install.ExamplesBuildAgainstThePackage PROPERTIES TIMEOUT 900)
+  endif()
 endif()
 
 if(PHONGRAST_BENCH)

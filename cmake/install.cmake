@@ -25,6 +25,13 @@ set(PHONGRAST_STATIC_DEPENDENCIES OFF)
 if(NOT BUILD_SHARED_LIBS)
   set(PHONGRAST_STATIC_DEPENDENCIES ON)
 endif()
+# What the C++ compiler driver links beyond the C driver's (stdc++ and m with
+# GCC): a C program linking the static libraries needs it named, as the
+# package config does for it (pkg-config's Libs.private likewise).
+set(PHONGRAST_CXX_RUNTIME ${CMAKE_CXX_IMPLICIT_LINK_LIBRARIES})
+if(PHONGRAST_CXX_RUNTIME AND CMAKE_C_IMPLICIT_LINK_LIBRARIES)
+  list(REMOVE_ITEM PHONGRAST_CXX_RUNTIME ${CMAKE_C_IMPLICIT_LINK_LIBRARIES})
+endif()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/phongrastConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/phongrastConfig.cmake INSTALL_DESTINATION ${PHONGRAST_CMAKE_DIR})
 # Before 1.0 a minor version may break the API: only the same MAJOR.MINOR is compatible.
@@ -33,7 +40,17 @@ install(FILES ${PROJECT_BINARY_DIR}/phongrastConfig.cmake ${PROJECT_BINARY_DIR}/
         DESTINATION ${PHONGRAST_CMAKE_DIR})
 
 # pkg-config: one file per library. A static library's own dependencies are
-# its Requires.private / Libs.private (pkg-config --static).
+# its Requires.private / Libs.private (pkg-config --static). Each file finds
+# its prefix from where it lies (${pcfiledir}, as the CMake package does from
+# its own directory), so that `cmake --install --prefix P` and a moved tree
+# give files naming P rather than the prefix configured at build time.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(PHONGRAST_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH phongrast_pc_up "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+  string(REGEX REPLACE "/$" "" phongrast_pc_up "${phongrast_pc_up}")
+  set(PHONGRAST_PC_PREFIX "\${pcfiledir}/${phongrast_pc_up}")
+endif()
 set(PHONGRAST_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
 set(PHONGRAST_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
 foreach(pc phongrast phongrast-io phongrast-pick)
