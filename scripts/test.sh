@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, builds everything
-# (library, CLI, tests, benchmarks) and runs the tests with ctest.
+# (library, CLI, tests, benchmarks) and runs the tests with ctest, then the
+# instruction-set-dependent ones again under lower PHONGRAST_ISA caps.
 #
 # Under CI (CI=true), or with PHONGRAST_SANITIZE_TESTS=1, it then also builds
 # the tests with AddressSanitizer and UBSan (build-asan/, ~8 minutes on 2
@@ -13,6 +14,17 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh"
 jobs="$(nproc 2>/dev/null || echo 2)"
 (cd "$root/build" && ctest --output-on-failure -j"$jobs" "$@")
+
+# The suite again as CPUs without AVX-512, and without AVX2, would run it
+# (PHONGRAST_ISA caps every part, picking included): a test that assumes the
+# machine's instruction set fails here, not on a user's older CPU. The tests
+# that depend on the instruction set: kernels, SIMD operations, the tiled
+# renderer, render targets, picking, the C API. ~1 minute each on 2 cores.
+isa_dependent='*Isa*:*KernelEquivalence.*:*LaneSetup.*:*SimdOps.*:CpuDispatch.*:TiledRenderer*:*RenderTarget*:Pick*:CApi.*:ExtremeCoordinates.*:PreparedScene.*'
+for cap in avx2 sse4; do
+    echo "test.sh: the instruction-set-dependent tests with PHONGRAST_ISA=$cap"
+    PHONGRAST_ISA=$cap "$root/build/phongrast_tests" --gtest_brief=1 --gtest_filter="$isa_dependent"
+done
 
 if [ "${CI:-}" = "true" ] || [ "${PHONGRAST_SANITIZE_TESTS:-0}" = "1" ]; then
     echo "test.sh: the kernels' tests under AddressSanitizer and UBSan (build-asan/)"

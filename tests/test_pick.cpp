@@ -491,5 +491,23 @@ TEST(PickCli, BadArgumentsFail)
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status;
 }
 
+// PHONGRAST_ISA caps the picker as it caps the kernels: Embree's device is
+// limited to that instruction set, and so is the default packet width.
+TEST(Pick, TheIsaCapLimitsThePacketWidth)
+{
+    const char* old = std::getenv("PHONGRAST_ISA");
+    const std::string saved = old ? old : "";
+    const Scene scene = procedural("sphere:200");
+    for (const auto& [cap, widest] : {std::pair{"sse4", 4}, std::pair{"avx2", 8}, std::pair{"scalar", 4}}) {
+        setenv("PHONGRAST_ISA", cap, 1);
+        const Picker picker(scene, options(32, 24));
+        EXPECT_LE(picker.packetWidth(), widest) << cap;
+        const std::optional<PickHit> hit = picker.pick(16.0f, 12.0f);
+        EXPECT_TRUE(hit) << cap;
+    }
+    if (old) setenv("PHONGRAST_ISA", saved.c_str(), 1);
+    else unsetenv("PHONGRAST_ISA");
+}
+
 } // namespace
 } // namespace phongrast

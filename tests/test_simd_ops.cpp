@@ -388,7 +388,8 @@ INSTANTIATE_TEST_SUITE_P(AllIsas, SimdOps, ::testing::Values(Isa::Scalar, Isa::S
 
 TEST(CpuDispatch, ResolveCapsAndFallsBack)
 {
-    const Isa best = detectIsa();
+    const Isa best = machineIsa(); // the CPU's, or lower under PHONGRAST_ISA
+    EXPECT_LE(int(best), int(detectIsa()));
     EXPECT_TRUE(isaSupported(best));
     EXPECT_TRUE(isaSupported(Isa::Scalar));
     for (Isa isa : {Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512}) {
@@ -404,15 +405,20 @@ TEST(CpuDispatch, ResolveCapsAndFallsBack)
     }
 }
 
-TEST(CpuDispatch, EnvironmentCapsAuto)
+TEST(CpuDispatch, EnvironmentCapsEverything)
 {
     const char* old = std::getenv("PHONGRAST_ISA");
     const std::string saved = old ? old : "";
     setenv("PHONGRAST_ISA", "scalar", 1);
     EXPECT_EQ(resolveIsa(Isa::Auto), Isa::Scalar);
+    EXPECT_EQ(machineIsa(), Isa::Scalar);
+    EXPECT_FALSE(isaSupported(Isa::Sse4));
     setenv("PHONGRAST_ISA", "sse4", 1);
-    EXPECT_EQ(resolveIsa(Isa::Auto), isaSupported(Isa::Sse4) ? Isa::Sse4 : Isa::Scalar);
-    EXPECT_EQ(resolveIsa(Isa::Avx2), resolveIsa(Isa::Avx2)); // explicit requests are not lowered
+    const Isa sse4 = detectIsa() >= Isa::Sse4 ? Isa::Sse4 : Isa::Scalar;
+    EXPECT_EQ(resolveIsa(Isa::Auto), sse4);
+    EXPECT_EQ(resolveIsa(Isa::Avx2), sse4) << "explicit requests are capped too";
+    EXPECT_FALSE(isaSupported(Isa::Avx2));
+    EXPECT_EQ(kernelTable(Isa::Sse4).isa, sse4);
     setenv("PHONGRAST_ISA", "auto", 1);
     EXPECT_EQ(resolveIsa(Isa::Auto), detectIsa());
     setenv("PHONGRAST_ISA", "avx9000", 1);

@@ -25,8 +25,8 @@
 
 namespace phongrast {
 
-// Instruction set used by the kernels. Auto picks the best one this CPU and
-// OS support; a higher request than the CPU offers is capped to what it has.
+// Instruction set used by the kernels. Auto picks the machine's (below); a
+// higher request than the machine offers is capped to what it has.
 enum class Isa : std::uint8_t { Scalar, Sse4, Avx2, Avx512, Auto };
 
 enum class Cull : std::uint8_t { None, Back, Front };
@@ -130,6 +130,12 @@ PHONGRAST_API void renderReference(const PreparedScene& scene, const RenderOptio
                                    FrameStats* stats = nullptr);
 PHONGRAST_API void renderReference(const Scene& scene, const RenderOptions& options, const RenderTarget& target,
                                    FrameStats* stats = nullptr);
+
+// The best instruction set of this machine: what the CPU and OS support,
+// capped by the environment variable PHONGRAST_ISA (scalar, sse4, avx2,
+// avx512 or auto), which makes every part of phongrast, picking included,
+// behave as on an older CPU. A PHONGRAST_ISA of another value is an Error.
+PHONGRAST_API Isa machineIsa();
 
 // Name of an instruction set ("scalar", "sse4", "avx2", "avx512", "auto").
 PHONGRAST_API const char* isaName(Isa isa);

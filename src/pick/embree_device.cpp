@@ -1,6 +1,7 @@
 #include "pick/embree_device.h"
 
 #include "phongrast/error.h"
+#include "phongrast/render.h"
 
 #include <initializer_list>
 
@@ -22,9 +23,18 @@ const char* embreeErrorName(RTCError code)
 
 EmbreeDevice::EmbreeDevice()
 {
-    // Default configuration: Debian's Embree uses oneTBB for its builds, so a
-    // commit issued inside a tbb::task_arena uses that arena's threads.
-    device_ = rtcNewDevice(nullptr);
+    // Debian's Embree uses oneTBB for its builds, so a commit issued inside a
+    // tbb::task_arena uses that arena's threads. Its kernels are capped at the
+    // machine's instruction set (PHONGRAST_ISA), which also caps the native
+    // packet width.
+    const char* config = "max_isa=avx512";
+    switch (machineIsa()) {
+    case Isa::Scalar: config = "max_isa=sse2"; break;
+    case Isa::Sse4: config = "max_isa=sse4.2"; break;
+    case Isa::Avx2: config = "max_isa=avx2"; break;
+    default: break;
+    }
+    device_ = rtcNewDevice(config);
     if (!device_) {
         const RTCError code = rtcGetDeviceError(nullptr);
         throw Error(std::string("embree: cannot create a device: ") + embreeErrorName(code));

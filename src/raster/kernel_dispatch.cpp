@@ -1,10 +1,12 @@
 // Choosing the kernels at run time (baseline x86-64 code).
 //
-// Auto means the best instruction set CPUID and XGETBV report, optionally
+// The machine's instruction set is the best one CPUID and XGETBV report,
 // capped by the environment variable PHONGRAST_ISA = scalar | sse4 | avx2 |
-// avx512 | auto (for CI: run the whole suite as an older CPU would). An
-// explicit request is capped to what the machine supports and falls back
-// AVX-512 -> AVX2 -> SSE4.1 -> scalar; the variable does not lower it.
+// avx512 | auto, so that a test run on a new CPU can behave as an older
+// one would, in every part: kernels, tests' checks of what is supported, and
+// the picker's Embree device and packet width. Auto means the machine's; an
+// explicit request is capped to it and falls back AVX-512 -> AVX2 ->
+// SSE4.1 -> scalar.
 #include "raster/kernel_isa_tables.h"
 
 #include "phongrast/error.h"
@@ -39,30 +41,23 @@ Isa detectIsa()
     return Isa::Scalar;
 }
 
-bool isaSupported(Isa isa)
-{
-    switch (isa) {
-    case Isa::Scalar: return true;
-    case Isa::Sse4: return cpuFeatures().hasSse4();
-    case Isa::Avx2: return cpuFeatures().hasAvx2();
-    case Isa::Avx512: return cpuFeatures().hasAvx512();
-    case Isa::Auto: return true;
-    }
-    return false;
-}
+// The enumerators are ordered Scalar < Sse4 < Avx2 < Avx512, and a CPU that
+// runs one runs those below it.
+Isa machineIsa() { return std::min(detectIsa(), envCap()); }
+
+bool isaSupported(Isa isa) { return isa == Isa::Auto || isa <= machineIsa(); }
 
 Isa resolveIsa(Isa requested)
 {
-    // The enumerators are ordered Scalar < Sse4 < Avx2 < Avx512.
-    Isa isa = requested == Isa::Auto ? std::min(detectIsa(), envCap()) : requested;
-    while (!isaSupported(isa)) isa = Isa(std::uint8_t(isa) - 1);
-    return isa;
+    const Isa machine = machineIsa();
+    return requested == Isa::Auto ? machine : std::min(requested, machine);
 }
 
 const KernelTable& kernelTable(Isa resolved)
 {
-    // Never hand out kernels the CPU cannot run, whatever the caller passed.
-    switch (resolveIsa(resolved)) {
+    // Never hand out kernels the CPU cannot run, whatever the caller passed
+    // (the environment's cap aside: tests force an ISA below it).
+    switch (std::min(resolved == Isa::Auto ? machineIsa() : resolved, detectIsa())) {
     case Isa::Avx512: return avx512::kKernels;
     case Isa::Avx2: return avx2::kKernels;
     case Isa::Sse4: return sse4::kKernels;

@@ -182,8 +182,10 @@ struct KernelTable {
 
 // The best instruction set this CPU and OS support (CPUID and XGETBV).
 Isa detectIsa();
+// What the machine offers (machineIsa(), phongrast/render.h: detectIsa()
+// capped by PHONGRAST_ISA) includes isa.
 bool isaSupported(Isa isa);
-// Caps a request to what the machine supports (Auto -> detectIsa()); falls back
+// Caps a request to machineIsa() (Auto -> machineIsa()); falls back
 // AVX-512 -> AVX2 -> SSE4.1 -> scalar.
 Isa resolveIsa(Isa requested);
 // The kernels of a supported (resolved) instruction set.
