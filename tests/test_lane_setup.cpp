@@ -1,4 +1,4 @@
-// The kernels' setupTriangles (W triangles per step, raster/triangle_setup_simd.h)
+// The kernels' setupTriangles (W triangles per step, geometry/triangle_setup_simd.h)
 // against assembleTriangle one triangle at a time: the same raster triangles,
 // field by field and bit for bit, the same counts, for every ISA, on soups
 // that mix tiny, large, clipped, degenerate and off-screen triangles, every

@@ -3,7 +3,7 @@
 // colour, Phong's fallback normal and averaged vertex normals all start from
 // the same floats. `degenerate` is returned for a triangle without area.
 // Baseline code only: the per-ISA kernels compute it in their lanes
-// (raster/triangle_setup_simd.h, unitFaceNormals).
+// (geometry/triangle_setup_simd.h, unitFaceNormals).
 #pragma once
 
 #include <glm/glm.hpp>

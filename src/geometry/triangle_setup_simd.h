@@ -22,7 +22,7 @@
 #pragma once
 
 #ifndef PHONGRAST_ISA_NAMESPACE
-#error "include an ISA header (simd/vfloat*_*.h) before raster/triangle_setup_simd.h"
+#error "include an ISA header (simd/vfloat*_*.h) before geometry/triangle_setup_simd.h"
 #endif
 
 #include "geometry/primitive_assembly.h"

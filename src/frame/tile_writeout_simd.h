@@ -1,0 +1,82 @@
+// The SIMD form of the tiles' write-out (KernelTable::packColorFloat,
+// packColor8, packIds): a tile row of each plane in the render target's
+// format, next to its scalar definition in frame/render_target.cpp
+// (copyToTarget, toByte).
+#pragma once
+
+#ifndef PHONGRAST_ISA_NAMESPACE
+#error "include an ISA header (simd/vfloat*_*.h) before frame/tile_writeout_simd.h"
+#endif
+
+#include "raster/kernel_table.h"
+#include "simd/vmath.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace phongrast::PHONGRAST_ISA_NAMESPACE {
+
+// The tile write-out's row packers (KernelTable::packColorFloat, packColor8,
+// packIds). The planes' stride is a multiple of 16, so whole vectors stay
+// inside a row (the colour planes' unwritten floats past the tile width are
+// selected away or land past the row's end in the output row, which holds the
+// width rounded up to 16).
+template<int W>
+void packColorFloat(const TileBuffers& tile, int y, const float background[3], float* color)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    const F backgroundR(background[0]), backgroundG(background[1]), backgroundB(background[2]);
+    const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+    for (int x = 0; x < tile.width; x += W) {
+        const std::size_t o = row + std::size_t(x);
+        const vbool<W> empty = I::load(tile.slot + o) == I(0);
+        storeTriples(color + 3 * x, select(empty, backgroundR, F::load(tile.red + o)),
+                     select(empty, backgroundG, F::load(tile.green + o)), select(empty, backgroundB, F::load(tile.blue + o)));
+    }
+}
+
+// toByte (phongrast/target.h) lane by lane, bit for bit: c clamped to
+// [0, 1] with NaN to 0 (which toByte maps to 0 as well), then c 255 + 0.5 as
+// a multiply and an add (never madd), truncated.
+template<int W> inline vint<W> toBytes(vfloat<W> c)
+{
+    using F = vfloat<W>;
+    const F v = select(c > F(0.0f), select(c > F(1.0f), F(1.0f), c), F(0.0f));
+    return toInt(v * F(255.0f) + F(0.5f));
+}
+
+template<int W>
+void packColor8(const TileBuffers& tile, int y, std::uint32_t background, const int offset[3], std::uint32_t* pixels)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    const I alpha{std::int32_t(0xff000000u)}, backgroundPixel{std::int32_t(background)};
+    const int shiftR = 8 * offset[0], shiftG = 8 * offset[1], shiftB = 8 * offset[2];
+    const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+    for (int x = 0; x < tile.width; x += W) {
+        const std::size_t o = row + std::size_t(x);
+        const vbool<W> empty = I::load(tile.slot + o) == I(0);
+        const I pixel = (toBytes(F::load(tile.red + o)) << shiftR) | (toBytes(F::load(tile.green + o)) << shiftG) |
+                        (toBytes(F::load(tile.blue + o)) << shiftB) | alpha;
+        select(empty, backgroundPixel, pixel).store(pixels + x);
+    }
+}
+
+template<int W>
+void packIds(const TileBuffers& tile, int y, const std::uint32_t* idOfSlot, std::uint32_t* ids)
+{
+    using I = vint<W>;
+    const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+    for (int x = 0; x < tile.width; x += W) {
+        const I slots = I::load(tile.slot + (row + std::size_t(x)));
+        // Mostly one triangle's pixels: a broadcast then, gathers (slow on
+        // some CPUs, microcoded) only for mixed vectors.
+        alignas(64) std::uint32_t first[W];
+        slots.store(first);
+        if (all(slots == I(std::int32_t(first[0])))) I(std::int32_t(idOfSlot[first[0]])).store(ids + x);
+        else gather(idOfSlot, slots).store(ids + x);
+    }
+}
+
+} // namespace phongrast::PHONGRAST_ISA_NAMESPACE

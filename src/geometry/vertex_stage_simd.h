@@ -1,0 +1,109 @@
+// The vertex stage (KernelTable::transformVertices) in SIMD lanes, next to
+// its scalar definition, geometry/vertex_stage.h.
+#pragma once
+
+#ifndef PHONGRAST_ISA_NAMESPACE
+#error "include an ISA header (simd/vfloat*_*.h) before geometry/vertex_stage_simd.h"
+#endif
+
+#include "geometry/clip_triangle.h"
+#include "geometry/triangle_setup.h"
+#include "raster/kernel_table.h"
+#include "shade/phong_lighting_simd.h"
+#include "simd/vmath.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace phongrast::PHONGRAST_ISA_NAMESPACE {
+
+// geometry/vertex_stage.h for W vertices at once. Clip and eye positions and
+// normals follow glm's operation order exactly (mat4 * vec4 is
+// (m0 x + m1 y) + (m2 z + m3 w), mat3 * vec3 is (m0 x + m1 y) + m2 z, no
+// FMA), so they are bit-identical to transformVertex: clip coordinates decide
+// coverage and depth. out[i] receives vertex i, for i in [begin, end).
+template<int W>
+void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin, std::size_t end,
+                       ClipVertex* out, ScreenVertex* screen, std::uint8_t* outcodes)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    const F guardX(frame.planes.guardX), guardY(frame.planes.guardY);
+    const EyeLights& lights = frame.lights;
+    const F width(float(frame.viewport.width)), height(float(frame.viewport.height));
+    const F maxFixed{float(kMaxFixed)};
+    const glm::vec3* positions = mesh.mesh->positions.data();
+    const glm::vec3* normals = mesh.mesh->normals.data();
+    const glm::mat4& E = mesh.eyeFromObject;
+    const glm::mat4& C = mesh.clipFromObject;
+    const glm::mat3& Nm = mesh.normalToEye;
+    const bool gouraud = mesh.shading == Shading::Gouraud;
+    LightingLanes<W> lighting;
+    if (gouraud) lighting.prepare(mesh.mesh->material, lights);
+    for (std::size_t i = begin; i < end; i += W) {
+        const int n = int(end - i < std::size_t(W) ? end - i : std::size_t(W));
+        alignas(64) float in[6][W];
+        for (int k = 0; k < W; ++k) {
+            const std::size_t v = i + std::size_t(k < n ? k : 0); // tail lanes repeat a real vertex
+            in[0][k] = positions[v].x, in[1][k] = positions[v].y, in[2][k] = positions[v].z;
+            in[3][k] = normals[v].x, in[4][k] = normals[v].y, in[5][k] = normals[v].z;
+        }
+        const F x = F::load(in[0]), y = F::load(in[1]), z = F::load(in[2]);
+        const F nx = F::load(in[3]), ny = F::load(in[4]), nz = F::load(in[5]);
+        const auto row4 = [&](const glm::mat4& M, int r) {
+            return (F(M[0][r]) * x + F(M[1][r]) * y) + (F(M[2][r]) * z + F(M[3][r])); // w = 1
+        };
+        alignas(64) float res[13][W];
+        const F cx = row4(C, 0), cy = row4(C, 1), cz = row4(C, 2), cw = row4(C, 3);
+        cx.store(res[0]), cy.store(res[1]), cz.store(res[2]), cw.store(res[3]);
+        const vvec3<W> P = {row4(E, 0), row4(E, 1), row4(E, 2)};
+        // projectVertex, operation by operation.
+        alignas(64) float screenZ[2][W];
+        alignas(64) std::int32_t screenXY[2][W];
+        const F invW = F(1.0f) / cw;
+        const auto snap = [&](F pixels) {
+            F s = pixels * F(float(kSubpixelScale));
+            s = select(s >= -maxFixed, s, -maxFixed); // also NaN
+            s = select(s > maxFixed, maxFixed, s);
+            return toInt(round(s)); // lrint: ties to even
+        };
+        snap((cx * invW * F(0.5f) + F(0.5f)) * width).store(screenXY[0]);
+        snap((F(0.5f) - cy * invW * F(0.5f)) * height).store(screenXY[1]);
+        (cz * invW).store(screenZ[0]);
+        invW.store(screenZ[1]);
+        // computeOutcodes: outcode() plane by plane (NaN counts as outside),
+        // kNonFinite when a clip or eye coordinate is inf or NaN (x - x != 0).
+        const auto outside = [](F distance, int plane) { return select(distance >= F(0.0f), I(0), I(1 << plane)); };
+        const I code = outside(cz, 0) | outside(cw - cz, 1) | outside(cx + guardX * cw, 2) |
+                       outside(guardX * cw - cx, 3) | outside(cy + guardY * cw, 4) | outside(guardY * cw - cy, 5);
+        const auto finite = [](F v) { return (v - v) == F(0.0f); };
+        const vbool<W> allFinite = finite(cx) & finite(cy) & finite(cz) & finite(cw) & finite(P.x) & finite(P.y) &
+                                   finite(P.z);
+        alignas(64) std::int32_t codes[W];
+        select(allFinite, code, I(kNonFinite)).store(codes);
+        const vvec3<W> n3 = {(F(Nm[0][0]) * nx + F(Nm[1][0]) * ny) + F(Nm[2][0]) * nz,
+                             (F(Nm[0][1]) * nx + F(Nm[1][1]) * ny) + F(Nm[2][1]) * nz,
+                             (F(Nm[0][2]) * nx + F(Nm[1][2]) * ny) + F(Nm[2][2]) * nz};
+        const F len = sqrt((n3.x * n3.x + n3.y * n3.y) + n3.z * n3.z);
+        const vbool<W> hasLength = len > F(0.0f);
+        const F safeLen = select(hasLength, len, F(1.0f));
+        const vvec3<W> N = select(hasLength, vvec3<W>{n3.x / safeLen, n3.y / safeLen, n3.z / safeLen},
+                                  vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
+        P.x.store(res[4]), P.y.store(res[5]), P.z.store(res[6]);
+        N.x.store(res[7]), N.y.store(res[8]), N.z.store(res[9]);
+        const vvec3<W> color = gouraud ? shadePoints(lighting, P, N)
+                                       : vvec3<W>{F(0.0f), F(0.0f), F(0.0f)};
+        color.x.store(res[10]), color.y.store(res[11]), color.z.store(res[12]);
+        for (int k = 0; k < n; ++k) {
+            ClipVertex& v = out[i + std::size_t(k)];
+            v.clip = {res[0][k], res[1][k], res[2][k], res[3][k]};
+            v.eyePos = {res[4][k], res[5][k], res[6][k]};
+            v.eyeNormal = {res[7][k], res[8][k], res[9][k]};
+            v.color = {res[10][k], res[11][k], res[12][k]};
+            screen[i + std::size_t(k)] = {screenXY[0][k], screenXY[1][k], screenZ[0][k], screenZ[1][k]};
+            outcodes[i + std::size_t(k)] = std::uint8_t(codes[k]);
+        }
+    }
+}
+
+} // namespace phongrast::PHONGRAST_ISA_NAMESPACE

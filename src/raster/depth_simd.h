@@ -1,0 +1,152 @@
+// Depth in SIMD lanes, bit-identical to depthAt (geometry/triangle_setup.h):
+// z = (c + a dx) + b dy with separate multiplies and adds (never madd),
+// dx = x - minX, dy = y - minY exactly converted to float, clamped with the
+// reference's comparisons; the depth test is winsDepth's, exact in the visit
+// order the caller states; and the tile's depth bound, which lets a tile skip
+// triangles hidden behind everything it holds.
+#pragma once
+
+#ifndef PHONGRAST_ISA_NAMESPACE
+#error "include an ISA header (simd/vfloat*_*.h) before raster/depth_simd.h"
+#endif
+
+#include "raster/coverage_simd.h"
+#include "raster/kernel_table.h"
+#include "simd/vmath.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace phongrast::PHONGRAST_ISA_NAMESPACE {
+
+// depthAt()'s clamp, with the reference's comparisons.
+template<int W> inline vfloat<W> clampDepth(vfloat<W> z)
+{
+    using F = vfloat<W>;
+    z = select(z < F(0.0f), F(0.0f), z);
+    return select(z > F(1.0f), F(1.0f), z);
+}
+
+// depthAt() for W pixels of a triangle, bit for bit, its coefficients
+// broadcast once into locals (stores to the tile's float planes could alias
+// the triangle's floats, so reading them through t would reload them for
+// every vector).
+template<int W> struct DepthLanes {
+    vfloat<W> a, b, c;
+    int offsetX, offsetY; // tile origin - box origin
+    DepthLanes(const RasterTriangle& t, const TileBuffers& tile)
+        : a(t.depth.a), b(t.depth.b), c(t.depth.c), offsetX(tile.x0 - t.minX), offsetY(tile.y0 - t.minY)
+    {
+    }
+    vfloat<W> dx(int x) const { return toFloat(vint<W>(offsetX + x) + vint<W>::iota()); }
+    float dy(int y) const { return float(offsetY + y); }
+    // In two steps, the first shared by the rows of one column of vectors:
+    // row(dx) = c + a dx, then (c + a dx) + b dy, clamped.
+    vfloat<W> row(vfloat<W> dx) const { return c + a * dx; }
+    vfloat<W> atRow(vfloat<W> row, float dy) const { return clampDepth(row + b * vfloat<W>(dy)); }
+};
+
+// dx and the depth row of the column of vectors at tile-local x, kept while
+// consecutive visits stay in that column (walkCoverage visits a column's rows
+// in turn).
+template<int W> struct DepthColumn {
+    int x = -1;
+    vfloat<W> dx{0.0f}, row{0.0f};
+    void moveTo(const DepthLanes<W>& depth, int column)
+    {
+        if (column == x) return;
+        x = column;
+        dx = depth.dx(column);
+        row = depth.row(dx);
+    }
+};
+
+// A lower bound of the depths depthAt() gives t at the pixel centres of span s.
+inline float depthLowerBound(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s)
+{
+    const int ox = tile.x0 - t.minX, oy = tile.y0 - t.minY;
+    return phongrast::depthLowerBound(t, ox + s.x0, oy + s.y0, ox + s.x1, oy + s.y1);
+}
+
+// The depth test for a visit order (SlotOrder), each exact for its order: a
+// pixel's winner is the least depth, ties to the lowest slot (the first
+// submitted), as the reference's "less" in submission order gives. In
+// ascending order that is "less"; in descending order a tie goes to the one
+// drawn later, "less or equal", and below the cleared 1; in any order a tie
+// compares the slots, where the background's 0 is never beaten, so depth 1
+// (the far plane, clamped) stays background as under "less". The last costs
+// two more operations on the chain from one triangle's stores to the next
+// one's loads: 5-10% of a frame of small meshes.
+template<SlotOrder O, int W> inline vbool<W> winsDepth(vfloat<W> z, vfloat<W> old, vint<W> slot, vint<W> oldSlot)
+{
+    if constexpr (O == SlotOrder::Ascending) return z < old;
+    else if constexpr (O == SlotOrder::Descending) return (z <= old) & (z < vfloat<W>(1.0f));
+    else return (z < old) | ((z == old) & (slot < oldSlot));
+}
+
+// Whether a triangle whose depths are all at least lo can win no pixel of a
+// tile whose stored depths are all at most bound: lo at the bound suffices
+// in ascending order (a tie loses under "less"), else lo must lie beyond it.
+template<SlotOrder O> inline bool behindBound(float lo, float bound)
+{
+    if constexpr (O == SlotOrder::Ascending) return lo >= bound;
+    else return lo > bound;
+}
+
+// True when t cannot win a pixel of the tile (counted), by its depths there.
+template<SlotOrder O>
+inline bool hiddenByTileDepth(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s,
+                              TileCounters& counters)
+{
+    if (!(tile.maxDepth < 1.0f)) return false;
+    if (!behindBound<O>(depthLowerBound(t, tile, s), tile.maxDepth)) return false;
+    ++counters.hiddenByTileDepth;
+    return true;
+}
+
+// The tile's depth bound from its planes, once every pixel of it has a
+// triangle: the largest stored depth (stored depths only decrease, so a bound
+// stays valid as later triangles are drawn). Taken after
+// a triangle that covers the whole tile (every pixel then has one: it or a
+// nearer one), while the tile has no bound yet, and every kBoundEvery
+// triangles of a bin, so that a dense mesh's tiles get one too (no one of
+// their triangles covers a tile) and it tightens as nearer surfaces arrive.
+// The pixel loops carry no bookkeeping; a scan stops at the first vector
+// with an empty pixel.
+inline constexpr std::size_t kBoundEvery = 256;
+
+template<int W> inline void boundTileDepth(TileBuffers& tile)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    const vbool<W> inRow = firstLanes(tile.width % W == 0 ? W : tile.width % W);
+    F deepest(0.0f);
+    for (int y = 0; y < tile.height; ++y) {
+        const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+        for (int x = 0; x < tile.width; x += W) {
+            const vbool<W> lanes = x + W <= tile.width ? vbool<W>(true) : inRow;
+            if (any(lanes & (I::load(tile.slot + row + std::size_t(x)) == I(0)))) return;
+            deepest = select(lanes, max(deepest, F::load(tile.depth + row + std::size_t(x))), deepest);
+        }
+    }
+    alignas(64) float lane[W];
+    deepest.store(lane);
+    float bound = 0.0f;
+    for (int k = 0; k < W; ++k) bound = lane[k] > bound ? lane[k] : bound;
+    if (bound < tile.maxDepth) tile.maxDepth = bound;
+}
+
+// After t is drawn (its span in the tile s): the first triangle that covers
+// the whole tile gives it a bound (drawn front to back, where skipping pays,
+// that is the nearest surface already). Only a span that is the whole tile
+// (a box containing it, coversWholeTile's first test) can cover it: checked
+// here from the span in hand, so that a tiny triangle pays four compares of
+// locals, not a call.
+template<int W> [[gnu::always_inline]] inline void afterTriangle(const RasterTriangle& t, TileBuffers& tile, const TileSpan& s)
+{
+    if (tile.maxDepth < 1.0f) return;
+    if (s.x0 != 0 || s.y0 != 0 || s.x1 != tile.width - 1 || s.y1 != tile.height - 1) return;
+    if (coversWholeTile(t, tile)) boundTileDepth<W>(tile);
+}
+
+} // namespace phongrast::PHONGRAST_ISA_NAMESPACE

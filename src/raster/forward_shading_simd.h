@@ -1,0 +1,78 @@
+// The forward path (KernelTable::rasterizeAndShade): coverage, depth and
+// lighting in one pass, for tiles whose triangles barely overlap.
+#pragma once
+
+#ifndef PHONGRAST_ISA_NAMESPACE
+#error "include an ISA header (simd/vfloat*_*.h) before raster/forward_shading_simd.h"
+#endif
+
+#include "raster/coverage_simd.h"
+#include "raster/depth_simd.h"
+#include "raster/draw_bin_simd.h"
+#include "raster/kernel_table.h"
+#include "shade/shade_inputs_simd.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace phongrast::PHONGRAST_ISA_NAMESPACE {
+
+template<Shading S, int W, SlotOrder O>
+void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
+                         TileCounters& counters)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    TileSpan s;
+    if (!clipToTile(t, tile, s)) return;
+    const I slotLanes{std::int32_t(slot)};
+    const DepthLanes<W> depth(t, tile);
+    if (hiddenByTileDepth<O>(t, tile, s, counters)) return;
+    ShadeInputs<W> in;
+    broadcastInputs<S, W>(t, in); // once per triangle, not per vector
+    LightingCache<W> lighting;    // prepared at the first pixel lit
+    std::uint64_t shaded = 0;
+    DepthColumn<W> column;
+    walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
+        const std::size_t o = std::size_t(y) * std::size_t(tile.stride) + std::size_t(x);
+        column.moveTo(depth, x);
+        const F dx = column.dx;
+        const float dy = depth.dy(y);
+        const F z = depth.atRow(column.row, dy);
+        const F old = F::load(tile.depth + o);
+        const I oldSlot = I::load(tile.slot + o);
+        const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
+        if (none(pass)) return;
+        select(pass, z, old).store(tile.depth + o);
+        select(pass, slotLanes, oldSlot).store(tile.slot + o);
+        in.dx = dx;
+        in.dy = F(dy);
+        if constexpr (S == Shading::Phong)
+            setPixels(in, toFloat(I(tile.x0 + x) + I::iota()), float(tile.y0 + y), z);
+        storeColor<W>(tile, o, pass, shadeInputs<S, W>(in, lighting.of(p)));
+        shaded += std::uint64_t(popcount(pass));
+    });
+    counters.pixelsShaded += shaded;
+    afterTriangle<W>(t, tile, s);
+}
+
+template<int W> void rasterizeAndShade(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
+{
+    withSlotOrder(bin.order, [&](auto order) {
+        constexpr SlotOrder O = decltype(order)::value;
+        const RasterTriangle* const* const triangles = bin.triangles;
+        const ShadeParams* const* const params = bin.params;
+        const std::uint32_t firstSlot = bin.firstSlot;
+        TileBuffers* const t = &tile;
+        TileCounters* const c = &counters;
+        drawBin<W, O>(bin, tile, counters,
+                         [triangles, params, firstSlot, t, c](std::uint32_t i) __attribute__((always_inline)) {
+                             const ShadeParams& p = *params[i];
+                             withShading(p.shading, [&](auto s) {
+                                 rasterizeAndShadeAs<decltype(s)::value, W, O>(*triangles[i], p, firstSlot + i, *t, *c);
+                             });
+                         });
+    });
+}
+
+} // namespace phongrast::PHONGRAST_ISA_NAMESPACE
