@@ -60,7 +60,7 @@ void clearTile(TileBuffers& b, TileScratch& s)
 
 // Room for a tile row in the local rows: the width rounded up to whole
 // vectors of 16 (the packers write whole vectors).
-constexpr std::size_t kRow = (kMaxTileSide + 15) / 16 * 16;
+constexpr std::size_t kRow = tileRowStride(kMaxTileSide);
 
 // Row y of a plane, from pixel x on.
 template <class T> T* planeRow(const PlaneView& plane, int x, int y, std::size_t elementsPerPixel = 1)
@@ -277,7 +277,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     b.y0 = grid.y0(tile);
     b.width = grid.width(tile);
     b.height = grid.height(tile);
-    b.stride = (grid.tileWidth + 15) / 16 * 16;
+    b.stride = tileRowStride(grid.tileWidth);
     const std::size_t n = std::size_t(b.stride) * std::size_t(grid.tileHeight);
     if (s.depth.size() < n) {
         s.depth.resize(n);

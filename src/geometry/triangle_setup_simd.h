@@ -37,6 +37,22 @@ namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
 inline constexpr std::int32_t kLaneSetupSpread = 1 << 14; // subpixels: 64 pixels
 
+// A ClipVertex as floats (the flat colour's gathers read its eye position).
+inline constexpr int kClipVertexFloats = int(sizeof(ClipVertex) / sizeof(float));
+inline constexpr int kEyePositionFloat = int(offsetof(ClipVertex, eyePos) / sizeof(float));
+static_assert(sizeof(ClipVertex) % sizeof(float) == 0 && offsetof(ClipVertex, eyePos) % sizeof(float) == 0);
+
+// One Plane (a, b, c) of W lanes, and the planes a set-up computes for
+// each lane's RasterTriangle.
+template<int W> struct PlaneLanes {
+    float a[W], b[W], c[W];
+    Plane at(int k) const { return {a[k], b[k], c[k]}; }
+};
+template<int W> struct SetupPlanes {
+    PlaneLanes<W> depth, invW;
+    PlaneLanes<W> bary[2]; // bary1, bary2
+};
+
 // geometry/face_normal.h's unitFaceNormal(P0, P1, P2, +Z) in each lane, with
 // the same operations: glm's cross, (x x + y y) + z z without FMA, sqrt and
 // division. orientation (1 or -1 per lane, an exact scaling) flips the
@@ -149,7 +165,8 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
         // Set-up results per lane; all but box, vi and area are filled only
         // when some lane is drawn, and read for drawn lanes only.
         alignas(64) std::int32_t box[4][W], stepX[3][W], stepY[3][W], edge[3][W], bias[3][W], areaLanes[W];
-        alignas(64) float plane[12][W], flat[3][W], nearestLanes[W];
+        alignas(64) SetupPlanes<W> planes;
+        alignas(64) float flat[3][W], nearestLanes[W];
         alignas(64) std::int32_t tileLanes[2][W]; // see summarize()
         alignas(64) std::uint32_t vi[3][W];
         index[0].store(vi[0]), index[1].store(vi[1]), index[2].store(vi[2]);
@@ -181,20 +198,21 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                     b[i] = D::load(stepY[i] + h) * D(double(kSubpixelScale)) * inv;
                     c[i] = D::load(edge[i] + h) * inv;
                 }
-                const auto makePlane = [&](const float (*value)[W], int row) {
+                const auto makePlane = [&](const float (*value)[W], PlaneLanes<W>& plane) {
                     const D v0 = D::load(value[0] + h), v1 = D::load(value[1] + h), v2 = D::load(value[2] + h);
-                    ((a[0] * v0 + a[1] * v1) + a[2] * v2).storeFloat(plane[row] + h);
-                    ((b[0] * v0 + b[1] * v1) + b[2] * v2).storeFloat(plane[row + 1] + h);
-                    ((c[0] * v0 + c[1] * v1) + c[2] * v2).storeFloat(plane[row + 2] + h);
+                    ((a[0] * v0 + a[1] * v1) + a[2] * v2).storeFloat(plane.a + h);
+                    ((b[0] * v0 + b[1] * v1) + b[2] * v2).storeFloat(plane.b + h);
+                    ((c[0] * v0 + c[1] * v1) + c[2] * v2).storeFloat(plane.c + h);
                 };
-                makePlane(z, 0);
+                makePlane(z, planes.depth);
                 if (interpolates) {
-                    makePlane(w, 3);
+                    makePlane(w, planes.invW);
                     for (int i = 1; i < 3; ++i) { // bary1, bary2: plane i scaled by its vertex's 1/w
                         const D wi = D::load(w[i] + h);
-                        (a[i] * wi).storeFloat(plane[3 + 3 * i] + h);
-                        (b[i] * wi).storeFloat(plane[4 + 3 * i] + h);
-                        (c[i] * wi).storeFloat(plane[5 + 3 * i] + h);
+                        PlaneLanes<W>& bary = planes.bary[i - 1];
+                        (a[i] * wi).storeFloat(bary.a + h);
+                        (b[i] * wi).storeFloat(bary.b + h);
+                        (c[i] * wi).storeFloat(bary.c + h);
                     }
                 }
             }
@@ -218,7 +236,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 // the float planes, without the near corner's terms (they are
                 // zeros, which change no sum but a zero's sign, and the clamp
                 // maps every zero to +0).
-                const F a = F::load(plane[0]), b = F::load(plane[1]), c = F::load(plane[2]);
+                const F a = F::load(planes.depth.a), b = F::load(planes.depth.b), c = F::load(planes.depth.c);
                 const F ax = a * toFloat(maxX - minX), by = b * toFloat(maxY - minY);
                 const F size = (abs(c) + abs(ax)) + abs(by);
                 const F lo = ((c + min(ax, F(0.0f))) + min(by, F(0.0f))) - (size * F(0x1p-19f) + F(0x1p-100f));
@@ -229,7 +247,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 // normal of (b - a) x (c - a), submitted vertex order.
                 vvec3<W> P[3];
                 for (int v = 0; v < 3; ++v) {
-                    const I word = index[v] * I(13) + I(4);
+                    const I word = index[v] * I(kClipVertexFloats) + I(kEyePositionFloat);
                     P[v] = {gather(vertexFloats, word), gather(vertexFloats, word + I(1)), gather(vertexFloats, word + I(2))};
                 }
                 const vvec3<W> N = unitFaceNormals<W>(P, F(1.0f));
@@ -268,12 +286,12 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
             r.stepY01[0] = stepY[0][k], r.stepY01[1] = stepY[1][k];
             r.minX = std::int16_t(box[0][k]), r.minY = std::int16_t(box[1][k]);
             r.maxX = std::int16_t(box[2][k]), r.maxY = std::int16_t(box[3][k]);
-            r.depth = {plane[0][k], plane[1][k], plane[2][k]};
+            r.depth = planes.depth.at(k);
             r.triangleId = t + std::uint32_t(k);
             if (interpolates) {
-                r.invW = {plane[3][k], plane[4][k], plane[5][k]};
-                r.bary1 = {plane[6][k], plane[7][k], plane[8][k]};
-                r.bary2 = {plane[9][k], plane[10][k], plane[11][k]};
+                r.invW = planes.invW.at(k);
+                r.bary1 = planes.bary[0].at(k);
+                r.bary2 = planes.bary[1].at(k);
             } else {
                 r.flatColor.x = flat[0][k], r.flatColor.y = flat[1][k], r.flatColor.z = flat[2][k];
             }

@@ -42,20 +42,31 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
     if (gouraud) lighting.prepare(mesh.mesh->material, lights);
     for (std::size_t i = begin; i < end; i += W) {
         const int n = int(end - i < std::size_t(W) ? end - i : std::size_t(W));
-        alignas(64) float in[6][W];
+        struct {
+            alignas(64) float position[3][W];
+            alignas(64) float normal[3][W];
+        } in;
         for (int k = 0; k < W; ++k) {
             const std::size_t v = i + std::size_t(k < n ? k : 0); // tail lanes repeat a real vertex
-            in[0][k] = positions[v].x, in[1][k] = positions[v].y, in[2][k] = positions[v].z;
-            in[3][k] = normals[v].x, in[4][k] = normals[v].y, in[5][k] = normals[v].z;
+            // Members, not glm's operator[]: a template instantiated here
+            // would be compiled with this instruction set's flags.
+            in.position[0][k] = positions[v].x, in.position[1][k] = positions[v].y, in.position[2][k] = positions[v].z;
+            in.normal[0][k] = normals[v].x, in.normal[1][k] = normals[v].y, in.normal[2][k] = normals[v].z;
         }
-        const F x = F::load(in[0]), y = F::load(in[1]), z = F::load(in[2]);
-        const F nx = F::load(in[3]), ny = F::load(in[4]), nz = F::load(in[5]);
+        const F x = F::load(in.position[0]), y = F::load(in.position[1]), z = F::load(in.position[2]);
+        const F nx = F::load(in.normal[0]), ny = F::load(in.normal[1]), nz = F::load(in.normal[2]);
         const auto row4 = [&](const glm::mat4& M, int r) {
             return (F(M[0][r]) * x + F(M[1][r]) * y) + (F(M[2][r]) * z + F(M[3][r])); // w = 1
         };
-        alignas(64) float res[13][W];
+        // ClipVertex's fields, W lanes each, written out lane by lane below.
+        struct {
+            alignas(64) float clip[4][W];
+            alignas(64) float eyePos[3][W];
+            alignas(64) float eyeNormal[3][W];
+            alignas(64) float color[3][W];
+        } res;
         const F cx = row4(C, 0), cy = row4(C, 1), cz = row4(C, 2), cw = row4(C, 3);
-        cx.store(res[0]), cy.store(res[1]), cz.store(res[2]), cw.store(res[3]);
+        cx.store(res.clip[0]), cy.store(res.clip[1]), cz.store(res.clip[2]), cw.store(res.clip[3]);
         const vvec3<W> P = {row4(E, 0), row4(E, 1), row4(E, 2)};
         // projectVertex, operation by operation.
         alignas(64) float screenZ[2][W];
@@ -89,17 +100,17 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
         const F safeLen = select(hasLength, len, F(1.0f));
         const vvec3<W> N = select(hasLength, vvec3<W>{n3.x / safeLen, n3.y / safeLen, n3.z / safeLen},
                                   vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
-        P.x.store(res[4]), P.y.store(res[5]), P.z.store(res[6]);
-        N.x.store(res[7]), N.y.store(res[8]), N.z.store(res[9]);
+        P.x.store(res.eyePos[0]), P.y.store(res.eyePos[1]), P.z.store(res.eyePos[2]);
+        N.x.store(res.eyeNormal[0]), N.y.store(res.eyeNormal[1]), N.z.store(res.eyeNormal[2]);
         const vvec3<W> color = gouraud ? shadePoints(lighting, P, N)
                                        : vvec3<W>{F(0.0f), F(0.0f), F(0.0f)};
-        color.x.store(res[10]), color.y.store(res[11]), color.z.store(res[12]);
+        color.x.store(res.color[0]), color.y.store(res.color[1]), color.z.store(res.color[2]);
         for (int k = 0; k < n; ++k) {
             ClipVertex& v = out[i + std::size_t(k)];
-            v.clip = {res[0][k], res[1][k], res[2][k], res[3][k]};
-            v.eyePos = {res[4][k], res[5][k], res[6][k]};
-            v.eyeNormal = {res[7][k], res[8][k], res[9][k]};
-            v.color = {res[10][k], res[11][k], res[12][k]};
+            v.clip = {res.clip[0][k], res.clip[1][k], res.clip[2][k], res.clip[3][k]};
+            v.eyePos = {res.eyePos[0][k], res.eyePos[1][k], res.eyePos[2][k]};
+            v.eyeNormal = {res.eyeNormal[0][k], res.eyeNormal[1][k], res.eyeNormal[2][k]};
+            v.color = {res.color[0][k], res.color[1][k], res.color[2][k]};
             screen[i + std::size_t(k)] = {screenXY[0][k], screenXY[1][k], screenZ[0][k], screenZ[1][k]};
             outcodes[i + std::size_t(k)] = std::uint8_t(codes[k]);
         }

@@ -21,12 +21,17 @@
 
 namespace phongrast {
 
+// Tile rows are padded to a multiple of the widest vector's 16 lanes, so
+// that every kernel's whole-vector loads and stores stay inside a row.
+inline constexpr int kTileRowAlign = 16;
+inline constexpr int tileRowStride(int width) { return (width + kTileRowAlign - 1) / kTileRowAlign * kTileRowAlign; }
+
 // One tile's buffers. Planes are row-major with `stride` elements per row,
 // tile-local: element (x - x0, y - y0) holds image pixel (x, y).
 struct TileBuffers {
     int x0, y0;          // tile origin in image pixels
     int width, height;   // pixels of this tile inside the image
-    int stride;          // row pitch of every plane, a multiple of 16
+    int stride;          // row pitch of every plane: tileRowStride(width of a full tile)
     float* depth;        // cleared to 1
     std::uint32_t* slot; // 0 = background, else the slot of the triangle that won the pixel:
                          // an identifier > 0 the caller gives each triangle, unique within the tile

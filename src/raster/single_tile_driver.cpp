@@ -37,7 +37,7 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
     }
     f.tileWidth = tileWidth > 0 ? std::min(tileWidth, options.width) : options.width;
     f.tileHeight = tileHeight > 0 ? std::min(tileHeight, options.height) : options.height;
-    f.stride = (f.tileWidth + 15) / 16 * 16;
+    f.stride = tileRowStride(f.tileWidth);
     f.tilesX = (options.width + f.tileWidth - 1) / f.tileWidth;
     f.tilesY = (options.height + f.tileHeight - 1) / f.tileHeight;
     f.bins.assign(std::size_t(f.tilesX) * std::size_t(f.tilesY), {});
