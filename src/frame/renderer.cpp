@@ -92,8 +92,16 @@ struct Renderer::Impl {
         fb.resize(options.width, options.height); // every pixel is written by its tile
         draw(targetOf(fb), start, stats);
     }
-    // The frame resolved in `frame`, into a validated target.
+    // The frame resolved in `frame`, into a validated target: the pipeline.
     void draw(const RenderTarget& target, std::chrono::steady_clock::time_point start, FrameStats* stats);
+    // Its stages, in order. The front end: batches of triangles and their
+    // records' storage, the vertex stage, set-up and binning (on the workers).
+    std::size_t planBatches(const KernelTable& kernels);
+    void transformVertices(const KernelTable& kernels);
+    void setUpAndBin(const KernelTable& kernels, const TileGrid& grid, std::size_t batchCount);
+    // The back end: every tile, from its bins to its pixels in the target.
+    void drawTiles(const TileJob& job, tbb::combinable<TileCounters>& counters,
+                   tbb::combinable<std::uint64_t>& tilesTouched);
 };
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>()) { impl_->configure(options); }
@@ -116,92 +124,25 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
 {
     const KernelTable& kernels = kernelTable(isa);
     const TileGrid grid(options.width, options.height, options.tileWidth, options.tileHeight);
-
-    // Batches: consecutive triangles of one mesh, in scene order.
-    std::size_t batchCount = 0;
-    for (const MeshFrame& m : frame.meshes)
-        batchCount += (m.mesh->triangles.size() + kBatchTriangles - 1) / kBatchTriangles;
-    if (batches.size() < batchCount) batches.resize(batchCount);
-    {
-        // Each batch's records go to its own slice of one pool.
-        std::size_t b = 0, records = 0;
-        for (const MeshFrame& m : frame.meshes) {
-            const std::uint32_t n = std::uint32_t(m.mesh->triangles.size());
-            for (std::uint32_t first = 0; first < n; first += kBatchTriangles, ++b) {
-                batches[b].mesh = &m;
-                batches[b].firstTriangle = first;
-                batches[b].endTriangle = std::min(n, first + kBatchTriangles);
-                records += recordCapacity(batches[b].endTriangle - first, kernels.lanes);
-            }
-        }
-        resizeOnHugePages(recordPool, records); // grown without copying the old records
-        RasterTriangle* slice = recordPool.data();
-        for (std::size_t i = 0; i < batchCount; ++i) {
-            TriangleBatch& batch = batches[i];
-            batch.triangles = slice;
-            batch.capacity = recordCapacity(batch.endTriangle - batch.firstTriangle, kernels.lanes);
-            slice += batch.capacity;
-        }
-    }
-    vertices.resize(frame.meshes.size());
-    outcodes.resize(frame.meshes.size());
-    screen.resize(frame.meshes.size());
-
+    const std::size_t batchCount = planBatches(kernels);
+    arena->execute([&] {
+        transformVertices(kernels);
+        setUpAndBin(kernels, grid, batchCount);
+    });
+    const auto frontEndDone = std::chrono::steady_clock::now();
     std::vector<ShadeParams> params(frame.meshes.size());
     for (std::size_t i = 0; i < frame.meshes.size(); ++i)
         params[i] = {&frame.meshes[i].mesh->material, &frame.lights, frame.meshes[i].shading};
+    const TileOutput output(target, frame.background, options.width, options.height);
+    const TileJob job{&grid, batches.data(), batchCount, &params, &kernels, &output};
+    tbb::combinable<TileCounters> tileCounters;
+    tbb::combinable<std::uint64_t> tilesTouched;
+    arena->execute([&] { drawTiles(job, tileCounters, tilesTouched); });
 
+    if (!statsOut) return;
     FrameStats stats;
     stats.isa = kernels.name;
     stats.threads = threads;
-    tbb::combinable<TileCounters> tileCounters;
-    tbb::combinable<std::uint64_t> tilesTouched;
-    double msSetup = 0.0;
-    const auto backEndStart = [&] {
-        arena->execute([&] {
-            // Vertex stage.
-            for (std::size_t m = 0; m < frame.meshes.size(); ++m) {
-                const MeshFrame& mesh = frame.meshes[m];
-                // A mesh without triangles draws nothing (and may lack normals).
-                if (mesh.mesh->triangles.empty()) continue;
-                vertices[m].resize(mesh.mesh->positions.size());
-                outcodes[m].resize(mesh.mesh->positions.size() + kOutcodePadding);
-                std::fill_n(outcodes[m].end() - kOutcodePadding, kOutcodePadding, std::uint8_t(0));
-                screen[m].resize(mesh.mesh->positions.size());
-                ClipVertex* out = vertices[m].data();
-                std::uint8_t* codes = outcodes[m].data();
-                ScreenVertex* projected = screen[m].data();
-                tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices[m].size(), kVertexChunk),
-                                  [&](const tbb::blocked_range<std::size_t>& r) {
-                                      kernels.transformVertices(frame, mesh, r.begin(), r.end(), out, projected, codes);
-                                  });
-            }
-            // Set-up and binning.
-            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batchCount, 1),
-                              [&](const tbb::blocked_range<std::size_t>& r) {
-                                  for (std::size_t b = r.begin(); b < r.end(); ++b) {
-                                      TriangleBatch& batch = batches[b];
-                                      const std::uint32_t m = batch.mesh->objectId;
-                                      setupAndBin(frame, kernels, vertices[m].data(), screen[m].data(), outcodes[m].data(), grid, batch);
-                                  }
-                              });
-        });
-        msSetup = msSince(start);
-        return std::chrono::steady_clock::now();
-    }();
-
-    // batches may hold more than batchCount from an earlier, larger frame.
-    const TileOutput output(target, frame.background, options.width, options.height);
-    const TileJob job{&grid, batches.data(), batchCount, &params, &kernels, &output};
-    arena->execute([&] {
-        tbb::parallel_for(tbb::blocked_range<int>(0, grid.count(), 1), [&](const tbb::blocked_range<int>& r) {
-            TileScratch& s = scratch.local();
-            TileCounters& c = tileCounters.local();
-            for (int tile = r.begin(); tile < r.end(); ++tile)
-                if (drawTile(job, tile, s, c)) ++tilesTouched.local();
-        });
-    });
-
     for (std::size_t b = 0; b < batchCount; ++b) {
         const TriangleBatch& batch = batches[b];
         stats.trianglesIn += batch.endTriangle - batch.firstTriangle;
@@ -216,10 +157,84 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
         stats.hiddenByTileDepth += c.hiddenByTileDepth;
     });
     stats.tilesTouched = tilesTouched.combine([](std::uint64_t a, std::uint64_t b) { return a + b; });
-    stats.msSetup = msSetup;
-    stats.msRaster = msSince(backEndStart);
+    stats.msSetup = std::chrono::duration<double, std::milli>(frontEndDone - start).count();
+    stats.msRaster = msSince(frontEndDone);
     stats.msTotal = msSince(start);
-    if (statsOut) *statsOut = stats;
+    *statsOut = stats;
+}
+
+std::size_t Renderer::Impl::planBatches(const KernelTable& kernels)
+{
+    // Batches: consecutive triangles of one mesh, in scene order.
+    std::size_t batchCount = 0;
+    for (const MeshFrame& m : frame.meshes)
+        batchCount += (m.mesh->triangles.size() + kBatchTriangles - 1) / kBatchTriangles;
+    if (batches.size() < batchCount) batches.resize(batchCount); // may hold more, from an earlier frame
+    // Each batch's records go to its own slice of one pool.
+    std::size_t b = 0, records = 0;
+    for (const MeshFrame& m : frame.meshes) {
+        const std::uint32_t n = std::uint32_t(m.mesh->triangles.size());
+        for (std::uint32_t first = 0; first < n; first += kBatchTriangles, ++b) {
+            batches[b].mesh = &m;
+            batches[b].firstTriangle = first;
+            batches[b].endTriangle = std::min(n, first + kBatchTriangles);
+            records += recordCapacity(batches[b].endTriangle - first, kernels.lanes);
+        }
+    }
+    resizeOnHugePages(recordPool, records); // grown without copying the old records
+    RasterTriangle* slice = recordPool.data();
+    for (std::size_t i = 0; i < batchCount; ++i) {
+        TriangleBatch& batch = batches[i];
+        batch.triangles = slice;
+        batch.capacity = recordCapacity(batch.endTriangle - batch.firstTriangle, kernels.lanes);
+        slice += batch.capacity;
+    }
+    return batchCount;
+}
+
+void Renderer::Impl::transformVertices(const KernelTable& kernels)
+{
+    vertices.resize(frame.meshes.size());
+    outcodes.resize(frame.meshes.size());
+    screen.resize(frame.meshes.size());
+    for (std::size_t m = 0; m < frame.meshes.size(); ++m) {
+        const MeshFrame& mesh = frame.meshes[m];
+        // A mesh without triangles draws nothing (and may lack normals).
+        if (mesh.mesh->triangles.empty()) continue;
+        const std::size_t n = mesh.mesh->positions.size();
+        vertices[m].resize(n);
+        outcodes[m].resize(n + kOutcodePadding);
+        std::fill_n(outcodes[m].end() - kOutcodePadding, kOutcodePadding, std::uint8_t(0));
+        screen[m].resize(n);
+        ClipVertex* out = vertices[m].data();
+        std::uint8_t* codes = outcodes[m].data();
+        ScreenVertex* projected = screen[m].data();
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kVertexChunk), [&](const tbb::blocked_range<std::size_t>& r) {
+            kernels.transformVertices(frame, mesh, r.begin(), r.end(), out, projected, codes);
+        });
+    }
+}
+
+void Renderer::Impl::setUpAndBin(const KernelTable& kernels, const TileGrid& grid, std::size_t batchCount)
+{
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batchCount, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t b = r.begin(); b < r.end(); ++b) {
+            TriangleBatch& batch = batches[b];
+            const std::uint32_t m = batch.mesh->objectId;
+            setupAndBin(frame, kernels, vertices[m].data(), screen[m].data(), outcodes[m].data(), grid, batch);
+        }
+    });
+}
+
+void Renderer::Impl::drawTiles(const TileJob& job, tbb::combinable<TileCounters>& counters,
+                               tbb::combinable<std::uint64_t>& tilesTouched)
+{
+    tbb::parallel_for(tbb::blocked_range<int>(0, job.grid->count(), 1), [&](const tbb::blocked_range<int>& r) {
+        TileScratch& s = scratch.local();
+        TileCounters& c = counters.local();
+        for (int tile = r.begin(); tile < r.end(); ++tile)
+            if (drawTile(job, tile, s, c)) ++tilesTouched.local();
+    });
 }
 
 } // namespace phongrast
