@@ -1,7 +1,7 @@
 // The per-ISA kernels on BENCH_SCENES.md's benchmark set, one thread,
 // 1920x1080: ISA x shading x scene, forward path (rasterizeAndShade) and
 // deferred path (rasterizeVisibility then shadeTile), through the
-// single-tile driver (raster/single_tile_driver.h) on 128x128 tiles with the
+// single-tile driver (frame/single_tile_driver.h) on 128x128 tiles with the
 // triangles binned by their boxes. Timed per iteration: clearing the tiles,
 // the kernels and writing the tiles out; the vertex stage and triangle set-up
 // run once before timing (they are benchmarked apart: KernelVertices/). The
@@ -9,7 +9,8 @@
 // Reference/<scene>/<shading>.
 //
 //   build/phongrast_bench --benchmark_filter='Kernel|Reference' --benchmark_min_time=0.05
-#include "raster/single_tile_driver.h"
+#include "frame/frame_context.h"
+#include "frame/single_tile_driver.h"
 #include "phongrast/load_scene.h"
 
 #include <benchmark/benchmark.h>

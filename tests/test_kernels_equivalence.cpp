@@ -1,5 +1,5 @@
 // Every kernel width against the scalar reference (renderReference), through
-// the single-tile driver (raster/single_tile_driver.h) on both paths —
+// the single-tile driver (frame/single_tile_driver.h) on both paths —
 // forward (rasterizeAndShade) and visibility + deferred (rasterizeVisibility,
 // then shadeTile) — and through the tiled Renderer.
 //
@@ -12,7 +12,8 @@
 
 #include "geometry/vertex_stage.h"
 #include "phongrast/renderer.h"
-#include "raster/single_tile_driver.h"
+#include "frame/frame_context.h"
+#include "frame/single_tile_driver.h"
 #include "phongrast/load_scene.h"
 #include "phongrast/procedural.h"
 #include "scene/quick_look.h"

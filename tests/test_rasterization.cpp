@@ -9,7 +9,7 @@
 #include "geometry/triangle_setup.h"
 #include "phongrast/error.h"
 #include "random_soup.h"
-#include "raster/single_tile_driver.h"
+#include "frame/single_tile_driver.h"
 #include "reference_test_util.h"
 
 #include <gtest/gtest.h>

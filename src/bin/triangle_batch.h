@@ -8,9 +8,9 @@
 #pragma once
 
 #include "bin/tile_grid.h"
-#include "frame/frame_context.h"
 #include "geometry/primitive_assembly.h"
 #include "memory/huge_pages.h"
+#include "pipeline/frame_data.h"
 #include "raster/kernel_table.h"
 
 #include <cstdint>
@@ -22,17 +22,6 @@ namespace phongrast {
 
 static_assert(std::is_trivially_default_constructible_v<RasterTriangle>, "grown without initialisation");
 
-// A triangle in a tile's bin, with what the tile needs of it before (or
-// instead of) reading its record: its facing, to draw front faces first; its
-// nearest depth, to skip it behind the tile's depth bound; its id, for the
-// write-out. Read in order, so the tile's only scattered reads are the
-// records of the triangles it draws.
-struct BinEntry {
-    static constexpr std::uint32_t kBackFacing = 0x80000000u, kIndex = 0x7fffffffu;
-    std::uint32_t triangle; // index into TriangleBatch::triangles, | kBackFacing for a back face
-    float nearest;          // TriangleSummary's
-    std::uint32_t triangleId;
-};
 
 struct TriangleBatch {
     const MeshFrame* mesh = nullptr;

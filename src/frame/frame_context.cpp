@@ -1,6 +1,7 @@
 #include "frame/frame_context.h"
 
 #include "frame/validate_scene.h"
+#include "geometry/clip_triangle.h"
 #include "phongrast/error.h"
 #include "scene/averaged_mesh.h"
 #include "scene/geometry_hash.h"

@@ -6,17 +6,13 @@
 // clipping w >= near > 0, so no later step divides by w <= 0.
 #pragma once
 
-#include "geometry/clip_vertex.h"
+#include "pipeline/frame_data.h"
 
 namespace phongrast {
 
 // At most 3 + 6 vertices: each plane adds at most one.
 inline constexpr int kMaxClippedVertices = 9;
 
-struct ClipPlanes {
-    float guardX; // gx: |x| <= gx w keeps x inside the guard band
-    float guardY;
-};
 
 ClipPlanes makeClipPlanes(int width, int height);
 

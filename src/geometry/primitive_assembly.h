@@ -3,9 +3,9 @@
 // renderers call this, so their triangles are identical.
 #pragma once
 
-#include "frame/frame_context.h"
 #include "geometry/clip_triangle.h"
 #include "geometry/triangle_setup.h"
+#include "pipeline/frame_data.h"
 
 #include <cstdint>
 #include <deque>

@@ -17,73 +17,16 @@
 //     q(dx, dy) = (q.c + q.a dx) + q.b dy      (float, in this order, no FMA)
 #pragma once
 
-#include "geometry/clip_vertex.h"
 #include "geometry/face_normal.h"
 #include "geometry/fixed_point.h"
-#include "phongrast/render.h"
+#include "pipeline/frame_data.h"
 
 #include <cstddef>
 #include <cstdint>
 
 namespace phongrast {
 
-struct Plane {
-    float a, b, c;
-    float at(float dx, float dy) const { return (c + a * dx) + b * dy; }
-};
 
-// Two 64-byte lines, one per pass: the visibility pass reads the first
-// (coverage and depth), lighting the second. A million-triangle frame holds
-// ~130 MB of these, far beyond cache, so bytes per triangle are time: the
-// object id is the mesh's (known per batch, not stored), edge 2's steps are
-// derived, the box is 16-bit (image sides are at most kMaxImageSide).
-struct alignas(64) RasterTriangle {
-    // Edge i: biased value at the centre of pixel (minX, minY).
-    std::int64_t edgeAtOrigin[3];
-    // Steps per subpixel of edges 0 and 1 (|step| < 2^24, fixed_point.h).
-    // The steps of a triangle's three edges sum to zero (they are the
-    // negated sides), so edge 2's are minus the sum: see stepX(), stepY().
-    std::int32_t stepX01[2], stepY01[2];
-    // Inclusive pixel bounding box, clipped to the viewport.
-    std::int16_t minX, minY, maxX, maxY;
-    Plane depth;              // window depth z/w in [0, 1], clamped on use
-    std::uint32_t triangleId; // index within its mesh
-
-    // Perspective-correct barycentrics: b_i = plane_i / invW for i = 1, 2
-    // (b_0 = 1 - b_1 - b_2). With Interpolation::Linear, invW == 1. Not set
-    // for Shading::Flat, which interpolates nothing and keeps its one colour
-    // where bary2 would be.
-    Plane invW, bary1;
-    union {
-        Plane bary2;
-        glm::vec3 flatColor; // Shading::Flat: the triangle's one colour
-    };
-    std::int8_t bias[3]; // 0 for a top or left edge, -1 otherwise
-    // Counter-clockwise as submitted; set-up then swapped vertices 1 and 2 so
-    // that the interior is positive.
-    bool frontFacing;
-    // The three vertices (eye position, normal, Gouraud colour), in the
-    // interior-positive order. They point into storage that outlives the
-    // triangle: the frame's vertex arrays, or the clipper's output
-    // (primitive_assembly.h).
-    const ClipVertex* vertex[3];
-};
-static_assert(sizeof(RasterTriangle) == 128, "two cache lines");
-static_assert(offsetof(RasterTriangle, invW) == 64, "lighting starts the second line");
-
-// A vertex after projection, computed once per vertex by the vertex stage
-// (and by set-up for the clipper's new vertices): snapped subpixel position,
-// NDC depth z/w and 1/w.
-struct ScreenVertex {
-    std::int32_t x, y;
-    float z, invW;
-};
-
-struct Viewport {
-    int width, height;
-    Cull cull;
-    Interpolation interpolation;
-};
 
 ScreenVertex projectVertex(const glm::vec4& clip, const Viewport& viewport);
 

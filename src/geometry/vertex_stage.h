@@ -3,7 +3,7 @@
 // and for Gouraud the lighting at the vertex.
 #pragma once
 
-#include "frame/frame_context.h"
+#include "pipeline/frame_data.h"
 
 #include <vector>
 

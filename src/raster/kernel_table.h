@@ -11,10 +11,10 @@
 // unit of 8 bits.
 #pragma once
 
-#include "frame/frame_context.h"
 #include "geometry/primitive_assembly.h"
 #include "geometry/triangle_setup.h"
 #include "phongrast/render.h"
+#include "pipeline/frame_data.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -82,22 +82,6 @@ struct TileBin {
     SlotOrder order;
 };
 
-// What binning and the back end need of a set-up triangle without reading
-// its record (which is far out of cache on a big mesh): its one tile, box
-// area and facing, to bin it; its nearest depth, to skip it behind a tile's
-// depth bound; its id, for the write-out.
-struct TriangleSummary {
-    static constexpr std::uint16_t kSeveralTiles = 0xffff;
-    float nearest;            // nearestDepth(record)
-    std::uint32_t triangleId; // record.triangleId
-    // The tile holding the record's whole box, or column kSeveralTiles: the
-    // box spans tiles, or the job's tiles are not powers of two (binning then
-    // reads the record's box).
-    std::uint16_t column, row;
-    std::uint32_t area : 31;  // the box's pixels, when in one tile (at most kMaxTileSide^2)
-    std::uint32_t frontFacing : 1; // record.frontFacing
-};
-static_assert(sizeof(TriangleSummary) == 16);
 
 struct TileCounters {
     std::uint64_t pixelsCovered = 0; // pixel-triangle pairs inside the edges

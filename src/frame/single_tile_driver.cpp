@@ -1,4 +1,6 @@
-#include "raster/single_tile_driver.h"
+#include "frame/single_tile_driver.h"
+
+#include "frame/frame_context.h"
 
 #include <algorithm>
 #include <random>

@@ -10,8 +10,8 @@
 // it.
 #pragma once
 
-#include "frame/frame_context.h"
 #include "geometry/primitive_assembly.h"
+#include "pipeline/frame_data.h"
 #include "raster/kernel_table.h"
 
 #include <deque>

@@ -1,0 +1,157 @@
+// The frame data the pipeline's stages hand on, and nothing else: the one
+// contract between them, in the spirit of llvmpipe's lp_scene.h. The frame
+// set-up (src/frame) resolves a FrameContext of MeshFrames; the vertex stage
+// and the clipper (src/geometry) make ClipVertex and ScreenVertex; set-up
+// makes a RasterTriangle record and its TriangleSummary; binning (src/bin)
+// files BinEntry lists per tile; the tiles (src/frame, src/raster, src/shade)
+// read them. Every stage includes this header, none includes another stage's
+// to learn what it is handed.
+//
+// Spaces: object --model--> world --view--> eye --projection--> clip.
+// The projection maps eye z in [-near, -far] to clip depth z/w in [0, 1].
+#pragma once
+
+#include "geometry/clip_vertex.h"
+#include "phongrast/render.h"
+#include "shade/eye_lights.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace phongrast {
+
+// ---- Projection and clipping -------------------------------------------------
+
+// A vertex after projection, computed once per vertex by the vertex stage
+// (and by set-up for the clipper's new vertices): snapped subpixel position,
+// NDC depth z/w and 1/w.
+struct ScreenVertex {
+    std::int32_t x, y;
+    float z, invW;
+};
+
+struct Viewport {
+    int width, height;
+    Cull cull;
+    Interpolation interpolation;
+};
+
+// The guard band the clipper keeps coordinates inside (geometry/clip_triangle.h).
+struct ClipPlanes {
+    float guardX; // gx: |x| <= gx w keeps x inside the guard band
+    float guardY;
+};
+
+// ---- Set-up records (geometry/triangle_setup.h) ----------------------------
+
+struct Plane {
+    float a, b, c;
+    float at(float dx, float dy) const { return (c + a * dx) + b * dy; }
+};
+
+// Two 64-byte lines, one per pass: the visibility pass reads the first
+// (coverage and depth), lighting the second. A million-triangle frame holds
+// ~130 MB of these, far beyond cache, so bytes per triangle are time: the
+// object id is the mesh's (known per batch, not stored), edge 2's steps are
+// derived, the box is 16-bit (image sides are at most kMaxImageSide).
+struct alignas(64) RasterTriangle {
+    // Edge i: biased value at the centre of pixel (minX, minY).
+    std::int64_t edgeAtOrigin[3];
+    // Steps per subpixel of edges 0 and 1 (|step| < 2^24, fixed_point.h).
+    // The steps of a triangle's three edges sum to zero (they are the
+    // negated sides), so edge 2's are minus the sum: see stepX(), stepY().
+    std::int32_t stepX01[2], stepY01[2];
+    // Inclusive pixel bounding box, clipped to the viewport.
+    std::int16_t minX, minY, maxX, maxY;
+    Plane depth;              // window depth z/w in [0, 1], clamped on use
+    std::uint32_t triangleId; // index within its mesh
+
+    // Perspective-correct barycentrics: b_i = plane_i / invW for i = 1, 2
+    // (b_0 = 1 - b_1 - b_2). With Interpolation::Linear, invW == 1. Not set
+    // for Shading::Flat, which interpolates nothing and keeps its one colour
+    // where bary2 would be.
+    Plane invW, bary1;
+    union {
+        Plane bary2;
+        glm::vec3 flatColor; // Shading::Flat: the triangle's one colour
+    };
+    std::int8_t bias[3]; // 0 for a top or left edge, -1 otherwise
+    // Counter-clockwise as submitted; set-up then swapped vertices 1 and 2 so
+    // that the interior is positive.
+    bool frontFacing;
+    // The three vertices (eye position, normal, Gouraud colour), in the
+    // interior-positive order. They point into storage that outlives the
+    // triangle: the frame's vertex arrays, or the clipper's output
+    // (primitive_assembly.h).
+    const ClipVertex* vertex[3];
+};
+static_assert(sizeof(RasterTriangle) == 128, "two cache lines");
+static_assert(offsetof(RasterTriangle, invW) == 64, "lighting starts the second line");
+
+// What binning and the back end need of a set-up triangle without reading
+// its record (which is far out of cache on a big mesh): its one tile, box
+// area and facing, to bin it; its nearest depth, to skip it behind a tile's
+// depth bound; its id, for the write-out.
+struct TriangleSummary {
+    static constexpr std::uint16_t kSeveralTiles = 0xffff;
+    float nearest;            // nearestDepth(record)
+    std::uint32_t triangleId; // record.triangleId
+    // The tile holding the record's whole box, or column kSeveralTiles: the
+    // box spans tiles, or the job's tiles are not powers of two (binning then
+    // reads the record's box).
+    std::uint16_t column, row;
+    std::uint32_t area : 31;  // the box's pixels, when in one tile (at most kMaxTileSide^2)
+    std::uint32_t frontFacing : 1; // record.frontFacing
+};
+static_assert(sizeof(TriangleSummary) == 16);
+
+// ---- Binning (bin/triangle_batch.h) ------------------------------------------
+
+// A triangle in a tile's bin, with what the tile needs of it before (or
+// instead of) reading its record: its facing, to draw front faces first; its
+// nearest depth, to skip it behind the tile's depth bound; its id, for the
+// write-out. Read in order, so the tile's only scattered reads are the
+// records of the triangles it draws.
+struct BinEntry {
+    static constexpr std::uint32_t kBackFacing = 0x80000000u, kIndex = 0x7fffffffu;
+    std::uint32_t triangle; // index into TriangleBatch::triangles, | kBackFacing for a back face
+    float nearest;          // TriangleSummary's
+    std::uint32_t triangleId;
+};
+
+// ---- The frame -------------------------------------------------------------
+
+struct MeshFrame {
+    const Mesh* mesh;          // with one normal per position
+    glm::mat4 eyeFromObject;   // view * model
+    glm::mat4 clipFromObject;  // projection * view * model
+    glm::mat3 normalToEye;     // inverse transpose of eyeFromObject's 3x3
+    Shading shading;           // after the options' override
+    std::uint32_t objectId;
+};
+
+// A mesh that came without normals, with the averaged normals derived for it
+// (scene/vertex_normals.h, which also splits vertices at creases). Kept from
+// frame to frame and derived again only when the geometry or the crease angle
+// changes: deriving costs far more than checking (geometryHash).
+struct DerivedNormals {
+    bool valid = false;
+    std::uint64_t geometryHash = 0;
+    std::size_t positionCount = 0, triangleCount = 0;
+    float creaseDegrees = 0.0f;
+    Mesh mesh; // derived geometry; name, model, material and shading copied each frame
+};
+
+struct FrameContext {
+    View view;
+    glm::mat4 eyeFromWorld, clipFromEye; // view's
+    EyeLights lights;
+    std::vector<MeshFrame> meshes;
+    Viewport viewport;
+    ClipPlanes planes;
+    glm::vec3 background;
+    std::vector<DerivedNormals> derivedNormals; // by mesh index; used for meshes without normals
+};
+
+} // namespace phongrast
