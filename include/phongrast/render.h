@@ -58,11 +58,11 @@ struct RenderOptions {
     // Renderer changes no process-wide setting, and threads beyond the CPUs
     // only split the work finer.
     bool raiseThreadLimit = false;
-    // Screen tile of the fast path. 64x64: its five planes (depth, slot, RGB;
-    // 80 KB) stay in L2 while the tile is worked, and a 1080p frame has 510
-    // tiles, enough to keep 16+ workers busy with stealing. 128x128 measured
-    // ~9% faster on sphere:1000000 on this 2-core machine but leaves only 135
-    // tiles, too coarse a grain for many-core machines.
+    // Screen tile of the fast path, multiples of 8 up to kMaxTileSide. 64x64:
+    // its five planes (depth, slot, RGB; 80 KB) stay in L2 while the tile is
+    // worked, and a 1080p frame has 510 tiles, enough to keep 16+ workers
+    // busy with stealing (larger tiles are a little faster on few cores, see
+    // the README's FrameTile/ figures, but too coarse a grain for many).
     int tileWidth = 64;
     int tileHeight = 64;
 };
@@ -70,8 +70,8 @@ struct RenderOptions {
 // Allocator of the Framebuffer's planes: 64-byte (cache-line) aligned, so
 // that the fast path's tiles (64 pixels wide by default, multiples of 8 in
 // general) write whole lines of an image 16 pixels wide or any multiple
-// (1920, say) with non-temporal stores. (A line only partly streamed costs the memory
-// a merge: aligned planes made the write-out ~18% cheaper on quads:16.)
+// (1920, say) with non-temporal stores: a line only partly streamed costs
+// the memory a merge. Use it for a RenderTarget's planes too.
 template<class T> struct LineAlignedAllocator {
     using value_type = T;
     LineAlignedAllocator() = default;

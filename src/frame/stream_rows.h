@@ -5,10 +5,8 @@
 // working set. A frame that fits in that cache (an RGBA8 1080p frame is
 // 8 MB) goes out with ordinary stores: the previous frame's lines are still
 // cached, so the reads cost little, the writes stay in cache, and whoever
-// reads the frame next (a texture upload) finds it there. Measured on the
-// 2-core Zen 5 VM (Output/ benchmarks): ordinary stores made the RGBA8 frame
-// of one tiny triangle 1.3-3x faster, non-temporal ones the 50 MB
-// Framebuffer frame 1.3-2x faster. SSE2, part of every x86-64. Call
+// reads the frame next (a texture upload) finds it there (the README's
+// Output/ figures). SSE2, part of every x86-64. Call
 // streamFence() when a tile is written out, before another thread may read
 // the image.
 #pragma once
