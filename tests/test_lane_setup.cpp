@@ -158,7 +158,7 @@ TEST_P(LaneSetup, RandomSoupsMatchTheScalarSetUp)
                             (s == Shading::Flat ? " flat" : " phong"));
             }
     // Both kinds of summary were compared with the scalar one.
-    EXPECT_GT(inOneTile, 500u);
+    EXPECT_GT(inOneTile, 300u);
     EXPECT_GT(acrossTiles, 1000u);
 }
 

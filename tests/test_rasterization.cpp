@@ -12,6 +12,8 @@
 #include "frame/single_tile_driver.h"
 #include "reference_test_util.h"
 
+#include "phongrast/renderer.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -489,4 +491,31 @@ TEST(DepthLowerBound, BelowEveryDepthOfItsBox)
         }
     }
     EXPECT_GT(checked, 100000);
+}
+
+// Set-up tests the centres of a box of at most 2 x 2 pixels itself: a
+// triangle covering none of them is culled there (counted, never rasterized),
+// one covering a single centre is drawn there and nowhere else, by the
+// reference and the tiled renderer alike.
+TEST(Rasterization, TinyTrianglesBetweenCentresAreCulledAtSetUp)
+{
+    const int w = 16, h = 12;
+    // A triangle whose box holds the centres (5.5, 4.5) and (5.5, 5.5), both
+    // outside it (below its edge y = x - 0.6, and beyond x + y = 10.6): the
+    // box test alone would keep it. And one around the centre (9.5, 6.5).
+    const std::vector<glm::dvec2> points = {{5.0, 4.4}, {5.6, 5.0}, {5.0, 5.6}, {9.2, 6.2}, {9.9, 6.3}, {9.4, 6.9}};
+    const Scene scene = test::screenScene({test::screenMesh(points, {{0, 2, 1}, {3, 5, 4}}, w, h)});
+    for (int path = 0; path < 2; ++path) {
+        FrameStats stats;
+        Framebuffer fb;
+        const RenderOptions o = test::smallOptions(w, h);
+        if (path == 0) renderReference(scene, o, fb, &stats);
+        else Renderer(o).render(scene, fb, &stats);
+        EXPECT_EQ(stats.trianglesIn, 2u) << path;
+        EXPECT_EQ(stats.trianglesCulled, 1u) << path;
+        EXPECT_EQ(stats.trianglesRasterized, 1u) << path;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                EXPECT_EQ(fb.triangleId[fb.index(x, y)], (x == 9 && y == 6) ? 2u : 0u) << x << "," << y << " path " << path;
+    }
 }

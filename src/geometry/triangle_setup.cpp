@@ -101,6 +101,11 @@ bool setupTriangle(const ClipVertex* const v[3], const ScreenVertex s[3], const 
         t.edgeAtOrigin[i] = e + t.bias[i];
     }
 
+    // A box of at most 2 x 2 pixels (most triangles of a dense mesh): its
+    // centres are tested here, and a triangle covering none of them is culled
+    // before its record is written, binned and visited by a tile.
+    if (maxX - minX < 2 && maxY - minY < 2 && !coversABoxCentre(t)) return false;
+
     for (int i = 0; i < 3; ++i) t.vertex[i] = v[order[i]];
     const BarycentricPlanes p = barycentricPlanes(t, area2);
     t.depth = makePlane(p, s[order[0]].z, s[order[1]].z, s[order[2]].z);

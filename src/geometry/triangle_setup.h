@@ -74,6 +74,17 @@ static inline std::int64_t minEdgeOver(const RasterTriangle& t, int i, int x0, i
     return edgeAt(t, i, (stepX(t, i) > 0 ? x0 : x1) - t.minX, (stepY(t, i) > 0 ? y0 : y1) - t.minY);
 }
 
+// Whether the triangle covers a pixel centre of its box, for a box of at
+// most 2 x 2 pixels (set-up's early test; the SIMD set-up tests the same
+// centres with the same integers).
+static inline bool coversABoxCentre(const RasterTriangle& t)
+{
+    for (int dy = 0; dy <= t.maxY - t.minY; ++dy)
+        for (int dx = 0; dx <= t.maxX - t.minX; ++dx)
+            if (edgeAt(t, 0, dx, dy) >= 0 && edgeAt(t, 1, dx, dy) >= 0 && edgeAt(t, 2, dx, dy) >= 0) return true;
+    return false;
+}
+
 // Twice the triangle's area in subpixels squared (> 0): the unbiased edge
 // values sum to it at every point.
 inline std::int64_t doubleArea(const RasterTriangle& t)

@@ -160,7 +160,8 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
         const I maxX = min(I(vp.width - 1), (hiX - I(kHalfPixel)) >> kSubpixelBits);
         const I maxY = min(I(vp.height - 1), (hiY - I(kHalfPixel)) >> kSubpixelBits);
         drawn = drawn & !(minX > maxX) & !(minY > maxY);
-        const unsigned simpleBits = bits(simple), drawnBits = bits(drawn), frontBits = bits(front);
+        const unsigned simpleBits = bits(simple), frontBits = bits(front);
+        unsigned drawnBits = bits(drawn);
 
         // Set-up results per lane; all but box, vi and area are filled only
         // when some lane is drawn, and read for drawn lanes only.
@@ -175,14 +176,33 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
         if (drawnBits) {
             const I originX = (minX << kSubpixelBits) + I(kHalfPixel), originY = (minY << kSubpixelBits) + I(kHalfPixel);
             const I xs[3] = {x0, x1, x2}, ys[3] = {y0, y1, y2};
+            B inside[4] = {B(true), B(true), B(true), B(true)};
             for (int i = 0; i < 3; ++i) {
                 const int a = (i + 1) % 3, b = (i + 2) % 3;
                 const I dx = xs[b] - xs[a], dy = ys[b] - ys[a];
                 const I sx = I(0) - dy, sy = dx;
                 sx.store(stepX[i]), sy.store(stepY[i]);
-                (sx * (originX - xs[a]) + sy * (originY - ys[a])).store(edge[i]); // unbiased
+                const I e = sx * (originX - xs[a]) + sy * (originY - ys[a]); // unbiased
+                e.store(edge[i]);
                 const B topLeft = ((dy == I(0)) & (dx > I(0))) | (dy < I(0));
-                select(topLeft, I(0), I(-1)).store(bias[i]);
+                const I edgeBias = select(topLeft, I(0), I(-1));
+                edgeBias.store(bias[i]);
+                // coversABoxCentre's edge values at the centres (0, 0), (1, 0),
+                // (0, 1), (1, 1) of the box (int32: a lane triangle spans
+                // less than kLaneSetupSpread subpixels).
+                const I e0 = e + edgeBias, ex = sx << kSubpixelBits, ey = sy << kSubpixelBits;
+                for (int c = 0; c < 4; ++c)
+                    inside[c] = inside[c] & !(e0 + ((c & 1) ? ex : I(0)) + ((c & 2) ? ey : I(0)) < I(0));
+            }
+            // A box of at most 2 x 2 pixels whose centres are all outside: culled
+            // here, as the scalar set-up culls it.
+            {
+                const I w = maxX - minX, h = maxY - minY;
+                const B tiny = (w < I(2)) & (h < I(2));
+                const B covers = inside[0] | (inside[1] & (w > I(0))) | (inside[2] & (h > I(0))) |
+                                 (inside[3] & (w > I(0)) & (h > I(0)));
+                drawn = drawn & (covers | !tiny);
+                drawnBits = bits(drawn);
             }
 
             // Planes, the scalar code's double arithmetic on D::size lanes at a time.
