@@ -41,6 +41,18 @@ void checkRange(std::size_t first, std::size_t count, std::size_t n, const std::
                     "are not all among the mesh's " + std::to_string(n));
 }
 
+// A change of a mesh's settings (not its geometry): checked, then made to
+// the mesh and to its averaged form alike.
+template <class Check, class Apply>
+void changeSettings(PreparedScene::Impl& scene, MeshId id, Check&& check, Apply&& apply)
+{
+    const std::size_t index = scene.indexOf(id);
+    PreparedMesh& m = *scene.meshes[index];
+    check(meshLabel(m.source, index));
+    apply(m.source);
+    if (m.averaged) apply(*m.averaged);
+}
+
 } // namespace
 
 std::size_t PreparedScene::Impl::indexOf(MeshId id) const
@@ -140,30 +152,21 @@ void PreparedScene::removeMesh(MeshId id)
 
 void PreparedScene::setModel(MeshId id, const glm::mat4& model)
 {
-    const std::size_t index = impl_->indexOf(id);
-    PreparedMesh& m = *impl_->meshes[index];
-    validateModel(model, meshLabel(m.source, index));
-    m.source.model = model;
-    if (m.averaged) m.averaged->model = model;
+    changeSettings(*impl_, id, [&](const std::string& where) { validateModel(model, where); },
+                   [&](Mesh& m) { m.model = model; });
     impl_->placementChanged();
 }
 
 void PreparedScene::setMaterial(MeshId id, const Material& material)
 {
-    const std::size_t index = impl_->indexOf(id);
-    PreparedMesh& m = *impl_->meshes[index];
-    validateMaterial(material, meshLabel(m.source, index));
-    m.source.material = material;
-    if (m.averaged) m.averaged->material = material;
+    changeSettings(*impl_, id, [&](const std::string& where) { validateMaterial(material, where); },
+                   [&](Mesh& m) { m.material = material; });
 }
 
 void PreparedScene::setShading(MeshId id, Shading shading)
 {
-    const std::size_t index = impl_->indexOf(id);
-    PreparedMesh& m = *impl_->meshes[index];
-    validateShading(shading, meshLabel(m.source, index));
-    m.source.shading = shading;
-    if (m.averaged) m.averaged->shading = shading;
+    changeSettings(*impl_, id, [&](const std::string& where) { validateShading(shading, where); },
+                   [&](Mesh& m) { m.shading = shading; });
 }
 
 void PreparedScene::setCrease(MeshId id, float creaseDegrees)
