@@ -97,12 +97,18 @@ set(PHONGRAST_PUBLIC_INCLUDES $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
 # position-independent code for a shared build), and then linked both into the
 # public library and into phongrast_internal.
 function(phongrast_objects name)
+  # BUILD_SHARED_LIBS may be unset (a static build, or a parent project that
+  # never mentions it): an empty value would drop the property's argument.
+  set(pic OFF)
+  if(BUILD_SHARED_LIBS)
+    set(pic ON)
+  endif()
   add_library(${name} OBJECT ${ARGN})
   target_include_directories(${name} PUBLIC ${PHONGRAST_PUBLIC_INCLUDES}
                              PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE phongrast_flags)
   set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden C_VISIBILITY_PRESET hidden
-                        VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ${BUILD_SHARED_LIBS})
+                        VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ${pic})
 endfunction()
 
 phongrast_objects(phongrast_core_objects ${PHONGRAST_SOURCES})
