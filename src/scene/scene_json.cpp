@@ -148,7 +148,10 @@ private:
 
     void checkKeys(const Json& j, const std::string& where, std::initializer_list<const char*> allowed) const
     {
-        for (const auto& [key, value] : j.items()) {
+        for (const auto& item : j.items()) {
+            // A named reference, not a structured binding: C++20 lets a lambda
+            // capture those, but clang 14 does not implement it yet.
+            const std::string& key = item.key();
             if (std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) continue;
             std::string list;
             for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
