@@ -28,13 +28,17 @@ namespace {
 std::string sourcePath(const std::string& name) { return std::string(PHONGRAST_SOURCE_DIR) + "/" + name; }
 
 // Scene files written next to tests/data's meshes would touch the source
-// tree; these go to the temporary directory and name meshes by absolute path.
+// tree; these go to the temporary directory and name meshes by absolute path,
+// which needs LoadOptions::allowAnyPath (the path rules have tests of their
+// own, in test_load_paths.cpp).
 std::string writeTemp(const std::string& name, const std::string& text)
 {
     const std::string path = ::testing::TempDir() + "phongrast_scene_" + name;
     std::ofstream(path, std::ios::binary) << text;
     return path;
 }
+
+const LoadOptions kAnyPath{.allowAnyPath = true};
 
 void expectNear(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5f)
 {
@@ -100,7 +104,10 @@ TEST(SceneJson, WusonExample)
 {
     if (!std::filesystem::exists("/usr/share/assimp/models/PLY/Wuson.ply"))
         GTEST_SKIP() << "Wuson.ply is absent (Debian package assimp-testmodels)";
-    const Scene s = loadScene(sourcePath("examples/wuson.json"), 64, 48);
+    // The example names Debian's Wuson.ply by its absolute path.
+    EXPECT_TRUE(mentions(errorOf([&] { loadScene(sourcePath("examples/wuson.json"), 64, 48); }),
+                         {"wuson.json: meshes[0].source: \"/usr/share/assimp/models/PLY/Wuson.ply\" is an absolute path"}));
+    const Scene s = loadScene(sourcePath("examples/wuson.json"), 64, 48, kAnyPath);
     ASSERT_EQ(s.meshes.size(), 2u);
     EXPECT_EQ(s.meshes[0].triangles.size(), 3732u);
     EXPECT_EQ(s.meshes[1].name, "ground");
@@ -251,7 +258,7 @@ TEST(SceneJson, ContentErrorsNameTheJsonPath)
     };
     for (const Case& c : cases) {
         const std::string path = writeTemp(c.name, c.text);
-        EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48); }), {path + ": " + c.what})) << c.name;
+        EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48, kAnyPath); }), {path + ": " + c.what})) << c.name;
     }
 }
 
@@ -307,7 +314,7 @@ TEST(SceneJson, MeshSourceThatIsAFifoIsAnError)
     std::filesystem::remove(fifo);
     ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
     const std::string path = writeTemp("fifo_source.json", R"({"meshes": [{"source": ")" + fifo + R"("}]})");
-    EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48); }),
+    EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48, kAnyPath); }),
                          {path + ": meshes[0].source: " + fifo + ": is not a regular file"}));
     std::filesystem::remove(fifo);
 }

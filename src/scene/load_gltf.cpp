@@ -17,8 +17,22 @@
 //
 // Every accessor is checked against its buffer view and buffer before it is
 // read, so a corrupt file is an Error, never an out-of-bounds read.
+//
+// Instancing: nodes may share a mesh, and each node's instance becomes a Mesh
+// of its own (a Mesh owns its arrays). So that a small file cannot multiply
+// one mesh into more than the scene's budget, every instance is counted from
+// the accessors' counts (checked, not read) before any geometry is copied;
+// each glTF mesh is then read once and copied per instance.
+//
+// Files: tinygltf is given no base directory, so its file callbacks see each
+// buffer and image URI as the file wrote it (percent-decoded) and
+// LoadContext resolves it against this file's name, applying the path rules
+// (tinygltf would also have looked in the working directory). A refused path
+// or a file beyond the budget fails the load even for an image, whose
+// absence tinygltf otherwise only warns about.
 #include "phongrast/error.h"
 #include "phongrast/load_scene.h"
+#include "scene/load_context.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 
@@ -31,7 +45,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -49,15 +62,21 @@ bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, i
 
 class GltfReader {
 public:
-    explicit GltfReader(const std::string& path) : path_(path) {}
+    GltfReader(std::string_view bytes, const std::string& path, LoadContext& context)
+        : bytes_(bytes), path_(path), context_(context)
+    {
+    }
+    ~GltfReader() { context_.budget().release(heldBytes_); }
+    GltfReader(const GltfReader&) = delete;
+    GltfReader& operator=(const GltfReader&) = delete;
 
     std::vector<Mesh> read()
     {
         load();
-        visitScene(rootNodes());
-        std::size_t triangles = 0;
-        for (const Mesh& m : meshes_) triangles += m.triangles.size();
-        if (triangles == 0) throw Error(path_ + ": no triangle primitives in the scene");
+        const std::vector<Instance> instances = visitScene(rootNodes());
+        requireBudget(instances);
+        makeMeshes(instances);
+        if (meshes_.empty()) throw Error(path_ + ": no triangle primitives in the scene");
         return std::move(meshes_);
     }
 
@@ -71,23 +90,19 @@ private:
 
     void load()
     {
-        // The file is read here, and buffers and images through fileSystem(),
-        // so that a directory, FIFO or device is an error, not a hang or an
-        // allocation of the size a directory's stream claims.
-        const std::string bytes = readWholeFile(path_);
-        if (bytes.size() > UINT32_MAX) fail("file is larger than the 4 GiB tinygltf can read");
+        if (bytes_.size() > UINT32_MAX) fail("file is larger than the 4 GiB tinygltf can read");
         const bool binary = lowerExtension(path_) == ".glb";
-        checkJsonDepth(bytes, binary);
+        checkJsonDepth(bytes_, binary);
         tinygltf::TinyGLTF loader;
         loader.SetImageLoader(ignoreImage, nullptr);
         loader.SetFsCallbacks(fileSystem());
         std::string err, warn;
-        const std::string baseDir = std::filesystem::path(path_).parent_path().string();
         const bool ok = binary ? loader.LoadBinaryFromMemory(&model_, &err, &warn,
-                                                             reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                             unsigned(bytes.size()), baseDir)
-                               : loader.LoadASCIIFromString(&model_, &err, &warn, bytes.data(), unsigned(bytes.size()),
-                                                            baseDir);
+                                                             reinterpret_cast<const unsigned char*>(bytes_.data()),
+                                                             unsigned(bytes_.size()), "")
+                               : loader.LoadASCIIFromString(&model_, &err, &warn, bytes_.data(), unsigned(bytes_.size()),
+                                                            "");
+        if (!refusal_.empty()) throw Error(refusal_);
         if (!ok || !err.empty()) {
             while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
             fail("cannot load glTF: " + (err.empty() ? std::string("unknown error") : err));
@@ -97,12 +112,12 @@ private:
     // The JSON of a .gltf is the whole file; that of a .glb its first chunk
     // (12-byte header, then chunk length and type). A malformed .glb header
     // is left to tinygltf to report.
-    void checkJsonDepth(const std::string& bytes, bool binary) const
+    void checkJsonDepth(std::string_view bytes, bool binary) const
     {
         std::string_view json = bytes;
         std::size_t base = 0;
         if (binary) {
-            if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) return;
+            if (bytes.size() < 20 || bytes.substr(0, 4) != "glTF") return;
             std::uint32_t length;
             std::memcpy(&length, bytes.data() + 12, 4); // little-endian, as glTF requires
             base = 20;
@@ -112,30 +127,53 @@ private:
             throwByteError(path_, base + at, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     }
 
-    static tinygltf::FsCallbacks fileSystem()
+    // Buffers and images through LoadContext (see the top of the file).
+    // Existence is left to the read, so FileExists says yes to everything.
+    tinygltf::FsCallbacks fileSystem()
     {
         tinygltf::FsCallbacks fs{};
-        // tinygltf's own FileExists opens the file, which blocks on a FIFO.
-        fs.FileExists = [](const std::string& path, void*) {
-            std::error_code ec;
-            return std::filesystem::exists(path, ec);
-        };
+        fs.FileExists = [](const std::string&, void*) { return true; };
         fs.ExpandFilePath = [](const std::string& path, void*) { return path; };
-        fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
-            try {
-                const std::string bytes = readWholeFile(path);
-                out->assign(bytes.begin(), bytes.end());
-                return true;
-            } catch (const Error& e) {
-                if (err) *err += e.what();
-                return false;
-            }
+        fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* err, const std::string& uri, void* self) {
+            return static_cast<GltfReader*>(self)->readFile(*out, err, uri);
         };
         fs.WriteWholeFile = [](std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
             if (err) *err += "the glTF loader does not write files";
             return false;
         };
+        fs.user_data = this;
         return fs;
+    }
+
+    bool readFile(std::vector<unsigned char>& out, std::string* err, const std::string& uri)
+    {
+        const std::string what = "buffer or image uri";
+        std::string path;
+        try {
+            path = context_.resolvePath(path_, uri, what);
+        } catch (const Error& e) {
+            if (refusal_.empty()) refusal_ = e.what();
+            if (err) *err += e.what();
+            return false;
+        }
+        try {
+            const std::string bytes = context_.readResolved(path, [&](std::uint64_t size) {
+                if (context_.budget().fits({}, size)) return;
+                try {
+                    context_.budget().require(path, {}, size);
+                } catch (const Error& e) {
+                    if (refusal_.empty()) refusal_ = path_ + ": " + what + ": " + e.what();
+                    throw;
+                }
+            });
+            context_.budget().hold(bytes.size());
+            heldBytes_ += bytes.size();
+            out.assign(bytes.begin(), bytes.end());
+            return true;
+        } catch (const Error& e) {
+            if (err) *err += e.what();
+            return false;
+        }
     }
 
     std::vector<int> rootNodes() const
@@ -198,13 +236,21 @@ private:
         return m;
     }
 
+    // A node's mesh and world matrix.
+    struct Instance {
+        int mesh;
+        glm::mat4 world;
+    };
+
     // Walks the hierarchy with an explicit stack (a chain of 100k nodes would
-    // overflow the call stack). glTF nodes form disjoint strict trees: a node
+    // overflow the call stack), listing the nodes with a mesh in depth-first,
+    // child-list order. glTF nodes form disjoint strict trees: a node
     // reached a second time has two parents or is its own ancestor, and
     // walking such a graph could take exponential time (each node listing
     // the next one twice), so it is an error.
-    void visitScene(const std::vector<int>& roots)
+    std::vector<Instance> visitScene(const std::vector<int>& roots) const
     {
+        std::vector<Instance> instances;
         std::vector<bool> reached(model_.nodes.size(), false);
         std::vector<std::pair<int, glm::mat4>> stack;
         const auto push = [&](int index, const glm::mat4& parent, const std::string& via) {
@@ -227,11 +273,12 @@ private:
                 if (std::size_t(node.mesh) >= model_.meshes.size())
                     fail("node " + std::to_string(index) + " uses mesh " + std::to_string(node.mesh) +
                          ", which does not exist");
-                addMesh(node.mesh, world);
+                instances.push_back({node.mesh, world});
             }
             for (auto c = node.children.rbegin(); c != node.children.rend(); ++c)
                 push(*c, world, "as a child of node " + std::to_string(index));
         }
+        return instances;
     }
 
     // ---- accessors ------------------------------------------------------
@@ -361,24 +408,104 @@ private:
         return out;
     }
 
-    void addMesh(int meshIndex, const glm::mat4& world)
+    static int modeOf(const tinygltf::Primitive& prim) { return prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode; } // absent means triangles
+
+    static bool isTriangleMode(int mode)
     {
+        return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN;
+    }
+
+    static std::string primitiveLabel(int meshIndex, std::size_t pi)
+    {
+        return "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(pi);
+    }
+
+    int positionAccessor(const tinygltf::Primitive& prim, const std::string& where) const
+    {
+        const auto pos = prim.attributes.find("POSITION");
+        if (pos == prim.attributes.end()) fail(where + ": no POSITION attribute");
+        return pos->second;
+    }
+
+    // What one instance of mesh meshIndex adds to the scene, from the
+    // accessors' counts (checked against their buffers, not read); a
+    // primitive that makes no triangles adds nothing (it is skipped).
+    GeometryCount instanceCount(int meshIndex) const
+    {
+        GeometryCount count;
+        const tinygltf::Mesh& gm = model_.meshes[std::size_t(meshIndex)];
+        for (std::size_t pi = 0; pi < gm.primitives.size(); ++pi) {
+            const tinygltf::Primitive& prim = gm.primitives[pi];
+            const int mode = modeOf(prim);
+            if (!isTriangleMode(mode)) continue;
+            const std::string where = primitiveLabel(meshIndex, pi);
+            const std::size_t vertices = accessorView(positionAccessor(prim, where), TINYGLTF_TYPE_VEC3, where + " POSITION").count;
+            const std::size_t indices =
+                prim.indices >= 0 ? accessorView(prim.indices, TINYGLTF_TYPE_SCALAR, where + " indices").count : vertices;
+            const std::size_t triangles = mode == TINYGLTF_MODE_TRIANGLES ? indices / 3 : indices >= 3 ? indices - 2 : 0;
+            if (triangles == 0) continue;
+            count.vertices += vertices;
+            if (const auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end())
+                count.normals += accessorView(nrm->second, TINYGLTF_TYPE_VEC3, where + " NORMAL").count;
+            count.triangles += triangles;
+        }
+        return count;
+    }
+
+    // Every instance counted against the scene's budget before any is made.
+    void requireBudget(const std::vector<Instance>& instances) const
+    {
+        std::vector<std::uint64_t> uses(model_.meshes.size(), 0);
+        for (const Instance& i : instances) ++uses[std::size_t(i.mesh)];
+        GeometryCount total;
+        for (std::size_t m = 0; m < uses.size(); ++m) {
+            if (uses[m] == 0) continue;
+            const GeometryCount one = instanceCount(int(m));
+            // No overflow: counts are below 3e8 (accessorView) and uses below 2^32 (nodes of a 4 GiB file).
+            total += GeometryCount{one.vertices * uses[m], one.normals * uses[m], one.triangles * uses[m]};
+        }
+        context_.budget().require(path_ + ": " + std::to_string(instances.size()) + " mesh instance" +
+                                      (instances.size() == 1 ? "" : "s") + " (nodes with a mesh)",
+                                  total);
+    }
+
+    // One Mesh per triangle primitive and instance, in instance order. Each
+    // glTF mesh is read once; its last instance takes the read meshes, the
+    // others copy them.
+    void makeMeshes(const std::vector<Instance>& instances)
+    {
+        std::vector<std::size_t> usesLeft(model_.meshes.size(), 0);
+        for (const Instance& i : instances) ++usesLeft[std::size_t(i.mesh)];
+        std::vector<std::optional<std::vector<Mesh>>> read(model_.meshes.size());
+        for (const Instance& instance : instances) {
+            const std::size_t m = std::size_t(instance.mesh);
+            if (!read[m]) read[m] = readMesh(instance.mesh);
+            const bool last = --usesLeft[m] == 0;
+            for (Mesh& prototype : *read[m]) {
+                meshes_.push_back(last ? std::move(prototype) : prototype);
+                meshes_.back().model = instance.world;
+            }
+            if (last) read[m].reset();
+        }
+    }
+
+    // The triangle primitives of mesh meshIndex, with an identity model.
+    std::vector<Mesh> readMesh(int meshIndex) const
+    {
+        std::vector<Mesh> out;
         const tinygltf::Mesh& gm = model_.meshes[std::size_t(meshIndex)];
         const std::string meshName = gm.name.empty() ? "mesh " + std::to_string(meshIndex) : gm.name;
         for (std::size_t pi = 0; pi < gm.primitives.size(); ++pi) {
             const tinygltf::Primitive& prim = gm.primitives[pi];
-            const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode; // absent means triangles
-            if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
-                continue;
-            const std::string where = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(pi);
-            const auto pos = prim.attributes.find("POSITION");
-            if (pos == prim.attributes.end()) fail(where + ": no POSITION attribute");
+            const int mode = modeOf(prim);
+            if (!isTriangleMode(mode)) continue;
+            const std::string where = primitiveLabel(meshIndex, pi);
+            const int positions = positionAccessor(prim, where);
             Mesh mesh;
             mesh.name = fileNameOf(path_) + ": " + meshName;
             if (gm.primitives.size() > 1) mesh.name.append("#").append(std::to_string(pi));
-            mesh.model = world;
             mesh.material = material(prim.material);
-            mesh.positions = readVec3(pos->second, where + " POSITION");
+            mesh.positions = readVec3(positions, where + " POSITION");
             if (mesh.positions.size() > kMaxLoadedVertices) fail(where + ": too many vertices");
             if (const auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end()) {
                 mesh.normals = readVec3(nrm->second, where + " NORMAL");
@@ -403,17 +530,29 @@ private:
                          " is out of range (" + std::to_string(mesh.positions.size()) + " vertices)");
             mesh.triangles = assemble(mode, indices, where);
             if (mesh.triangles.size() > kMaxLoadedTriangles) fail(where + ": too many triangles");
-            meshes_.push_back(std::move(mesh));
+            // A primitive without triangles (a strip of two vertices, an
+            // empty list) is skipped like points and lines: a mesh that
+            // draws nothing, and may have no normals to draw with.
+            if (mesh.triangles.empty()) continue;
+            out.push_back(std::move(mesh));
         }
+        return out;
     }
 
+    std::string_view bytes_;
     const std::string& path_;
+    LoadContext& context_;
+    std::uint64_t heldBytes_ = 0; // of the files read through the callbacks
+    std::string refusal_;         // the first file the callbacks refused
     tinygltf::Model model_;
     std::vector<Mesh> meshes_;
 };
 
 } // namespace
 
-std::vector<Mesh> loadGltf(const std::string& path) { return GltfReader(path).read(); }
+std::vector<Mesh> loadGltfBytes(std::string_view bytes, const std::string& name, LoadContext& context)
+{
+    return GltfReader(bytes, name, context).read();
+}
 
 } // namespace phongrast

@@ -10,6 +10,7 @@
 // leave seams that are neither the file's nor ours).
 #include "phongrast/error.h"
 #include "phongrast/load_scene.h"
+#include "scene/load_context.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 
@@ -47,12 +48,14 @@ static_assert(kMaxLoadedVertices < std::size_t(INT32_MAX), "normal indices are s
 
 class ObjParser {
 public:
-    explicit ObjParser(const std::string& path) : path_(path) {}
+    ObjParser(std::string_view text, const std::string& path, LoadBudget& budget)
+        : text_(text), path_(path), budget_(budget)
+    {
+    }
 
     Mesh parse()
     {
-        const std::string text = readWholeFile(path_);
-        LineCursor lines(text);
+        LineCursor lines(text_);
         std::string_view line;
         while (lines.next(line)) {
             line_ = lines.lineNumber();
@@ -72,6 +75,15 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& what) const { throwLineError(path_, line_, what); }
+
+    // The scene's budget with what this file holds so far and the given
+    // more (positions, file normals, triangles); an error on the line that
+    // would pass it.
+    void requireBudget(std::size_t positions, std::size_t normals, std::size_t triangles) const
+    {
+        const GeometryCount more{positions_.size() + positions, normals_.size() + normals, corners_.size() / 3 + triangles};
+        if (!budget_.fits(more)) budget_.require(path_ + ":" + std::to_string(line_), more);
+    }
 
     double number(std::string_view token, const char* what) const
     {
@@ -104,12 +116,14 @@ private:
     {
         if (positions_.size() >= kMaxLoadedVertices)
             fail("more than " + std::to_string(kMaxLoadedVertices) + " vertices");
+        requireBudget(1, 0, 0);
         positions_.push_back(readVec3(tokens, "vertex position", true));
     }
 
     void readNormal(TokenCursor& tokens)
     {
         if (normals_.size() >= kMaxLoadedVertices) fail("more than " + std::to_string(kMaxLoadedVertices) + " normals");
+        requireBudget(0, 1, 0);
         const std::optional<glm::vec3> n = unitInDouble(readVec3(tokens, "normal", false));
         if (!n) fail("normal has zero length");
         normals_.push_back(*n);
@@ -159,6 +173,7 @@ private:
             if (c.normal < 0) anyFaceWithoutNormals_ = true;
         const std::size_t triangles = corners_.size() / 3 + face_.size() - 2;
         if (triangles > kMaxLoadedTriangles) fail("more than " + std::to_string(kMaxLoadedTriangles) + " triangles");
+        requireBudget(0, 0, face_.size() - 2);
         for (std::size_t i = 1; i + 1 < face_.size(); ++i) { // fan around the first corner
             corners_.push_back(face_[0]);
             corners_.push_back(face_[i]);
@@ -194,6 +209,9 @@ private:
                 if (mesh.positions.size() >= kMaxLoadedVertices)
                     throw Error(path_ + ": more than " + std::to_string(kMaxLoadedVertices) +
                                 " vertices after splitting by normal");
+                // The mesh gets as many normals as positions.
+                const GeometryCount more{mesh.positions.size() + 1, mesh.positions.size() + 1, corners_.size() / 3};
+                if (!budget_.fits(more)) budget_.require(path_ + " (vertices split by normal)", more);
                 mesh.positions.push_back(positions_[c.position]);
                 splitNormals_.push_back(std::uint32_t(c.normal));
             }
@@ -201,13 +219,17 @@ private:
         };
         for (std::size_t i = 0; i < corners_.size(); i += 3)
             mesh.triangles.push_back({vertexFor(corners_[i]), vertexFor(corners_[i + 1]), vertexFor(corners_[i + 2])});
+        budget_.require(path_ + " (a normal for every vertex)",
+                        {mesh.positions.size(), mesh.positions.size(), mesh.triangles.size()});
         mesh.normals.reserve(mesh.positions.size());
         for (std::int32_t n : normalOf) mesh.normals.push_back(n < 0 ? glm::vec3(0, 0, 1) : normals_[std::size_t(n)]);
         for (std::uint32_t n : splitNormals_) mesh.normals.push_back(normals_[n]);
         return mesh;
     }
 
+    std::string_view text_;
     const std::string& path_;
+    LoadBudget& budget_;
     std::size_t line_ = 0;
     std::vector<glm::vec3> positions_, normals_;
     std::size_t texcoordCount_ = 0;
@@ -218,6 +240,9 @@ private:
 
 } // namespace
 
-Mesh loadObj(const std::string& path) { return ObjParser(path).parse(); }
+Mesh loadObjBytes(std::string_view bytes, const std::string& name, LoadContext& context)
+{
+    return ObjParser(bytes, name, context.budget()).parse();
+}
 
 } // namespace phongrast

@@ -10,6 +10,7 @@
 // lets a short or long line be reported where it is.
 #include "phongrast/error.h"
 #include "phongrast/load_scene.h"
+#include "scene/load_context.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 
@@ -78,11 +79,13 @@ struct VertexLayout {
 
 class PlyParser {
 public:
-    explicit PlyParser(const std::string& path) : path_(path) {}
+    PlyParser(std::string_view bytes, const std::string& path, LoadBudget& budget)
+        : path_(path), bytes_(bytes), budget_(budget)
+    {
+    }
 
     Mesh parse()
     {
-        bytes_ = readWholeFile(path_);
         readHeader();
         mesh_.name = fileNameOf(path_);
         mesh_.material = quickLookMaterial();
@@ -257,9 +260,17 @@ private:
             }
             return std::size_t(std::min<std::uint64_t>(e.count, (available + 1) / std::max<std::uint64_t>(perElement, 1)));
         };
-        mesh_.positions.reserve(plausible(vertexElement_));
-        if (layout_.hasNormals()) mesh_.normals.reserve(plausible(vertexElement_));
-        mesh_.triangles.reserve(plausible(faceElement_));
+        // The scene's budget is asked before reserving: with the counts the
+        // file's size allows (an honest file's own), and again for the
+        // triangles a polygon adds beyond one per face (addFace).
+        const std::size_t vertices = plausible(vertexElement_), faces = plausible(faceElement_);
+        reserved_ = {vertices, layout_.hasNormals() ? vertices : 0, faces};
+        budget_.require(path_ + ":" + std::to_string(elements_[std::size_t(vertexElement_)].headerLine) +
+                            " (the counts of the header)",
+                        reserved_);
+        mesh_.positions.reserve(vertices);
+        if (layout_.hasNormals()) mesh_.normals.reserve(vertices);
+        mesh_.triangles.reserve(faces);
     }
 
     // ---- values shared by both encodings -----------------------------------
@@ -293,6 +304,14 @@ private:
                        " vertices)";
         if (mesh_.triangles.size() + indices.size() - 2 > kMaxLoadedTriangles)
             return "more than " + std::to_string(kMaxLoadedTriangles) + " triangles";
+        if (GeometryCount more{reserved_.vertices, reserved_.normals, mesh_.triangles.size() + indices.size() - 2};
+            more.triangles > reserved_.triangles && !budget_.fits(more)) {
+            try {
+                budget_.require("the file so far", more);
+            } catch (const Error& e) {
+                return e.what();
+            }
+        }
         for (std::size_t k = 1; k + 1 < indices.size(); ++k)
             mesh_.triangles.push_back({std::uint32_t(indices[0]), std::uint32_t(indices[k]), std::uint32_t(indices[k + 1])});
         return {};
@@ -472,7 +491,9 @@ private:
     }
 
     const std::string& path_;
-    std::string bytes_;
+    std::string_view bytes_;
+    LoadBudget& budget_;
+    GeometryCount reserved_;
     Format format_ = Format::Ascii;
     std::vector<Element> elements_;
     std::size_t dataOffset_ = 0, dataLine_ = 0;
@@ -483,6 +504,9 @@ private:
 
 } // namespace
 
-Mesh loadPly(const std::string& path) { return PlyParser(path).parse(); }
+Mesh loadPlyBytes(std::string_view bytes, const std::string& name, LoadContext& context)
+{
+    return PlyParser(bytes, name, context.budget()).parse();
+}
 
 } // namespace phongrast

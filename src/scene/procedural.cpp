@@ -1,10 +1,13 @@
 #include "phongrast/procedural.h"
 
 #include "phongrast/error.h"
+#include "scene/load_context.h"
 #include "scene/quick_look.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace phongrast {
 namespace {
@@ -16,11 +19,16 @@ constexpr double kPi = 3.14159265358979323846;
 
 glm::vec3 toFloat(double x, double y, double z) { return {float(x), float(y), float(z)}; }
 
+// The rings of sphere:N (r, with 2r segments each) and of torus:N (V, with
+// U = 2V segments around the tube's centre line).
+long long sphereRings(long long n) { return std::max(2LL, std::llround((1.0 + std::sqrt(1.0 + double(n))) / 2.0)); }
+long long torusRings(long long n) { return std::max(3LL, std::llround(std::sqrt(double(n) / 4.0))); }
+
 } // namespace
 
 Mesh makeSphere(long long n)
 {
-    const long long r = std::max(2LL, std::llround((1.0 + std::sqrt(1.0 + double(n))) / 2.0));
+    const long long r = sphereRings(n);
     const long long s = 2 * r;
     Mesh m;
     m.name = "sphere:" + std::to_string(n);
@@ -50,7 +58,7 @@ Mesh makeSphere(long long n)
 
 Mesh makeTorus(long long n)
 {
-    const long long V = std::max(3LL, std::llround(std::sqrt(double(n) / 4.0)));
+    const long long V = torusRings(n);
     const long long U = 2 * V;
     const double c60 = std::cos(kPi / 3.0), s60 = std::sin(kPi / 3.0);
     Mesh m;
@@ -106,7 +114,12 @@ Mesh makeQuads(long long k, int width, int height)
     return m;
 }
 
-std::optional<Scene> makeProceduralScene(const std::string& name, int width, int height)
+namespace {
+
+enum class Kind { Sphere, Torus, Quads };
+
+// "kind:N" parsed; nullopt when name is not procedural.
+std::optional<std::pair<Kind, long long>> parseProcedural(const std::string& name)
 {
     const auto colon = name.find(':');
     if (colon == std::string::npos) return std::nullopt;
@@ -122,9 +135,40 @@ std::optional<Scene> makeProceduralScene(const std::string& name, int width, int
     if (used == 0 || used != count.size() || n < 1 || n > kMaxProceduralCount)
         throw Error("procedural scene '" + name + "': the count must be a whole number from 1 to " +
                     std::to_string(kMaxProceduralCount));
+    return std::pair(kind == "sphere" ? Kind::Sphere : kind == "torus" ? Kind::Torus : Kind::Quads, n);
+}
+
+} // namespace
+
+std::optional<GeometryCount> proceduralCount(const std::string& name)
+{
+    const auto parsed = parseProcedural(name);
+    if (!parsed) return std::nullopt;
+    const auto [kind, n] = *parsed;
+    std::uint64_t vertices = 0, triangles = 0;
+    if (kind == Kind::Sphere) {
+        const std::uint64_t r = std::uint64_t(sphereRings(n));
+        vertices = 2 + (r - 1) * 2 * r;
+        triangles = 4 * r * (r - 1);
+    } else if (kind == Kind::Torus) {
+        const std::uint64_t v = std::uint64_t(torusRings(n));
+        vertices = 2 * v * v;
+        triangles = 4 * v * v;
+    } else {
+        vertices = 4 * std::uint64_t(n);
+        triangles = 2 * std::uint64_t(n);
+    }
+    return GeometryCount{vertices, vertices, triangles}; // every procedural mesh has normals
+}
+
+std::optional<Scene> makeProceduralScene(const std::string& name, int width, int height)
+{
+    const auto parsed = parseProcedural(name);
+    if (!parsed) return std::nullopt;
+    const auto [kind, n] = *parsed;
     Scene scene;
-    if (kind == "sphere") scene.meshes.push_back(makeSphere(n));
-    else if (kind == "torus") scene.meshes.push_back(makeTorus(n));
+    if (kind == Kind::Sphere) scene.meshes.push_back(makeSphere(n));
+    else if (kind == Kind::Torus) scene.meshes.push_back(makeTorus(n));
     else {
         scene.meshes.push_back(makeQuads(n, width, height));
         scene.quickLookSphere = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f); // fitted to the unit sphere

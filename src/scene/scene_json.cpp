@@ -6,6 +6,7 @@
 #include "scene/camera_up.h"
 #include "phongrast/load_scene.h"
 #include "phongrast/procedural.h"
+#include "scene/load_context.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 
@@ -16,7 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <initializer_list>
 #include <optional>
 #include <set>
@@ -30,7 +30,10 @@ using Json = nlohmann::json;
 
 class SceneReader {
 public:
-    SceneReader(const std::string& path, int width, int height) : path_(path), width_(width), height_(height) {}
+    SceneReader(std::string_view text, const std::string& path, int width, int height, LoadContext& context)
+        : text_(text), path_(path), width_(width), height_(height), context_(context)
+    {
+    }
 
     Scene read()
     {
@@ -41,6 +44,7 @@ public:
         const auto meshes = root.find("meshes");
         if (meshes == root.end()) fail("scene", "missing key \"meshes\"");
         if (!meshes->is_array() || meshes->empty()) fail("meshes", "expected a non-empty array of meshes");
+        requireProceduralBudget(*meshes);
         for (std::size_t i = 0; i < meshes->size(); ++i) readMesh((*meshes)[i], "meshes[" + std::to_string(i) + "]", scene);
         if (const auto bg = root.find("background"); bg != root.end()) {
             scene.background = colour(*bg, "background");
@@ -120,7 +124,7 @@ private:
 
     Json parse() const
     {
-        const std::string text = readWholeFile(path_);
+        const std::string_view text = text_;
         // Every open level keeps its path, so deep nesting costs its depth
         // squared; a scene file needs 6 levels (meshes[0].transform.rotate.axis).
         if (const std::size_t at = jsonNestingBeyond(text, kMaxDepth); at != std::string::npos)
@@ -258,21 +262,52 @@ private:
         }
     }
 
+    // The procedural sources, counted against the scene's budget before any
+    // mesh is made: a few bytes of "sphere:20000000" each would otherwise make
+    // every sphere before the last one that passes it. (Files are counted
+    // as they load; their counts are not known before. A source that is not
+    // a string or a bad name is left to readMesh to report.)
+    void requireProceduralBudget(const Json& meshes) const
+    {
+        LoadBudget budget = context_.budget();
+        for (std::size_t i = 0; i < meshes.size(); ++i) {
+            const Json& mesh = meshes[i];
+            if (!mesh.is_object() || !mesh.contains("source") || !mesh["source"].is_string()) continue;
+            const std::string source = mesh["source"].get<std::string>();
+            std::optional<GeometryCount> count;
+            try {
+                count = proceduralCount(source);
+            } catch (const Error&) {
+                continue;
+            }
+            if (!count) continue;
+            budget.require(path_ + ": meshes[" + std::to_string(i) + "].source: " + source, *count);
+            budget.add(*count);
+        }
+    }
+
     std::vector<Mesh> loadSource(const std::string& source, const std::string& where) const
     {
+        std::optional<GeometryCount> count;
         try {
-            if (std::optional<Scene> p = makeProceduralScene(source, width_, height_)) return std::move(p->meshes);
+            count = proceduralCount(source);
         } catch (const Error& e) {
             fail(where, e.what());
         }
-        std::filesystem::path file(source);
-        if (file.is_relative()) file = std::filesystem::path(path_).parent_path() / file;
-        const std::string ext = lowerExtension(source);
-        if (ext != ".obj" && ext != ".ply" && ext != ".gltf" && ext != ".glb")
+        if (count) {
+            context_.budget().require(path_ + ": " + where + ": " + source, *count);
+            std::vector<Mesh> meshes = std::move(makeProceduralScene(source, width_, height_)->meshes);
+            for (const Mesh& m : meshes) context_.budget().add(countOf(m));
+            return meshes;
+        }
+        if (!isMeshFileName(source))
             fail(where, "\"" + source + "\" is neither a procedural mesh (sphere:N, torus:N, quads:K) nor a .obj, " +
                             ".ply, .gltf or .glb file");
+        // Relative to the scene file's directory, and inside it (load_scene.h).
+        const ReferencedFile file = context_.readReferenced(path_, source, where);
+        const HeldBytes held(context_.budget(), file.bytes.size());
         try {
-            return loadMeshFile(file.string());
+            return loadMeshBytes(file.bytes, file.path, context_);
         } catch (const Error& e) {
             fail(where, e.what());
         }
@@ -416,12 +451,17 @@ private:
 
     static constexpr std::size_t kMaxDepth = 32;
 
+    std::string_view text_;
     const std::string& path_;
     int width_, height_;
+    LoadContext& context_;
 };
 
 } // namespace
 
-Scene loadSceneJson(const std::string& path, int width, int height) { return SceneReader(path, width, height).read(); }
+Scene loadSceneJsonBytes(std::string_view bytes, const std::string& name, int width, int height, LoadContext& context)
+{
+    return SceneReader(bytes, name, width, height, context).read();
+}
 
 } // namespace phongrast

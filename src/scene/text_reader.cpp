@@ -23,7 +23,7 @@ bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' ||
 
 } // namespace
 
-std::string readWholeFile(const std::string& path)
+std::string readWholeFile(const std::string& path, const std::function<void(std::uintmax_t size)>& beforeReading)
 {
     // Opened without blocking, then checked through the descriptor itself:
     // opening a FIFO would block until a writer comes and a device may never
@@ -42,6 +42,7 @@ std::string readWholeFile(const std::string& path)
     if (std::uintmax_t(st.st_size) > kMaxFileBytes)
         throw Error(path + ": file is " + std::to_string(st.st_size) + " bytes, more than the limit of " +
                     std::to_string(kMaxFileBytes));
+    if (beforeReading) beforeReading(std::uintmax_t(st.st_size));
     std::string bytes(std::size_t(st.st_size), '\0');
     std::size_t done = 0;
     while (done < bytes.size()) {
@@ -112,12 +113,12 @@ std::string_view trimSpace(std::string_view s)
     return s;
 }
 
-std::string printable(std::string_view text)
+std::string printable(std::string_view text, std::size_t maxChars)
 {
     static const char* hex = "0123456789abcdef";
     std::string out;
     for (std::size_t i = 0; i < text.size(); ++i) {
-        if (i == 40) return out + "...";
+        if (i == maxChars) return out + "...";
         const unsigned char c = static_cast<unsigned char>(text[i]);
         if (c >= 0x20 && c < 0x7f) out += char(c);
         else out += std::string("\\x") + hex[c >> 4] + hex[c & 15];

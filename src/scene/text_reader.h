@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,8 +34,10 @@ constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(4) << 30;
 
 // The whole file as bytes. Throws Error "path: cannot open ...", "path: is not
 // a regular file" (a FIFO would block forever, a device never ends) or "path:
-// file is larger than ..." .
-std::string readWholeFile(const std::string& path);
+// file is larger than ..." . beforeReading, when given, sees the file's size
+// before anything is allocated for it (and may throw to refuse it).
+std::string readWholeFile(const std::string& path,
+                          const std::function<void(std::uintmax_t size)>& beforeReading = nullptr);
 
 // The last component of path ("models/a.obj" -> "a.obj").
 std::string fileNameOf(const std::string& path);
@@ -74,9 +77,9 @@ private:
 
 std::string_view trimSpace(std::string_view s);
 
-// text made safe for an error message: at most 40 characters, bytes outside
-// printable ASCII as \xNN (binary garbage, UTF-16 files).
-std::string printable(std::string_view text);
+// text made safe for an error message: at most maxChars characters, bytes
+// outside printable ASCII as \xNN (binary garbage, UTF-16 files).
+std::string printable(std::string_view text, std::size_t maxChars = 40);
 
 // JSON nesting: the byte offset of the first '[' or '{' that opens a level
 // deeper than maxDepth, or npos. Strings are skipped; syntax is not checked
