@@ -5,12 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
@@ -317,4 +320,127 @@ TEST_F(Cli, PickCoordinatesBeyondAnyImageNameWhatWasTyped)
     const CliRun r = run("pick sphere:10 --size 16x16 --at 1e300,0");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("--at: '1e300,0' is outside every image"), std::string::npos) << r.err;
+}
+
+// ---- loading: meshes without triangles, budgets, paths (issue 17) -----------
+
+namespace {
+
+// One triangle (with normals) as mesh 0 on node 0 and, with `withStrip`, a
+// mesh 1 on node 1 whose only primitive is a triangle strip of two vertices
+// without normals: the shape of the file that crashed `render`.
+std::string gltfTriangle(bool withStrip)
+{
+    // Positions (0,0,0), (1,0,0), (0,1,0) then normals (0,0,1) three times.
+    const std::string data = "data:application/octet-stream;base64,"
+                             "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"
+                             "AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/";
+    return std::string(R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": )") + (withStrip ? "[0, 1]" : "[0]") +
+           R"(}], "nodes": [{"mesh": 0}, {"mesh": 1}],
+ "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}}]},
+            {"primitives": [{"attributes": {"POSITION": 2}, "mode": 5}]}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+               {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
+               {"bufferView": 0, "componentType": 5126, "count": 2, "type": "VEC3"}],
+ "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
+ "buffers": [{"byteLength": 72, "uri": ")" + data + R"("}]})";
+}
+
+std::vector<std::uint32_t> readPixels(const fs::path& p, int channels)
+{
+    auto in = OIIO::ImageInput::open(p.string());
+    if (!in) return {};
+    std::vector<std::uint32_t> px(std::size_t(in->spec().width) * std::size_t(in->spec().height) * std::size_t(channels));
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT32, px.data())) return {};
+    return px;
+}
+
+} // namespace
+
+// Issue 17, item 1: `render` of a glTF with a strip of two vertices and no
+// normals segfaulted. It renders (fast path and reference) and picks as the
+// same file without the strip.
+TEST_F(Cli, AMeshWithoutTrianglesRendersAndPicksAsWithoutIt)
+{
+    fs::create_directories(dir / "with");
+    fs::create_directories(dir / "without");
+    std::ofstream(dir / "with" / "m.gltf") << gltfTriangle(true);
+    std::ofstream(dir / "without" / "m.gltf") << gltfTriangle(false);
+    for (const std::string variant : {"with", "without"})
+        for (const std::string flags : {"", " --reference"}) {
+            const std::string name = variant + (flags.empty() ? "_fast" : "_ref");
+            const CliRun r = run("render " + variant + "/m.gltf --size 64x48 -o " + name + ".png --ids " + name + ".tif" + flags);
+            ASSERT_EQ(r.exitCode, 0) << variant << flags << ": " << r.err;
+        }
+    const std::vector<std::uint32_t> ids = readPixels(dir / "without_fast.tif", 2);
+    ASSERT_FALSE(ids.empty());
+    EXPECT_GT(std::count(ids.begin(), ids.end(), 1u), 100) << "the triangle is in the picture";
+    for (const char* name : {"with_fast", "with_ref", "without_ref"}) {
+        EXPECT_EQ(readPixels(dir / (std::string(name) + ".tif"), 2), ids) << name;
+        EXPECT_EQ(readPixels(dir / (std::string(name) + ".png"), 3), readPixels(dir / "without_fast.png", 3)) << name;
+    }
+
+    const std::string pick = " --size 64x48 --at 20,30 --at 1,1 --rect 0,0,64,48";
+    const CliRun with = run("pick with/m.gltf" + pick), without = run("pick without/m.gltf" + pick);
+    ASSERT_EQ(with.exitCode, 0) << with.err;
+    ASSERT_EQ(without.exitCode, 0) << without.err;
+    nlohmann::json a = nlohmann::json::parse(with.out), b = nlohmann::json::parse(without.out);
+    a.erase("scene");
+    b.erase("scene");
+    EXPECT_EQ(a, b);
+    EXPECT_FALSE(a["picks"][0]["hit"].is_null()) << with.out;
+}
+
+// Issue 17, item 4: budgets are asked before the geometry is made, so a
+// scene far beyond them is refused under a 1 GB address-space limit with the
+// budget's message (not "out of memory").
+TEST_F(Cli, BudgetsRefuseBeforeAllocating)
+{
+    std::string spheres;
+    for (int i = 0; i < 8; ++i) spheres += std::string(i ? ", " : "") + R"({"source": "sphere:20000000"})";
+    std::ofstream(dir / "eight.json") << R"({"meshes": [)" + spheres + "]}";
+    const CliRun eight = run("render eight.json --size 64x48 -o eight.png", "ulimit -v 1000000 && ");
+    EXPECT_EQ(eight.exitCode, 1);
+    EXPECT_NE(eight.err.find("eight.json: meshes[4].source: sphere:20000000: 20007728 triangles would bring the scene "
+                             "to 100038640, beyond its budget of 100000000 triangles (LoadLimits::maxTriangles, "
+                             "--max-triangles)"),
+              std::string::npos)
+        << eight.err;
+    EXPECT_FALSE(fs::exists(dir / "eight.png"));
+
+    // The command line's budgets.
+    expectFailures({{"render sphere:5000 --max-triangles 1000 -o s.png", "sphere:5000: 5040 triangles would bring the scene "
+                                                                         "to 5040, beyond its budget of 1000 triangles"},
+                    {"pick sphere:5000 --max-triangles=1000 --at 1,1", "beyond its budget of 1000 triangles"},
+                    {"render torus:100 --max-memory 1K -o t.png", "beyond its budget of 1024 bytes (LoadLimits::maxBytes, "
+                                                                  "--max-memory)"},
+                    {"pick torus:100 --max-memory 2k --at 1,1", "beyond its budget of 2048 bytes"}},
+                   1);
+    EXPECT_EQ(run("render sphere:5000 --max-triangles 5040 --max-memory 1MiB --size 32x24 -o s.png").exitCode, 0);
+    EXPECT_EQ(run("pick sphere:5000 --max-memory 4G --size 32x24 --at 1,1").exitCode, 0);
+    expectFailures({{"render sphere:10 --max-memory 4X", "--max-memory: '4X' is not a number of bytes"},
+                    {"render sphere:10 --max-memory G", "--max-memory: 'G' is not a number of bytes"},
+                    {"render sphere:10 --max-memory 0", "from 1 to"},
+                    {"render sphere:10 --max-memory 99999999999T", "from 1 to"},
+                    {"render sphere:10 --max-triangles -5", "--max-triangles: '-5' is not a whole number"},
+                    {"render sphere:10 --max-triangles 0", "--max-triangles: '0' is not a whole number"},
+                    {"pick sphere:10 --at 1,1 --allow-any-path=yes", "--allow-any-path takes no value"},
+                    {"demo --max-triangles 5", "unknown option '--max-triangles'"}},
+                   2);
+}
+
+// Files a scene may read: a source outside the scene's directory needs
+// --allow-any-path, for render and pick alike.
+TEST_F(Cli, AFileOutsideTheSceneNeedsAllowAnyPath)
+{
+    fs::create_directories(dir / "scene");
+    std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    std::ofstream(dir / "scene" / "s.json") << R"({"meshes": [{"source": "../tri.obj"}]})";
+    expectFailures({{"render scene/s.json -o s.png", "scene/s.json: meshes[0].source: \"../tri.obj\" climbs out of the "
+                                                     "directory of scene/s.json (refused; LoadOptions::allowAnyPath or "
+                                                     "--allow-any-path allows it)"},
+                    {"pick scene/s.json --at 1,1", "climbs out"}},
+                   1);
+    EXPECT_EQ(run("render scene/s.json --size 32x24 -o s.png --allow-any-path").exitCode, 0);
+    EXPECT_EQ(run("pick scene/s.json --size 32x24 --at 1,1 --allow-any-path").exitCode, 0);
 }

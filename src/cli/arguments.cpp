@@ -1,5 +1,6 @@
 #include "cli/arguments.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -39,6 +40,56 @@ int parseInt(const std::string& option, const std::string& text, int lo, int hi)
         throw UsageError(option + ": '" + text + "' is not a whole number from " + std::to_string(lo) +
                          " to " + std::to_string(hi));
     return int(v);
+}
+
+std::uint64_t parseCount(const std::string& option, const std::string& text, std::uint64_t lo, std::uint64_t hi)
+{
+    errno = 0;
+    char* end = nullptr;
+    const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+    const unsigned long long v = digits ? std::strtoull(text.c_str(), &end, 10) : 0;
+    if (!digits || errno == ERANGE || v < lo || v > hi)
+        throw UsageError(option + ": '" + text + "' is not a whole number from " + std::to_string(lo) + " to " +
+                         std::to_string(hi));
+    return v;
+}
+
+std::uint64_t parseBytes(const std::string& option, const std::string& text)
+{
+    const auto bad = [&] {
+        return UsageError(option + ": '" + text + "' is not a number of bytes (a whole number, optionally followed by K, "
+                                                  "M, G or T for powers of 1024: 512M, 4G)");
+    };
+    const std::size_t digits = text.find_first_not_of("0123456789");
+    if (digits == 0 || text.empty()) throw bad();
+    std::string suffix = digits == std::string::npos ? "" : text.substr(digits);
+    for (char& c : suffix) c = char(std::toupper(static_cast<unsigned char>(c)));
+    int shift = 0;
+    if (!suffix.empty()) {
+        const std::string units = "KMGT";
+        const std::size_t unit = units.find(suffix[0]);
+        const std::string rest = suffix.substr(1);
+        if (unit == std::string::npos || !(rest.empty() || rest == "B" || rest == "IB")) throw bad();
+        shift = 10 * int(unit + 1);
+    } else if (digits != std::string::npos) {
+        throw bad();
+    }
+    errno = 0;
+    const unsigned long long v = std::strtoull(text.substr(0, digits).c_str(), nullptr, 10);
+    if (errno == ERANGE || v == 0 || v > (~0ULL >> shift))
+        throw UsageError(option + ": '" + text + "' is not a number of bytes from 1 to 2^64 - 1");
+    return std::uint64_t(v) << shift;
+}
+
+bool parseLoadOption(ArgumentCursor& cursor, const std::string& arg, LoadOptions& options)
+{
+    if (arg == "--max-triangles") options.limits.maxTriangles = parseCount(arg, cursor.value(arg), 1, ~0ULL);
+    else if (arg == "--max-memory") options.limits.maxBytes = parseBytes(arg, cursor.value(arg));
+    else if (arg == "--allow-any-path") {
+        if (cursor.hasInlineValue()) throw UsageError(arg + " takes no value");
+        options.allowAnyPath = true;
+    } else return false;
+    return true;
 }
 
 std::pair<int, int> parseSize(const std::string& option, const std::string& text, int lo, int hi)

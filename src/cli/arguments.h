@@ -4,6 +4,10 @@
 
 #include "cli/commands.h"
 
+#include "phongrast/load_scene.h"
+
+#include <cstdint>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +33,15 @@ private:
 };
 
 int parseInt(const std::string& option, const std::string& text, int lo, int hi);
+// A whole number from lo to hi (no sign, no suffix).
+std::uint64_t parseCount(const std::string& option, const std::string& text, std::uint64_t lo, std::uint64_t hi);
+// A number of bytes, whole, with an optional suffix K, M, G or T (powers of
+// 1024, either case, "B" or "iB" after it allowed): "512M", "4G", "1000".
+std::uint64_t parseBytes(const std::string& option, const std::string& text);
+
+// --max-triangles N, --max-memory BYTES and --allow-any-path of render and
+// pick into options; false when arg is none of them.
+bool parseLoadOption(ArgumentCursor& cursor, const std::string& arg, LoadOptions& options);
 // "1920x1080" -> {1920, 1080}
 std::pair<int, int> parseSize(const std::string& option, const std::string& text, int lo, int hi);
 // "12.5,40" -> {12.5, 40}; count numbers separated by commas.

@@ -37,6 +37,7 @@ struct PickJob {
     PickOptions options;
     std::vector<glm::vec2> points;
     std::optional<std::array<int, 4>> rect;
+    LoadOptions load;
 };
 
 std::array<int, 4> parseRect(const std::string& option, const std::string& text)
@@ -74,6 +75,8 @@ PickJob parseJob(const std::vector<std::string>& args)
             job.options.height = h;
         } else if (arg == "--threads") {
             job.options.threads = parseInt(arg, cursor.value(arg), 1, kMaxThreads); // as render: the default is every CPU
+        } else if (parseLoadOption(cursor, arg, job.load)) {
+            continue;
         } else if (!arg.empty() && arg[0] == '-') {
             throw UsageError("pick: unknown option '" + arg + "'");
         } else if (job.scene.empty()) {
@@ -111,7 +114,7 @@ nlohmann::ordered_json hitJson(const std::optional<PickHit>& hit, const Scene& s
 int runPick(const std::vector<std::string>& args)
 {
     const PickJob job = parseJob(args);
-    const Scene scene = loadScene(job.scene, job.options.width, job.options.height);
+    const Scene scene = loadScene(job.scene, job.options.width, job.options.height, job.load);
     const Picker picker(scene, job.options);
 
     nlohmann::ordered_json out;

@@ -28,6 +28,7 @@ struct RenderJob {
     int frames = 1;
     std::string stats; // "", "text" or "json"
     bool reference = false;
+    LoadOptions load; // render only
 };
 
 Shading parseShading(const std::string& text)
@@ -102,6 +103,7 @@ RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const 
             requireNoValue(cursor, arg);
             job.options.interpolation = Interpolation::Linear;
         }
+        else if (wantsScene && parseLoadOption(cursor, arg, job.load)) continue;
         else if (!arg.empty() && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
         else if (wantsScene && !job.scene) job.scene = arg;
         else throw UsageError("unexpected argument '" + arg + "'");
@@ -224,7 +226,7 @@ int runJob(const Scene& scene, const RenderJob& job)
 int runRender(const std::vector<std::string>& args)
 {
     const RenderJob job = parseJob(args, true, "render.png");
-    const Scene scene = loadScene(*job.scene, job.options.width, job.options.height);
+    const Scene scene = loadScene(*job.scene, job.options.width, job.options.height, job.load);
     return runJob(scene, job);
 }
 

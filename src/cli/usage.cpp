@@ -9,6 +9,7 @@ Usage:
   phongrast demo [options]        the same, with render options
   phongrast render SCENE [options]
   phongrast pick SCENE --at X,Y [--at X,Y ...] [--rect X0,Y0,X1,Y1] [--size WxH] [--threads N]
+                  [--max-triangles N] [--max-memory BYTES] [--allow-any-path]
 
 SCENE is one of
   sphere:N  torus:N  quads:K      the procedural benchmark scenes (BENCH_SCENES.md)
@@ -30,6 +31,14 @@ Render options:
   --reference           draw with the scalar reference renderer instead
   --cull none|back|front  face culling (default none)
   --linear              screen-space (not perspective-correct) interpolation
+
+Loading (render and pick):
+  --max-triangles N     the scene's budget of triangles, over all its meshes (default 100000000)
+  --max-memory BYTES    the scene's budget of memory: 12 bytes per position, normal and triangle,
+                        plus the files being read; K, M, G, T suffixes (1024-based). Default 4G
+  --allow-any-path      let the scene read files outside the directory of the file naming them
+                        (absolute paths, "..", symbolic links leading out)
+
   -h, --help            this text
   --version             the library's version
 
