@@ -206,3 +206,36 @@ if(PHONGRAST_BENCH)
     target_link_libraries(phongrast_bench_llvmpipe PRIVATE phongrast_internal_io phongrast_flags PkgConfig::OSMESA)
   endif()
 endif()
+
+# ---- clang and the fuzz harnesses --------------------------------------------
+# clang does not know GCC's -Wmaybe-uninitialized, which two AVX-512 files
+# silence by pragma (GCC bug 105593); it would warn about the pragma.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  target_compile_options(phongrast_flags INTERFACE -Wno-unknown-warning-option)
+endif()
+# PHONGRAST_FUZZ: the libFuzzer harnesses of tests/fuzz/ (README there;
+# scripts/fuzz.sh builds them in build-fuzz/ and runs them). libFuzzer is
+# clang's. The library's sources are compiled into phongrast_fuzz_lib again,
+# with the harnesses' sanitizers and coverage, so that findings inside the
+# library are seen and guided towards.
+option(PHONGRAST_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
+if(PHONGRAST_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PHONGRAST_FUZZ needs clang (libFuzzer): configure with CC=clang-14 CXX=clang++-14")
+  endif()
+  set(PHONGRAST_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_library(phongrast_fuzz_lib STATIC ${PHONGRAST_SOURCES})
+  target_compile_options(phongrast_fuzz_lib PRIVATE ${PHONGRAST_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
+  target_include_directories(phongrast_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
+                             ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+  target_link_libraries(phongrast_fuzz_lib PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
+                        phongrast_flags)
+  file(GLOB PHONGRAST_FUZZ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
+  foreach(source ${PHONGRAST_FUZZ_SOURCES})
+    get_filename_component(target ${source} NAME_WE)
+    add_executable(${target} ${source})
+    target_compile_options(${target} PRIVATE ${PHONGRAST_FUZZ_FLAGS} -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${target} PRIVATE phongrast_fuzz_lib)
+  endforeach()
+endif()

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages phongrast builds and tests with, when any
 # is missing. Run as root (or with sudo available); safe to run again.
+# --fuzz adds clang 14 and its runtime (libFuzzer, sanitizers) for
+# scripts/fuzz.sh.
 set -euo pipefail
 
 packages=(
@@ -9,6 +11,9 @@ packages=(
   nlohmann-json3-dev libtinygltf-dev
   assimp-testmodels   # real meshes (Wuson.ply) for tests and benchmarks
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang-14 libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,181 @@
+// Random triangle soups, drawn by the fast path and by the reference, which
+// must agree as render.h promises: triangle and object ids and depth exactly,
+// colour within 1/255 per channel (the bytes of toByte, as the tests compare:
+// tests/framebuffer_compare.h). The input's bytes choose everything:
+//
+//   image size (1..96 x 1..72), tile size (8..128 a side), the shading
+//   override (none, flat, gouraud, phong), culling, interpolation, the
+//   instruction set (scalar .. avx512, capped to the CPU's by the Renderer),
+//   1 or 2 threads; the camera (perspective or orthographic, eye, target,
+//   up, field of view, near and far); ambient, point and directional lights
+//   in world or eye space; one or two meshes with their own material,
+//   shading, crease angle, model matrix and, or not, normals, whose
+//   triangles index a small pool of vertices (so that meshes share vertices,
+//   and degenerate and repeated triangles occur).
+//
+// Coordinates are kept within about 1e5 world units: issue 17 item 2 (the two
+// paths disagree on colour beyond ~1e22, where the eye position is
+// interpolated in different forms) is not fixed yet, and a harness that
+// found it on every run would find nothing else. Raise kMaxCoordinate when it
+// is. Scenes the renderer refuses (validation) are skipped.
+#include "fuzz_common.h"
+
+#include "phongrast/target.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+
+namespace {
+
+using namespace phongrast;
+
+constexpr float kMaxCoordinate = 1e4f; // before the model matrix (which scales by at most 10)
+
+// The input as a stream of choices; past its end every choice is 0.
+class Choices {
+public:
+    Choices(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+    std::uint8_t byte() { return at_ < size_ ? data_[at_++] : 0; }
+    std::uint16_t u16() { return std::uint16_t(byte() | byte() << 8); }
+    int below(int n) { return int(byte() % n); }
+    float unit() { return float(u16()) / 65535.0f; }           // [0, 1]
+    float in(float lo, float hi) { return lo + (hi - lo) * unit(); }
+    // Signed, with a random scale of 10^-3 .. 10^4: small and large values.
+    float coordinate()
+    {
+        static const float scales[] = {1e-3f, 0.1f, 1.0f, 1.0f, 1.0f, 10.0f, 100.0f, kMaxCoordinate};
+        return in(-1.0f, 1.0f) * scales[below(8)];
+    }
+    glm::vec3 vec3(float lo, float hi) { return {in(lo, hi), in(lo, hi), in(lo, hi)}; }
+    bool done() const { return at_ >= size_; }
+
+private:
+    const std::uint8_t* data_;
+    std::size_t size_, at_ = 0;
+};
+
+Mesh randomMesh(Choices& c, int index)
+{
+    Mesh m;
+    m.name = "soup " + std::to_string(index);
+    const int vertices = 3 + c.below(30);
+    const bool normals = c.below(3) != 0;
+    for (int i = 0; i < vertices; ++i) {
+        m.positions.push_back({c.coordinate(), c.coordinate(), c.coordinate()});
+        if (normals) {
+            glm::vec3 n = c.vec3(-1.0f, 1.0f);
+            if (glm::length(n) < 1e-3f) n = {0, 0, 1};
+            m.normals.push_back(glm::normalize(n));
+        }
+    }
+    const int triangles = 1 + c.below(48);
+    for (int t = 0; t < triangles && !(t > 0 && c.done()); ++t)
+        m.triangles.push_back({unsigned(c.below(vertices)), unsigned(c.below(vertices)), unsigned(c.below(vertices))});
+    m.material.ke = c.vec3(0.0f, 0.2f);
+    m.material.ka = c.vec3(0.0f, 1.0f);
+    m.material.kd = c.vec3(0.0f, 1.0f);
+    m.material.ks = c.vec3(0.0f, 1.0f);
+    m.material.n = 1.0f + c.unit() * c.unit() * 500.0f;
+    m.shading = Shading(c.below(3));
+    m.creaseDegrees = c.in(0.0f, 180.0f);
+    glm::mat4 model(1.0f);
+    model = glm::translate(model, c.vec3(-2.0f, 2.0f));
+    model = glm::rotate(model, c.in(0.0f, 6.3f), glm::normalize(c.vec3(0.1f, 1.0f)));
+    model = glm::scale(model, glm::vec3(c.in(0.1f, 10.0f), c.in(0.1f, 10.0f), c.in(0.1f, 10.0f)) *
+                                  (c.below(8) == 0 ? -1.0f : 1.0f)); // sometimes mirrored
+    m.model = model;
+    return m;
+}
+
+Scene randomScene(Choices& c)
+{
+    Scene s;
+    Camera cam;
+    cam.projection = c.below(4) == 0 ? Projection::Orthographic : Projection::Perspective;
+    cam.eye = c.vec3(-6.0f, 6.0f);
+    cam.target = c.vec3(-1.0f, 1.0f);
+    cam.up = c.below(4) == 0 ? c.vec3(-1.0f, 1.0f) : glm::vec3(0, 1, 0);
+    cam.fovyDegrees = c.in(5.0f, 170.0f);
+    cam.near = c.in(0.01f, 2.0f);
+    cam.far = cam.near + c.in(0.1f, 100.0f);
+    cam.orthoHeight = c.in(0.1f, 20.0f);
+    if (c.below(8) == 0) cam.near = -cam.near; // orthographic volumes may start behind the eye
+    s.camera = cam;
+    Lighting l;
+    l.ambient = c.vec3(0.0f, 0.5f);
+    for (int i = c.below(3); i > 0; --i)
+        l.points.push_back({c.vec3(-10.0f, 10.0f), c.vec3(0.0f, 2.0f), c.in(0.0f, 2.0f), c.in(0.0f, 1.0f), c.in(0.0f, 0.5f),
+                            c.below(2) ? Space::Eye : Space::World});
+    for (int i = c.below(3); i > 0; --i)
+        l.directionals.push_back({c.vec3(-1.0f, 1.0f), c.vec3(0.0f, 1.5f), c.below(2) ? Space::Eye : Space::World});
+    s.lighting = l;
+    s.background = c.vec3(0.0f, 1.0f);
+    const int meshes = 1 + c.below(2);
+    for (int i = 0; i < meshes; ++i) s.meshes.push_back(randomMesh(c, i));
+    return s;
+}
+
+void compare(const Framebuffer& ref, const Framebuffer& fast, const RenderOptions& o, const char* isa)
+{
+    const auto where = [&](int x, int y) {
+        char text[160];
+        std::snprintf(text, sizeof text, "pixel (%d, %d) of %dx%d, tiles %dx%d, %s, %d thread(s): ", x, y, o.width,
+                      o.height, o.tileWidth, o.tileHeight, isa, o.threads);
+        return std::string(text);
+    };
+    for (int y = 0; y < ref.height; ++y)
+        for (int x = 0; x < ref.width; ++x) {
+            const std::size_t p = ref.index(x, y);
+            if (ref.triangleId[p] != fast.triangleId[p] || ref.objectId[p] != fast.objectId[p])
+                fuzz::finding(where(x, y) + "ids " + std::to_string(ref.triangleId[p]) + "/" +
+                              std::to_string(ref.objectId[p]) + " (reference) vs " + std::to_string(fast.triangleId[p]) +
+                              "/" + std::to_string(fast.objectId[p]));
+            if (ref.depth[p] != fast.depth[p])
+                fuzz::finding(where(x, y) + "depth " + std::to_string(ref.depth[p]) + " (reference) vs " +
+                              std::to_string(fast.depth[p]));
+            for (int k = 0; k < 3; ++k) {
+                const int a = toByte(ref.color[3 * p + k]), b = toByte(fast.color[3 * p + k]);
+                if (a - b > 1 || b - a > 1)
+                    fuzz::finding(where(x, y) + "channel " + std::to_string(k) + " " + std::to_string(a) +
+                                  " (reference) vs " + std::to_string(b));
+            }
+        }
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    Choices c(data, size);
+    RenderOptions o;
+    o.width = 1 + c.below(96);
+    o.height = 1 + c.below(72);
+    o.tileWidth = 8 * (1 + c.below(16));
+    o.tileHeight = 8 * (1 + c.below(16));
+    const int shading = c.below(4);
+    if (shading > 0) o.shading = Shading(shading - 1);
+    o.cull = Cull(c.below(3));
+    o.interpolation = Interpolation(c.below(2));
+    o.isa = Isa(c.below(4)); // Scalar .. Avx512; the Renderer caps it to the CPU's
+    o.threads = 1 + c.below(2);
+    const Scene scene = randomScene(c);
+    try {
+        validateScene(scene, o);
+    } catch (const Error&) {
+        return 0; // refused, as it may be
+    }
+    // One Renderer per thread count, kept across inputs (its arena).
+    static std::unique_ptr<Renderer> renderers[2];
+    std::unique_ptr<Renderer>& renderer = renderers[o.threads - 1];
+    if (!renderer) renderer = std::make_unique<Renderer>(o);
+    renderer->setOptions(o);
+    Framebuffer ref, fast;
+    renderReference(scene, o, ref);
+    renderer->render(scene, fast);
+    compare(ref, fast, o, isaName(renderer->isa()));
+    return 0;
+}
