@@ -11,16 +11,17 @@
 # Targets default to all of them: obj ply gltf scene_json soup. 0 seconds
 # builds them and runs nothing.
 #
-# Environment: FUZZ_JOBS (build parallelism, default 2), FUZZ_RUNS (stop
-# each target after this many executions too, for a measured long run),
-# CC/CXX (default clang-14 / clang++-14).
+# Environment: FUZZ_BUILD_DIR (default build-fuzz/), FUZZ_JOBS (build
+# parallelism, default 2), FUZZ_RUNS (stop each target after this many
+# executions too, for a measured long run), CC/CXX (default clang-14 /
+# clang++-14).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(obj ply gltf scene_json soup)
-build="$root/build-fuzz"
+build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 jobs="${FUZZ_JOBS:-2}"
 
 "$root/scripts/setup_deps.sh" --fuzz

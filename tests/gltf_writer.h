@@ -45,4 +45,34 @@ inline std::string dataUri(const std::string& bytes)
     return "data:application/octet-stream;base64," + base64(bytes);
 }
 
+// A .gltf whose `nodes` nodes all use mesh 0, a triangle strip over 4
+// vertices with `indices` byte indices (indices - 2 triangles); node i is
+// translated by (i, 0, 0). Everything is embedded: the file is about 40
+// bytes per node and 1.4 per index.
+inline std::string instancedGltf(int nodes, int indices)
+{
+    std::string buffer;
+    appendBytes(buffer, std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}});
+    std::vector<std::uint8_t> strip(static_cast<std::size_t>(indices));
+    for (int i = 0; i < indices; ++i) strip[std::size_t(i)] = std::uint8_t(i % 4);
+    appendBytes(buffer, strip);
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about
+    // operator+ of a literal and a temporary string.
+    std::string nodeList, roots;
+    for (int i = 0; i < nodes; ++i) {
+        if (i > 0) nodeList += ',', roots += ',';
+        nodeList.append(R"({"mesh":0,"translation":[)").append(std::to_string(i)).append(",0,0]}");
+        roots.append(std::to_string(i));
+    }
+    return R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [)" + roots + R"(]}], "nodes": [)" + nodeList +
+           R"(], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": 5}]}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
+               {"bufferView": 1, "componentType": 5121, "count": )" +
+           std::to_string(indices) + R"(, "type": "SCALAR"}],
+ "bufferViews": [{"buffer": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": )" +
+           std::to_string(indices) + R"(}],
+ "buffers": [{"byteLength": )" + std::to_string(buffer.size()) + R"(, "uri": ")" +
+           dataUri(buffer) + R"("}]})";
+}
+
 } // namespace phongrast::testing

@@ -1,5 +1,7 @@
 // The command line end to end: the no-argument demo, render with its
 // outputs, and clear errors with non-zero exits for bad input.
+#include "gltf_writer.h"
+
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
@@ -407,6 +409,15 @@ TEST_F(Cli, BudgetsRefuseBeforeAllocating)
               std::string::npos)
         << eight.err;
     EXPECT_FALSE(fs::exists(dir / "eight.png"));
+    // Issue 17, item 3: 3000 nodes sharing a 40000-triangle mesh, 175 KB;
+    // copying each instance would take 1.5 GB.
+    std::ofstream(dir / "instances.gltf") << phongrast::testing::instancedGltf(3000, 40002);
+    const CliRun instances = run("render instances.gltf --size 64x48 -o i.png", "ulimit -v 1000000 && ");
+    EXPECT_EQ(instances.exitCode, 1);
+    EXPECT_NE(instances.err.find("instances.gltf: 3000 mesh instances (nodes with a mesh): 120000000 triangles would "
+                                 "bring the scene to 120000000, beyond its budget of 100000000 triangles"),
+              std::string::npos)
+        << instances.err;
 
     // The command line's budgets.
     expectFailures({{"render sphere:5000 --max-triangles 1000 -o s.png", "sphere:5000: 5040 triangles would bring the scene "

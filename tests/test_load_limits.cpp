@@ -58,33 +58,6 @@ LoadOptions withTriangles(std::uint64_t n)
     return o;
 }
 
-// A .gltf whose `nodes` nodes all use mesh 0, a triangle strip over 4
-// vertices with `indices` byte indices (indices - 2 triangles); node i is
-// translated by (i, 0, 0). Everything is embedded: the file is about
-// 14 bytes per node and 1.4 per index.
-std::string instancedGltf(int nodes, int indices)
-{
-    std::string buffer;
-    phongrast::testing::appendBytes(buffer, std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}});
-    std::vector<std::uint8_t> strip(static_cast<std::size_t>(indices));
-    for (int i = 0; i < indices; ++i) strip[std::size_t(i)] = std::uint8_t(i % 4);
-    phongrast::testing::appendBytes(buffer, strip);
-    std::string nodeList;
-    for (int i = 0; i < nodes; ++i)
-        nodeList += (i ? "," : "") + std::string(R"({"mesh":0,"translation":[)") + std::to_string(i) + ",0,0]}";
-    std::string roots;
-    for (int i = 0; i < nodes; ++i) roots += (i ? "," : "") + std::to_string(i);
-    return R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [)" + roots + R"(]}], "nodes": [)" + nodeList +
-           R"(], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": 5}]}],
- "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
-               {"bufferView": 1, "componentType": 5121, "count": )" +
-           std::to_string(indices) + R"(, "type": "SCALAR"}],
- "bufferViews": [{"buffer": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": )" +
-           std::to_string(indices) + R"(}],
- "buffers": [{"byteLength": )" + std::to_string(buffer.size()) + R"(, "uri": ")" +
-           phongrast::testing::dataUri(buffer) + R"("}]})";
-}
-
 double secondsOf(const std::function<void()>& f)
 {
     const auto start = std::chrono::steady_clock::now();
@@ -198,7 +171,7 @@ TEST(LoadLimits, OneMeshFileListedManyTimesIsRefused)
 TEST(LoadLimits, GltfInstancesAreCountedBeforeAnyIsCopied)
 {
     const std::filesystem::path dir = testDir();
-    const std::string path = write(dir / "instances.gltf", instancedGltf(3000, 1002)); // 3000 x 1000 triangles
+    const std::string path = write(dir / "instances.gltf", phongrast::testing::instancedGltf(3000, 1002)); // 3000 x 1000 triangles
     EXPECT_TRUE(mentions(errorOf([&] { loadGltf(path, withTriangles(2'999'999)); }),
                          {path + ": 3000 mesh instances (nodes with a mesh): 3000000 triangles would bring the scene to "
                                  "3000000, beyond its budget of 2999999 triangles (LoadLimits::maxTriangles, "
@@ -215,7 +188,7 @@ TEST(LoadLimits, GltfInstancesAreCountedBeforeAnyIsCopied)
     // With the default budget: 3000 instances of 40000 triangles, in a file
     // of about 175 KB, are 120M triangles, refused at once (a copy of each
     // would take 1.5 GB and seconds).
-    const std::string big = write(dir / "big_instances.gltf", instancedGltf(3000, 40002));
+    const std::string big = write(dir / "big_instances.gltf", phongrast::testing::instancedGltf(3000, 40002));
     EXPECT_LT(std::filesystem::file_size(big), 200'000u);
     std::string message;
     const double seconds = secondsOf([&] { message = errorOf([&] { loadMeshFile(big); }); });

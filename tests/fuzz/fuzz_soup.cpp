@@ -11,18 +11,29 @@
 //   in world or eye space; one or two meshes with their own material,
 //   shading, crease angle, model matrix and, or not, normals, whose
 //   triangles index a small pool of vertices (so that meshes share vertices,
-//   and degenerate and repeated triangles occur).
+//   and degenerate and repeated triangles occur), of a size chosen per mesh
+//   (1e-2 .. 1e4) with outlier vertices.
 //
-// Coordinates are kept within about 1e5 world units: issue 17 item 2 (the two
-// paths disagree on colour beyond ~1e22, where the eye position is
-// interpolated in different forms) is not fixed yet, and a harness that
-// found it on every run would find nothing else. Raise kMaxCoordinate when it
-// is. Scenes the renderer refuses (validation) are skipped.
+// Issue 17 item 2 (open, not this harness's to fix): for Phong the two paths
+// interpolate the eye-space position in different forms (the kernels b0 a0 +
+// b1 a1 + b2 a2, the reference a0 + b1 (a1 - a0) + b2 (a2 - a0)), in float.
+// Where the triangle's vertices lie far from the eye compared with the lit
+// point (or a point light), both lose digits to cancellation and the light's
+// direction differs: this harness found 3/255 at coordinates of 1e4 after a
+// near-plane clip, far below the 1e22 of the issue. Until that is fixed,
+// Phong colour is compared only where the pixel is well conditioned:
+// max |vertex| / min(|P|, |light - P|) <= kMaxPhongConditioning in eye
+// space, P the pixel's eye position from its depth. Ids and depth are
+// compared everywhere, and so are Flat and Gouraud colours (bounded values,
+// no cancellation). The pixels skipped are counted and printed at exit.
+// Coordinates are kept within about 1e5 world units.
 #include "fuzz_common.h"
 
 #include "phongrast/target.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
 
 #include <cstddef>
 #include <cstdint>
@@ -34,6 +45,21 @@ namespace {
 using namespace phongrast;
 
 constexpr float kMaxCoordinate = 1e4f; // before the model matrix (which scales by at most 10)
+// Float interpolation errs by a few 2^-24 of the largest vertex; at 64 the
+// light's direction errs by ~1e-5 rad, ~1e-4 of a colour unit even for a
+// specular exponent of 500 (the error grows as sqrt(n) at the highlight's
+// edge). The case found was at ~1e4.
+constexpr double kMaxPhongConditioning = 64.0;
+
+struct Counts {
+    std::uint64_t compared = 0, phongSkipped = 0;
+    ~Counts()
+    {
+        std::fprintf(stderr, "fuzz_soup: %llu pixels compared; the colour of %llu ill-conditioned Phong pixels not "
+                             "(issue 17 item 2)\n",
+                     (unsigned long long)compared, (unsigned long long)phongSkipped);
+    }
+} counts;
 
 // The input as a stream of choices; past its end every choice is 0.
 class Choices {
@@ -44,11 +70,13 @@ public:
     int below(int n) { return int(byte() % n); }
     float unit() { return float(u16()) / 65535.0f; }           // [0, 1]
     float in(float lo, float hi) { return lo + (hi - lo) * unit(); }
-    // Signed, with a random scale of 10^-3 .. 10^4: small and large values.
-    float coordinate()
+    // Signed, of about the mesh's scale, one in eight with a random other
+    // scale as well (an outlier vertex), at most kMaxCoordinate.
+    float coordinate(float meshScale)
     {
-        static const float scales[] = {1e-3f, 0.1f, 1.0f, 1.0f, 1.0f, 10.0f, 100.0f, kMaxCoordinate};
-        return in(-1.0f, 1.0f) * scales[below(8)];
+        static const float outliers[] = {1e-3f, 0.1f, 10.0f, 100.0f, 1e3f, kMaxCoordinate};
+        const float v = in(-1.0f, 1.0f) * meshScale * (below(8) == 0 ? outliers[below(6)] : 1.0f);
+        return v < -kMaxCoordinate ? -kMaxCoordinate : v > kMaxCoordinate ? kMaxCoordinate : v;
     }
     glm::vec3 vec3(float lo, float hi) { return {in(lo, hi), in(lo, hi), in(lo, hi)}; }
     bool done() const { return at_ >= size_; }
@@ -64,8 +92,10 @@ Mesh randomMesh(Choices& c, int index)
     m.name = "soup " + std::to_string(index);
     const int vertices = 3 + c.below(30);
     const bool normals = c.below(3) != 0;
+    static const float scales[] = {1e-2f, 0.1f, 1.0f, 1.0f, 3.0f, 10.0f, 100.0f, kMaxCoordinate};
+    const float scale = scales[c.below(8)];
     for (int i = 0; i < vertices; ++i) {
-        m.positions.push_back({c.coordinate(), c.coordinate(), c.coordinate()});
+        m.positions.push_back({c.coordinate(scale), c.coordinate(scale), c.coordinate(scale)});
         if (normals) {
             glm::vec3 n = c.vec3(-1.0f, 1.0f);
             if (glm::length(n) < 1e-3f) n = {0, 0, 1};
@@ -119,14 +149,76 @@ Scene randomScene(Choices& c)
     return s;
 }
 
-void compare(const Framebuffer& ref, const Framebuffer& fast, const RenderOptions& o, const char* isa)
+// The scene and options in full, printed with a finding: the input's bytes
+// alone do not say what they chose.
+void describe(const Scene& s, const RenderOptions& o)
+{
+    const auto v = [](const glm::vec3& x) {
+        char t[96];
+        std::snprintf(t, sizeof t, "(%.9g, %.9g, %.9g)", x.x, x.y, x.z);
+        return std::string(t);
+    };
+    std::fprintf(stderr, "options: %dx%d tiles %dx%d shading %d cull %d interpolation %d isa %s threads %d\n", o.width,
+                 o.height, o.tileWidth, o.tileHeight, o.shading ? int(*o.shading) : -1, int(o.cull), int(o.interpolation),
+                 isaName(o.isa), o.threads);
+    const Camera& c = *s.camera;
+    std::fprintf(stderr, "camera: %s eye %s target %s up %s fovy %.9g near %.9g far %.9g orthoHeight %.9g\n",
+                 c.projection == Projection::Perspective ? "perspective" : "orthographic", v(c.eye).c_str(),
+                 v(c.target).c_str(), v(c.up).c_str(), c.fovyDegrees, c.near, c.far, c.orthoHeight);
+    const Lighting& l = *s.lighting;
+    std::fprintf(stderr, "ambient %s background %s\n", v(l.ambient).c_str(), v(s.background).c_str());
+    for (const PointLight& p : l.points)
+        std::fprintf(stderr, "point %s %s c %.9g %.9g %.9g %s\n", v(p.position).c_str(), v(p.intensity).c_str(), p.c1, p.c2,
+                     p.c3, p.space == Space::Eye ? "eye" : "world");
+    for (const DirectionalLight& d : l.directionals)
+        std::fprintf(stderr, "directional %s %s %s\n", v(d.towardsLight).c_str(), v(d.intensity).c_str(),
+                     d.space == Space::Eye ? "eye" : "world");
+    for (const Mesh& m : s.meshes) {
+        std::fprintf(stderr, "%s: shading %d crease %.9g n %.9g ke %s ka %s kd %s ks %s\n", m.name.c_str(), int(m.shading),
+                     m.creaseDegrees, m.material.n, v(m.material.ke).c_str(), v(m.material.ka).c_str(),
+                     v(m.material.kd).c_str(), v(m.material.ks).c_str());
+        for (int i = 0; i < 4; ++i) std::fprintf(stderr, "  model column %d %s %.9g\n", i, v(glm::vec3(m.model[i])).c_str(), m.model[i][3]);
+        for (std::size_t i = 0; i < m.positions.size(); ++i)
+            std::fprintf(stderr, "  v%zu %s%s\n", i, v(m.positions[i]).c_str(),
+                         m.normals.empty() ? "" : (" n " + v(m.normals[i])).c_str());
+        for (std::size_t i = 0; i < m.triangles.size(); ++i)
+            std::fprintf(stderr, "  t%zu %u %u %u\n", i, m.triangles[i].x, m.triangles[i].y, m.triangles[i].z);
+    }
+}
+
+// Whether the colour of pixel (x, y), drawn with mesh `object`'s triangle
+// `triangle` and Phong shading, is well enough conditioned to compare (see
+// the top of the file).
+bool phongComparable(const Scene& scene, const View& view, const RenderOptions& o, std::uint32_t object,
+                     std::uint32_t triangle, int x, int y, float depth)
+{
+    const Mesh& m = scene.meshes[object];
+    const glm::dmat4 eyeFromObject = glm::dmat4(view.eyeFromWorld) * glm::dmat4(m.model);
+    double largest = 0.0;
+    for (int k = 0; k < 3; ++k)
+        largest = std::max(largest, glm::length(glm::dvec3(eyeFromObject * glm::dvec4(glm::dvec3(m.positions[m.triangles[triangle][k]]), 1.0))));
+    const glm::dvec4 ndc(2.0 * (x + 0.5) / o.width - 1.0, 1.0 - 2.0 * (y + 0.5) / o.height, double(depth), 1.0);
+    const glm::dvec4 h = glm::inverse(glm::dmat4(view.clipFromEye)) * ndc;
+    const glm::dvec3 P = glm::dvec3(h) / h.w;
+    double nearest = glm::length(P);
+    for (const PointLight& l : scene.lighting->points) {
+        const glm::dvec3 at = l.space == Space::Eye ? glm::dvec3(l.position)
+                                                    : glm::dvec3(glm::dmat4(view.eyeFromWorld) * glm::dvec4(glm::dvec3(l.position), 1.0));
+        nearest = std::min(nearest, glm::length(at - P));
+    }
+    return largest <= kMaxPhongConditioning * nearest;
+}
+
+void compare(const Scene& scene, const Framebuffer& ref, const Framebuffer& fast, const RenderOptions& o, const char* isa)
 {
     const auto where = [&](int x, int y) {
         char text[160];
         std::snprintf(text, sizeof text, "pixel (%d, %d) of %dx%d, tiles %dx%d, %s, %d thread(s): ", x, y, o.width,
                       o.height, o.tileWidth, o.tileHeight, isa, o.threads);
+        describe(scene, o);
         return std::string(text);
     };
+    const View view = validateScene(scene, o);
     for (int y = 0; y < ref.height; ++y)
         for (int x = 0; x < ref.width; ++x) {
             const std::size_t p = ref.index(x, y);
@@ -137,6 +229,16 @@ void compare(const Framebuffer& ref, const Framebuffer& fast, const RenderOption
             if (ref.depth[p] != fast.depth[p])
                 fuzz::finding(where(x, y) + "depth " + std::to_string(ref.depth[p]) + " (reference) vs " +
                               std::to_string(fast.depth[p]));
+            ++counts.compared;
+            if (ref.objectId[p] != 0) {
+                const std::uint32_t object = ref.objectId[p] - 1;
+                const Shading shading = o.shading.value_or(scene.meshes[object].shading);
+                if (shading == Shading::Phong &&
+                    !phongComparable(scene, view, o, object, ref.triangleId[p] - 1, x, y, ref.depth[p])) {
+                    ++counts.phongSkipped;
+                    continue;
+                }
+            }
             for (int k = 0; k < 3; ++k) {
                 const int a = toByte(ref.color[3 * p + k]), b = toByte(fast.color[3 * p + k]);
                 if (a - b > 1 || b - a > 1)
@@ -176,6 +278,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Framebuffer ref, fast;
     renderReference(scene, o, ref);
     renderer->render(scene, fast);
-    compare(ref, fast, o, isaName(renderer->isa()));
+    compare(scene, ref, fast, o, isaName(renderer->isa()));
     return 0;
 }

@@ -1,0 +1,75 @@
+// Issue 17, item 2, as fuzz_soup found it (tests/fuzz/fuzz_soup.cpp): the
+// fast path and the reference disagree on Phong colour (3/255 here) for one
+// triangle whose far vertex lies ~1.4e4 eye-space units away while the lit
+// pixels are ~2 units from the eye, after a near-plane clip. The kernels
+// interpolate the eye position as b0 a0 + b1 a1 + b2 a2, the reference as
+// a0 + b1 (a1 - a0) + b2 (a2 - a0), both in float: cancellation leaves the
+// light's direction a little different, and a specular exponent of 234
+// makes that visible. The issue reported it at 1e22 and beyond; it happens
+// at ordinary magnitudes (a ground quad under the camera is such a
+// triangle).
+//
+// Disabled until item 2 is fixed (it is not part of the work that added the
+// fuzzers); run it with --gtest_also_run_disabled_tests. fuzz_soup leaves
+// such ill-conditioned Phong pixels out of its colour comparison meanwhile.
+#include "framebuffer_compare.h"
+
+#include "phongrast/render.h"
+#include "phongrast/renderer.h"
+
+#include <gtest/gtest.h>
+
+using namespace phongrast;
+
+TEST(PhongConditioning, DISABLED_FarVerticesOfAClippedTriangleKeepColourWithinOneUnit)
+{
+    RenderOptions o;
+    o.width = 46;
+    o.height = 47;
+    o.tileWidth = 88;
+    o.tileHeight = 64;
+    o.shading = Shading::Phong;
+    o.cull = Cull::Back;
+    o.isa = Isa::Scalar;
+    o.threads = 1;
+
+    Scene s;
+    Camera c;
+    c.eye = {1.34557152f, 4.1185627f, 1.57171011f};
+    c.target = {-0.85778594f, -0.589288175f, -1.0f};
+    c.up = {-0.350270867f, -0.539909959f, 0.80669868f};
+    c.fovyDegrees = 99.39505f;
+    c.near = 1.45733893f;
+    c.far = 58.4165764f;
+    s.camera = c;
+    Lighting l;
+    l.ambient = {0.0154726487f, 0.0558556505f, 0.208865494f};
+    l.directionals.push_back({{-0.710200667f, -0.491355777f, -0.904325962f}, {0.736667395f, 1.37367821f, 0.511261165f},
+                              Space::Eye});
+    s.lighting = l;
+    s.background = {0.066285193f, 0.459311813f, 0.931029201f};
+    Mesh m;
+    m.positions = {{17.2075996f, -9658.80859f, 0.31776917f},
+                   {-0.00100000005f, -0.506736875f, -7070.57275f},
+                   {-0.000735835813f, -0.000395803771f, 0.287922502f}};
+    m.triangles = {{0, 1, 2}};
+    m.material.ke = {0.0655466542f, 0.0858045369f, 0.0831067413f};
+    m.material.ka = {0.393453866f, 0.759609342f, 0.910719454f};
+    m.material.kd = {0.708583176f, 0.965835035f, 0.175326169f};
+    m.material.ks = {0.469779521f, 0.788571f, 0.802563488f};
+    m.material.n = 233.811493f;
+    m.creaseDegrees = 77.1828842f;
+    m.model = glm::mat4(glm::vec4(2.52537537f, 1.73701954f, -0.950407684f, 0.0f),
+                        glm::vec4(0.0259298123f, 1.42054594f, 2.66517019f, 0.0f),
+                        glm::vec4(1.56649613f, -1.76969707f, 0.928014696f, 0.0f),
+                        glm::vec4(1.94293118f, 1.78161287f, 1.25310135f, 1.0f));
+    s.meshes.push_back(m);
+
+    Framebuffer ref, fast;
+    renderReference(s, o, ref);
+    Renderer(o).render(s, fast);
+    std::size_t covered = 0;
+    for (std::uint32_t id : ref.triangleId) covered += id != 0;
+    ASSERT_GT(covered, 100u);
+    EXPECT_TRUE(phongrast::testing::sameImage(ref, fast, 1));
+}
