@@ -201,6 +201,31 @@ TEST(LoadLimits, GltfInstancesAreCountedBeforeAnyIsCopied)
                          {scene + ": meshes[0].source: " + big + ": 3000 mesh instances"}));
 }
 
+// A glTF's buffers are held while it loads and count as they are read: many
+// buffers naming one big file are refused before the one that passes the
+// budget is read.
+TEST(LoadLimits, GltfBuffersCountAsTheyAreRead)
+{
+    const std::filesystem::path dir = testDir();
+    write(dir / "big.bin", std::string(100000, '\0'));
+    std::string buffers;
+    for (int i = 0; i < 20; ++i) buffers += std::string(i ? ", " : "") + R"({"byteLength": 100000, "uri": "big.bin"})";
+    const std::string text = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+ "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
+ "bufferViews": [{"buffer": 19, "byteLength": 36}], "buffers": [)" + buffers + "]}";
+    const std::string path = write(dir / "buffers.gltf", text);
+    LoadOptions options;
+    options.limits.maxBytes = text.size() + 550'000; // five buffers and a half
+    EXPECT_TRUE(mentions(errorOf([&] { loadGltf(path, options); }),
+                         {path + ": buffer or image uri: " + (dir / "big.bin").string() +
+                              ": a file of 100000 bytes would bring the scene's memory to " +
+                              std::to_string(text.size() + 600'000) + " bytes, beyond its budget of " +
+                              std::to_string(options.limits.maxBytes) + " bytes"}));
+    options.limits.maxBytes = text.size() + 2'000'000 + 36 * 2;
+    EXPECT_EQ(loadGltf(path, options).size(), 1u);
+}
+
 // ---- from memory --------------------------------------------------------------
 
 TEST(LoadFromMemory, EveryFormatLoadsAsItsFileDoes)
