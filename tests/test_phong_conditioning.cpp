@@ -1,17 +1,14 @@
 // Issue 17, item 2, as fuzz_soup found it (tests/fuzz/fuzz_soup.cpp): the
-// fast path and the reference disagree on Phong colour (3/255 here) for one
+// fast path and the reference disagreed on Phong colour (3/255 here) for one
 // triangle whose far vertex lies ~1.4e4 eye-space units away while the lit
 // pixels are ~2 units from the eye, after a near-plane clip. The kernels
-// interpolate the eye position as b0 a0 + b1 a1 + b2 a2, the reference as
-// a0 + b1 (a1 - a0) + b2 (a2 - a0), both in float: cancellation leaves the
-// light's direction a little different, and a specular exponent of 234
-// makes that visible. The issue reported it at 1e22 and beyond; it happens
-// at ordinary magnitudes (a ground quad under the camera is such a
-// triangle).
-//
-// Disabled until item 2 is fixed (it is not part of the work that added the
-// fuzzers); run it with --gtest_also_run_disabled_tests. fuzz_soup leaves
-// such ill-conditioned Phong pixels out of its colour comparison meanwhile.
+// interpolated the eye position as b0 a0 + b1 a1 + b2 a2, the reference as
+// a0 + b1 (a1 - a0) + b2 (a2 - a0), both in float: cancellation left the
+// light's direction a little different, and a specular exponent of 234 made
+// that visible (the issue reported it at 1e22 and beyond; it happens at
+// ordinary magnitudes: a ground quad under the camera is such a triangle).
+// Both now find the lit point from the pixel and its eye depth
+// (src/shade/eye_from_pixel.h); tests/test_extreme_coordinates.cpp has more.
 #include "framebuffer_compare.h"
 
 #include "phongrast/render.h"
@@ -21,7 +18,7 @@
 
 using namespace phongrast;
 
-TEST(PhongConditioning, DISABLED_FarVerticesOfAClippedTriangleKeepColourWithinOneUnit)
+TEST(PhongConditioning, FarVerticesOfAClippedTriangleKeepColourWithinOneUnit)
 {
     RenderOptions o;
     o.width = 46;

@@ -14,18 +14,12 @@
 //   and degenerate and repeated triangles occur), of a size chosen per mesh
 //   (1e-2 .. 1e4) with outlier vertices.
 //
-// Issue 17 item 2 (open, not this harness's to fix): for Phong the two paths
-// interpolate the eye-space position in different forms (the kernels b0 a0 +
-// b1 a1 + b2 a2, the reference a0 + b1 (a1 - a0) + b2 (a2 - a0)), in float.
-// Where the triangle's vertices lie far from the eye compared with the lit
-// point (or a point light), both lose digits to cancellation and the light's
-// direction differs: this harness found 3/255 at coordinates of 1e4 after a
-// near-plane clip, far below the 1e22 of the issue. Until that is fixed,
-// Phong colour is compared only where the pixel is well conditioned:
-// max |vertex| / min(|P|, |light - P|) <= kMaxPhongConditioning in eye
-// space, P the pixel's eye position from its depth. Ids and depth are
-// compared everywhere, and so are Flat and Gouraud colours (bounded values,
-// no cancellation). The pixels skipped are counted and printed at exit.
+// Phong colour is compared everywhere: both paths light a pixel at the
+// eye-space point found from the pixel and its interpolated eye depth
+// (src/shade/eye_from_pixel.h), which keeps its precision however far the
+// triangle's vertices lie (issue 17 item 2; tests/test_phong_conditioning.cpp
+// holds the case this harness found when the two interpolated the vertices'
+// eye positions).
 // Coordinates are kept within about 1e5 world units.
 #include "fuzz_common.h"
 
@@ -45,20 +39,9 @@ namespace {
 using namespace phongrast;
 
 constexpr float kMaxCoordinate = 1e4f; // before the model matrix (which scales by at most 10)
-// Float interpolation errs by a few 2^-24 of the largest vertex; at 64 the
-// light's direction errs by ~1e-5 rad, ~1e-4 of a colour unit even for a
-// specular exponent of 500 (the error grows as sqrt(n) at the highlight's
-// edge). The case found was at ~1e4.
-constexpr double kMaxPhongConditioning = 64.0;
-
 struct Counts {
-    std::uint64_t compared = 0, phongSkipped = 0;
-    ~Counts()
-    {
-        std::fprintf(stderr, "fuzz_soup: %llu pixels compared; the colour of %llu ill-conditioned Phong pixels not "
-                             "(issue 17 item 2)\n",
-                     (unsigned long long)compared, (unsigned long long)phongSkipped);
-    }
+    std::uint64_t compared = 0;
+    ~Counts() { std::fprintf(stderr, "fuzz_soup: %llu pixels compared\n", (unsigned long long)compared); }
 } counts;
 
 // The input as a stream of choices; past its end every choice is 0.
@@ -186,29 +169,6 @@ void describe(const Scene& s, const RenderOptions& o)
     }
 }
 
-// Whether the colour of pixel (x, y), drawn with mesh `object`'s triangle
-// `triangle` and Phong shading, is well enough conditioned to compare (see
-// the top of the file).
-bool phongComparable(const Scene& scene, const View& view, const RenderOptions& o, std::uint32_t object,
-                     std::uint32_t triangle, int x, int y, float depth)
-{
-    const Mesh& m = scene.meshes[object];
-    const glm::dmat4 eyeFromObject = glm::dmat4(view.eyeFromWorld) * glm::dmat4(m.model);
-    double largest = 0.0;
-    for (int k = 0; k < 3; ++k)
-        largest = std::max(largest, glm::length(glm::dvec3(eyeFromObject * glm::dvec4(glm::dvec3(m.positions[m.triangles[triangle][k]]), 1.0))));
-    const glm::dvec4 ndc(2.0 * (x + 0.5) / o.width - 1.0, 1.0 - 2.0 * (y + 0.5) / o.height, double(depth), 1.0);
-    const glm::dvec4 h = glm::inverse(glm::dmat4(view.clipFromEye)) * ndc;
-    const glm::dvec3 P = glm::dvec3(h) / h.w;
-    double nearest = glm::length(P);
-    for (const PointLight& l : scene.lighting->points) {
-        const glm::dvec3 at = l.space == Space::Eye ? glm::dvec3(l.position)
-                                                    : glm::dvec3(glm::dmat4(view.eyeFromWorld) * glm::dvec4(glm::dvec3(l.position), 1.0));
-        nearest = std::min(nearest, glm::length(at - P));
-    }
-    return largest <= kMaxPhongConditioning * nearest;
-}
-
 void compare(const Scene& scene, const Framebuffer& ref, const Framebuffer& fast, const RenderOptions& o, const char* isa)
 {
     const auto where = [&](int x, int y) {
@@ -218,7 +178,6 @@ void compare(const Scene& scene, const Framebuffer& ref, const Framebuffer& fast
         describe(scene, o);
         return std::string(text);
     };
-    const View view = validateScene(scene, o);
     for (int y = 0; y < ref.height; ++y)
         for (int x = 0; x < ref.width; ++x) {
             const std::size_t p = ref.index(x, y);
@@ -230,15 +189,6 @@ void compare(const Scene& scene, const Framebuffer& ref, const Framebuffer& fast
                 fuzz::finding(where(x, y) + "depth " + std::to_string(ref.depth[p]) + " (reference) vs " +
                               std::to_string(fast.depth[p]));
             ++counts.compared;
-            if (ref.objectId[p] != 0) {
-                const std::uint32_t object = ref.objectId[p] - 1;
-                const Shading shading = o.shading.value_or(scene.meshes[object].shading);
-                if (shading == Shading::Phong &&
-                    !phongComparable(scene, view, o, object, ref.triangleId[p] - 1, x, y, ref.depth[p])) {
-                    ++counts.phongSkipped;
-                    continue;
-                }
-            }
             for (int k = 0; k < 3; ++k) {
                 const int a = toByte(ref.color[3 * p + k]), b = toByte(fast.color[3 * p + k]);
                 if (a - b > 1 || b - a > 1)
