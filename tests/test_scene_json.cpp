@@ -5,11 +5,13 @@
 
 #include "phongrast/error.h"
 #include "phongrast/load_scene.h"
+#include "phongrast/render.h"
 #include "scene/quick_look.h"
 
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
 #include <sys/stat.h> // mkfifo
 
@@ -154,6 +156,59 @@ TEST(SceneJson, CameraNearAndFarAreFittedWhenAbsent)
     EXPECT_EQ(s.camera->up, glm::vec3(0, 1, 0));
     EXPECT_EQ(s.camera->fovyDegrees, 45.0f);
     EXPECT_FALSE(s.lighting.has_value()); // quick-look lighting
+}
+
+// An orthographic camera and a camera given as matrices, as the format
+// describes them; the matrices of the look-at camera give its very view.
+TEST(SceneJson, OrthographicCamerasAndCamerasAsMatrices)
+{
+    const std::string ortho = writeTemp("ortho.json", R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0],
+        "projection": "orthographic", "height": 3, "near": 0, "far": 10}, "meshes": [{"source": "sphere:1000"}]})");
+    const Scene s = loadSceneJson(ortho, 64, 48);
+    ASSERT_TRUE(s.camera.has_value());
+    EXPECT_EQ(s.camera->projection, Projection::Orthographic);
+    EXPECT_EQ(s.camera->orthoHeight, 3.0f);
+    EXPECT_EQ(s.camera->near, 0.0f);
+    RenderOptions o;
+    o.width = 64;
+    o.height = 48;
+    const View view = validateScene(s, o);
+    EXPECT_FALSE(view.perspective);
+
+    const glm::mat4 lookAt = glm::lookAtRH(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));
+    const glm::mat4 projection = glm::perspectiveRH_ZO(glm::radians(45.0f), 64.0f / 48.0f, 1.0f, 10.0f);
+    std::string eyeFromWorld, clipFromEye;
+    for (int i = 0; i < 16; ++i) { // appends: GCC 12 warns (-Wrestrict, falsely) on "," + std::string&&
+        if (i) eyeFromWorld += ", ", clipFromEye += ", ";
+        eyeFromWorld += std::to_string(glm::value_ptr(lookAt)[i]);
+        clipFromEye += std::to_string(glm::value_ptr(projection)[i]);
+    }
+    const std::string matrices = writeTemp("matrices.json", R"({"camera": {"eyeFromWorld": [)" + eyeFromWorld +
+                                                                 R"(], "clipFromEye": [)" + clipFromEye +
+                                                                 R"(]}, "meshes": [{"source": "sphere:1000"}]})");
+    const Scene m = loadSceneJson(matrices, 64, 48);
+    ASSERT_TRUE(m.camera && m.camera->matrices);
+    const View given = validateScene(m, o);
+    EXPECT_TRUE(given.perspective);
+    EXPECT_NEAR(given.near, 1.0f, 1e-4f);
+    EXPECT_NEAR(given.far, 10.0f, 1e-3f);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) EXPECT_NEAR(given.eyeFromWorld[c][r], lookAt[c][r], 1e-6f);
+
+    const auto refused = [&](const std::string& name, const std::string& camera, const std::string& message) {
+        const std::string path = writeTemp(name, R"({"camera": )" + camera + R"(, "meshes": [{"source": "sphere:10"}]})");
+        EXPECT_TRUE(mentions(errorOf([&] { loadSceneJson(path, 64, 48); }), {path, message})) << camera;
+    };
+    refused("bad1.json", R"({"eye": [0, 0, 5], "target": [0, 0, 0], "projection": "fisheye"})",
+            R"(camera.projection: "fisheye" is neither "perspective" nor "orthographic")");
+    refused("bad2.json", R"({"eye": [0, 0, 5], "target": [0, 0, 0], "height": 2})", "camera.height: is for");
+    refused("bad3.json", R"({"eye": [0, 0, 5], "target": [0, 0, 0], "projection": "orthographic", "fovy": 30})",
+            "camera.fovy: is for perspective cameras");
+    refused("bad4.json", R"({"eyeFromWorld": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]})",
+            R"(missing key "clipFromEye")");
+    refused("bad5.json", R"({"eyeFromWorld": [1, 0, 0], "clipFromEye": [1, 0, 0]})", "camera.eyeFromWorld: expected 16 numbers");
+    refused("bad6.json", R"({"eyeFromWorld": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "clipFromEye": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "eye": [0, 0, 1]})",
+            "camera.eye: unknown key (expected one of: eyeFromWorld, clipFromEye)");
 }
 
 TEST(SceneJson, UpperCaseExtensionGoesThroughLoadScene)

@@ -313,11 +313,18 @@ private:
         }
     }
 
-    glm::mat4 matrix(const Json& j, const std::string& where) const
+    // 16 numbers, column-major.
+    glm::mat4 matrix16(const Json& j, const std::string& where) const
     {
         if (!j.is_array() || j.size() != 16) fail(where, "expected 16 numbers (column-major)");
         glm::mat4 m;
         for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = number(j[std::size_t(i)], where + "[" + std::to_string(i) + "]");
+        return m;
+    }
+
+    glm::mat4 matrix(const Json& j, const std::string& where) const
+    {
+        const glm::mat4 m = matrix16(j, where);
         if (std::abs(glm::determinant(glm::mat3(m))) < 1e-30f) fail(where, "matrix is singular");
         return m;
     }
@@ -418,12 +425,36 @@ private:
         return l;
     }
 
-    // near and far, when not given, enclose the scene's bounding sphere.
+    // near and far, when not given, enclose the scene's bounding sphere. A
+    // camera given as "eyeFromWorld" and "clipFromEye" matrices has nothing
+    // else.
     Camera readCamera(const Json& j, const std::string& where, const Scene& scene) const
     {
         requireObject(j, where);
-        checkKeys(j, where, {"eye", "target", "up", "fovy", "near", "far"});
+        if (j.contains("eyeFromWorld") || j.contains("clipFromEye")) {
+            checkKeys(j, where, {"eyeFromWorld", "clipFromEye"});
+            if (!j.contains("eyeFromWorld")) fail(where, "missing key \"eyeFromWorld\" (given with \"clipFromEye\")");
+            if (!j.contains("clipFromEye")) fail(where, "missing key \"clipFromEye\" (given with \"eyeFromWorld\")");
+            Camera c;
+            c.matrices = CameraMatrices{matrix16(j["eyeFromWorld"], child(where, "eyeFromWorld")),
+                                        matrix16(j["clipFromEye"], child(where, "clipFromEye"))};
+            return c;
+        }
+        checkKeys(j, where, {"eye", "target", "up", "fovy", "near", "far", "projection", "height"});
         Camera c;
+        if (const auto p = j.find("projection"); p != j.end()) {
+            const std::string kind = string(*p, child(where, "projection"));
+            if (kind == "orthographic") c.projection = Projection::Orthographic;
+            else if (kind != "perspective")
+                fail(child(where, "projection"), "\"" + kind + "\" is neither \"perspective\" nor \"orthographic\"");
+        }
+        const bool ortho = c.projection == Projection::Orthographic;
+        if (j.contains("height")) {
+            if (!ortho) fail(child(where, "height"), "is for \"projection\": \"orthographic\" cameras (fovy is perspective's)");
+            c.orthoHeight = number(j["height"], child(where, "height"));
+            if (!(c.orthoHeight > 0.0f)) fail(child(where, "height"), "must be positive");
+        }
+        if (ortho && j.contains("fovy")) fail(child(where, "fovy"), "is for perspective cameras (height is orthographic's)");
         if (!j.contains("eye")) fail(where, "missing key \"eye\"");
         if (!j.contains("target")) fail(where, "missing key \"target\"");
         c.eye = vec3(j["eye"], child(where, "eye"));
@@ -442,7 +473,7 @@ private:
         c.near = std::max(distance - 1.01f * sphere.w, 0.01f * sphere.w);
         if (j.contains("near")) {
             c.near = number(j["near"], child(where, "near"));
-            if (!(c.near > 0.0f)) fail(child(where, "near"), "must be positive");
+            if (!ortho && !(c.near > 0.0f)) fail(child(where, "near"), "must be positive");
         }
         if (j.contains("far")) c.far = number(j["far"], child(where, "far"));
         if (!(c.far > c.near)) fail(where, "far (" + std::to_string(c.far) + ") must be greater than near (" + std::to_string(c.near) + ")");
