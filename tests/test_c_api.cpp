@@ -473,6 +473,14 @@ TEST(CApi, EditsMatchThePreparedScenesEdits)
     cpp.setLighting(std::nullopt);
     same("quick-look camera and lights");
 
+    const float sphereOverride[4] = {0.3f, 0.0f, 0.0f, 2.5f};
+    ASSERT_C_OK(phongrast_scene_set_quick_look_sphere(c.get(), sphereOverride));
+    cpp.setQuickLookSphere(glm::vec4(0.3f, 0.0f, 0.0f, 2.5f));
+    same("quick-look sphere");
+    ASSERT_C_OK(phongrast_scene_set_quick_look_sphere(c.get(), nullptr));
+    cpp.setQuickLookSphere(std::nullopt);
+    same("the vertices' sphere again");
+
     ASSERT_C_OK(phongrast_scene_remove_mesh(c.get(), sphere));
     cpp.removeMesh(cppSphere);
     ASSERT_C_OK(phongrast_mesh_index(torus, &index));
@@ -562,6 +570,8 @@ TEST(CApiErrors, NullHandlesAndPointersAreInvalidArguments)
     EXPECT_EQ(sceneOut, nullptr);
     EXPECT_TRUE(failsWith(phongrast_scene_add_mesh(nullptr, &desc, nullptr), PHONGRAST_ERROR_INVALID_ARGUMENT,
                           "phongrast_scene_add_mesh", {"scene is NULL"}));
+    EXPECT_TRUE(failsWith(phongrast_scene_set_quick_look_sphere(nullptr, v), PHONGRAST_ERROR_INVALID_ARGUMENT,
+                          "phongrast_scene_set_quick_look_sphere", {"scene is NULL"}));
     EXPECT_TRUE(failsWith(phongrast_scene_add_mesh(s.get(), nullptr, nullptr), PHONGRAST_ERROR_INVALID_ARGUMENT,
                           "phongrast_scene_add_mesh", {"desc is NULL"}));
     EXPECT_TRUE(failsWith(phongrast_scene_remove_mesh(s.get(), nullptr), PHONGRAST_ERROR_INVALID_ARGUMENT,

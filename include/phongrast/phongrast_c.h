@@ -298,6 +298,12 @@ PHONGRAST_API phongrast_error phongrast_scene_set_lighting(phongrast_scene* scen
 /* Linear RGB, finite (written as it is into float planes, clamped in 8-bit ones). */
 PHONGRAST_API phongrast_error phongrast_scene_set_background(phongrast_scene* scene, float r, float g,
                                                              float b) PHONGRAST_NOEXCEPT;
+/* The sphere (centre x, y, z and radius) the quick-look camera and lights are
+ * fitted to instead of the vertices' bounding sphere (PreparedScene::
+ * setQuickLookSphere); NULL: the vertices' again. Checked when a frame needs
+ * it: finite, with a positive radius. */
+PHONGRAST_API phongrast_error phongrast_scene_set_quick_look_sphere(phongrast_scene* scene,
+                                                                  const float sphere[4]) PHONGRAST_NOEXCEPT;
 
 /* ---- Rendering ------------------------------------------------------------ */
 

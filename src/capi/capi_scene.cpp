@@ -192,4 +192,13 @@ phongrast_error phongrast_scene_set_background(phongrast_scene* scene, float r, 
     return guarded(__func__, [&] { deref(scene, "scene").prepared.setBackground(glm::vec3(r, g, b)); });
 }
 
+phongrast_error phongrast_scene_set_quick_look_sphere(phongrast_scene* scene, const float sphere[4]) noexcept
+{
+    return guarded(__func__, [&] {
+        phongrast::PreparedScene& s = deref(scene, "scene").prepared;
+        if (sphere) s.setQuickLookSphere(glm::vec4(sphere[0], sphere[1], sphere[2], sphere[3]));
+        else s.setQuickLookSphere(std::nullopt);
+    });
+}
+
 } // extern "C"
