@@ -8,7 +8,9 @@
 # cores) and runs the SIMD kernels', the render targets' and the C API's
 # tests under them: a vector load or store past a tile plane's end, or a
 # write past a caller's plane, leaves the image unchanged, so only the
-# sanitizer sees it.
+# sanitizer sees it. Under CI, or with PHONGRAST_FUZZ_TESTS=1, it last builds
+# the fuzz harnesses with clang 14 (the library's clang build) and runs each
+# for 60 s (scripts/fuzz.sh; ~12 minutes on 2 cores), failing on any finding.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh"
@@ -33,4 +35,9 @@ if [ "${CI:-}" = "true" ] || [ "${PHONGRAST_SANITIZE_TESTS:-0}" = "1" ]; then
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
         "$root/build-asan/phongrast_tests" --gtest_brief=1 \
         --gtest_filter='*KernelEquivalence.*:*TiledRendererIsa.*:*SimdOps.*:TiledRenderer.*:*RenderTarget*:CApi.*:ExtremeCoordinates.*'
+fi
+
+if [ "${CI:-}" = "true" ] || [ "${PHONGRAST_FUZZ_TESTS:-0}" = "1" ]; then
+    echo "test.sh: the fuzz harnesses, 60 s each (build-fuzz/, clang 14)"
+    "$root/scripts/fuzz.sh" 60
 fi

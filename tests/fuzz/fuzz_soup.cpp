@@ -20,10 +20,20 @@
 // triangle's vertices lie (issue 17 item 2; tests/test_phong_conditioning.cpp
 // holds the case this harness found when the two interpolated the vertices'
 // eye positions).
+//
+// One exception, and it is the model's, not the renderer's: the illumination
+// equation steps where N.L = 0 for some light (the specular term is gated by
+// [N.L > 0] and need not vanish there; src/reference/reference_probe.h). A
+// colour difference at a pixel whose shading points lie within kStepMargin
+// of that step (|N.L| < kStepMargin, as the reference computes it) is
+// counted, not a finding: there one rounding decides the gate. Ids and depth
+// are still compared at those pixels, and every other pixel's colour.
+// tests/test_phong_conditioning.cpp holds such a pixel.
 // Coordinates are kept within about 1e5 world units.
 #include "fuzz_common.h"
 
 #include "phongrast/target.h"
+#include "reference/reference_probe.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -39,9 +49,18 @@ namespace {
 using namespace phongrast;
 
 constexpr float kMaxCoordinate = 1e4f; // before the model matrix (which scales by at most 10)
+// |N.L| below which a pixel's colour is at the specular step. The paths'
+// N.L differ by a few float roundings of the interpolated normal (~1e-6);
+// this leaves room for the normalisations' rounding on long, thin triangles.
+constexpr float kStepMargin = 1e-4f;
+
 struct Counts {
-    std::uint64_t compared = 0;
-    ~Counts() { std::fprintf(stderr, "fuzz_soup: %llu pixels compared\n", (unsigned long long)compared); }
+    std::uint64_t compared = 0, atTheStep = 0;
+    ~Counts()
+    {
+        std::fprintf(stderr, "fuzz_soup: %llu pixels compared, %llu of them differing at the specular step\n",
+                     (unsigned long long)compared, (unsigned long long)atTheStep);
+    }
 } counts;
 
 // The input as a stream of choices; past its end every choice is 0.
@@ -191,9 +210,15 @@ void compare(const Scene& scene, const Framebuffer& ref, const Framebuffer& fast
             ++counts.compared;
             for (int k = 0; k < 3; ++k) {
                 const int a = toByte(ref.color[3 * p + k]), b = toByte(fast.color[3 * p + k]);
-                if (a - b > 1 || b - a > 1)
-                    fuzz::finding(where(x, y) + "channel " + std::to_string(k) + " " + std::to_string(a) +
-                                  " (reference) vs " + std::to_string(b));
+                if (a - b <= 1 && b - a <= 1) continue;
+                const ReferencePixel at = probeReferencePixel(scene, o, x, y);
+                if (at.covered && at.smallestLightCosine < kStepMargin) {
+                    ++counts.atTheStep;
+                    break;
+                }
+                fuzz::finding(where(x, y) + "channel " + std::to_string(k) + " " + std::to_string(a) +
+                              " (reference) vs " + std::to_string(b) + ", smallest |N.L| " +
+                              std::to_string(at.smallestLightCosine));
             }
         }
 }
