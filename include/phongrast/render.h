@@ -5,7 +5,10 @@
 //   thread. It is the definition every fast path is compared with.
 // - Renderer: the fast path (tiles on oneTBB workers, SIMD kernels chosen at
 //   run time). Coverage, depth and ids equal the reference exactly; colour is
-//   within 1 unit of 8 bits per channel.
+//   within 1 unit of 8 bits per channel, except where the lighting model
+//   itself is discontinuous: at a shading point where N.L is 0 for a light
+//   to within rounding, the specular term is on in one and off in the other
+//   as that rounding falls (README, Reliability).
 //
 // Framebuffer layout: row-major, top row first, pixel (x, y) sampled at its
 // centre (x + 1/2, y + 1/2).
