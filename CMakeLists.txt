@@ -205,6 +205,10 @@ if(PHONGRAST_TESTS)
                      ${PROJECT_SOURCE_DIR})
     set_tests_properties(Install.ExamplesBuildAgainstThePackage PROPERTIES TIMEOUT 900)
   endif()
+  # scripts/plot_bench.py on checked-in benchmark output; skipped (77)
+  # without Debian's matplotlib.
+  add_test(NAME Plots.ChartsFromBenchmarkJson COMMAND bash ${PROJECT_SOURCE_DIR}/tests/plots/check_plots.sh)
+  set_tests_properties(Plots.ChartsFromBenchmarkJson PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 if(PHONGRAST_BENCH)

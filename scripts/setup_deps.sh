@@ -10,6 +10,9 @@ packages=(
   libembree-dev libtbb-dev libglm-dev libbenchmark-dev libopenimageio-dev libgtest-dev
   nlohmann-json3-dev libtinygltf-dev
   assimp-testmodels   # real meshes (Wuson.ply) for tests and benchmarks
+  # optional parts, built or used when found:
+  libosmesa6-dev      # Mesa llvmpipe for bench/osmesa_* (phongrast_bench_llvmpipe)
+  python3-matplotlib  # scripts/plot_bench.py
 )
 if [ "${1:-}" = "--fuzz" ]; then
   packages+=(clang-14 libclang-rt-14-dev)
