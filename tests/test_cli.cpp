@@ -1,5 +1,6 @@
 // The command line end to end: the no-argument demo, render with its
 // outputs, and clear errors with non-zero exits for bad input.
+#include "cli_fixture.h"
 #include "gltf_writer.h"
 
 #include <OpenImageIO/imageio.h>
@@ -20,61 +21,10 @@
 #include <vector>
 #include <sys/wait.h>
 
-namespace fs = std::filesystem;
+using phongrast::testing::Cli;
+using phongrast::testing::CliRun;
 
 namespace {
-
-struct CliRun {
-    int exitCode;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-class Cli : public ::testing::Test {
-protected:
-    void SetUp() override
-    {
-        // Suite, test and process: tests of the same name in other suites, or
-        // another run of the suite at the same time, get directories of their own.
-        const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir = fs::temp_directory_path() / ("phongrast-cli-" + std::string(test->test_suite_name()) + "." +
-                                           test->name() + "-" + std::to_string(::getpid()));
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
-
-    // Runs the CLI in the test's directory with no stdin, after `shellPrefix`
-    // (say, a ulimit) in the same shell.
-    CliRun run(const std::string& args, const std::string& shellPrefix = "")
-    {
-        const std::string cmd = "cd '" + dir.string() + "' && " + shellPrefix + "'" PHONGRAST_CLI_PATH "' " + args +
-                                " > stdout.txt 2> stderr.txt < /dev/null";
-        const int status = std::system(cmd.c_str());
-        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout.txt"), slurp(dir / "stderr.txt")};
-    }
-
-    // Each of `cases` (arguments, a part of the message) fails with
-    // exitCode and says so on stderr, with nothing on stdout.
-    void expectFailures(std::initializer_list<std::pair<std::string, std::string>> cases, int exitCode)
-    {
-        for (const auto& [args, message] : cases) {
-            const CliRun r = run(args);
-            EXPECT_EQ(r.exitCode, exitCode) << args;
-            EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
-            EXPECT_TRUE(r.out.empty()) << args << ": " << r.out;
-        }
-    }
-
-    fs::path dir;
-};
 
 struct ImageInfo {
     int width = 0, height = 0, channels = 0;
@@ -95,7 +45,9 @@ TEST_F(Cli, NoArgumentsRendersTheDemoAndSaysWhere)
 {
     const CliRun r = run("");
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("phongrast-demo.png"), std::string::npos) << r.out;
+    // On stderr, like every message for people: stdout is for what was asked for.
+    EXPECT_NE(r.err.find("wrote phongrast-demo.png"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
     const ImageInfo info = readSpec(dir / "phongrast-demo.png");
     EXPECT_EQ(info.width, 1920);
     EXPECT_EQ(info.height, 1080);
@@ -139,9 +91,8 @@ TEST_F(Cli, FramesAndStats)
 {
     const CliRun r = run("render quads:4 --size 64x64 --frames 3 --threads 2 --stats=json -o q.png");
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("frames: 3  median"), std::string::npos) << r.out;
-    const std::string json = r.out.substr(r.out.find('{'));
-    const nlohmann::json j = nlohmann::json::parse(json);
+    EXPECT_NE(r.err.find("frames: 3  median"), std::string::npos) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out); // stdout is the JSON alone
     EXPECT_EQ(j["triangles"]["in"], 8);
     EXPECT_EQ(j["threads"], 2);
     EXPECT_GT(j["pixels"]["shaded"].get<int>(), 0);

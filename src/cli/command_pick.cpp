@@ -1,5 +1,7 @@
-// `phongrast pick SCENE --at X,Y [--at X,Y ...] [--rect X0,Y0,X1,Y1] [--size WxH] [--threads N]`:
-// what the pixels of a WxH image of SCENE show, as JSON on stdout.
+// `phongrast pick SCENE --at X,Y [--at X,Y ...] [--rect X0,Y0,X1,Y1] [--size WxH] [--threads N]
+// [camera options]`: what the pixels of a WxH image of SCENE show, as JSON on
+// stdout. The camera options are render's (camera_overrides.h), so that a
+// pick sees the image render drew with the same options.
 //
 // Coordinates are those of phongrast/pick.h: pixels from the top-left, a pick
 // at (X, Y) samples image point (X + 1/2, Y + 1/2), i.e. pixel (X, Y)'s centre
@@ -7,6 +9,7 @@
 // [X0, X1) x [Y0, Y1), and reports the objects it shows with their pixel
 // counts.
 #include "cli/arguments.h"
+#include "cli/camera_overrides.h"
 #include "cli/commands.h"
 
 #include "phongrast/error.h"
@@ -38,6 +41,7 @@ struct PickJob {
     std::vector<glm::vec2> points;
     std::optional<std::array<int, 4>> rect;
     LoadOptions load;
+    CameraOverrides camera; // as render's, so that picks see what render drew
 };
 
 std::array<int, 4> parseRect(const std::string& option, const std::string& text)
@@ -75,7 +79,7 @@ PickJob parseJob(const std::vector<std::string>& args)
             job.options.height = h;
         } else if (arg == "--threads") {
             job.options.threads = parseInt(arg, cursor.value(arg), 1, kMaxThreads); // as render: the default is every CPU
-        } else if (parseLoadOption(cursor, arg, job.load)) {
+        } else if (parseLoadOption(cursor, arg, job.load) || parseCameraOption(cursor, arg, job.camera)) {
             continue;
         } else if (!arg.empty() && arg[0] == '-') {
             throw UsageError("pick: unknown option '" + arg + "'");
@@ -90,14 +94,20 @@ PickJob parseJob(const std::vector<std::string>& args)
     return job;
 }
 
+const std::string& meshName(const PreparedScene& scene, std::uint32_t objectId)
+{
+    return scene.mesh(scene.meshId(objectId)).name;
+}
+
 nlohmann::ordered_json vec(const glm::vec3& v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); }
 
-nlohmann::ordered_json hitJson(const std::optional<PickHit>& hit, const Scene& scene)
+nlohmann::ordered_json hitJson(const std::optional<PickHit>& hit, const PreparedScene& scene)
 {
     if (!hit) return nullptr;
     nlohmann::ordered_json j;
     j["object"] = hit->objectId;
-    if (!scene.meshes[hit->objectId].name.empty()) j["name"] = scene.meshes[hit->objectId].name;
+    const std::string& name = meshName(scene, hit->objectId);
+    if (!name.empty()) j["name"] = name;
     j["triangle"] = hit->triangleId;
     j["barycentric"] = vec(hit->barycentric);
     j["world"] = vec(hit->worldPosition);
@@ -114,7 +124,8 @@ nlohmann::ordered_json hitJson(const std::optional<PickHit>& hit, const Scene& s
 int runPick(const std::vector<std::string>& args)
 {
     const PickJob job = parseJob(args);
-    const Scene scene = loadScene(job.scene, job.options.width, job.options.height, job.load);
+    PreparedScene scene(loadScene(job.scene, job.options.width, job.options.height, job.load));
+    if (!job.camera.empty()) scene.setCamera(placeCamera(scene, job.camera).at(0.0));
     const Picker picker(scene, job.options);
 
     nlohmann::ordered_json out;
@@ -148,7 +159,7 @@ int runPick(const std::vector<std::string>& args)
         std::uint64_t hitPixels = 0;
         for (const auto& [object, pixels] : counts) {
             nlohmann::ordered_json o{{"object", object}, {"pixels", pixels}};
-            if (!scene.meshes[object].name.empty()) o["name"] = scene.meshes[object].name;
+            if (!meshName(scene, object).empty()) o["name"] = meshName(scene, object);
             objects.push_back(std::move(o));
             hitPixels += pixels;
         }

@@ -1,6 +1,10 @@
 // `phongrast render SCENE [options]` and `phongrast demo [options]`.
 #include "cli/arguments.h"
+#include "cli/camera_overrides.h"
 #include "cli/commands.h"
+#include "cli/frame_pattern.h"
+#include "cli/progress_bar.h"
+#include "cli/render_outputs.h"
 #include "cli/stats_report.h"
 
 #include "phongrast/error.h"
@@ -12,7 +16,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,15 +23,23 @@
 namespace phongrast::cli {
 namespace {
 
+// Most images one --turntable writes: steps of 0.036 degrees, finer than any
+// animation needs.
+constexpr int kMaxTurntableFrames = 10000;
+
 struct RenderJob {
     std::optional<std::string> scene;
     RenderOptions options;
-    std::string output;
-    std::string depthOutput, idOutput;
-    int frames = 1;
+    std::string output, depthOutput, idOutput; // as typed; outputs holds them parsed
+    RenderOutputs outputs;
+    int frames = 1;    // --frames: renders of the image, timed (a benchmark)
+    int turntable = 0; // --turntable: images of one turn about the up axis (0: one image, unturned)
+    CameraOverrides camera;
     std::string stats; // "", "text" or "json"
     bool reference = false;
     LoadOptions load; // render only
+
+    int images() const { return turntable > 0 ? turntable : 1; }
 };
 
 Shading parseShading(const std::string& text)
@@ -53,18 +64,6 @@ void requireNoValue(const ArgumentCursor& cursor, const std::string& option)
     if (cursor.hasInlineValue()) throw UsageError(option + " takes no value");
 }
 
-// Through symbolic links and "dir/../", as far as the path exists.
-bool sameFile(const std::string& a, const std::string& b)
-{
-    const auto normal = [](const std::string& p) {
-        std::error_code ec;
-        const std::filesystem::path absolute = std::filesystem::absolute(p, ec).lexically_normal();
-        const std::filesystem::path canonical = std::filesystem::weakly_canonical(absolute, ec);
-        return ec ? absolute : canonical;
-    };
-    return normal(a) == normal(b);
-}
-
 RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const std::string& defaultOutput)
 {
     RenderJob job;
@@ -81,6 +80,8 @@ RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const 
         else if (arg == "--depth") job.depthOutput = cursor.value(arg);
         else if (arg == "--ids") job.idOutput = cursor.value(arg);
         else if (arg == "--frames") job.frames = parseInt(arg, cursor.value(arg), 1, 100000);
+        else if (arg == "--turntable") job.turntable = parseInt(arg, cursor.value(arg), 1, kMaxTurntableFrames);
+        else if (parseCameraOption(cursor, arg, job.camera)) continue;
         else if (arg == "--stats") {
             job.stats = cursor.hasInlineValue() ? cursor.value(arg) : "text";
             if (job.stats != "text" && job.stats != "json") throw UsageError("--stats: use --stats=text or --stats=json");
@@ -109,115 +110,117 @@ RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const 
         else throw UsageError("unexpected argument '" + arg + "'");
     }
     if (wantsScene && !job.scene) throw UsageError("render needs a SCENE (a .json, .obj, .ply, .gltf file or sphere:N, torus:N, quads:K)");
-    // Two images to one file: the second would silently replace the first.
-    const std::pair<const char*, const std::string*> outputs[] = {
-        {"-o", &job.output}, {"--depth", &job.depthOutput}, {"--ids", &job.idOutput}};
-    for (std::size_t a = 0; a < 3; ++a)
-        for (std::size_t b = a + 1; b < 3; ++b)
-            if (!outputs[a].second->empty() && !outputs[b].second->empty() &&
-                sameFile(*outputs[a].second, *outputs[b].second))
-                throw UsageError(std::string(outputs[a].first) + " '" + *outputs[a].second + "' and " + outputs[b].first +
-                                 " '" + *outputs[b].second + "' name the same file");
+    if (job.turntable > 0 && job.frames > 1)
+        throw UsageError("--frames times one image and --turntable writes a sequence: give one of them");
+    job.outputs.color = FramePattern::parse("-o", job.output);
+    if (!job.depthOutput.empty()) job.outputs.depth = FramePattern::parse("--depth", job.depthOutput);
+    if (!job.idOutput.empty()) job.outputs.ids = FramePattern::parse("--ids", job.idOutput);
+    job.outputs.checkNames(job.images(), "--turntable " + std::to_string(job.turntable));
     return job;
 }
 
-// The planes the outputs need, in memory of their own: -o alone renders the
-// colour (8 bits, or floats for a float file format) and nothing else.
-struct OutputPlanes {
-    PixelFormat colorFormat;
-    ImagePlane<std::uint32_t> color8;
-    ImagePlane<float> colorFloat, depth;
-    ImagePlane<std::uint32_t> triangleIds, objectIds;
-    RenderTarget target;
-
-    OutputPlanes(const RenderJob& job, int width, int height) : colorFormat(colorFormatFor(job.output))
-    {
-        const std::size_t w = std::size_t(width), n = w * std::size_t(height);
-        target.colorFormat = colorFormat;
-        if (colorFormat == PixelFormat::RgbFloat) {
-            colorFloat.resize(3 * n);
-            target.color = {colorFloat.data(), 3 * w * sizeof(float), 3 * n * sizeof(float)};
-        } else {
-            color8.resize(n);
-            target.color = {color8.data(), w * 4, n * 4};
-        }
-        if (!job.depthOutput.empty()) {
-            depth.resize(n);
-            target.depth = {depth.data(), w * sizeof(float), n * sizeof(float)};
-        }
-        if (!job.idOutput.empty()) {
-            triangleIds.resize(n);
-            objectIds.resize(n);
-            target.triangleIds = {triangleIds.data(), w * 4, n * 4};
-            target.objectIds = {objectIds.data(), w * 4, n * 4};
-        }
-    }
-};
+std::uint64_t triangleCount(const PreparedScene& scene)
+{
+    std::uint64_t triangles = 0;
+    for (std::size_t i = 0; i < scene.meshCount(); ++i) triangles += scene.mesh(scene.meshId(i)).triangles.size();
+    return triangles;
+}
 
 // "a 16384x16384 frame (its images alone are 1024 MiB) of 12 triangles":
 // what an out-of-memory error names, so that the user sees which request was
 // too big.
-std::string describeFrame(const Scene& scene, const RenderJob& job)
+std::string describeFrame(const PreparedScene& scene, const RenderJob& job)
 {
     const std::size_t pixels = std::size_t(job.options.width) * std::size_t(job.options.height);
-    std::size_t bytesPerPixel = colorFormatFor(job.output) == PixelFormat::RgbFloat ? 12 : 4;
-    if (!job.depthOutput.empty()) bytesPerPixel += 4;
-    if (!job.idOutput.empty()) bytesPerPixel += 8;
-    const std::size_t mib = (pixels * bytesPerPixel + (1u << 20) - 1) >> 20;
-    std::size_t triangles = 0;
-    for (const Mesh& mesh : scene.meshes) triangles += mesh.triangles.size();
+    const std::size_t mib = (pixels * job.outputs.bytesPerPixel() + (1u << 20) - 1) >> 20;
     return "a " + std::to_string(job.options.width) + "x" + std::to_string(job.options.height) +
-           " frame (its images alone are " + std::to_string(mib) + " MiB) of " + std::to_string(triangles) +
+           " frame (its images alone are " + std::to_string(mib) + " MiB) of " + std::to_string(triangleCount(scene)) +
            " triangles";
 }
 
-int runJob(const Scene& scene, const RenderJob& job)
+double median(std::vector<double> values)
 {
-    // Refuse outputs that cannot be written (format, directory) before
-    // rendering, not after the colour image is written. A write that fails
-    // later (a full disk) still leaves the images written before it.
-    checkImageOutput(job.output, ImageKind::Color);
-    if (!job.depthOutput.empty()) checkImageOutput(job.depthOutput, ImageKind::Depth);
-    if (!job.idOutput.empty()) checkImageOutput(job.idOutput, ImageKind::Ids);
-    const int width = job.options.width, height = job.options.height;
-    std::optional<OutputPlanes> planes;
-    FrameStats stats;
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// What was written and how, for people: on stderr, so that stdout holds only
+// what was asked for (--stats).
+void reportWritten(const RenderJob& job, const FrameStats& last, const std::vector<double>& ms)
+{
+    const RenderOutputs& out = job.outputs;
+    if (job.images() == 1) std::fprintf(stderr, "wrote %s", out.color.name(0).c_str());
+    else
+        std::fprintf(stderr, "wrote %d frames %s .. %s", job.images(), out.color.name(0).c_str(),
+                     out.color.name(job.images() - 1).c_str());
+    std::fprintf(stderr, " (%dx%d, %s", job.options.width, job.options.height, last.isa.c_str());
+    if (!job.reference) std::fprintf(stderr, ", %d thread%s", last.threads, last.threads == 1 ? "" : "s");
+    std::fprintf(stderr, ")\n");
+    if (ms.size() > 1) {
+        const double mid = median(ms);
+        const auto [lo, hi] = std::minmax_element(ms.begin(), ms.end());
+        std::fprintf(stderr, "%s: %zu  median %.3f ms  min %.3f ms  max %.3f ms  (%.1f fps at the median)\n",
+                     job.turntable ? "turntable frames" : "frames", ms.size(), mid, *lo, *hi, 1000.0 / mid);
+    }
+}
+
+// --stats on stdout: one frame's counters, or a turntable's, frame by frame
+// (text with a heading per frame, JSON as an array).
+void reportStats(const RenderJob& job, const std::vector<FrameStats>& stats)
+{
+    if (job.stats == "json") {
+        const std::string json = job.turntable ? formatStatsJsonArray(stats) : formatStatsJson(stats.back());
+        std::printf("%s\n", json.c_str());
+    } else if (job.stats == "text") {
+        for (std::size_t i = 0; i < stats.size(); ++i) {
+            if (job.turntable) std::printf("frame %zu: %s\n", i, job.outputs.color.name(int(i)).c_str());
+            std::fputs(formatStatsText(stats[i]).c_str(), stdout);
+        }
+    }
+}
+
+// Renders and writes the job's images of a retained scene: a turntable's
+// frames change its camera only, which costs no pass over the geometry.
+int runJob(PreparedScene& scene, const RenderJob& job)
+{
+    // The camera options and the output names are checked before anything
+    // is rendered, and an output that cannot be written (format, directory)
+    // is refused before the first image is written. A write that fails later
+    // (a full disk) leaves the images written before it.
+    std::optional<CameraPlacement> placement;
+    if (!job.camera.empty() || job.turntable > 0) placement = placeCamera(scene, job.camera);
+    job.outputs.checkWritable();
+    const int width = job.options.width, height = job.options.height, images = job.images();
+    std::vector<FrameStats> stats;
     std::vector<double> ms;
     try {
-        planes.emplace(job, width, height);
+        OutputPlanes planes(job.outputs, width, height);
         Renderer renderer(job.options);
-        for (int i = 0; i < job.frames; ++i) {
-            const auto start = std::chrono::steady_clock::now();
-            if (job.reference) renderReference(scene, job.options, planes->target, &stats);
-            else renderer.render(scene, planes->target, &stats);
-            ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        ProgressBar progress(job.turntable);
+        for (int image = 0; image < images; ++image) {
+            // Frame k of n is k/n of a turn on from the camera asked for.
+            if (placement) scene.setCamera(placement->at(360.0 * image / images));
+            FrameStats frame;
+            for (int i = 0; i < job.frames; ++i) {
+                const auto start = std::chrono::steady_clock::now();
+                if (job.reference) renderReference(scene, job.options, planes.target, &frame);
+                else renderer.render(scene, planes.target, &frame);
+                ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            }
+            try {
+                writeImages(planes, job.outputs, image, width, height);
+            } catch (const std::bad_alloc&) {
+                throw Error("out of memory writing the images of " + describeFrame(scene, job));
+            }
+            stats.push_back(frame);
+            progress.frameDone();
         }
     } catch (const std::bad_alloc&) {
         throw Error("out of memory rendering " + describeFrame(scene, job));
     }
-    try {
-        writeColorImage(planes->target, width, height, job.output);
-        if (!job.depthOutput.empty()) writeDepthImage(planes->target, width, height, job.depthOutput);
-        if (!job.idOutput.empty()) writeIdImage(planes->target, width, height, job.idOutput);
-    } catch (const std::bad_alloc&) {
-        // Each image goes through a temporary file (image_io), so the one
-        // that failed leaves no partial file; those written before it stay.
-        throw Error("out of memory writing the images of " + describeFrame(scene, job));
-    }
-
-    std::printf("wrote %s (%dx%d, %s", job.output.c_str(), width, height, stats.isa.c_str());
-    if (!job.reference) std::printf(", %d thread%s", stats.threads, stats.threads == 1 ? "" : "s");
-    std::printf(")\n");
-    if (job.frames > 1) {
-        std::vector<double> sorted = ms;
-        std::sort(sorted.begin(), sorted.end());
-        const std::size_t n = sorted.size();
-        const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-        std::printf("frames: %d  median %.3f ms  min %.3f ms  max %.3f ms  (%.1f fps at the median)\n", job.frames,
-                    median, sorted.front(), sorted.back(), 1000.0 / median);
-    }
-    if (job.stats == "text") std::fputs(formatStatsText(stats).c_str(), stdout);
-    if (job.stats == "json") std::printf("%s\n", formatStatsJson(stats).c_str());
+    reportWritten(job, stats.back(), ms);
+    reportStats(job, stats);
     return 0;
 }
 
@@ -226,14 +229,16 @@ int runJob(const Scene& scene, const RenderJob& job)
 int runRender(const std::vector<std::string>& args)
 {
     const RenderJob job = parseJob(args, true, "render.png");
-    const Scene scene = loadScene(*job.scene, job.options.width, job.options.height, job.load);
+    // Validated (and normals averaged) once, here, for every frame.
+    PreparedScene scene(loadScene(*job.scene, job.options.width, job.options.height, job.load));
     return runJob(scene, job);
 }
 
 int runDemo(const std::vector<std::string>& args)
 {
     const RenderJob job = parseJob(args, false, "phongrast-demo.png");
-    return runJob(makeDemoScene(), job);
+    PreparedScene scene(makeDemoScene());
+    return runJob(scene, job);
 }
 
 } // namespace phongrast::cli

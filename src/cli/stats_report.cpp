@@ -30,9 +30,11 @@ std::string formatStatsText(const FrameStats& s)
     return buf;
 }
 
-std::string formatStatsJson(const FrameStats& s)
+namespace {
+
+nlohmann::json statsJson(const FrameStats& s)
 {
-    const nlohmann::json j = {
+    return {
         {"kernels", s.isa},
         {"threads", s.threads},
         {"triangles", {{"in", s.trianglesIn}, {"culled", s.trianglesCulled}, {"clipped", s.trianglesClipped},
@@ -42,6 +44,16 @@ std::string formatStatsJson(const FrameStats& s)
         {"pixels", {{"covered", s.pixelsCovered}, {"shaded", s.pixelsShaded}}},
         {"ms", {{"setup", s.msSetup}, {"rasterShade", s.msRaster}, {"total", s.msTotal}}},
     };
+}
+
+} // namespace
+
+std::string formatStatsJson(const FrameStats& s) { return statsJson(s).dump(); }
+
+std::string formatStatsJsonArray(const std::vector<FrameStats>& stats)
+{
+    nlohmann::json j = nlohmann::json::array();
+    for (const FrameStats& s : stats) j.push_back(statsJson(s));
     return j.dump();
 }
 

@@ -9,7 +9,7 @@ Usage:
   phongrast demo [options]        the same, with render options
   phongrast render SCENE [options]
   phongrast pick SCENE --at X,Y [--at X,Y ...] [--rect X0,Y0,X1,Y1] [--size WxH] [--threads N]
-                  [--max-triangles N] [--max-memory BYTES] [--allow-any-path]
+                  [--max-triangles N] [--max-memory BYTES] [--allow-any-path] [camera options]
 
 SCENE is one of
   sphere:N  torus:N  quads:K      the procedural benchmark scenes (BENCH_SCENES.md)
@@ -23,14 +23,36 @@ Render options:
                         .exr for float). Default: render.png (demo: phongrast-demo.png)
   --depth FILE          window depth in [0, 1] (float in .exr/.tif, else 16-bit)
   --ids FILE            triangle id + 1 and object id + 1 as 32-bit channels (.tif or .exr)
-  --frames N            render N times and print median/min/max milliseconds per frame
-  --stats[=text|json]   print frame counters and times
+                        In every file name, %d is the frame number, %0Nd the same with N
+                        digits (%04d: 0000, 0001, ...), %% a literal %; a single image is
+                        frame 0 (-o f_%d.png writes f_0.png)
+  --frames N            benchmark: render the one image N times, print median/min/max ms
+  --turntable N         animation: N images of one turn of the camera about its target
+                        and its up axis (the quick-look camera: about the scene's centre
+                        and +Y), image k at k/N of the turn in --orbit's sense (the scene
+                        seems to spin clockwise seen from above); -o needs a frame number
+                        when N > 1 (-o frames/%04d.png). A progress bar on stderr if a terminal
+  --stats[=text|json]   print frame counters and times on stdout (a turntable's frame by
+                        frame: a JSON array); nothing else goes to stdout
   --threads N           worker threads (default: the CPUs this process may use)
   --tile WxH            screen tile size (default 64x64, multiples of 8)
   --isa scalar|sse4|avx2|avx512|auto   cap the kernels' instruction set (default auto)
   --reference           draw with the scalar reference renderer instead
   --cull none|back|front  face culling (default none)
   --linear              screen-space (not perspective-correct) interpolation
+
+Camera (render, demo and pick; any subset, the rest from the scene's camera, or else the
+quick-look camera, which looks at the centre c of the scene's bounding sphere):
+  --eye X,Y,Z --target X,Y,Z --up X,Y,Z   look-at camera; moving eye or target refits
+                        the near and far not given to enclose the bounding sphere
+  --fov DEG             vertical field of view, 0 < DEG < 180 (perspective cameras)
+  --near D --far D      clipping distances along the view direction, 0 < near < far
+  --orbit AZ,EL         the quick-look camera moved on its sphere about c, at its
+                        distance, in degrees: eye = c + d (cos EL sin AZ, sin EL, cos EL cos AZ),
+                        up +Y. AZ turns about +Y from +Z towards +X (counter-clockwise
+                        seen from above); EL, in (-90, 90), raises the eye above the
+                        horizontal plane. --orbit 0,0 is the quick-look camera. Replaces
+                        the scene's camera; not with --eye, --target or --up
 
 Loading (render and pick):
   --max-triangles N     the scene's budget of triangles, over all its meshes (default 100000000)
@@ -51,6 +73,8 @@ Examples:
   phongrast render sphere:10000 --shading phong -o sphere.png
   phongrast render /usr/share/assimp/models/PLY/Wuson.ply --size 800x600 --stats
   phongrast render quads:16 --frames 20 --threads 2
+  phongrast render /usr/share/assimp/models/PLY/Wuson.ply --orbit 180,20 -o wuson.png
+  phongrast render torus:20000 --orbit 0,30 --turntable 36 -o frames/%04d.png
   phongrast pick sphere:10000 --at 960,540 --rect 900,500,1020,580
 )";
 
