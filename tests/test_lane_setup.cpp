@@ -57,7 +57,7 @@ void expectSameTriangle(const RasterTriangle& a, const RasterTriangle& b, bool i
     EXPECT_EQ(a.maxY, b.maxY) << what;
     EXPECT_TRUE(sameBits(&a.depth, &b.depth, sizeof a.depth)) << what << ": depth plane";
     if (interpolates) {
-        EXPECT_TRUE(sameBits(&a.invW, &b.invW, sizeof a.invW)) << what << ": 1/w plane";
+        EXPECT_TRUE(sameBits(&a.bary0, &b.bary0, sizeof a.bary0)) << what << ": barycentric plane 0";
         EXPECT_TRUE(sameBits(&a.bary1, &b.bary1, sizeof a.bary1)) << what << ": barycentric plane 1";
         EXPECT_TRUE(sameBits(&a.bary2, &b.bary2, sizeof a.bary2)) << what << ": barycentric plane 2";
     } else {

@@ -70,3 +70,68 @@ TEST(PhongConditioning, FarVerticesOfAClippedTriangleKeepColourWithinOneUnit)
     ASSERT_GT(covered, 100u);
     EXPECT_TRUE(phongrast::testing::sameImage(ref, fast, 1));
 }
+
+// The same harness, later (tests/fuzz/fuzz_soup.cpp): a triangle 1e5 units
+// across whose vertex normals nearly oppose, cut by the near plane. The clip
+// vertices' normals come out ~1e-5 long, and at the lit pixels the
+// interpolated normal is ~1e-5 long too: b0 ~ 7e-6 there. The kernels took
+// b0 = 1 - b1 - b2 in float, which leaves b0 a relative error of ~1%, and
+// with a specular exponent of 71 the colour moved by 3/255. Each b_i now has
+// its own plane (b_i = plane_i / sum of the three, pipeline/frame_data.h), and
+// the reference sums lambda_i n_i in double.
+TEST(PhongConditioning, NearlyOpposedVertexNormalsAcrossANearClipKeepColourWithinOneUnit)
+{
+    RenderOptions o;
+    o.width = 46;
+    o.height = 47;
+    o.tileWidth = 88;
+    o.tileHeight = 64;
+    o.shading = Shading::Phong;
+    o.cull = Cull::Back;
+    o.threads = 2;
+
+    Scene s;
+    Camera c;
+    c.eye = {1.34557152f, 4.1185627f, 1.57171011f};
+    c.target = {-0.85778594f, -0.956481278f, 0.861509085f};
+    c.up = {0.648676276f, -0.977508187f, -0.106889427f};
+    c.fovyDegrees = 91.0160141f;
+    c.near = 1.41661894f;
+    c.far = 47.4338799f;
+    s.camera = c;
+    Lighting l;
+    l.ambient = {0.165629059f, 0.489394993f, 0.0484855436f};
+    l.directionals.push_back({{0.793331861f, 0.581567049f, 0.269611716f}, {1.27230489f, 0.627901077f, 0.70702678f},
+                              Space::World});
+    s.lighting = l;
+    s.background = {0.86533916f, 0.19380483f, 0.790783525f};
+    Mesh m;
+    m.positions = {{10000.0f, 10000.0f, 10000.0f}, {-3123.97949f, 5996.33789f, -2299.99243f},
+                   {-10000.0f, -10000.0f, -10000.0f}};
+    m.normals = {{0.577350259f, 0.577350259f, 0.577350259f}, {-0.697341323f, 0.234581023f, 0.677264214f},
+                 {-0.577350259f, -0.577350259f, -0.577350259f}};
+    m.triangles = {{0, 1, 2}};
+    m.material.ke = {0.0347051211f, 0.0630777404f, 0.200000003f};
+    m.material.ka = {1.0f, 1.0f, 1.0f};
+    m.material.kd = {1.0f, 1.0f, 1.0f};
+    m.material.ks = {0.355458915f, 0.0973983333f, 0.500953674f};
+    m.material.n = 70.9087067f;
+    m.model = glm::mat4(glm::vec4(3.33862042f, 8.01529694f, 1.53417945f, 0.0f),
+                        glm::vec4(-4.9326911f, 1.02626538f, 5.37261724f, 0.0f),
+                        glm::vec4(0.727751791f, -0.447378814f, 0.753618479f, 0.0f),
+                        glm::vec4(1.75561142f, 0.991561651f, -1.74291599f, 1.0f));
+    s.meshes.push_back(m);
+
+    Framebuffer ref;
+    renderReference(s, o, ref);
+    std::size_t covered = 0;
+    for (std::uint32_t id : ref.triangleId) covered += id != 0;
+    ASSERT_GT(covered, 200u);
+    for (const Isa isa : {Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512}) {
+        o.isa = isa;
+        Renderer renderer(o);
+        Framebuffer fast;
+        renderer.render(s, fast);
+        EXPECT_TRUE(phongrast::testing::sameImage(ref, fast, 1)) << isaName(renderer.isa());
+    }
+}

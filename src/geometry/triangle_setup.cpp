@@ -113,10 +113,9 @@ bool setupTriangle(const ClipVertex* const v[3], const ScreenVertex s[3], const 
     const bool perspective = vp.interpolation == Interpolation::Perspective;
     float invW[3];
     for (int i = 0; i < 3; ++i) invW[i] = perspective ? s[order[i]].invW : 1.0f;
-    t.invW = makePlane(p, invW[0], invW[1], invW[2]);
-    // makePlane(p, 0, w1, 0) and makePlane(p, 0, 0, w2) without the zero terms
-    // (the same values; at most the sign of a zero coefficient differs).
+    // Plane i scaled by its vertex's 1/w.
     const auto scaled = [&](int i, double w) { return Plane{float(p.a[i] * w), float(p.b[i] * w), float(p.c[i] * w)}; };
+    t.bary0 = scaled(0, invW[0]);
     t.bary1 = scaled(1, invW[1]);
     t.bary2 = scaled(2, invW[2]);
     return true;

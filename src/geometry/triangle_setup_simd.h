@@ -49,8 +49,8 @@ template<int W> struct PlaneLanes {
     Plane at(int k) const { return {a[k], b[k], c[k]}; }
 };
 template<int W> struct SetupPlanes {
-    PlaneLanes<W> depth, invW;
-    PlaneLanes<W> bary[2]; // bary1, bary2
+    PlaneLanes<W> depth;
+    PlaneLanes<W> bary[3]; // bary0, bary1, bary2
 };
 
 // geometry/face_normal.h's unitFaceNormal(P0, P1, P2, +Z) in each lane, with
@@ -226,10 +226,9 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 };
                 makePlane(z, planes.depth);
                 if (interpolates) {
-                    makePlane(w, planes.invW);
-                    for (int i = 1; i < 3; ++i) { // bary1, bary2: plane i scaled by its vertex's 1/w
+                    for (int i = 0; i < 3; ++i) { // bary_i: plane i scaled by its vertex's 1/w
                         const D wi = D::load(w[i] + h);
-                        PlaneLanes<W>& bary = planes.bary[i - 1];
+                        PlaneLanes<W>& bary = planes.bary[i];
                         (a[i] * wi).storeFloat(bary.a + h);
                         (b[i] * wi).storeFloat(bary.b + h);
                         (c[i] * wi).storeFloat(bary.c + h);
@@ -309,9 +308,9 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
             r.depth = planes.depth.at(k);
             r.triangleId = t + std::uint32_t(k);
             if (interpolates) {
-                r.invW = planes.invW.at(k);
-                r.bary1 = planes.bary[0].at(k);
-                r.bary2 = planes.bary[1].at(k);
+                r.bary0 = planes.bary[0].at(k);
+                r.bary1 = planes.bary[1].at(k);
+                r.bary2 = planes.bary[2].at(k);
             } else {
                 r.flatColor.x = flat[0][k], r.flatColor.y = flat[1][k], r.flatColor.z = flat[2][k];
             }

@@ -67,11 +67,15 @@ struct alignas(64) RasterTriangle {
     Plane depth;              // window depth z/w in [0, 1], clamped on use
     std::uint32_t triangleId; // index within its mesh
 
-    // Perspective-correct barycentrics: b_i = plane_i / invW for i = 1, 2
-    // (b_0 = 1 - b_1 - b_2). With Interpolation::Linear, invW == 1. Not set
-    // for Shading::Flat, which interpolates nothing and keeps its one colour
-    // where bary2 would be.
-    Plane invW, bary1;
+    // Perspective-correct barycentrics: plane i is lambda_i / w_i (lambda_i /
+    // 1 with Interpolation::Linear), and b_i = plane_i / (plane_0 + plane_1 +
+    // plane_2), the sum being 1/w. Inside the triangle the three are >= 0, so
+    // the sum never cancels, and each b_i keeps its own precision where it is
+    // tiny: 1 - b_1 - b_2 would not, and a normal interpolated from nearly
+    // opposite vertex normals (a near-plane clip between them) needs it. Not
+    // set for Shading::Flat, which interpolates nothing and keeps its one
+    // colour where bary2 would be.
+    Plane bary0, bary1;
     union {
         Plane bary2;
         glm::vec3 flatColor; // Shading::Flat: the triangle's one colour
@@ -87,7 +91,7 @@ struct alignas(64) RasterTriangle {
     const ClipVertex* vertex[3];
 };
 static_assert(sizeof(RasterTriangle) == 128, "two cache lines");
-static_assert(offsetof(RasterTriangle, invW) == 64, "lighting starts the second line");
+static_assert(offsetof(RasterTriangle, bary0) == 64, "lighting starts the second line");
 
 // What binning and the back end need of a set-up triangle without reading
 // its record (which is far out of cache on a big mesh): its one tile, box

@@ -55,14 +55,20 @@ struct LitPoint {
 };
 
 // Phong's lit point: on the pixel's view ray, at its interpolated eye depth w
-// (shade/eye_from_pixel.h), with the interpolated, renormalised normal.
+// (shade/eye_from_pixel.h), with the interpolated, renormalised normal. The
+// normal is sum_i lambda_i n_i / sum in double: vertex normals may nearly
+// cancel (a near-plane clip between opposite normals leaves a vertex normal
+// of length 1e-5), where a float form such as n0 + b1 (n1 - n0) + ... would
+// lose the direction's leading digits.
 LitPoint phongLitPoint(const RasterTriangle& t, const FrameContext& frame, const Barycentrics& b, int x, int y,
                        float depth)
 {
     const ClipVertex &v0 = *t.vertex[0], &v1 = *t.vertex[1], &v2 = *t.vertex[2];
     const double w = (b.lambda[0] * v0.clip.w + b.lambda[1] * v1.clip.w + b.lambda[2] * v2.clip.w) / b.sum;
     const glm::vec3 P = frame.lights.eyeFromPixel.at(float(x) + 0.5f, float(y) + 0.5f, float(w), depth);
-    const glm::vec3 n = mix(b, v0.eyeNormal, v1.eyeNormal, v2.eyeNormal);
+    const glm::vec3 n = glm::vec3((b.lambda[0] * glm::dvec3(v0.eyeNormal) + b.lambda[1] * glm::dvec3(v1.eyeNormal) +
+                                   b.lambda[2] * glm::dvec3(v2.eyeNormal)) /
+                                  b.sum);
     const float len = glm::length(n);
     return {P, len > 0.0f ? n / len : geometricNormal(t)};
 }

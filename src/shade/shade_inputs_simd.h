@@ -1,9 +1,9 @@
 // What the lighting of W pixels reads from their triangles, and the colour it
 // gives them (the SIMD form of the reference's shadePixel,
 // src/reference/reference_renderer.cpp): perspective-correct barycentrics
-// from the planes (b1 = bary1 / invW, b2 = bary2 / invW with rcp,
-// b0 = 1 - b1 - b2; FMA is fine here), Gouraud colours interpolated, Phong's
-// normal interpolated and its point found from the pixel
+// from the planes (b_i = bary_i / (bary0 + bary1 + bary2) with rcp; FMA is
+// fine here), Gouraud colours interpolated, Phong's normal interpolated and
+// its point found from the pixel
 // (shade/eye_from_pixel.h), lit by shade/phong_lighting_simd.h.
 #pragma once
 
@@ -43,7 +43,7 @@ template<int W> inline vfloat<W> interpolate(vfloat<W> b0, vfloat<W> b1, vfloat<
 
 template<int W> struct ShadeInputs {
     vfloat<W> dx, dy;                  // offsets from the triangle's box origin
-    VPlane<W> invW, bary1, bary2;      // not for Flat
+    VPlane<W> bary0, bary1, bary2;     // not for Flat
     vvec3<W> attribute[2][3];          // Gouraud: [0][v] colour; Phong: [0][v] eye position, [1][v] normal
     vvec3<W> flat;                     // Flat: the colour
     vfloat<W> orientation;             // Phong: -1 where set-up swapped vertices 1 and 2, else 1
@@ -59,10 +59,10 @@ template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in,
     if constexpr (S == Shading::Flat) {
         return in.flat;
     } else {
-        const F rw = rcp(planeAt(in.invW, in.dx, in.dy));
-        const F b1 = planeAt(in.bary1, in.dx, in.dy) * rw;
-        const F b2 = planeAt(in.bary2, in.dx, in.dy) * rw;
-        const F b0 = F(1.0f) - b1 - b2;
+        const F p0 = planeAt(in.bary0, in.dx, in.dy), p1 = planeAt(in.bary1, in.dx, in.dy);
+        const F p2 = planeAt(in.bary2, in.dx, in.dy);
+        const F rw = rcp((p0 + p1) + p2); // w
+        const F b0 = p0 * rw, b1 = p1 * rw, b2 = p2 * rw;
         const auto lerp3 = [&](const vvec3<W>* a) -> vvec3<W> {
             return {interpolate(b0, b1, b2, a[0].x, a[1].x, a[2].x), interpolate(b0, b1, b2, a[0].y, a[1].y, a[2].y),
                     interpolate(b0, b1, b2, a[0].z, a[1].z, a[2].z)};
@@ -100,7 +100,7 @@ template<Shading S, int W, class Field> inline void forEachInput(const RasterTri
     if constexpr (S == Shading::Flat) {
         f(in.flat, t.flatColor);
     } else {
-        f(in.invW, t.invW);
+        f(in.bary0, t.bary0);
         f(in.bary1, t.bary1);
         f(in.bary2, t.bary2);
         for (int v = 0; v < 3; ++v) {

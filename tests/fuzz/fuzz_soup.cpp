@@ -19,7 +19,8 @@
 // (src/shade/eye_from_pixel.h), which keeps its precision however far the
 // triangle's vertices lie (issue 17 item 2; tests/test_phong_conditioning.cpp
 // holds the case this harness found when the two interpolated the vertices'
-// eye positions).
+// eye positions, and a second one it found next, when the kernels took
+// b0 = 1 - b1 - b2 for a normal interpolated from nearly opposite ones).
 //
 // One exception, and it is the model's, not the renderer's: the illumination
 // equation steps where N.L = 0 for some light (the specular term is gated by
@@ -42,6 +43,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 namespace {
@@ -216,9 +218,16 @@ void compare(const Scene& scene, const Framebuffer& ref, const Framebuffer& fast
                     ++counts.atTheStep;
                     break;
                 }
+                char shadingPoints[256] = "";
+                for (int i = 0; i < at.points; ++i) {
+                    const std::size_t used = std::strlen(shadingPoints);
+                    std::snprintf(shadingPoints + used, sizeof shadingPoints - used, " P (%.6g, %.6g, %.6g) N (%.6g, %.6g, %.6g)",
+                                  at.eyePosition[i].x, at.eyePosition[i].y, at.eyePosition[i].z, at.eyeNormal[i].x,
+                                  at.eyeNormal[i].y, at.eyeNormal[i].z);
+                }
                 fuzz::finding(where(x, y) + "channel " + std::to_string(k) + " " + std::to_string(a) +
-                              " (reference) vs " + std::to_string(b) + ", smallest |N.L| " +
-                              std::to_string(at.smallestLightCosine));
+                              " (reference) vs " + std::to_string(b) + "; shading " + std::to_string(int(at.shading)) +
+                              ", smallest |N.L| " + std::to_string(at.smallestLightCosine) + ", eye space:" + shadingPoints);
             }
         }
 }
