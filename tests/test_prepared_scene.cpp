@@ -11,6 +11,8 @@
 #include "phongrast/prepared_scene.h"
 #include "phongrast/procedural.h"
 #include "phongrast/renderer.h"
+#include "phongrast/camera_fit.h"
+#include "scene/quick_look.h" // boundingSphere(Scene)
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -375,4 +377,42 @@ TEST(PreparedScene, BadCameraMatricesAreRefused)
                   std::string::npos)
             << e.what();
     }
+}
+
+// The sphere the quick-look camera is fitted to, for a program that builds a
+// camera of its own from it (the command line's --orbit): the quick-look
+// camera of that sphere, given as the scene's camera, draws the very image of
+// no camera; a quickLookSphere replaces the vertices' sphere; a geometry
+// change refits it.
+TEST(PreparedScene, BoundingSphereIsWhatTheQuickLookCameraIsFittedTo)
+{
+    PreparedScene scene(threeMeshes());
+    Renderer renderer(options());
+    Framebuffer withoutCamera, withQuickLook;
+    renderer.render(scene, withoutCamera);
+    const glm::vec4 sphere = scene.boundingSphere();
+    EXPECT_EQ(sphere, boundingSphere(threeMeshes()));
+    scene.setCamera(quickLookCamera(sphere));
+    renderer.render(scene, withQuickLook);
+    EXPECT_TRUE(identicalImage(withoutCamera, withQuickLook));
+
+    scene.setQuickLookSphere(glm::vec4(1.0f, 2.0f, 3.0f, 4.0f));
+    EXPECT_EQ(scene.boundingSphere(), glm::vec4(1.0f, 2.0f, 3.0f, 4.0f));
+    scene.setQuickLookSphere(std::nullopt);
+    EXPECT_EQ(scene.boundingSphere(), sphere);
+    const MeshId first = scene.meshId(0);
+    scene.setModel(first, glm::translate(glm::mat4(1.0f), glm::vec3(-5.0f, 0.0f, 0.0f)));
+    EXPECT_LT(scene.boundingSphere().x, sphere.x);
+}
+
+// The reference renderer draws a PreparedScene into a target as it draws the
+// equivalent plain Scene.
+TEST(PreparedScene, ReferenceIntoATargetEqualsThePlainScene)
+{
+    const Scene plain = threeMeshes();
+    const PreparedScene prepared(threeMeshes());
+    std::vector<std::uint32_t> expected(kW * kH), actual(kW * kH, 0xdeadbeefu);
+    renderReference(plain, options(), colorTarget(expected.data(), kW, kH));
+    renderReference(prepared, options(), colorTarget(actual.data(), kW, kH));
+    EXPECT_EQ(expected, actual);
 }

@@ -156,6 +156,12 @@ TEST(SceneJson, CameraNearAndFarAreFittedWhenAbsent)
     EXPECT_EQ(s.camera->up, glm::vec3(0, 1, 0));
     EXPECT_EQ(s.camera->fovyDegrees, 45.0f);
     EXPECT_FALSE(s.lighting.has_value()); // quick-look lighting
+    // The rule is the public fitNearFar, bit for bit (what --eye uses).
+    Camera fitted = *s.camera;
+    fitted.near = fitted.far = 0.0f;
+    fitNearFar(fitted, boundingSphere(s));
+    EXPECT_EQ(fitted.near, s.camera->near);
+    EXPECT_EQ(fitted.far, s.camera->far);
 }
 
 // An orthographic camera and a camera given as matrices, as the format

@@ -11,6 +11,7 @@
 // (pick.h: picking, Embree). C programs include phongrast/phongrast_c.h.
 #pragma once
 
+#include "phongrast/camera_fit.h"
 #include "phongrast/demo_scene.h"
 #include "phongrast/error.h"
 #include "phongrast/image_io.h"

@@ -95,6 +95,12 @@ public:
     const std::optional<Lighting>& lighting() const;
     const glm::vec3& background() const;
 
+    // The sphere the quick-look camera and lights are fitted to (xyz centre,
+    // w radius; see camera_fit.h): the quickLookSphere when set, else the
+    // bounding sphere of every vertex, fitted in one pass over them on first
+    // use after a change of geometry or placement and kept until the next.
+    glm::vec4 boundingSphere() const;
+
     // The camera a width x height frame of this scene is drawn with (Error
     // when it cannot be: see View).
     View view(int width, int height) const;

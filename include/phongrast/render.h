@@ -133,6 +133,8 @@ PHONGRAST_API void renderReference(const PreparedScene& scene, const RenderOptio
                                    FrameStats* stats = nullptr);
 PHONGRAST_API void renderReference(const Scene& scene, const RenderOptions& options, const RenderTarget& target,
                                    FrameStats* stats = nullptr);
+PHONGRAST_API void renderReference(const PreparedScene& scene, const RenderOptions& options,
+                                   const RenderTarget& target, FrameStats* stats = nullptr);
 
 // The best instruction set of this machine: what the CPU and OS support,
 // capped by the environment variable PHONGRAST_ISA (scalar, sse4, avx2,

@@ -228,7 +228,13 @@ void renderReference(const PreparedScene& scene, const RenderOptions& options, F
     draw(frame, options, fb, stats, start);
 }
 
-void renderReference(const Scene& scene, const RenderOptions& options, const RenderTarget& target, FrameStats* stats)
+namespace {
+
+// Drawn into a Framebuffer of its own, then converted: the reference has
+// one way of drawing, and the conversion is the fast path's (copyToTarget).
+template <class AnyScene>
+void referenceIntoTarget(const AnyScene& scene, const RenderOptions& options, const RenderTarget& target,
+                         FrameStats* stats)
 {
     const auto start = std::chrono::steady_clock::now();
     FrameContext frame;
@@ -237,6 +243,19 @@ void renderReference(const Scene& scene, const RenderOptions& options, const Ren
     Framebuffer fb;
     draw(frame, options, fb, stats, start);
     copyToTarget(fb, target);
+}
+
+} // namespace
+
+void renderReference(const Scene& scene, const RenderOptions& options, const RenderTarget& target, FrameStats* stats)
+{
+    referenceIntoTarget(scene, options, target, stats);
+}
+
+void renderReference(const PreparedScene& scene, const RenderOptions& options, const RenderTarget& target,
+                     FrameStats* stats)
+{
+    referenceIntoTarget(scene, options, target, stats);
 }
 
 } // namespace phongrast

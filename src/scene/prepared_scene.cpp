@@ -70,7 +70,7 @@ glm::vec4 PreparedScene::Impl::sphere() const
         std::vector<PlacedPositions> placed;
         placed.reserve(meshes.size());
         for (const auto& m : meshes) placed.push_back({m->source.positions, &m->source.model});
-        fittedSphere_ = boundingSphere(placed);
+        fittedSphere_ = phongrast::boundingSphere(placed); // the free function, not the member
     }
     return *fittedSphere_;
 }
@@ -243,6 +243,8 @@ void PreparedScene::setQuickLookSphere(std::optional<glm::vec4> sphere) { impl_-
 const std::optional<Camera>& PreparedScene::camera() const { return impl_->camera; }
 const std::optional<Lighting>& PreparedScene::lighting() const { return impl_->lighting; }
 const glm::vec3& PreparedScene::background() const { return impl_->background; }
+
+glm::vec4 PreparedScene::boundingSphere() const { return impl_->sphere(); }
 
 View PreparedScene::view(int width, int height) const
 {

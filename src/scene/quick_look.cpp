@@ -277,21 +277,6 @@ glm::vec4 boundingSphere(const Scene& scene)
     return boundingSphere(meshes);
 }
 
-Camera quickLookCamera(const glm::vec4& sphere)
-{
-    const glm::vec3 c(sphere);
-    const float r = sphere.w;
-    const float d = r / std::sin(glm::radians(22.5f));
-    Camera cam;
-    cam.eye = c + glm::vec3(0.0f, 0.0f, d);
-    cam.target = cam.eye - glm::vec3(0.0f, 0.0f, 1.0f);
-    cam.up = {0.0f, 1.0f, 0.0f};
-    cam.fovyDegrees = 45.0f;
-    cam.near = d - 1.01f * r;
-    cam.far = d + 1.01f * r;
-    return cam;
-}
-
 Lighting quickLookLighting(float r)
 {
     Lighting l;

@@ -2,6 +2,7 @@
 // camera or without lights is drawn with, to the last constant.
 #pragma once
 
+#include "phongrast/camera_fit.h" // quickLookCamera
 #include "phongrast/scene.h"
 
 #include <span>
@@ -21,10 +22,6 @@ struct PlacedPositions {
     const glm::mat4* model;
 };
 glm::vec4 boundingSphere(std::span<const PlacedPositions> meshes);
-
-// Eye at c + (0, 0, d), d = r / sin 22.5 deg, looking down -Z, +Y up,
-// fovy 45 deg, near = d - 1.01 r, far = d + 1.01 r.
-Camera quickLookCamera(const glm::vec4& sphere);
 
 // Ia = 0.2 grey; a point light Ip = 1 at eye-space (r, r, 0) with c1 = 1,
 // c2 = 0.1 / r, c3 = 0.01 / r^2; a directional light towards normalize(-1, 1, 1)

@@ -467,10 +467,7 @@ private:
             c.fovyDegrees = number(j["fovy"], child(where, "fovy"));
             if (!(c.fovyDegrees > 0.0f && c.fovyDegrees < 180.0f)) fail(child(where, "fovy"), "must be in (0, 180) degrees");
         }
-        const glm::vec4 sphere = boundingSphere(scene);
-        const float distance = glm::length(glm::vec3(sphere) - c.eye);
-        c.far = distance + 1.01f * sphere.w;
-        c.near = std::max(distance - 1.01f * sphere.w, 0.01f * sphere.w);
+        fitNearFar(c, boundingSphere(scene));
         if (j.contains("near")) {
             c.near = number(j["near"], child(where, "near"));
             if (!ortho && !(c.near > 0.0f)) fail(child(where, "near"), "must be positive");
