@@ -75,7 +75,7 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/phongrast/versio
 
 file(GLOB_RECURSE PHONGRAST_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/simd/*.cpp)
-list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/(cli|viewer)/")
 foreach(isa sse4 avx2 avx512)
   set(isa_sources ${PHONGRAST_SOURCES})
   list(FILTER isa_sources INCLUDE REGEX "\\.${isa}\\.cpp$")
@@ -170,6 +170,11 @@ if(BUILD_SHARED_LIBS)
   set_target_properties(phongrast_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 endif()
 
+# The viewer's window-free parts (src/viewer/: orbit camera, event script,
+# key table, printed command); the CLI and the tests take them.
+file(GLOB PHONGRAST_VIEWER_LOGIC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/viewer/*.cpp)
+target_sources(phongrast_cli PRIVATE ${PHONGRAST_VIEWER_LOGIC_SOURCES})
+
 if(PHONGRAST_INSTALL)
   include(cmake/install.cmake)
 endif()
@@ -181,6 +186,8 @@ if(PHONGRAST_TESTS)
   file(GLOB PHONGRAST_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)
   add_executable(phongrast_tests ${PHONGRAST_TEST_SOURCES})
   target_link_libraries(phongrast_tests PRIVATE phongrast_internal_io phongrast_flags GTest::gtest_main)
+  # The viewer's window-free parts are tested without a window.
+  target_sources(phongrast_tests PRIVATE ${PHONGRAST_VIEWER_LOGIC_SOURCES})
   target_compile_definitions(phongrast_tests PRIVATE
     PHONGRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PHONGRAST_CLI_PATH="$<TARGET_FILE:phongrast_cli>")
