@@ -170,10 +170,35 @@ if(BUILD_SHARED_LIBS)
   set_target_properties(phongrast_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 endif()
 
-# The viewer's window-free parts (src/viewer/: orbit camera, event script,
-# key table, printed command); the CLI and the tests take them.
+# `phongrast view` (src/viewer/): the window-free parts (orbit camera, event
+# script, key table, session) always, and the SDL2 window when SDL2 is found
+# (Debian: libsdl2-dev); without it, no_viewer.cpp makes `view` say that this
+# build has no viewer. PHONGRAST_VIEWER=OFF leaves SDL2 out even where found.
+option(PHONGRAST_VIEWER "Build the SDL2 window of `phongrast view` when SDL2 is found" ON)
+set(PHONGRAST_SDL2_TARGET "")
+if(PHONGRAST_VIEWER)
+  find_package(SDL2 CONFIG QUIET)
+  if(TARGET SDL2::SDL2)
+    set(PHONGRAST_SDL2_TARGET SDL2::SDL2)
+  else()
+    pkg_check_modules(PHONGRAST_SDL2 QUIET IMPORTED_TARGET sdl2)
+    if(PHONGRAST_SDL2_FOUND)
+      set(PHONGRAST_SDL2_TARGET PkgConfig::PHONGRAST_SDL2)
+    endif()
+  endif()
+endif()
 file(GLOB PHONGRAST_VIEWER_LOGIC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/viewer/*.cpp)
+list(FILTER PHONGRAST_VIEWER_LOGIC_SOURCES EXCLUDE REGEX "/src/viewer/(sdl_[^/]*|command_view|no_viewer)\\.cpp$")
 target_sources(phongrast_cli PRIVATE ${PHONGRAST_VIEWER_LOGIC_SOURCES})
+if(PHONGRAST_SDL2_TARGET)
+  file(GLOB PHONGRAST_VIEWER_SDL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/viewer/sdl_*.cpp)
+  target_sources(phongrast_cli PRIVATE ${PHONGRAST_VIEWER_SDL_SOURCES} ${PROJECT_SOURCE_DIR}/src/viewer/command_view.cpp)
+  target_link_libraries(phongrast_cli PRIVATE ${PHONGRAST_SDL2_TARGET})
+  message(STATUS "phongrast view: with the SDL2 window")
+else()
+  target_sources(phongrast_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/viewer/no_viewer.cpp)
+  message(STATUS "phongrast view: SDL2 not found (or PHONGRAST_VIEWER=OFF), the command will say this build has no viewer")
+endif()
 
 if(PHONGRAST_INSTALL)
   include(cmake/install.cmake)
@@ -190,7 +215,8 @@ if(PHONGRAST_TESTS)
   target_sources(phongrast_tests PRIVATE ${PHONGRAST_VIEWER_LOGIC_SOURCES})
   target_compile_definitions(phongrast_tests PRIVATE
     PHONGRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PHONGRAST_CLI_PATH="$<TARGET_FILE:phongrast_cli>")
+    PHONGRAST_CLI_PATH="$<TARGET_FILE:phongrast_cli>"
+    PHONGRAST_CLI_HAS_VIEWER=$<BOOL:${PHONGRAST_SDL2_TARGET}>)
   add_dependencies(phongrast_tests phongrast_cli)
   # A GTEST_SKIP (e.g. an instruction set this CPU lacks) shows as skipped in
   # ctest, never as a silent pass.

@@ -10,6 +10,11 @@ packages=(
   libembree-dev libtbb-dev libglm-dev libbenchmark-dev libopenimageio-dev libgtest-dev
   nlohmann-json3-dev libtinygltf-dev
   assimp-testmodels   # real meshes (Wuson.ply) for tests and benchmarks
+  # Optional: `phongrast view` builds only where SDL2 is found, and its test
+  # runs in a virtual X server where xvfb-run (and the xauth it needs) is
+  # installed; without them the build says it has no viewer and those tests
+  # skip (the SDL dummy-driver ones still run where SDL2 is).
+  libsdl2-dev xvfb xauth
 )
 if [ "${1:-}" = "--fuzz" ]; then
   packages+=(clang-14 libclang-rt-14-dev)

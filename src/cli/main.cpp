@@ -3,7 +3,9 @@
 //   phongrast                      render the built-in demo scene
 //   phongrast render SCENE [...]   render a scene file, mesh file or procedural scene
 //   phongrast pick SCENE --at X,Y  what is under a pixel
+//   phongrast view SCENE           a window to turn it in (src/viewer/)
 #include "cli/commands.h"
+#include "viewer/viewer.h"
 
 #include "phongrast/error.h"
 #include "phongrast/version.h"
@@ -38,6 +40,7 @@ int main(int argc, char** argv)
         if (command == "render") return phongrast::cli::runRender(rest);
         if (command == "demo") return phongrast::cli::runDemo(rest);
         if (command == "pick") return phongrast::cli::runPick(rest);
+        if (command == "view") return phongrast::viewer::runView(rest);
         std::fprintf(stderr, "phongrast: unknown command '%s'\n\n%s", command.c_str(), phongrast::cli::kUsage);
         return 2;
     } catch (const phongrast::cli::UsageError& e) {

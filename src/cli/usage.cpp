@@ -7,6 +7,7 @@ const char* const kUsage = R"(phongrast — a CPU rasterizer for per-pixel Phong
 Usage:
   phongrast                       render the built-in demo scene to phongrast-demo.png
   phongrast demo [options]        the same, with render options
+  phongrast view SCENE [options]  a window showing SCENE: orbit, pan, zoom, switch modes, save
   phongrast render SCENE [options]
   phongrast pick SCENE --at X,Y [--at X,Y ...] [--rect X0,Y0,X1,Y1] [--size WxH] [--threads N]
                   [--max-triangles N] [--max-memory BYTES] [--allow-any-path]
@@ -46,6 +47,24 @@ Pick options (JSON on stdout):
   --at X,Y              pick pixel (X, Y) through its centre; fractions allowed
   --rect X0,Y0,X1,Y1    every pixel of [X0,X1) x [Y0,Y1): the objects seen and their pixel counts
   --size WxH            the image the coordinates refer to (default 1920x1080)
+
+View options (a window through SDL2; README, Viewer):
+  --size WxH            the window's first size (default 1280x720); it may be resized
+  --shading flat|gouraud|phong|own   --cull none|back|front   --isa ...   --threads N
+  --reference           the starting switches (own: each mesh's shading; isa and threads
+                        default to this machine's best and all CPUs); also the load options
+  --script FILE         replay the input steps of FILE instead of waiting for a user, then
+                        exit (headless: xvfb-run -a phongrast view SCENE --script FILE).
+                        One step a line: orbit DX DY, pan DX DY, zoom N, key NAME,
+                        key shift+NAME, resize W H, save PATH, quit; # comments
+  Mouse: left drag orbits (the model turns with the pointer), right or middle drag or
+  Shift + left drag pans, the wheel zooms. Keys: arrows orbit, Shift + arrows pan,
+  + / - zoom, R resets the view; F G P O (or 1 2 3 0) flat, Gouraud, Phong, the scene's
+  own shading; C culling none/back/front; I the next instruction set this CPU has;
+  T the next thread count; X the reference renderer on/off; S saves the frame as
+  phongrast-view-NNNN.png and prints the `phongrast render` command that writes the
+  same image; H prints the keys; Q or Escape quits. The title shows the frame's time,
+  fps, instruction set, threads and triangles.
 
 Examples:
   phongrast render sphere:10000 --shading phong -o sphere.png
