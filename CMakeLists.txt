@@ -75,7 +75,7 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/phongrast/versio
 
 file(GLOB_RECURSE PHONGRAST_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/simd/*.cpp)
-list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/(cli|viewer)/")
 foreach(isa sse4 avx2 avx512)
   set(isa_sources ${PHONGRAST_SOURCES})
   list(FILTER isa_sources INCLUDE REGEX "\\.${isa}\\.cpp$")
@@ -170,6 +170,36 @@ if(BUILD_SHARED_LIBS)
   set_target_properties(phongrast_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 endif()
 
+# `phongrast view` (src/viewer/): the window-free parts (orbit camera, event
+# script, key table, session) always, and the SDL2 window when SDL2 is found
+# (Debian: libsdl2-dev); without it, no_viewer.cpp makes `view` say that this
+# build has no viewer. PHONGRAST_VIEWER=OFF leaves SDL2 out even where found.
+option(PHONGRAST_VIEWER "Build the SDL2 window of `phongrast view` when SDL2 is found" ON)
+set(PHONGRAST_SDL2_TARGET "")
+if(PHONGRAST_VIEWER)
+  find_package(SDL2 CONFIG QUIET)
+  if(TARGET SDL2::SDL2)
+    set(PHONGRAST_SDL2_TARGET SDL2::SDL2)
+  else()
+    pkg_check_modules(PHONGRAST_SDL2 QUIET IMPORTED_TARGET sdl2)
+    if(PHONGRAST_SDL2_FOUND)
+      set(PHONGRAST_SDL2_TARGET PkgConfig::PHONGRAST_SDL2)
+    endif()
+  endif()
+endif()
+file(GLOB PHONGRAST_VIEWER_LOGIC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/viewer/*.cpp)
+list(FILTER PHONGRAST_VIEWER_LOGIC_SOURCES EXCLUDE REGEX "/src/viewer/(sdl_[^/]*|command_view|no_viewer)\\.cpp$")
+target_sources(phongrast_cli PRIVATE ${PHONGRAST_VIEWER_LOGIC_SOURCES})
+if(PHONGRAST_SDL2_TARGET)
+  file(GLOB PHONGRAST_VIEWER_SDL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/viewer/sdl_*.cpp)
+  target_sources(phongrast_cli PRIVATE ${PHONGRAST_VIEWER_SDL_SOURCES} ${PROJECT_SOURCE_DIR}/src/viewer/command_view.cpp)
+  target_link_libraries(phongrast_cli PRIVATE ${PHONGRAST_SDL2_TARGET})
+  message(STATUS "phongrast view: with the SDL2 window")
+else()
+  target_sources(phongrast_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/viewer/no_viewer.cpp)
+  message(STATUS "phongrast view: SDL2 not found (or PHONGRAST_VIEWER=OFF), the command will say this build has no viewer")
+endif()
+
 if(PHONGRAST_INSTALL)
   include(cmake/install.cmake)
 endif()
@@ -181,9 +211,12 @@ if(PHONGRAST_TESTS)
   file(GLOB PHONGRAST_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)
   add_executable(phongrast_tests ${PHONGRAST_TEST_SOURCES})
   target_link_libraries(phongrast_tests PRIVATE phongrast_internal_io phongrast_flags GTest::gtest_main)
+  # The viewer's window-free parts are tested without a window.
+  target_sources(phongrast_tests PRIVATE ${PHONGRAST_VIEWER_LOGIC_SOURCES})
   target_compile_definitions(phongrast_tests PRIVATE
     PHONGRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PHONGRAST_CLI_PATH="$<TARGET_FILE:phongrast_cli>")
+    PHONGRAST_CLI_PATH="$<TARGET_FILE:phongrast_cli>"
+    PHONGRAST_CLI_HAS_VIEWER=$<BOOL:${PHONGRAST_SDL2_TARGET}>)
   add_dependencies(phongrast_tests phongrast_cli)
   # A GTEST_SKIP (e.g. an instruction set this CPU lacks) shows as skipped in
   # ctest, never as a silent pass.

@@ -13,6 +13,11 @@ packages=(
   # optional parts, built or used when found:
   libosmesa6-dev      # Mesa llvmpipe for bench/osmesa_* (phongrast_bench_llvmpipe)
   python3-matplotlib  # scripts/plot_bench.py
+  # `phongrast view` builds only where SDL2 is found, and its test runs in a
+  # virtual X server where xvfb-run (and the xauth it needs) is installed;
+  # without them the build says it has no viewer and those tests skip (the
+  # SDL dummy-driver ones still run where SDL2 is).
+  libsdl2-dev xvfb xauth
 )
 if [ "${1:-}" = "--fuzz" ]; then
   packages+=(clang-14 libclang-rt-14-dev)
