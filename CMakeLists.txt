@@ -19,7 +19,12 @@ project(phongrast VERSION 0.2.0 DESCRIPTION "A CPU rasterizer that makes per-pix
 # library with the private headers on its include path.
 #
 # Switches:
-#   PHONGRAST_SANITIZE  build everything with AddressSanitizer and UBSan.
+#   PHONGRAST_SANITIZE  build everything with AddressSanitizer and UBSan, and
+#                       with the hot paths' checks (PHONGRAST_DCHECK).
+#   PHONGRAST_DCHECK    the hot paths' checks of indices, slot counts and tile
+#                       bounds (src/debug/dcheck.h) in any build type; a Debug
+#                       build has them anyway. A failing check prints its
+#                       file, line, expression and values, and aborts.
 #   PHONGRAST_TESTS     build the tests (default: ON at top level, OFF as a subproject).
 #   PHONGRAST_BENCH     build the benchmarks (likewise).
 #   PHONGRAST_INSTALL   install rules and the package files (default ON).
@@ -39,6 +44,7 @@ if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
 endif()
 
 option(PHONGRAST_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(PHONGRAST_DCHECK "Checks of the hot paths' indices and bounds in any build type" OFF)
 option(PHONGRAST_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(PHONGRAST_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(PHONGRAST_INSTALL "Generate the install rules and package files" ON)
@@ -65,6 +71,11 @@ target_compile_options(phongrast_flags INTERFACE -Wall -Wextra -Wpedantic -Wno-m
 if(PHONGRAST_SANITIZE)
   target_compile_options(phongrast_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(phongrast_flags INTERFACE -fsanitize=address,undefined)
+endif()
+# The sanitizer build is RelWithDebInfo (NDEBUG set): the checks are turned on
+# explicitly, as a SIMD gather or store through a bad index escapes ASan.
+if(PHONGRAST_SANITIZE OR PHONGRAST_DCHECK)
+  target_compile_definitions(phongrast_flags INTERFACE PHONGRAST_DCHECKS=1)
 endif()
 
 set(PHONGRAST_ISA_FLAGS_sse4 -msse4.1)
@@ -245,6 +256,9 @@ if(PHONGRAST_FUZZ)
   set(PHONGRAST_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
   add_library(phongrast_fuzz_lib STATIC ${PHONGRAST_SOURCES})
   target_compile_options(phongrast_fuzz_lib PRIVATE ${PHONGRAST_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
+  # The hot paths' checks too: a finding the sanitizers cannot see (a gather
+  # through a bad index) aborts with the check's message.
+  target_compile_definitions(phongrast_fuzz_lib PUBLIC PHONGRAST_DCHECKS=1)
   target_include_directories(phongrast_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
                              ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
   target_link_libraries(phongrast_fuzz_lib PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
