@@ -8,7 +8,9 @@
 # cores) and runs the SIMD kernels', the render targets' and the C API's
 # tests under them: a vector load or store past a tile plane's end, or a
 # write past a caller's plane, leaves the image unchanged, so only the
-# sanitizer sees it.
+# sanitizer sees it. That build has the hot paths' checks on too
+# (src/debug/dcheck.h: indices, slot counts, tile bounds, which a gather or
+# a slot naming the wrong record hides from ASan); Dcheck.* shows they fire.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh"
@@ -32,5 +34,5 @@ if [ "${CI:-}" = "true" ] || [ "${PHONGRAST_SANITIZE_TESTS:-0}" = "1" ]; then
     cmake --build "$root/build-asan" -j"$jobs" --target phongrast_tests
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
         "$root/build-asan/phongrast_tests" --gtest_brief=1 \
-        --gtest_filter='*KernelEquivalence.*:*TiledRendererIsa.*:*SimdOps.*:TiledRenderer.*:*RenderTarget*:CApi.*:ExtremeCoordinates.*'
+        --gtest_filter='*KernelEquivalence.*:*TiledRendererIsa.*:*SimdOps.*:TiledRenderer.*:*RenderTarget*:CApi.*:ExtremeCoordinates.*:Dcheck.*'
 fi

@@ -1,5 +1,6 @@
 #include "bin/triangle_batch.h"
 
+#include "debug/dcheck.h"
 #include "geometry/fixed_point.h"
 
 #include <algorithm>
@@ -53,9 +54,14 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         const SetupProgress p = kernels.setupTriangles(job, t, batch.endTriangle, batch.triangles + batch.triangleCount,
                                                        batch.summary.data() + batch.triangleCount,
                                                        batch.capacity - batch.triangleCount);
+        // Set-up wrote within the room it was given, and moved on.
+        PHONGRAST_DCHECK_LE(p.written, batch.capacity - batch.triangleCount);
+        PHONGRAST_DCHECK_GT(p.next, t);
         t = p.next;
         batch.triangleCount += p.written;
     }
+    // A bin entry keeps the record's index in 31 bits (BinEntry::kIndex).
+    PHONGRAST_DCHECK_LE(batch.triangleCount, BinEntry::kIndex);
     if (batch.triangleCount == 0) return;
 
     // Counting sort by tile that keeps each tile's triangles in submission
@@ -106,6 +112,8 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         const std::uint64_t front = summary.frontFacing;
         if (summary.column != TriangleSummary::kSeveralTiles) {
             // In one tile (most of a dense mesh), known from set-up: the record is not read.
+            PHONGRAST_DCHECK_LT(summary.column, grid.columns);
+            PHONGRAST_DCHECK_LT(summary.row, grid.rows);
             const std::uint32_t tile = std::uint32_t(summary.row) * std::uint32_t(grid.columns) + summary.column;
             singleTile[i] = tile;
             if (tile != runTile) {
@@ -120,6 +128,9 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         const RasterTriangle& r = batch.triangles[i];
         const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
         const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
+        // Set-up clipped the box to the image, so its tiles are the grid's.
+        PHONGRAST_DCHECK(0 <= tx0 && tx0 <= tx1 && tx1 < grid.columns);
+        PHONGRAST_DCHECK(0 <= ty0 && ty0 <= ty1 && ty1 < grid.rows);
         extendBox(tx0, ty0, tx1, ty1);
         if (tx0 == tx1 && ty0 == ty1) { // in one tile of a size set-up could not bin (not a power of two)
             singleTile[i] = std::uint32_t(ty0 * grid.columns + tx0);
@@ -152,11 +163,20 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         const TriangleSummary& summary = batch.summary[i];
         const BinEntry entry{i | (summary.frontFacing ? 0u : BinEntry::kBackFacing), summary.nearest, summary.triangleId};
         if (singleTile[i] != kSeveralTiles) {
+            // Each write stays inside its tile's slots, as counted.
+            PHONGRAST_DCHECK_LT(cursor[singleTile[i]], batch.binStart[singleTile[i] + 1]);
             entries[cursor[singleTile[i]]++] = entry;
             continue;
         }
-        for (; pair < pairTriangle.size() && pairTriangle[pair] == i; ++pair) entries[cursor[pairTile[pair]]++] = entry;
+        for (; pair < pairTriangle.size() && pairTriangle[pair] == i; ++pair) {
+            PHONGRAST_DCHECK_LT(cursor[pairTile[pair]], batch.binStart[pairTile[pair] + 1]);
+            entries[cursor[pairTile[pair]]++] = entry;
+        }
     }
+    // Every counted slot was filled: the fill saw what the count saw.
+    PHONGRAST_DCHECK_EQ(pair, pairTriangle.size());
+    if constexpr (dcheck::kOn)
+        for (std::size_t k = 0; k < tiles; ++k) PHONGRAST_DCHECK_EQ(cursor[k], batch.binStart[k + 1]);
 }
 
 } // namespace phongrast

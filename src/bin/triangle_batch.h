@@ -8,6 +8,7 @@
 #pragma once
 
 #include "bin/tile_grid.h"
+#include "debug/dcheck.h"
 #include "geometry/primitive_assembly.h"
 #include "memory/huge_pages.h"
 #include "pipeline/frame_data.h"
@@ -64,7 +65,11 @@ struct TriangleBatch {
         return column >= tileX0 && column <= tileX1 && row >= tileY0 && row <= tileY1;
     }
 
-    std::uint32_t binSize(int tile) const { return binStart.empty() ? 0 : binStart[tile + 1] - binStart[tile]; }
+    std::uint32_t binSize(int tile) const
+    {
+        PHONGRAST_DCHECK(binStart.empty() || (tile >= 0 && std::size_t(tile) + 1 < binStart.size()));
+        return binStart.empty() ? 0 : binStart[tile + 1] - binStart[tile];
+    }
 };
 
 // Storage a batch of n triangles is lent: enough unless clipping splits some

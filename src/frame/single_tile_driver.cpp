@@ -1,5 +1,6 @@
 #include "frame/single_tile_driver.h"
 
+#include "debug/dcheck.h"
 #include "frame/frame_context.h"
 
 #include <algorithm>
@@ -98,6 +99,7 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
                     out.color[3 * p + 1] = f.green[s];
                     out.color[3 * p + 2] = f.blue[s];
                     const std::uint32_t slot = f.slot[s];
+                    PHONGRAST_DCHECK_LE(slot, f.triangles.size());
                     out.triangleId[p] = slot ? f.triangles[slot - 1].triangleId + 1 : 0;
                     out.objectId[p] = slot ? f.objectIds[slot - 1] + 1 : 0;
                 }

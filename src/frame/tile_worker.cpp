@@ -1,9 +1,11 @@
 #include "frame/tile_worker.h"
 
+#include "debug/dcheck.h"
 #include "frame/srgb_table.h"
 #include "frame/stream_rows.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace phongrast {
 namespace {
@@ -92,6 +94,8 @@ void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
     alignas(64) float color[3 * kRow];
     alignas(64) std::uint32_t words[kRow];
     const std::size_t width = std::size_t(b.width);
+    // The packers write whole vectors: the local rows hold the width rounded up.
+    PHONGRAST_DCHECK_LE(tileRowStride(b.width), kRow);
     for (int y = 0; y < b.height; ++y) {
         const int iy = b.y0 + y;
         if (t.color.data) {
@@ -134,6 +138,7 @@ void writeEmptyTile(const TileBuffers& b, const TileJob& job)
     alignas(64) float color[3 * kRow], depth[kRow];
     alignas(64) std::uint32_t pixels[kRow], ids[kRow];
     const std::size_t width = std::size_t(b.width);
+    PHONGRAST_DCHECK_LE(width, kRow);
     for (std::size_t x = 0; x < width; ++x) {
         for (int c = 0; c < 3; ++c) color[3 * x + std::size_t(c)] = out.background[c];
         pixels[x] = out.background8;
@@ -200,11 +205,15 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
         if (!batch.mayTouch(column, row)) continue;
         const std::uint32_t count = batch.binSize(tile);
         if (count == 0) continue;
+        PHONGRAST_DCHECK_LT(batch.mesh->objectId, job.paramsPerMesh->size());
         const ShadeParams* params = &(*job.paramsPerMesh)[batch.mesh->objectId];
         const BinEntry* entry = batch.binEntries.data() + batch.binStart[tile];
         const RasterTriangle* triangles = batch.triangles;
         const std::uint32_t objectId = batch.mesh->objectId + 1;
         for (std::uint32_t e = 0; e < count; ++e, ++k) {
+            // The entry names one of its batch's records; the slots hold what the first pass counted.
+            PHONGRAST_DCHECK_LT(entry[e].triangle & BinEntry::kIndex, batch.triangleCount);
+            PHONGRAST_DCHECK_LT(k, total);
             s.triangles[k] = triangles + (entry[e].triangle & BinEntry::kIndex);
             s.params[k] = params;
             s.nearest[k] = entry[e].nearest;
@@ -220,6 +229,7 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
         g.perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[tile].all);
         g.frontArea += batch.binArea[tile].front;
     }
+    PHONGRAST_DCHECK_EQ(k, total);
     g.fronts = std::size_t(frontOut - s.visit.data());
     return g;
 }
@@ -251,6 +261,16 @@ int planVisits(TileScratch& s, const Gathered& g, std::uint64_t tileArea, TileBi
     return 1;
 }
 
+// Every slot the tile's passes wrote names one of its triangles (slot k + 1
+// is s.triangles[k]): deferred lighting reads records, and the write-out
+// ids, through them, with no bound of their own.
+void dcheckSlots(const TileBuffers& b, std::size_t slots)
+{
+    for (int y = 0; y < b.height; ++y)
+        for (int x = 0; x < b.width; ++x)
+            PHONGRAST_DCHECK_LE(b.slot[std::size_t(y) * std::size_t(b.stride) + std::size_t(x)], slots);
+}
+
 } // namespace
 
 TileOutput::TileOutput(const RenderTarget& t, const glm::vec3& bg, int width, int height)
@@ -272,12 +292,17 @@ TileOutput::TileOutput(const RenderTarget& t, const glm::vec3& bg, int width, in
 bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counters)
 {
     const TileGrid& grid = *job.grid;
+    PHONGRAST_DCHECK(tile >= 0 && tile < grid.count());
     TileBuffers b;
     b.x0 = grid.x0(tile);
     b.y0 = grid.y0(tile);
     b.width = grid.width(tile);
     b.height = grid.height(tile);
     b.stride = tileRowStride(grid.tileWidth);
+    // The tile lies in the frame, and is at most a grid tile: its rows are
+    // written into the caller's planes, its planes hold a grid tile.
+    PHONGRAST_DCHECK(b.x0 >= 0 && b.width >= 1 && b.width <= grid.tileWidth && b.x0 + b.width <= grid.imageWidth);
+    PHONGRAST_DCHECK(b.y0 >= 0 && b.height >= 1 && b.height <= grid.tileHeight && b.y0 + b.height <= grid.imageHeight);
     const std::size_t n = std::size_t(b.stride) * std::size_t(grid.tileHeight);
     if (s.depth.size() < n) {
         s.depth.resize(n);
@@ -293,6 +318,8 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     b.blue = s.blue.data();
 
     const Gathered g = gatherTriangles(job, tile, s);
+    // Slots are int32 in the kernels' lanes.
+    PHONGRAST_DCHECK_LE(s.triangles.size(), std::size_t(INT32_MAX));
     if (s.triangles.empty()) {
         writeEmptyTile(b, job);
         return false;
@@ -310,6 +337,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
         if (deferred) kernels.rasterizeVisibility(bins[c], b, counters);
         else kernels.rasterizeAndShade(bins[c], b, counters);
     }
+    if constexpr (dcheck::kOn) dcheckSlots(b, s.triangles.size());
     if (deferred && shade) kernels.shadeTile(s.triangles.data(), s.params.data(), b, counters);
     writeTile(b, s, job);
     return true;

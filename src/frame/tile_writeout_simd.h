@@ -9,6 +9,7 @@
 #endif
 
 #include "raster/kernel_table.h"
+#include "raster/tile_checks_simd.h"
 #include "simd/vmath.h"
 
 #include <cstddef>
@@ -24,6 +25,8 @@ namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 template<int W>
 void packColorFloat(const TileBuffers& tile, int y, const float background[3], float* color)
 {
+    if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
+    PHONGRAST_DCHECK(y >= 0 && y < tile.height);
     using F = vfloat<W>;
     using I = vint<W>;
     const F backgroundR(background[0]), backgroundG(background[1]), backgroundB(background[2]);
@@ -49,6 +52,8 @@ template<int W> inline vint<W> toBytes(vfloat<W> c)
 template<int W>
 void packColor8(const TileBuffers& tile, int y, std::uint32_t background, const int offset[3], std::uint32_t* pixels)
 {
+    if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
+    PHONGRAST_DCHECK(y >= 0 && y < tile.height);
     using F = vfloat<W>;
     using I = vint<W>;
     const I alpha{std::int32_t(0xff000000u)}, backgroundPixel{std::int32_t(background)};
@@ -66,6 +71,8 @@ void packColor8(const TileBuffers& tile, int y, std::uint32_t background, const 
 template<int W>
 void packIds(const TileBuffers& tile, int y, const std::uint32_t* idOfSlot, std::uint32_t* ids)
 {
+    if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
+    PHONGRAST_DCHECK(y >= 0 && y < tile.height);
     using I = vint<W>;
     const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
     for (int x = 0; x < tile.width; x += W) {

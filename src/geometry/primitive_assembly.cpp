@@ -1,5 +1,6 @@
 #include "geometry/primitive_assembly.h"
 
+#include "debug/dcheck.h"
 #include "geometry/vertex_stage.h"
 
 namespace phongrast {
@@ -20,7 +21,13 @@ int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh, const Cli
                      std::deque<ClipVertex>& clipped,
                      RasterTriangle out[kMaxRasterTrianglesPerTriangle], AssemblyCounters& counters)
 {
+    PHONGRAST_DCHECK_LT(t, mesh.mesh->triangles.size());
     const glm::uvec3 index = mesh.mesh->triangles[t];
+    // The vertex stage made one vertex (and outcode and projection) per
+    // position; validation refused indices beyond them.
+    PHONGRAST_DCHECK_LT(index.x, mesh.mesh->positions.size());
+    PHONGRAST_DCHECK_LT(index.y, mesh.mesh->positions.size());
+    PHONGRAST_DCHECK_LT(index.z, mesh.mesh->positions.size());
     const ClipVertex* v[3] = {&vertices[index.x], &vertices[index.y], &vertices[index.z]};
     const unsigned c0 = outcodes[index.x], c1 = outcodes[index.y], c2 = outcodes[index.z];
     if ((c0 & c1 & c2) || c0 == kNonFinite || c1 == kNonFinite || c2 == kNonFinite) { // all outside one plane, or inf/NaN
@@ -36,6 +43,7 @@ int assembleTriangle(const FrameContext& frame, const MeshFrame& mesh, const Cli
         ++counters.clipped;
         ClipVertex result[kMaxClippedVertices];
         count = clipTriangle(*v[0], *v[1], *v[2], frame.planes, result);
+        PHONGRAST_DCHECK_LE(count, kMaxClippedVertices);
         for (int i = 0; i < count; ++i) {
             clipped.push_back(result[i]);
             polygon[i] = &clipped.back();

@@ -25,6 +25,7 @@
 #error "include an ISA header (simd/vfloat*_*.h) before geometry/triangle_setup_simd.h"
 #endif
 
+#include "debug/dcheck.h"
 #include "geometry/primitive_assembly.h"
 #include "raster/kernel_table.h"
 #include "shade/phong_lighting_simd.h"
@@ -96,6 +97,8 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     const auto* vertexFloats = reinterpret_cast<const float*>(vertices);
     // Gather offsets are int32: 13 floats per vertex.
     const bool gatherable = mesh.mesh->positions.size() < (std::size_t(1) << 27);
+    PHONGRAST_DCHECK_LE(first, end);
+    PHONGRAST_DCHECK_LE(end, mesh.mesh->triangles.size());
 
     std::size_t written = 0;
     // The scalar path for triangle t, its records' summaries after them.
@@ -125,6 +128,15 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
             const I lane = I::iota();
             const I corner0 = select(lane < I(n), lane, I(0)) * I(3);
             for (int v = 0; v < 3; ++v) index[v] = gather(indices + 3 * std::size_t(t), corner0 + I(v));
+        }
+        // The gathers below (screen vertices, outcodes, eye positions) are
+        // unchecked by AddressSanitizer: every lane's index must name a
+        // vertex of the mesh (validation refused the others).
+        if constexpr (dcheck::kOn) {
+            alignas(64) std::uint32_t lanes[3][W];
+            for (int v = 0; v < 3; ++v) index[v].store(lanes[v]);
+            for (int v = 0; v < 3; ++v)
+                for (int k = 0; k < W; ++k) PHONGRAST_DCHECK_LT(lanes[v][k], mesh.mesh->positions.size());
         }
         F zs[3], ws[3];
         for (int v = 0; v < 3; ++v) {
@@ -325,6 +337,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
             r.vertex[2] = swap ? v1 : v2;
         }
     }
+    PHONGRAST_DCHECK_LE(written, capacity);
     return {t < end ? t : end, std::uint32_t(written)};
 }
 

@@ -1,5 +1,6 @@
 #include "geometry/vertex_stage.h"
 
+#include "debug/dcheck.h"
 #include "geometry/face_normal.h"
 #include "shade/phong_lighting.h"
 
@@ -9,6 +10,9 @@ namespace phongrast {
 
 ClipVertex transformVertex(const MeshFrame& m, std::size_t i)
 {
+    // Validation gave every mesh one normal per position (or derived them).
+    PHONGRAST_DCHECK_LT(i, m.mesh->positions.size());
+    PHONGRAST_DCHECK_LT(i, m.mesh->normals.size());
     const glm::vec4 p(m.mesh->positions[i], 1.0f);
     ClipVertex v;
     v.eyePos = glm::vec3(m.eyeFromObject * p);

@@ -6,6 +6,7 @@
 #error "include an ISA header (simd/vfloat*_*.h) before geometry/vertex_stage_simd.h"
 #endif
 
+#include "debug/dcheck.h"
 #include "geometry/clip_triangle.h"
 #include "geometry/triangle_setup.h"
 #include "raster/kernel_table.h"
@@ -40,6 +41,11 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
     const bool gouraud = mesh.shading == Shading::Gouraud;
     LightingLanes<W> lighting;
     if (gouraud) lighting.prepare(mesh.mesh->material, lights);
+    // The lanes read positions and normals [begin, end) (the tail lanes
+    // repeat vertex i): both arrays must hold them.
+    PHONGRAST_DCHECK_LE(begin, end);
+    PHONGRAST_DCHECK_LE(end, mesh.mesh->positions.size());
+    PHONGRAST_DCHECK_LE(end, mesh.mesh->normals.size());
     for (std::size_t i = begin; i < end; i += W) {
         const int n = int(end - i < std::size_t(W) ? end - i : std::size_t(W));
         struct {

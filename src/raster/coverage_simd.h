@@ -30,6 +30,7 @@
 
 #include "geometry/fixed_point.h"
 #include "raster/kernel_table.h"
+#include "raster/tile_checks_simd.h"
 #include "simd/vmath.h"
 
 #include <cstddef>
@@ -109,6 +110,7 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
                     if (none(cov)) continue;
                 }
                 covered += unsigned(popcount(cov));
+                if constexpr (dcheck::kOn) dcheckVector<W>(tile, x, y);
                 visit(x, y, cov);
             }
         }
@@ -160,6 +162,7 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
                             cov &= (laneS[i] + I(sx[i] * c + sy[i] * j)) > I(threshold[i]);
                     if (none(cov)) continue;
                     covered += unsigned(popcount(cov));
+                    if constexpr (dcheck::kOn) dcheckVector<W>(tile, x, y);
                     visit(x, y, cov);
                 }
             }

@@ -117,6 +117,7 @@ inline constexpr std::size_t kBoundEvery = 256;
 
 template<int W> inline void boundTileDepth(TileBuffers& tile)
 {
+    if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
     using F = vfloat<W>;
     using I = vint<W>;
     const vbool<W> inRow = firstLanes(tile.width % W == 0 ? W : tile.width % W);

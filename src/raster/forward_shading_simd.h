@@ -58,6 +58,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
 
 template<int W> void rasterizeAndShade(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
 {
+    if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
     withSlotOrder(bin.order, [&](auto order) {
         constexpr SlotOrder O = decltype(order)::value;
         const RasterTriangle* const* const triangles = bin.triangles;

@@ -26,6 +26,9 @@ template<int W, SlotOrder O>
     using B = vbool<W>;
     constexpr int kRows = W / kWindowSide; // window rows per vector
     const int wx = imin(s.x0, tile.width - kWindowSide), wy = imin(s.y0, tile.height - kWindowSide);
+    // The window's four rows of four lie inside the tile (fitsWindow).
+    PHONGRAST_DCHECK(wx >= 0 && wx + kWindowSide <= tile.stride);
+    PHONGRAST_DCHECK(wy >= 0 && wy + kWindowSide <= tile.height);
     const std::int64_t originX = std::int64_t(tile.x0) + wx - t.minX, originY = std::int64_t(tile.y0) + wy - t.minY;
     const I i = I::iota() & I(kWindowSide - 1), j0 = srl(I::iota(), 2); // the lane's window column, row
     I laneS[3], threshold[3], vectorStep[3]; // vectorStep: the next kRows rows
@@ -98,6 +101,7 @@ template<int W, SlotOrder O>
 
 template<int W> void rasterizeVisibility(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
 {
+    if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
     // The per-triangle body is inlined into the bin loop and captures by
     // value: called per triangle, or reading its arguments through a
     // closure of references, the pass took 8% and 2.5% more instructions

@@ -7,6 +7,7 @@
 #endif
 
 #include "raster/kernel_table.h"
+#include "raster/tile_checks_simd.h"
 #include "shade/shade_inputs_simd.h"
 
 #include <cstddef>
@@ -39,6 +40,7 @@ template<Shading S, int W>
         const B active = slots != I(0);
         if (any(active & (slots != mine))) break;
         if (none(active)) continue;
+        if constexpr (dcheck::kOn) dcheckInBox(t, bits(active), tile.x0 + x, tile.y0 + y);
         in.dx = toFloat(I(offsetX + x) + I::iota());
         if constexpr (S == Shading::Phong)
             setPixels(in, toFloat(I(tile.x0 + x) + I::iota()), float(tile.y0 + y), vfloat<W>::load(tile.depth + o));
@@ -60,6 +62,7 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
 {
     using I = vint<W>;
     using B = vbool<W>;
+    if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
     alignas(64) std::int32_t laneBit[W];
     for (int k = 0; k < W; ++k) laneBit[k] = std::int32_t(1u << k);
     const I laneBits = I::load(laneBit);
@@ -87,6 +90,9 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
                 continue;
             }
             counters.pixelsShaded += std::uint64_t(popcount(active));
+            if constexpr (dcheck::kOn)
+                for (int k = 0; k < W && x + k < tile.width; ++k)
+                    if (slot[k]) dcheckInBox(*bySlot[slot[k] - 1], 1u, tile.x0 + x + k, tile.y0 + y);
             const ShadeParams* params[W];
             for (int k = 0; k < W; ++k) params[k] = slot[k] ? paramsBySlot[slot[k] - 1] : nullptr;
             const I px = I(tile.x0 + x) + I::iota();
