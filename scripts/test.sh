@@ -8,9 +8,12 @@
 # cores) and runs the SIMD kernels', the render targets' and the C API's
 # tests under them: a vector load or store past a tile plane's end, or a
 # write past a caller's plane, leaves the image unchanged, so only the
-# sanitizer sees it. Under CI, or with PHONGRAST_FUZZ_TESTS=1, it last builds
-# the fuzz harnesses with clang 14 (the library's clang build) and runs each
-# for 60 s (scripts/fuzz.sh; ~12 minutes on 2 cores), failing on any finding.
+# sanitizer sees it. That build has the hot paths' checks on too
+# (src/debug/dcheck.h: indices, slot counts, tile bounds, which a gather or
+# a slot naming the wrong record hides from ASan); Dcheck.* shows they fire.
+# Under CI, or with PHONGRAST_FUZZ_TESTS=1, it last builds the fuzz harnesses
+# with clang 14 (the library's clang build) and runs each for 60 s
+# (scripts/fuzz.sh; ~12 minutes on 2 cores), failing on any finding.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh"
@@ -22,7 +25,7 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 # machine's instruction set fails here, not on a user's older CPU. The tests
 # that depend on the instruction set: kernels, SIMD operations, the tiled
 # renderer, render targets, picking, the C API. ~1 minute each on 2 cores.
-isa_dependent='*Isa*:*KernelEquivalence.*:*LaneSetup.*:*SimdOps.*:CpuDispatch.*:TiledRenderer*:*RenderTarget*:Pick*:CApi.*:ExtremeCoordinates.*:PreparedScene.*'
+isa_dependent='*Isa*:*KernelEquivalence.*:*LaneSetup.*:*SimdOps.*:CpuDispatch.*:TiledRenderer*:*RenderTarget*:Pick*:CApi.*:ExtremeCoordinates.*:PreparedScene.*:IndependentChecks.*:*GoldenImages.*'
 for cap in avx2 sse4; do
     echo "test.sh: the instruction-set-dependent tests with PHONGRAST_ISA=$cap"
     PHONGRAST_ISA=$cap "$root/build/phongrast_tests" --gtest_brief=1 --gtest_filter="$isa_dependent"
@@ -34,7 +37,7 @@ if [ "${CI:-}" = "true" ] || [ "${PHONGRAST_SANITIZE_TESTS:-0}" = "1" ]; then
     cmake --build "$root/build-asan" -j"$jobs" --target phongrast_tests
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
         "$root/build-asan/phongrast_tests" --gtest_brief=1 \
-        --gtest_filter='*KernelEquivalence.*:*TiledRendererIsa.*:*SimdOps.*:TiledRenderer.*:*RenderTarget*:CApi.*:ExtremeCoordinates.*'
+        --gtest_filter='*KernelEquivalence.*:*TiledRendererIsa.*:*SimdOps.*:TiledRenderer.*:*RenderTarget*:CApi.*:ExtremeCoordinates.*:Dcheck.*'
 fi
 
 if [ "${CI:-}" = "true" ] || [ "${PHONGRAST_FUZZ_TESTS:-0}" = "1" ]; then
