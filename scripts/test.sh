@@ -37,7 +37,7 @@ if [ "${CI:-}" = "true" ] || [ "${PHONGRAST_SANITIZE_TESTS:-0}" = "1" ]; then
     cmake --build "$root/build-asan" -j"$jobs" --target phongrast_tests
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
         "$root/build-asan/phongrast_tests" --gtest_brief=1 \
-        --gtest_filter='*KernelEquivalence.*:*TiledRendererIsa.*:*SimdOps.*:TiledRenderer.*:*RenderTarget*:CApi.*:ExtremeCoordinates.*:Dcheck.*'
+        --gtest_filter='*KernelEquivalence.*:*TiledRendererIsa.*:*SimdOps.*:TiledRenderer.*:*RenderTarget*:CApi*:ExtremeCoordinates.*:Dcheck.*'
 fi
 
 if [ "${CI:-}" = "true" ] || [ "${PHONGRAST_FUZZ_TESTS:-0}" = "1" ]; then

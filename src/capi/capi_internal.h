@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <span>
@@ -93,10 +94,14 @@ inline phongrast_scene& sceneOf(const phongrast_mesh* mesh)
 // declared; the C++ enums have the same values. (The C enums have no fixed
 // underlying type, so C++ may treat a value beyond their bits as undefined;
 // GCC and Clang keep the value unless built with -fstrict-enums, which this
-// code must not be.)
-template <class To, class From> To checkedEnum(From value, From last, const char* name, const char* type)
+// code must not be.) The value is read as the int C stored, never loaded as
+// the enum: that load is what is undefined (UBSan's -fsanitize=enum).
+template <class To, class From> To checkedEnum(const From& value, From last, const char* name, const char* type)
 {
-    const long long v = static_cast<int>(value); // as C passed it: -1, not 4294967295
+    static_assert(sizeof(From) == sizeof(int), "C enums are ints here");
+    int stored;
+    std::memcpy(&stored, &value, sizeof stored);
+    const long long v = stored; // as C passed it: -1, not 4294967295
     if (v < 0 || v > static_cast<long long>(last))
         throw ArgumentError(std::string(name) + " " + std::to_string(v) + " is not a " + type);
     return static_cast<To>(v);

@@ -21,7 +21,7 @@ Material toMaterial(const phongrast_material& m)
     return material;
 }
 
-Shading toShading(phongrast_shading s, const char* name)
+Shading toShading(const phongrast_shading& s, const char* name)
 {
     return checkedEnum<Shading>(s, PHONGRAST_SHADING_PHONG, name, "phongrast_shading");
 }

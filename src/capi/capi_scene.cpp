@@ -50,7 +50,7 @@ Camera toCamera(const phongrast_camera& c)
     return camera;
 }
 
-Space toSpace(phongrast_space s, const std::string& name)
+Space toSpace(const phongrast_space& s, const std::string& name)
 {
     return checkedEnum<Space>(s, PHONGRAST_SPACE_EYE, name.c_str(), "phongrast_space");
 }
@@ -91,7 +91,12 @@ extern "C" {
 
 phongrast_error phongrast_scene_create(phongrast_scene** out) noexcept
 {
-    return guarded(__func__, [&] { clearedOut(out, "out") = new phongrast_scene; });
+    return guarded(__func__, [&] {
+        // Checked first: in `clearedOut(...) = new ...` the new is sequenced
+        // before the check (C++17) and would leak when out is NULL.
+        phongrast_scene*& o = clearedOut(out, "out");
+        o = new phongrast_scene;
+    });
 }
 
 phongrast_error phongrast_scene_load(const char* scene, int width, int height, phongrast_scene** out) noexcept
