@@ -129,27 +129,39 @@ def plot_isa_speedup(r, out, title, written):
     save(fig, out, "isa_speedup.png", written)
 
 
-def plot_scaling(r, out, title, written):
+def threads_label(t):
+    return f"{t} thread{'s' if t > 1 else ''}"
+
+
+def plot_per_thread_count(r, prefix, value_of, ylabel, title):
+    """One group per scene and shading, one bar per thread count, from
+    <prefix><scene>/<shading>/threads:N; value_of(name) is the bar or None."""
     groups, values, threads = [], defaultdict(dict), set()
-    for scene in scenes_in(r.times, "Scaling/"):
+    for scene in scenes_in(r.times, prefix):
         for shading in SHADINGS:
             found = False
-            for name, counters in r.counters.items():
-                m = re.fullmatch(rf"Scaling/{re.escape(scene)}/{shading}/threads:(\d+)", name)
-                if m and "speedup" in counters:
-                    t = int(m.group(1))
-                    threads.add(t)
-                    values[f"{t} thread{'s' if t > 1 else ''}"][len(groups)] = counters["speedup"]
+            for bench in r.times:
+                m = re.fullmatch(rf"{re.escape(prefix + scene)}/{shading}/threads:(\d+)", bench)
+                value = value_of(bench) if m else None
+                if value is not None:
+                    threads.add(int(m.group(1)))
+                    values[threads_label(int(m.group(1)))][len(groups)] = value
                     found = True
             if found:
                 groups.append(f"{scene}\n{shading}")
     if not groups:
-        return
-    series = [f"{t} thread{'s' if t > 1 else ''}" for t in sorted(threads)]
+        return None
     fig, ax = plt.subplots(figsize=(max(8, len(groups) * 0.9), 4.5))
-    grouped_bars(ax, groups, series, values, "speed-up over one thread")
-    ax.set_title(f"Scaling (1 thread is the control, ideally 1) — {title}", fontsize=9)
-    save(fig, out, "scaling.png", written)
+    grouped_bars(ax, groups, [threads_label(t) for t in sorted(threads)], values, ylabel)
+    ax.set_title(title, fontsize=9)
+    return fig
+
+
+def plot_scaling(r, out, title, written):
+    fig = plot_per_thread_count(r, "Scaling/", lambda b: r.counters[b].get("speedup"),
+                                "speed-up over one thread", f"Scaling (1 thread is the control, ideally 1) — {title}")
+    if fig:
+        save(fig, out, "scaling.png", written)
 
 
 def plot_llvmpipe(r, out, title, written):
@@ -172,26 +184,10 @@ def plot_llvmpipe(r, out, title, written):
 
 
 def plot_frame_ms(r, out, title, written):
-    groups, values, threads = [], defaultdict(dict), set()
-    for scene in scenes_in(r.times, "Frame/"):
-        for shading in SHADINGS:
-            found = False
-            for name, ms in r.times.items():
-                m = re.fullmatch(rf"Frame/{re.escape(scene)}/{shading}/threads:(\d+)", name)
-                if m:
-                    t = int(m.group(1))
-                    threads.add(t)
-                    values[f"{t} thread{'s' if t > 1 else ''}"][len(groups)] = ms
-                    found = True
-            if found:
-                groups.append(f"{scene}\n{shading}")
-    if not groups:
-        return
-    series = [f"{t} thread{'s' if t > 1 else ''}" for t in sorted(threads)]
-    fig, ax = plt.subplots(figsize=(max(8, len(groups) * 0.9), 4.5))
-    grouped_bars(ax, groups, series, values, "ms per frame")
-    ax.set_title(f"1920x1080 frames into RGBA8 — {title}", fontsize=9)
-    save(fig, out, "frame_ms.png", written)
+    fig = plot_per_thread_count(r, "Frame/", lambda b: r.times[b], "ms per frame",
+                                f"1920x1080 frames into RGBA8 — {title}")
+    if fig:
+        save(fig, out, "frame_ms.png", written)
 
 
 def main():
