@@ -88,7 +88,8 @@ def grouped_bars(ax, groups, series, values, ylabel, baseline=None):
         bars = ax.bar(xs, hs, width, label=s)
         for bar, h in zip(bars, hs):
             if h:
-                ax.annotate(f"{h:.3g}", (bar.get_x() + bar.get_width() / 2, h), ha="center", va="bottom", fontsize=6)
+                ax.annotate(f"{h:.3g}", (bar.get_x() + bar.get_width() / 2, h), ha="center", va="bottom", fontsize=6,
+                            rotation=90 if len(series) > 3 else 0)
     ax.set_xticks(range(len(groups)))
     ax.set_xticklabels(groups, rotation=30, ha="right", fontsize=8)
     ax.set_ylabel(ylabel)
@@ -125,7 +126,8 @@ def plot_isa_speedup(r, out, title, written):
     series = [isa for isa in ISAS if values[isa]]
     fig, ax = plt.subplots(figsize=(max(8, len(groups) * 0.9), 4.5))
     grouped_bars(ax, groups, series, values, "speed-up over the scalar reference", (1.0, "reference"))
-    ax.set_title(f"Kernels per ISA, one thread, 1920x1080 — {title}", fontsize=9)
+    ax.set_yscale("log")
+    ax.set_title(f"Kernels per ISA, one thread, 1920x1080\n{title}", fontsize=9)
     save(fig, out, "isa_speedup.png", written)
 
 
@@ -159,7 +161,7 @@ def plot_per_thread_count(r, prefix, value_of, ylabel, title):
 
 def plot_scaling(r, out, title, written):
     fig = plot_per_thread_count(r, "Scaling/", lambda b: r.counters[b].get("speedup"),
-                                "speed-up over one thread", f"Scaling (1 thread is the control, ideally 1) — {title}")
+                                "speed-up over one thread", f"Scaling (1 thread is the control, ideally 1)\n{title}")
     if fig:
         save(fig, out, "scaling.png", written)
 
@@ -179,13 +181,13 @@ def plot_llvmpipe(r, out, title, written):
     grouped_bars(ax, scenes, [s for s in SHADINGS if values[s]], values, "llvmpipe time / phongrast time", (8.0, "goal: 8x"))
     ax.set_yscale("log")
     ax.set_title(f"phongrast vs Mesa llvmpipe, {j['width']}x{j['height']} RGBA8, {j['threads']} threads, "
-                 f"median of {j['frames']} — {title}", fontsize=9)
+                 f"median of {j['frames']}\n{title}", fontsize=9)
     save(fig, out, "vs_llvmpipe.png", written)
 
 
 def plot_frame_ms(r, out, title, written):
     fig = plot_per_thread_count(r, "Frame/", lambda b: r.times[b], "ms per frame",
-                                f"1920x1080 frames into RGBA8 — {title}")
+                                f"1920x1080 frames into RGBA8\n{title}")
     if fig:
         save(fig, out, "frame_ms.png", written)
 
