@@ -18,7 +18,11 @@
 
 using namespace phongrast;
 
-TEST(PhongConditioning, FarVerticesOfAClippedTriangleKeepColourWithinOneUnit)
+namespace {
+
+// The options fuzz_soup chose for both cases: a 46x47 image in one tile,
+// Phong everywhere, back faces culled.
+RenderOptions soupOptions()
 {
     RenderOptions o;
     o.width = 46;
@@ -27,6 +31,14 @@ TEST(PhongConditioning, FarVerticesOfAClippedTriangleKeepColourWithinOneUnit)
     o.tileHeight = 64;
     o.shading = Shading::Phong;
     o.cull = Cull::Back;
+    return o;
+}
+
+} // namespace
+
+TEST(PhongConditioning, FarVerticesOfAClippedTriangleKeepColourWithinOneUnit)
+{
+    RenderOptions o = soupOptions();
     o.isa = Isa::Scalar;
     o.threads = 1;
 
@@ -81,13 +93,7 @@ TEST(PhongConditioning, FarVerticesOfAClippedTriangleKeepColourWithinOneUnit)
 // the reference sums lambda_i n_i in double.
 TEST(PhongConditioning, NearlyOpposedVertexNormalsAcrossANearClipKeepColourWithinOneUnit)
 {
-    RenderOptions o;
-    o.width = 46;
-    o.height = 47;
-    o.tileWidth = 88;
-    o.tileHeight = 64;
-    o.shading = Shading::Phong;
-    o.cull = Cull::Back;
+    RenderOptions o = soupOptions();
     o.threads = 2;
 
     Scene s;
