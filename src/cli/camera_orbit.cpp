@@ -26,13 +26,12 @@ CosSin cosSinDegrees(double degrees)
     return {std::cos(radians), std::sin(radians)};
 }
 
-Camera orbitCamera(const Camera& camera, const glm::vec3& pivot, double azimuthDegrees, double elevationDegrees)
+void turnAboutPivot(glm::dvec3& eye, glm::dvec3& target, const glm::dvec3& up, double azimuthDegrees,
+                    double elevationDegrees)
 {
-    if (azimuthDegrees == 0.0 && elevationDegrees == 0.0) return camera;
-    const glm::dvec3 p(pivot), up = glm::normalize(glm::dvec3(camera.up));
-    glm::dvec3 eye = glm::dvec3(camera.eye) - p, target = glm::dvec3(camera.target) - p;
-    if (elevationDegrees != 0.0) {
-        const glm::dvec3 horizontal = glm::normalize(glm::cross(eye, up));
+    const glm::dvec3 across = glm::cross(eye, up);
+    if (elevationDegrees != 0.0 && glm::length(across) > 0.0) {
+        const glm::dvec3 horizontal = glm::normalize(across);
         const CosSin e = cosSinDegrees(elevationDegrees);
         eye = turn(eye, horizontal, e);
         target = turn(target, horizontal, e);
@@ -42,6 +41,14 @@ Camera orbitCamera(const Camera& camera, const glm::vec3& pivot, double azimuthD
         eye = turn(eye, up, a);
         target = turn(target, up, a);
     }
+}
+
+Camera orbitCamera(const Camera& camera, const glm::vec3& pivot, double azimuthDegrees, double elevationDegrees)
+{
+    if (azimuthDegrees == 0.0 && elevationDegrees == 0.0) return camera;
+    const glm::dvec3 p(pivot);
+    glm::dvec3 eye = glm::dvec3(camera.eye) - p, target = glm::dvec3(camera.target) - p;
+    turnAboutPivot(eye, target, glm::normalize(glm::dvec3(camera.up)), azimuthDegrees, elevationDegrees);
     Camera out = camera;
     out.eye = glm::vec3(p + eye);
     out.target = glm::vec3(p + target);

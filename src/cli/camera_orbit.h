@@ -1,5 +1,5 @@
 // Turning a look-at camera about a point: the one rotation behind --orbit
-// and --turntable (and a viewer's mouse orbit).
+// and --turntable, and the viewer's mouse orbit (viewer/orbit_camera.h).
 //
 // Angles are in degrees. Azimuth turns about the camera's up axis through the
 // pivot, right-handed: seen from above (from +up looking down) the eye goes
@@ -22,9 +22,15 @@ struct CosSin {
 };
 CosSin cosSinDegrees(double degrees);
 
+// eye and target, given as offsets from the pivot, turned in place: by the
+// elevation about the horizontal axis cross(eye, up), then by the azimuth
+// about up (unit). An eye on the up axis has no horizontal axis and keeps its
+// elevation.
+void turnAboutPivot(glm::dvec3& eye, glm::dvec3& target, const glm::dvec3& up, double azimuthDegrees,
+                    double elevationDegrees);
+
 // The camera turned about pivot. Computed in double, rounded to float once at
-// the end; with both angles zero, the camera itself, bit for bit. The
-// elevation axis needs eye - pivot off the up axis when elevation is not 0.
+// the end; with both angles zero, the camera itself, bit for bit.
 Camera orbitCamera(const Camera& camera, const glm::vec3& pivot, double azimuthDegrees, double elevationDegrees);
 
 } // namespace phongrast::cli

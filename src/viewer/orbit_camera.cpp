@@ -1,5 +1,6 @@
 #include "viewer/orbit_camera.h"
 
+#include "cli/camera_orbit.h"
 #include "phongrast/camera_fit.h"
 
 #include <algorithm>
@@ -10,13 +11,6 @@ namespace phongrast::viewer {
 namespace {
 
 constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
-
-// v turned by `degrees` about the unit axis k, right-handed (Rodrigues).
-glm::dvec3 turn(const glm::dvec3& v, const glm::dvec3& k, double degrees)
-{
-    const double c = std::cos(degrees * kRadiansPerDegree), s = std::sin(degrees * kRadiansPerDegree);
-    return v * c + glm::cross(k, v) * s + k * (glm::dot(k, v) * (1.0 - c));
-}
 
 double elevationOf(const glm::dvec3& offset, const glm::dvec3& up)
 {
@@ -86,20 +80,8 @@ bool OrbitCamera::moved() const { return azimuth_ != 0.0 || elevation_ != 0.0 ||
 Camera OrbitCamera::camera() const
 {
     if (!moved()) return home_;
-    const glm::dvec3 up = glm::normalize(glm::dvec3(home_.up));
     glm::dvec3 eye = glm::dvec3(home_.eye) - pivot_, target = glm::dvec3(home_.target) - pivot_;
-    const glm::dvec3 across = glm::cross(eye, up);
-    // An eye on the up axis through the pivot has no horizontal axis (and
-    // no elevation left to change).
-    if (elevation_ != 0.0 && glm::length(across) > 0.0) {
-        const glm::dvec3 horizontal = glm::normalize(across);
-        eye = turn(eye, horizontal, elevation_);
-        target = turn(target, horizontal, elevation_);
-    }
-    if (azimuth_ != 0.0) {
-        eye = turn(eye, up, azimuth_);
-        target = turn(target, up, azimuth_);
-    }
+    cli::turnAboutPivot(eye, target, glm::normalize(glm::dvec3(home_.up)), azimuth_, elevation_); // as --orbit turns
     Camera out = home_;
     if (home_.projection == Projection::Perspective) {
         const glm::dvec3 step = eye * zoom_ - eye;
