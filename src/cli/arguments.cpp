@@ -92,6 +92,14 @@ bool parseLoadOption(ArgumentCursor& cursor, const std::string& arg, LoadOptions
     return true;
 }
 
+Cull parseCull(const std::string& text)
+{
+    if (text == "none") return Cull::None;
+    if (text == "back") return Cull::Back;
+    if (text == "front") return Cull::Front;
+    throw UsageError("--cull: '" + text + "' is not none, back or front");
+}
+
 std::pair<int, int> parseSize(const std::string& option, const std::string& text, int lo, int hi)
 {
     const auto x = text.find('x');

@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 
 #include "phongrast/load_scene.h"
+#include "phongrast/render.h"
 
 #include <cstdint>
 
@@ -42,6 +43,8 @@ std::uint64_t parseBytes(const std::string& option, const std::string& text);
 // --max-triangles N, --max-memory BYTES and --allow-any-path of render and
 // pick into options; false when arg is none of them.
 bool parseLoadOption(ArgumentCursor& cursor, const std::string& arg, LoadOptions& options);
+// --cull's value: none, back or front.
+Cull parseCull(const std::string& text);
 // "1920x1080" -> {1920, 1080}
 std::pair<int, int> parseSize(const std::string& option, const std::string& text, int lo, int hi);
 // "12.5,40" -> {12.5, 40}; count numbers separated by commas.

@@ -50,14 +50,6 @@ Shading parseShading(const std::string& text)
     throw UsageError("--shading: '" + text + "' is not flat, gouraud or phong");
 }
 
-Cull parseCull(const std::string& text)
-{
-    if (text == "none") return Cull::None;
-    if (text == "back") return Cull::Back;
-    if (text == "front") return Cull::Front;
-    throw UsageError("--cull: '" + text + "' is not none, back or front");
-}
-
 // "--reference=no" must not quietly mean --reference.
 void requireNoValue(const ArgumentCursor& cursor, const std::string& option)
 {

@@ -21,14 +21,6 @@ std::optional<Shading> parseShading(const std::string& text)
     throw UsageError("--shading: '" + text + "' is not flat, gouraud, phong or own");
 }
 
-Cull parseCull(const std::string& text)
-{
-    if (text == "none") return Cull::None;
-    if (text == "back") return Cull::Back;
-    if (text == "front") return Cull::Front;
-    throw UsageError("--cull: '" + text + "' is not none, back or front");
-}
-
 // The loading options as `phongrast render` would be given them again.
 std::vector<std::string> loadArguments(const LoadOptions& load)
 {
@@ -58,7 +50,7 @@ int runView(const std::vector<std::string>& args)
             setup.width = w;
             setup.height = h;
         } else if (arg == "--shading") setup.settings.shading = parseShading(cursor.value(arg));
-        else if (arg == "--cull") setup.settings.cull = parseCull(cursor.value(arg));
+        else if (arg == "--cull") setup.settings.cull = cli::parseCull(cursor.value(arg));
         else if (arg == "--isa") {
             const std::string text = cursor.value(arg);
             isa = parseIsa(text);
