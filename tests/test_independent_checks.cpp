@@ -92,6 +92,26 @@ struct Worst {
     }
 };
 
+// Each path's worst error against one colour over the pixels the reference
+// covered, and how many those were.
+struct ErrorsAgainstOneColour {
+    Worst reference, fast;
+    int covered = 0;
+};
+
+ErrorsAgainstOneColour errorsAgainst(const Rendered& r, const glm::dvec3& want)
+{
+    ErrorsAgainstOneColour e;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            if (r.reference.triangleId[r.reference.index(x, y)] == 0) continue;
+            ++e.covered;
+            e.reference.add(test::channelError(r.reference.colorAt(x, y), want), x, y);
+            e.fast.add(test::channelError(r.fast.colorAt(x, y), want), x, y);
+        }
+    return e;
+}
+
 // A square of half-size `half` about `centre` in the plane with unit normal
 // n (counter-clockwise seen from the side n points to), in world space,
 // with the normal as every vertex normal; u and v are its in-plane axes.
@@ -243,15 +263,7 @@ TEST(IndependentChecks, NormalMatrixUnderNonUniformScale)
     for (const Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
         SCOPED_TRACE("shading " + std::to_string(int(shading)));
         const Rendered r = renderBoth(scene, options(shading));
-        Worst reference, fast;
-        int covered = 0;
-        for (int y = 0; y < kHeight; ++y)
-            for (int x = 0; x < kWidth; ++x) {
-                if (r.reference.triangleId[r.reference.index(x, y)] == 0) continue;
-                ++covered;
-                reference.add(test::channelError(r.reference.colorAt(x, y), want), x, y);
-                fast.add(test::channelError(r.fast.colorAt(x, y), want), x, y);
-            }
+        const auto [reference, fast, covered] = errorsAgainst(r, want);
         EXPECT_GT(covered, 500);
         // A constant from float matrices and one normalisation: measured
         // 8e-8 (reference) and 1e-7 (fast path).
@@ -308,15 +320,7 @@ TEST(IndependentChecks, FlatShadingLightsTheCentroidUnderAPointLight)
               0.05);
 
     const Rendered r = renderBoth(scene, options(Shading::Flat));
-    Worst reference, fast;
-    int covered = 0;
-    for (int y = 0; y < kHeight; ++y)
-        for (int x = 0; x < kWidth; ++x) {
-            if (r.reference.triangleId[r.reference.index(x, y)] == 0) continue;
-            ++covered;
-            reference.add(test::channelError(r.reference.colorAt(x, y), want), x, y);
-            fast.add(test::channelError(r.fast.colorAt(x, y), want), x, y);
-        }
+    const auto [reference, fast, covered] = errorsAgainst(r, want);
     EXPECT_GT(covered, 500);
     // One float evaluation against double: measured 1.3e-8 (reference) and
     // 2.5e-8 (fast path, whose set-up lights flat triangles in SIMD lanes).
