@@ -7,7 +7,8 @@ project(phongrast VERSION 0.2.0 DESCRIPTION "A CPU rasterizer that makes per-pix
 # Libraries an application links (namespaced, as find_package(phongrast) and
 # add_subdirectory give them):
 #   phongrast::phongrast  the renderer: scenes, loaders, Renderer, C API (TBB, tinygltf)
-#   phongrast::io         image files through OpenImageIO (writeColorImage, ...)
+#   phongrast::io         image files (writeColorImage, ...): PNG through libpng, the
+#                         other formats through OpenImageIO, loaded on first use
 #   phongrast::pick       picking through Embree 3 (Picker, the C API's picker)
 # Static by default; -DBUILD_SHARED_LIBS=ON builds shared libraries with a
 # soname, exporting only what the public headers mark PHONGRAST_API.
@@ -61,6 +62,7 @@ find_package(TinyGLTF REQUIRED)
 # (/usr/include/opencv4, Imath Python files); its pkg-config file is clean.
 # The prefix is ours, so that a parent project's own OIIO_* is left alone.
 pkg_check_modules(PHONGRAST_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(PNG REQUIRED)
 
 # Warnings and floating-point rules for all our code. -ffp-contract=off: GCC
 # would otherwise fuse a*b+c into an FMA where the ISA has one, and depth must
@@ -96,6 +98,9 @@ endforeach()
 # their own, so that a program that only renders links neither.
 set(PHONGRAST_IO_SOURCES ${PHONGRAST_SOURCES})
 list(FILTER PHONGRAST_IO_SOURCES INCLUDE REGEX "/src/io/")
+# OpenImageIO's writer and the two ways of reaching it (src/io/oiio_file_writer.h):
+# a module opened on first use in a shared build, linked in otherwise.
+list(FILTER PHONGRAST_IO_SOURCES EXCLUDE REGEX "/src/io/oiio_")
 set(PHONGRAST_PICK_SOURCES ${PHONGRAST_SOURCES})
 list(FILTER PHONGRAST_PICK_SOURCES INCLUDE REGEX "/src/pick/")
 list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/(io|pick)/")
@@ -126,7 +131,23 @@ phongrast_objects(phongrast_core_objects ${PHONGRAST_SOURCES})
 target_link_libraries(phongrast_core_objects PUBLIC glm::glm PRIVATE TBB::tbb nlohmann_json::nlohmann_json
                       TinyGLTF::TinyGLTF)
 phongrast_objects(phongrast_io_objects ${PHONGRAST_IO_SOURCES})
-target_link_libraries(phongrast_io_objects PUBLIC glm::glm PRIVATE PkgConfig::PHONGRAST_OIIO)
+target_link_libraries(phongrast_io_objects PUBLIC glm::glm PRIVATE PNG::PNG)
+phongrast_objects(phongrast_oiio_linked_objects ${PROJECT_SOURCE_DIR}/src/io/oiio_file_writer.cpp
+                  ${PROJECT_SOURCE_DIR}/src/io/oiio_module_linked.cpp)
+target_link_libraries(phongrast_oiio_linked_objects PRIVATE PkgConfig::PHONGRAST_OIIO)
+if(BUILD_SHARED_LIBS)
+  phongrast_objects(phongrast_oiio_loader_objects ${PROJECT_SOURCE_DIR}/src/io/oiio_module_loader.cpp)
+  # The module: phongrast_modules/phongrast_oiio.so beside libphongrast_io, in the
+  # build tree as in an installed prefix (the loader looks there).
+  add_library(phongrast_oiio MODULE ${PROJECT_SOURCE_DIR}/src/io/oiio_file_writer.cpp)
+  target_include_directories(phongrast_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(phongrast_oiio PRIVATE phongrast_flags PkgConfig::PHONGRAST_OIIO)
+  set_target_properties(phongrast_oiio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/phongrast_modules)
+  set(PHONGRAST_OIIO_ACCESS $<TARGET_OBJECTS:phongrast_oiio_loader_objects>)
+else()
+  set(PHONGRAST_OIIO_ACCESS $<TARGET_OBJECTS:phongrast_oiio_linked_objects>)
+endif()
 phongrast_objects(phongrast_pick_objects ${PHONGRAST_PICK_SOURCES})
 target_link_libraries(phongrast_pick_objects PUBLIC glm::glm PRIVATE TBB::tbb embree)
 
@@ -141,9 +162,15 @@ target_link_libraries(phongrast PUBLIC glm::glm PRIVATE TBB::tbb TinyGLTF::TinyG
 # target (C sources are unaffected).
 target_compile_features(phongrast PUBLIC cxx_std_20)
 
-add_library(phongrast_io $<TARGET_OBJECTS:phongrast_io_objects>)
+add_library(phongrast_io $<TARGET_OBJECTS:phongrast_io_objects> ${PHONGRAST_OIIO_ACCESS})
 add_library(phongrast::io ALIAS phongrast_io)
-target_link_libraries(phongrast_io PUBLIC phongrast PRIVATE PkgConfig::PHONGRAST_OIIO)
+target_link_libraries(phongrast_io PUBLIC phongrast PRIVATE PNG::PNG)
+if(BUILD_SHARED_LIBS)
+  target_link_libraries(phongrast_io PRIVATE ${CMAKE_DL_LIBS})
+  add_dependencies(phongrast_io phongrast_oiio) # it is opened at run time
+else()
+  target_link_libraries(phongrast_io PRIVATE PkgConfig::PHONGRAST_OIIO)
+endif()
 
 add_library(phongrast_pick $<TARGET_OBJECTS:phongrast_pick_objects>)
 add_library(phongrast::pick ALIAS phongrast_pick)
@@ -167,8 +194,9 @@ target_include_directories(phongrast_internal PUBLIC ${PHONGRAST_PUBLIC_INCLUDES
                            ${PROJECT_SOURCE_DIR})
 target_link_libraries(phongrast_internal PUBLIC glm::glm TBB::tbb nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
                       embree)
-add_library(phongrast_internal_io STATIC $<TARGET_OBJECTS:phongrast_io_objects>)
-target_link_libraries(phongrast_internal_io PUBLIC phongrast_internal PkgConfig::PHONGRAST_OIIO)
+add_library(phongrast_internal_io STATIC $<TARGET_OBJECTS:phongrast_io_objects>
+            $<TARGET_OBJECTS:phongrast_oiio_linked_objects>)
+target_link_libraries(phongrast_internal_io PUBLIC phongrast_internal PkgConfig::PHONGRAST_OIIO PNG::PNG)
 
 # The command line is a client of the public libraries only.
 file(GLOB PHONGRAST_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
@@ -227,7 +255,10 @@ if(PHONGRAST_TESTS)
   target_compile_definitions(phongrast_tests PRIVATE
     PHONGRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PHONGRAST_CLI_PATH="$<TARGET_FILE:phongrast_cli>"
-    PHONGRAST_CLI_HAS_VIEWER=$<BOOL:${PHONGRAST_SDL2_TARGET}>)
+    PHONGRAST_CLI_HAS_VIEWER=$<BOOL:${PHONGRAST_SDL2_TARGET}>
+    PHONGRAST_SHARED_BUILD=$<BOOL:${BUILD_SHARED_LIBS}>
+    PHONGRAST_IO_LIBRARY="$<TARGET_FILE:phongrast_io>"
+    PHONGRAST_SOVERSION="${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
   add_dependencies(phongrast_tests phongrast_cli)
   # A GTEST_SKIP (e.g. an instruction set this CPU lacks) shows as skipped in
   # ctest, never as a silent pass.

@@ -14,6 +14,10 @@ install(TARGETS phongrast phongrast_io phongrast_pick EXPORT phongrastTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS phongrast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# OpenImageIO's writer, opened by libphongrast_io from phongrast_modules/ beside it.
+if(TARGET phongrast_oiio)
+  install(TARGETS phongrast_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/phongrast_modules)
+endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/phongrast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/include/phongrast/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/phongrast)
 

@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libembree-dev libtbb-dev libglm-dev libbenchmark-dev libopenimageio-dev libgtest-dev
-  nlohmann-json3-dev libtinygltf-dev
+  nlohmann-json3-dev libtinygltf-dev libpng-dev
   assimp-testmodels   # real meshes (Wuson.ply) for tests and benchmarks
   # optional parts, built or used when found:
   libosmesa6-dev      # Mesa llvmpipe for bench/osmesa_* (phongrast_bench_llvmpipe)

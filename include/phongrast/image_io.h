@@ -1,7 +1,8 @@
-// phongrast::io — frames to image files, through OpenImageIO (link
-// phongrast::io). The format comes from the file extension. Files are written
-// to a temporary name beside the target and renamed into place, so a failed
-// write never leaves a corrupt file.
+// phongrast::io — frames to image files (link phongrast::io): PNG through
+// libpng, every other format through OpenImageIO, which is loaded only when
+// one of them is written. The format comes from the file extension. Files
+// are written to a temporary name beside the target and renamed into place,
+// so a failed write never leaves a corrupt file.
 #pragma once
 
 #include "phongrast/export.h"

@@ -1,9 +1,11 @@
 #include "phongrast/image_io.h"
 
 #include "frame/render_target.h"
+#include "io/image_pixels.h"
+#include "io/oiio_file_writer.h"
+#include "io/png_file.h"
 #include "phongrast/error.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -30,7 +32,7 @@ std::string lowerExtension(const std::string& path)
 bool hasFloat(const std::string& ext) { return ext == ".exr" || ext == ".hdr" || ext == ".pfm" || ext == ".tif" || ext == ".tiff"; }
 
 // The hidden temporary beside `path` that a write goes through, with the same
-// extension (OpenImageIO picks the format from it).
+// extension (the writers pick the format from it).
 std::string temporaryPath(const std::string& path)
 {
     const std::filesystem::path target(path);
@@ -42,59 +44,41 @@ std::string temporaryPath(const std::string& path)
     return (target.parent_path() / name).string();
 }
 
-// What a kind of image is written as.
-OIIO::ImageSpec specFor(const std::string& path, ImageKind kind, int width, int height)
+bool isPng(const std::string& path) { return lowerExtension(path) == ".png"; }
+
+// What a kind of image is written as (data and strides are the caller's).
+ImagePixels pixelsFor(const std::string& path, ImageKind kind, int width, int height)
 {
     const bool floats = hasFloat(lowerExtension(path));
+    ImagePixels p;
+    p.width = width, p.height = height;
     switch (kind) {
-    case ImageKind::Color: return OIIO::ImageSpec(width, height, 3, floats ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-    case ImageKind::Depth: return OIIO::ImageSpec(width, height, 1, floats ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16);
-    case ImageKind::Ids: break;
+    case ImageKind::Color: p.channels = 3, p.type = floats ? PixelType::Float : PixelType::UInt8; break;
+    case ImageKind::Depth: p.channels = 1, p.type = floats ? PixelType::Float : PixelType::UInt16; break;
+    case ImageKind::Ids: p.channels = 2, p.type = PixelType::UInt32, p.ids = true; break;
     }
-    OIIO::ImageSpec spec(width, height, 2, OIIO::TypeDesc::UINT32);
-    spec.channelnames = {"triangle", "object"};
-    return spec;
+    p.pixelBytes = std::ptrdiff_t(std::size_t(p.channels) * bytesOf(p.type));
+    p.rowBytes = p.pixelBytes * width;
+    return p;
 }
 
-// Opens `temp` for writing in `path`'s format. Throws naming `path` when the
-// format has no writer, refuses the spec (channel count, size) or would store
-// depth or ids in a narrower type than asked (a .jpg keeps 8 bits of the
-// 16-bit depth, a .fits makes it signed): such a file would be corrupt.
-std::unique_ptr<OIIO::ImageOutput> openOutput(const std::string& path, const std::string& temp,
-                                              const OIIO::ImageSpec& spec, ImageKind kind)
+// Writes pixels to `temp` in path's format: PNG through libpng, the others
+// through OpenImageIO (loaded on first use, oiio_file_writer.h).
+void writeFile(const std::string& path, const std::string& temp, const ImagePixels& pixels)
 {
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) throw Error(path + ": cannot write this image format (" + OIIO::geterror() + ")");
-    if (!out->open(temp, spec)) {
-        const std::string why = out->geterror();
-        std::remove(temp.c_str()); // some writers leave an empty file when open fails
-        throw Error(path + ": cannot write this image: " + why);
+    if (isPng(path)) {
+        writePng(path, temp, pixels);
+        return;
     }
-    if (kind != ImageKind::Color && out->spec().format != spec.format) {
-        const std::string stored = out->spec().format.c_str();
-        out->close();
-        std::remove(temp.c_str());
-        throw Error(path + ": this format would store the " + (kind == ImageKind::Depth ? "depth" : "ids") + " as " +
-                    stored + ", not " + spec.format.c_str() +
-                    (kind == ImageKind::Depth ? ": use .png, .tif or .exr" : ": use .tif, .tiff or .exr"));
-    }
-    return out;
+    const std::string why = oiioFileWriter(path).write(path.c_str(), temp.c_str(), pixels);
+    if (!why.empty()) throw Error(path + ": " + why);
 }
 
-// Writes through a temporary file, then renames it over the target. pixels
-// holds spec.format values, xstride bytes from one pixel to the next and
-// ystride from one row to the next (AutoStride: packed).
-void writeAtomically(const std::string& path, ImageKind kind, const OIIO::ImageSpec& spec, const void* pixels,
-                     OIIO::stride_t xstride = OIIO::AutoStride, OIIO::stride_t ystride = OIIO::AutoStride)
+// Writes through a temporary file, then renames it over the target.
+void writeAtomically(const std::string& path, const ImagePixels& pixels)
 {
     const std::string temp = temporaryPath(path);
-    auto out = openOutput(path, temp, spec, kind);
-    const bool ok = out->write_image(spec.format, pixels, xstride, ystride) && out->close();
-    if (!ok) {
-        const std::string why = out->geterror();
-        std::remove(temp.c_str());
-        throw Error(path + ": write failed: " + why);
-    }
+    writeFile(path, temp, pixels);
     std::error_code ec;
     std::filesystem::rename(temp, path, ec);
     if (ec) {
@@ -115,7 +99,10 @@ void requireIdFormat(const std::string& path)
 void checkImageOutput(const std::string& path, ImageKind kind)
 {
     if (kind == ImageKind::Ids) requireIdFormat(path);
-    if (!OIIO::ImageOutput::create(path)) throw Error(path + ": cannot write this image format (" + OIIO::geterror() + ")");
+    if (!isPng(path)) {
+        const std::string why = oiioFileWriter(path).formatError(path.c_str());
+        if (!why.empty()) throw Error(path + ": " + why);
+    }
     const std::filesystem::path target(path);
     const std::filesystem::path parent = target.parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent))
@@ -131,13 +118,16 @@ void checkImageOutput(const std::string& path, ImageKind kind)
     if (fd < 0) throw Error(path + ": cannot create a file in " + (parent.empty() ? std::string(".") : parent.string()) +
                             ": " + std::strerror(errno));
     ::close(fd);
-    const OIIO::ImageSpec spec = specFor(path, kind, 1, 1);
-    auto out = openOutput(path, temp, spec, kind);
-    const std::vector<unsigned char> zero(spec.pixel_bytes(), 0);
-    const bool ok = out->write_image(spec.format, zero.data()) && out->close();
-    const std::string why = ok ? "" : out->geterror();
+    ImagePixels pixels = pixelsFor(path, kind, 1, 1);
+    const std::vector<unsigned char> zero(std::size_t(pixels.pixelBytes), 0);
+    pixels.data = zero.data();
+    try {
+        writeFile(path, temp, pixels);
+    } catch (...) {
+        std::remove(temp.c_str());
+        throw;
+    }
     std::remove(temp.c_str());
-    if (!ok) throw Error(path + ": cannot write this image: " + why);
 }
 
 PixelFormat colorFormatFor(const std::string& path)
@@ -166,11 +156,12 @@ void requirePlane(const char* name, const PlaneView& plane, const RenderTarget& 
 void writeColorImage(const RenderTarget& t, int width, int height, const std::string& path)
 {
     requirePlane("colour", t.color, t, width, height, path);
-    OIIO::ImageSpec spec = specFor(path, ImageKind::Color, width, height);
-    const auto rowBytes = OIIO::stride_t(t.color.rowBytes);
+    ImagePixels pixels = pixelsFor(path, ImageKind::Color, width, height);
     if (t.colorFormat == PixelFormat::RgbFloat) {
-        if (spec.format == OIIO::TypeDesc::FLOAT) {
-            writeAtomically(path, ImageKind::Color, spec, t.color.data, 3 * sizeof(float), rowBytes);
+        if (pixels.type == PixelType::Float) {
+            pixels.data = t.color.data;
+            pixels.rowBytes = std::ptrdiff_t(t.color.rowBytes);
+            writeAtomically(path, pixels);
             return;
         }
         // PHONG_SPEC.md's 8-bit conversion, as the tiles do it for Rgba8.
@@ -178,16 +169,20 @@ void writeColorImage(const RenderTarget& t, int width, int height, const std::st
         for (int y = 0; y < height; ++y)
             std::transform(row<float>(t.color, y), row<float>(t.color, y) + 3 * width,
                            bytes.begin() + std::ptrdiff_t(3 * std::size_t(width) * std::size_t(y)), toByte);
-        writeAtomically(path, ImageKind::Color, spec, bytes.data());
+        pixels.data = bytes.data();
+        writeAtomically(path, pixels);
         return;
     }
     // 8-bit pixels: R G B straight from the plane (alpha skipped by the
     // stride); B G R A reordered first. A float file gets them as bytes / 255.
     const PixelLayout8 layout = pixelLayout8(t.colorFormat);
-    spec.format = OIIO::TypeDesc::UINT8;
-    if (layout.srgb) spec.attribute("oiio:ColorSpace", "sRGB");
+    pixels.type = PixelType::UInt8;
+    pixels.srgb = layout.srgb;
     if (layout.offset[0] == 0) {
-        writeAtomically(path, ImageKind::Color, spec, t.color.data, 4, rowBytes);
+        pixels.data = t.color.data;
+        pixels.pixelBytes = 4;
+        pixels.rowBytes = std::ptrdiff_t(t.color.rowBytes);
+        writeAtomically(path, pixels);
         return;
     }
     std::vector<unsigned char> rgb(3 * std::size_t(width) * std::size_t(height));
@@ -197,15 +192,20 @@ void writeColorImage(const RenderTarget& t, int width, int height, const std::st
         for (int x = 0; x < width; ++x, in += 4, out += 3)
             for (int c = 0; c < 3; ++c) out[c] = in[layout.offset[c]];
     }
-    writeAtomically(path, ImageKind::Color, spec, rgb.data());
+    pixels.pixelBytes = 3;
+    pixels.rowBytes = 3 * std::ptrdiff_t(width);
+    pixels.data = rgb.data();
+    writeAtomically(path, pixels);
 }
 
 void writeDepthImage(const RenderTarget& t, int width, int height, const std::string& path)
 {
     requirePlane("depth", t.depth, t, width, height, path);
-    const OIIO::ImageSpec spec = specFor(path, ImageKind::Depth, width, height);
-    if (spec.format == OIIO::TypeDesc::FLOAT) {
-        writeAtomically(path, ImageKind::Depth, spec, t.depth.data, sizeof(float), OIIO::stride_t(t.depth.rowBytes));
+    ImagePixels pixels = pixelsFor(path, ImageKind::Depth, width, height);
+    if (pixels.type == PixelType::Float) {
+        pixels.data = t.depth.data;
+        pixels.rowBytes = std::ptrdiff_t(t.depth.rowBytes);
+        writeAtomically(path, pixels);
         return;
     }
     std::vector<unsigned short> words(std::size_t(width) * std::size_t(height));
@@ -214,7 +214,8 @@ void writeDepthImage(const RenderTarget& t, int width, int height, const std::st
                        words.begin() + std::ptrdiff_t(std::size_t(width) * std::size_t(y)), [](float z) {
                            return static_cast<unsigned short>(std::clamp(z, 0.0f, 1.0f) * 65535.0f + 0.5f);
                        });
-    writeAtomically(path, ImageKind::Depth, spec, words.data());
+    pixels.data = words.data();
+    writeAtomically(path, pixels);
 }
 
 void writeIdImage(const RenderTarget& t, int width, int height, const std::string& path)
@@ -232,7 +233,9 @@ void writeIdImage(const RenderTarget& t, int width, int height, const std::strin
             out[2 * x + 1] = objects[x];
         }
     }
-    writeAtomically(path, ImageKind::Ids, specFor(path, ImageKind::Ids, width, height), ids.data());
+    ImagePixels pixels = pixelsFor(path, ImageKind::Ids, width, height);
+    pixels.data = ids.data();
+    writeAtomically(path, pixels);
 }
 
 // A Framebuffer is a target of all four planes; the writers only read it.

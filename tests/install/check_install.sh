@@ -88,6 +88,16 @@ done
 # The command line finds its libraries from the prefix (its rpath).
 "$prefix/bin/phongrast" --version >"$work/version.txt" 2>&1 || fail "$prefix/bin/phongrast --version failed: $(cat "$work/version.txt")"
 grep -q "$version" "$work/version.txt" || fail "phongrast --version says '$(cat "$work/version.txt")', not $version"
+# PNG needs nothing more; the other formats go through OpenImageIO, which a
+# shared build opens from its module beside libphongrast_io.
+if [[ $shared == 1 ]]; then
+    [[ -f $lib/phongrast_modules/phongrast_oiio.so ]] || fail "$lib/phongrast_modules/phongrast_oiio.so is missing"
+fi
+for image in frame.png frame.tif; do
+    "$prefix/bin/phongrast" render quads:1 --size 32x24 -o "$work/$image" >"$work/render.txt" 2>&1 ||
+        fail "the installed phongrast cannot write $image: $(cat "$work/render.txt")"
+    [[ -s $work/$image ]] || fail "the installed phongrast wrote no $image"
+done
 
 # Each example as its own CMake project against the prefix, run, its PPM
 # checked (header and size of a 320x240 frame).
