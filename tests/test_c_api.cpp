@@ -5,6 +5,7 @@
 // as an exception.
 #include "phongrast/phongrast_c.h"
 
+#include "phongrast/camera_fit.h"
 #include "phongrast/load_scene.h"
 #include "phongrast/pick.h"
 #include "phongrast/prepared_scene.h"
@@ -279,6 +280,72 @@ TEST(CApi, RendersTheSameBytesAsTheCppApi)
     const std::vector<std::uint32_t> viaCpp = renderCpp(PreparedScene(scene), cppOptions());
     EXPECT_GT(covered(viaCpp), std::size_t(kW * kH / 10));
     EXPECT_EQ(viaC, viaCpp);
+}
+
+// The quick-look camera through the C API (bounding sphere, camera, near and
+// far planes) is the C++ one, so a C program that starts from it and moves
+// the camera draws what the library itself would.
+TEST(CApi, QuickLookCameraAndNearFarAreTheCppOnes)
+{
+    Scene scene = richScene();
+    scene.camera.reset();
+    const CScene c = toCScene(scene);
+    const PreparedScene prepared(scene);
+    float sphere[4];
+    ASSERT_C_OK(phongrast_scene_bounding_sphere(c.get(), sphere));
+    const glm::vec4 cppSphere = prepared.boundingSphere();
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(sphere[i], cppSphere[i]) << i;
+
+    phongrast_camera quick;
+    ASSERT_C_OK(phongrast_quick_look_camera(sphere, &quick));
+    const phongrast_camera cppQuick = toCCamera(quickLookCamera(cppSphere));
+    EXPECT_EQ(std::memcmp(&quick, &cppQuick, sizeof quick), 0);
+    // Set explicitly, it draws the same bytes as no camera at all.
+    const CRenderer renderer = cRenderer(cOptions());
+    const std::vector<std::uint32_t> implicit = renderC(renderer.get(), c.get());
+    ASSERT_C_OK(phongrast_scene_set_camera(c.get(), &quick));
+    EXPECT_GT(covered(implicit), std::size_t(kW * kH / 10));
+    EXPECT_EQ(renderC(renderer.get(), c.get()), implicit);
+
+    // An eye moved off the axis gets the C++ rule's planes.
+    phongrast_camera moved = quick;
+    moved.eye[0] += 2.5f * sphere[3];
+    moved.eye[1] -= 0.5f * sphere[3];
+    ASSERT_C_OK(phongrast_camera_fit_near_far(&moved, sphere));
+    Camera cppMoved = quickLookCamera(cppSphere);
+    cppMoved.eye += glm::vec3(2.5f * cppSphere.w, -0.5f * cppSphere.w, 0.0f);
+    fitNearFar(cppMoved, cppSphere);
+    EXPECT_EQ(moved.near_plane, cppMoved.near);
+    EXPECT_EQ(moved.far_plane, cppMoved.far);
+    EXPECT_NE(moved.far_plane, quick.far_plane);
+}
+
+TEST(CApiErrors, ASphereMustBeFiniteWithAPositiveRadius)
+{
+    phongrast_camera camera;
+    phongrast_camera_init(&camera);
+    const phongrast_camera before = camera;
+    const float bad[][4] = {{0, 0, 0, 0}, {0, 0, 0, -1}, {NAN, 0, 0, 1}, {0, INFINITY, 0, 1}, {0, 0, 0, NAN}};
+    for (const auto& sphere : bad) {
+        EXPECT_EQ(phongrast_quick_look_camera(sphere, &camera), PHONGRAST_ERROR_INVALID_ARGUMENT);
+        EXPECT_NE(std::string(phongrast_last_error_message()).find("positive radius"), std::string::npos)
+            << phongrast_last_error_message();
+        EXPECT_EQ(phongrast_camera_fit_near_far(&camera, sphere), PHONGRAST_ERROR_INVALID_ARGUMENT);
+        EXPECT_EQ(std::memcmp(&camera, &before, sizeof camera), 0);
+    }
+    const float unit[4] = {0, 0, 0, 1};
+    EXPECT_EQ(phongrast_quick_look_camera(nullptr, &camera), PHONGRAST_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(phongrast_quick_look_camera(unit, nullptr), PHONGRAST_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(phongrast_camera_fit_near_far(nullptr, unit), PHONGRAST_ERROR_INVALID_ARGUMENT);
+    float out[4];
+    EXPECT_EQ(phongrast_scene_bounding_sphere(nullptr, out), PHONGRAST_ERROR_INVALID_ARGUMENT);
+    // A scene without vertices: the unit sphere, as the C++ scene's.
+    phongrast_scene* empty = nullptr;
+    ASSERT_C_OK(phongrast_scene_create(&empty));
+    EXPECT_EQ(phongrast_scene_bounding_sphere(empty, nullptr), PHONGRAST_ERROR_INVALID_ARGUMENT);
+    ASSERT_C_OK(phongrast_scene_bounding_sphere(empty, out));
+    EXPECT_EQ(glm::vec4(out[0], out[1], out[2], out[3]), glm::vec4(0, 0, 0, 1));
+    phongrast_scene_destroy(empty);
 }
 
 TEST(CApi, EveryPlaneOfATargetAndTheStatsMatchTheCppApi)

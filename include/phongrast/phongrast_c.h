@@ -305,6 +305,25 @@ PHONGRAST_API phongrast_error phongrast_scene_set_background(phongrast_scene* sc
 PHONGRAST_API phongrast_error phongrast_scene_set_quick_look_sphere(phongrast_scene* scene,
                                                                   const float sphere[4]) PHONGRAST_NOEXCEPT;
 
+/* The sphere (centre x, y, z and radius) the scene's quick-look camera and
+ * lights are fitted to: the one set above, else the bounding sphere of its
+ * vertices (PreparedScene::boundingSphere, phongrast/camera_fit.h); the unit
+ * sphere at the origin for a scene without vertices. */
+PHONGRAST_API phongrast_error phongrast_scene_bounding_sphere(const phongrast_scene* scene,
+                                                              float sphere_out[4]) PHONGRAST_NOEXCEPT;
+/* BENCH_SCENES.md's quick-look camera for a sphere (phongrast::quickLookCamera):
+ * what a scene without a camera of its own is drawn with, so that a program
+ * can start from it (orbit, zoom) and draw what the library would. The
+ * sphere must be finite with a positive radius (else
+ * PHONGRAST_ERROR_INVALID_ARGUMENT, *camera_out left alone), here and below. */
+PHONGRAST_API phongrast_error phongrast_quick_look_camera(const float sphere[4],
+                                                          phongrast_camera* camera_out) PHONGRAST_NOEXCEPT;
+/* Sets camera->near_plane and far_plane to enclose the sphere as seen from
+ * camera->eye (phongrast::fitNearFar): far = D + 1.01 r, near = max(D - 1.01 r,
+ * 0.01 r), D the distance from the eye to the centre. */
+PHONGRAST_API phongrast_error phongrast_camera_fit_near_far(phongrast_camera* camera,
+                                                            const float sphere[4]) PHONGRAST_NOEXCEPT;
+
 /* ---- Rendering ------------------------------------------------------------ */
 
 /* phongrast::RenderOptions. */

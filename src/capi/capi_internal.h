@@ -154,6 +154,11 @@ inline void store(float out[16], const glm::mat4& m)
         for (int r = 0; r < 4; ++r) out[4 * c + r] = m[c][r];
 }
 
+// phongrast_camera <-> Camera (capi_scene.cpp). storeCamera writes every
+// field, the matrices' too (identity when the camera has none).
+Camera toCamera(const phongrast_camera& c);
+void storeCamera(phongrast_camera* out, const Camera& c);
+
 // A handle for *out, set to NULL first so that a failed create leaves NULL.
 template <class T> T*& clearedOut(T** out, const char* name)
 {

@@ -32,9 +32,7 @@ phongrast_mesh* phongrast_scene::handleOf(MeshId id) const
     return it->second;
 }
 
-namespace {
-
-Camera toCamera(const phongrast_camera& c)
+Camera phongrast::capi::toCamera(const phongrast_camera& c)
 {
     Camera camera;
     camera.eye = vec3(c.eye);
@@ -49,6 +47,24 @@ Camera toCamera(const phongrast_camera& c)
     if (c.use_matrices) camera.matrices = CameraMatrices{mat4(c.eye_from_world), mat4(c.clip_from_eye)};
     return camera;
 }
+
+void phongrast::capi::storeCamera(phongrast_camera* out, const Camera& c)
+{
+    store(out->eye, c.eye);
+    store(out->target, c.target);
+    store(out->up, c.up);
+    out->fovy_degrees = c.fovyDegrees;
+    out->near_plane = c.near;
+    out->far_plane = c.far;
+    out->projection = static_cast<phongrast_projection>(c.projection);
+    out->ortho_height = c.orthoHeight;
+    out->use_matrices = c.matrices.has_value();
+    const CameraMatrices m = c.matrices.value_or(CameraMatrices{});
+    store(out->eye_from_world, m.eyeFromWorld);
+    store(out->clip_from_eye, m.clipFromEye);
+}
+
+namespace {
 
 Space toSpace(const phongrast_space& s, const std::string& name)
 {
@@ -129,20 +145,7 @@ phongrast_error phongrast_scene_get_mesh(phongrast_scene* scene, std::size_t ind
 
 void phongrast_camera_init(phongrast_camera* camera) noexcept
 {
-    if (!camera) return;
-    const Camera c;
-    store(camera->eye, c.eye);
-    store(camera->target, c.target);
-    store(camera->up, c.up);
-    camera->fovy_degrees = c.fovyDegrees;
-    camera->near_plane = c.near;
-    camera->far_plane = c.far;
-    camera->projection = static_cast<phongrast_projection>(c.projection);
-    camera->ortho_height = c.orthoHeight;
-    camera->use_matrices = 0;
-    const CameraMatrices m;
-    store(camera->eye_from_world, m.eyeFromWorld);
-    store(camera->clip_from_eye, m.clipFromEye);
+    if (camera) storeCamera(camera, Camera{});
 }
 
 phongrast_error phongrast_scene_set_camera(phongrast_scene* scene, const phongrast_camera* camera) noexcept
