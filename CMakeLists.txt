@@ -87,6 +87,7 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/phongrast/versio
 file(GLOB_RECURSE PHONGRAST_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/simd/*.cpp)
 list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/(cli|viewer)/")
+list(FILTER PHONGRAST_SOURCES EXCLUDE REGEX "/src/mpi(_cli)?/") # cmake/mpi.cmake
 foreach(isa sse4 avx2 avx512)
   set(isa_sources ${PHONGRAST_SOURCES})
   list(FILTER isa_sources INCLUDE REGEX "\\.${isa}\\.cpp$")
@@ -273,6 +274,9 @@ if(PHONGRAST_BENCH)
     target_link_libraries(phongrast_bench_llvmpipe PRIVATE phongrast_internal_io phongrast_flags PkgConfig::OSMESA)
   endif()
 endif()
+
+# phongrast::mpi and phongrast-mpi, where MPI is found.
+include(cmake/mpi.cmake)
 
 # ---- clang and the fuzz harnesses --------------------------------------------
 # clang does not know GCC's -Wmaybe-uninitialized, which two AVX-512 files
