@@ -28,6 +28,16 @@ set_target_properties(phongrast_mpi PROPERTIES CXX_VISIBILITY_PRESET hidden VISI
                       EXPORT_NAME mpi VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
+# phongrast-mpi, an executable of its own rather than `phongrast render
+# --mpi`: the everyday command then neither links libmpi nor needs mpirun,
+# and the options it shares with render are parsed by the same code.
+file(GLOB PHONGRAST_MPI_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/mpi_cli/*.cpp)
+add_executable(phongrast_mpi_cli ${PHONGRAST_MPI_CLI_SOURCES} ${PROJECT_SOURCE_DIR}/src/cli/arguments.cpp
+               ${PROJECT_SOURCE_DIR}/src/cli/render_outputs.cpp ${PROJECT_SOURCE_DIR}/src/cli/frame_pattern.cpp)
+set_target_properties(phongrast_mpi_cli PROPERTIES OUTPUT_NAME phongrast-mpi)
+target_include_directories(phongrast_mpi_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(phongrast_mpi_cli PRIVATE phongrast_mpi phongrast_io phongrast_flags)
+
 # mpirun as CMake found it, with --oversubscribe for Open MPI (tests start
 # more ranks than a CI machine has cores).
 set(PHONGRAST_MPIEXEC ${MPIEXEC_EXECUTABLE} ${MPIEXEC_PREFLAGS})
@@ -46,4 +56,18 @@ if(PHONGRAST_TESTS)
     set_tests_properties(Mpi.SameBytesAsOneProcess.np${ranks} PROPERTIES TIMEOUT 300
                          ENVIRONMENT "${PHONGRAST_MPI_TEST_ENV}")
   endforeach()
+  # Image files hold the time they were written: the CLI test compares
+  # their pixels (same_pixels), and PNGs as bytes too.
+  add_executable(phongrast_same_pixels ${PROJECT_SOURCE_DIR}/tests/mpi/same_pixels.cpp)
+  target_link_libraries(phongrast_same_pixels PRIVATE PkgConfig::PHONGRAST_OIIO)
+  add_test(NAME Mpi.CommandLine
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/check_mpi_cli.sh $<TARGET_FILE:phongrast_mpi_cli>
+                   $<TARGET_FILE:phongrast_cli> $<TARGET_FILE:phongrast_same_pixels> ${PROJECT_SOURCE_DIR}
+                   ${PHONGRAST_MPIEXEC})
+  set_tests_properties(Mpi.CommandLine PROPERTIES TIMEOUT 300 ENVIRONMENT "${PHONGRAST_MPI_TEST_ENV}")
+endif()
+
+if(PHONGRAST_BENCH)
+  add_executable(phongrast_bench_mpi ${PROJECT_SOURCE_DIR}/bench/mpi/composite_timing.cpp)
+  target_link_libraries(phongrast_bench_mpi PRIVATE phongrast_mpi phongrast_flags)
 endif()
