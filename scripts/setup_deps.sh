@@ -13,6 +13,7 @@ packages=(
   # optional parts, built or used when found:
   libosmesa6-dev      # Mesa llvmpipe for bench/osmesa_* (phongrast_bench_llvmpipe)
   python3-matplotlib  # scripts/plot_bench.py
+  libopenmpi-dev openmpi-bin  # phongrast::mpi, phongrast-mpi and their tests (cmake/mpi.cmake)
   # `phongrast view` builds only where SDL2 is found, and its test runs in a
   # virtual X server where xvfb-run (and the xauth it needs) is installed;
   # without them the build says it has no viewer and those tests skip (the
