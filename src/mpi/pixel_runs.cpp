@@ -2,6 +2,7 @@
 
 #include "phongrast/error.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace phongrast::mpi {
@@ -65,27 +66,22 @@ std::size_t finalWords(const PartialFrame& frame, const PlaneRequest& wanted)
     return frame.colorWords + (wanted.depth ? 1 : 0) + (wanted.ids ? 2 : 0);
 }
 
-// A pixel of a target, for any rowBytes.
-template <class T> T* at(const PlaneView& plane, std::size_t rowBytes, std::size_t x, std::size_t y)
-{
-    return reinterpret_cast<T*>(static_cast<std::byte*>(plane.data) + y * rowBytes + x * sizeof(T));
-}
-
 } // namespace
 
 std::size_t encodeForCompositing(const PartialFrame& frame, PixelRange range, std::vector<std::uint32_t>& out)
 {
     out.clear();
     const std::size_t active = appendRuns(frame, range, out);
-    const std::size_t words = 3 + frame.colorWords, runs = out[0];
-    out.reserve(out.size() + active * words);
+    const std::size_t cw = frame.colorWords, runs = out[0], header = out.size();
+    out.resize(header + active * (3 + cw));
+    std::uint32_t* rec = out.data() + header;
     for (std::size_t r = 0; r < runs; ++r) {
         const std::size_t start = range.begin + out[1 + 2 * r], length = out[2 + 2 * r];
         for (std::size_t i = start; i < start + length; ++i) {
-            out.push_back(bitsOf(frame.depth[i]));
-            out.push_back(frame.objectIds[i]);
-            out.push_back(frame.triangleIds[i]);
-            for (std::size_t c = 0; c < frame.colorWords; ++c) out.push_back(frame.color[i * frame.colorWords + c]);
+            *rec++ = bitsOf(frame.depth[i]);
+            *rec++ = frame.objectIds[i];
+            *rec++ = frame.triangleIds[i];
+            for (std::size_t c = 0; c < cw; ++c) *rec++ = frame.color[i * cw + c];
         }
     }
     return active;
@@ -115,16 +111,17 @@ void encodeFinal(const PartialFrame& frame, PixelRange range, const PlaneRequest
 {
     out.clear();
     const std::size_t active = appendRuns(frame, range, out);
-    const std::size_t runs = out[0];
-    out.reserve(out.size() + active * finalWords(frame, wanted));
+    const std::size_t cw = frame.colorWords, runs = out[0], header = out.size();
+    out.resize(header + active * finalWords(frame, wanted));
+    std::uint32_t* rec = out.data() + header;
     for (std::size_t r = 0; r < runs; ++r) {
         const std::size_t start = range.begin + out[1 + 2 * r], length = out[2 + 2 * r];
         for (std::size_t i = start; i < start + length; ++i) {
-            for (std::size_t c = 0; c < frame.colorWords; ++c) out.push_back(frame.color[i * frame.colorWords + c]);
-            if (wanted.depth) out.push_back(bitsOf(frame.depth[i]));
+            for (std::size_t c = 0; c < cw; ++c) *rec++ = frame.color[i * cw + c];
+            if (wanted.depth) *rec++ = bitsOf(frame.depth[i]);
             if (wanted.ids) {
-                out.push_back(frame.triangleIds[i]);
-                out.push_back(frame.objectIds[i]);
+                *rec++ = frame.triangleIds[i];
+                *rec++ = frame.objectIds[i];
             }
         }
     }
@@ -132,60 +129,91 @@ void encodeFinal(const PartialFrame& frame, PixelRange range, const PlaneRequest
 
 namespace {
 
-// One pixel's planes into the target from words in final-record order.
-struct FinalWriter {
-    const PlaneRequest& wanted;
-    const RenderTarget& target;
-    std::size_t width, colorWords;
+// f(first pixel index, x, y, n) for each piece of [range) within one row.
+template <class F> void forEachRowSpan(PixelRange range, std::size_t width, F&& f)
+{
+    for (std::size_t i = range.begin; i < range.end;) {
+        const std::size_t x = i % width, y = i / width, n = std::min(width - x, range.end - i);
+        f(i, x, y, n);
+        i += n;
+    }
+}
 
-    void put(std::size_t i, const std::uint32_t* rec) const
-    {
-        const std::size_t x = i % width, y = i / width;
-        if (colorWords) {
-            std::memcpy(at<std::uint32_t>(target.color, target.color.rowBytes, x * colorWords, y), rec,
-                        4 * colorWords);
-            rec += colorWords;
-        }
-        if (wanted.depth) *at<std::uint32_t>(target.depth, target.depth.rowBytes, x, y) = *rec++;
-        if (wanted.ids) {
-            *at<std::uint32_t>(target.triangleIds, target.triangleIds.rowBytes, x, y) = rec[0];
-            *at<std::uint32_t>(target.objectIds, target.objectIds.rowBytes, x, y) = rec[1];
+// Row y's pixel x of a target plane of T-sized pixel parts.
+template <class T> T* rowAt(const PlaneView& plane, std::size_t x, std::size_t y)
+{
+    return reinterpret_cast<T*>(static_cast<std::byte*>(plane.data) + y * plane.rowBytes) + x;
+}
+
+// Records in final order into the target, n pixels of one row from (x, y).
+const std::uint32_t* putRecords(const std::uint32_t* rec, std::size_t x, std::size_t y, std::size_t n,
+                                std::size_t colorWords, const PlaneRequest& wanted, const RenderTarget& target)
+{
+    std::uint32_t* color = colorWords ? rowAt<std::uint32_t>(target.color, x * colorWords, y) : nullptr;
+    std::uint32_t* depth = wanted.depth ? rowAt<std::uint32_t>(target.depth, x, y) : nullptr;
+    std::uint32_t* tri = wanted.ids ? rowAt<std::uint32_t>(target.triangleIds, x, y) : nullptr;
+    std::uint32_t* obj = wanted.ids ? rowAt<std::uint32_t>(target.objectIds, x, y) : nullptr;
+    for (std::size_t k = 0; k < n; ++k) {
+        for (std::size_t c = 0; c < colorWords; ++c) *color++ = *rec++;
+        if (depth) *depth++ = *rec++;
+        if (tri) {
+            *tri++ = *rec++;
+            *obj++ = *rec++;
         }
     }
-};
+    return rec;
+}
 
 } // namespace
 
 void writeFinal(const std::vector<std::uint32_t>& message, PixelRange range, const PlaneRequest& wanted,
                 const glm::vec3& background, int width, const RenderTarget& target)
 {
-    std::uint32_t record[6];
-    const std::size_t cw = wanted.color ? backgroundWords(background, wanted.colorFormat, record) : 0;
-    const FinalWriter writer{wanted, target, std::size_t(width), cw};
-    std::size_t n = cw;
-    if (wanted.depth) record[n++] = bitsOf(1.0f);
-    if (wanted.ids) {
-        record[n++] = 0;
-        record[n++] = 0;
+    const std::size_t w = std::size_t(width);
+    std::uint32_t color[3];
+    const std::size_t cw = wanted.color ? backgroundWords(background, wanted.colorFormat, color) : 0;
+    // The background everywhere, row by row.
+    forEachRowSpan(range, w, [&](std::size_t, std::size_t x, std::size_t y, std::size_t n) {
+        if (cw == 1) std::fill_n(rowAt<std::uint32_t>(target.color, x, y), n, color[0]);
+        else if (cw == 3) {
+            std::uint32_t* p = rowAt<std::uint32_t>(target.color, 3 * x, y);
+            for (std::size_t k = 0; k < n; ++k, p += 3) std::copy(color, color + 3, p);
+        }
+        if (wanted.depth) std::fill_n(rowAt<float>(target.depth, x, y), n, 1.0f);
+        if (wanted.ids) {
+            std::fill_n(rowAt<std::uint32_t>(target.triangleIds, x, y), n, 0u);
+            std::fill_n(rowAt<std::uint32_t>(target.objectIds, x, y), n, 0u);
+        }
+    });
+    // Then the active pixels, run by run.
+    const std::size_t words = cw + (wanted.depth ? 1 : 0) + (wanted.ids ? 2 : 0);
+    if (message.empty()) throw Error("mpi: an empty final message");
+    const std::size_t runs = message[0];
+    if (message.size() < 1 + 2 * runs) throw Error("mpi: a final message shorter than its runs");
+    const std::uint32_t* rec = message.data() + 1 + 2 * runs;
+    const std::uint32_t* const end = message.data() + message.size();
+    for (std::size_t r = 0; r < runs; ++r) {
+        const std::size_t start = message[1 + 2 * r], length = message[2 + 2 * r];
+        if (start + length > range.size() || std::size_t(end - rec) < length * words)
+            throw Error("mpi: a final message's run passes its range or its records");
+        const PixelRange run{range.begin + start, range.begin + start + length};
+        forEachRowSpan(run, w, [&](std::size_t, std::size_t x, std::size_t y, std::size_t n) {
+            rec = putRecords(rec, x, y, n, cw, wanted, target);
+        });
     }
-    for (std::size_t i = range.begin; i < range.end; ++i) writer.put(i, record);
-    forEachRecord(message, range, n, [&](std::size_t i, const std::uint32_t* rec) { writer.put(i, rec); });
 }
 
 void copyFinal(const PartialFrame& frame, PixelRange range, const PlaneRequest& wanted, const RenderTarget& target)
 {
-    const FinalWriter writer{wanted, target, std::size_t(frame.width), frame.colorWords};
-    std::uint32_t record[6];
-    for (std::size_t i = range.begin; i < range.end; ++i) {
-        std::size_t n = 0;
-        for (std::size_t c = 0; c < frame.colorWords; ++c) record[n++] = frame.color[i * frame.colorWords + c];
-        if (wanted.depth) record[n++] = bitsOf(frame.depth[i]);
+    const std::size_t cw = frame.colorWords;
+    forEachRowSpan(range, std::size_t(frame.width), [&](std::size_t i, std::size_t x, std::size_t y, std::size_t n) {
+        if (cw) std::memcpy(rowAt<std::uint32_t>(target.color, cw * x, y), &frame.color[cw * i], 4 * cw * n);
+        if (wanted.depth) std::memcpy(rowAt<float>(target.depth, x, y), &frame.depth[i], 4 * n);
         if (wanted.ids) {
-            record[n++] = frame.triangleIds[i];
-            record[n++] = frame.objectIds[i];
+            std::memcpy(rowAt<std::uint32_t>(target.triangleIds, x, y), &frame.triangleIds[i], 4 * n);
+            std::memcpy(rowAt<std::uint32_t>(target.objectIds, x, y), &frame.objectIds[i], 4 * n);
         }
-        writer.put(i, record);
-    }
+    });
 }
 
 } // namespace phongrast::mpi
