@@ -29,13 +29,14 @@ PixelRange ownedRange(int rank, int ranks, std::size_t pixels)
     return range;
 }
 
-void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, CompositeStats& stats)
+void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, MessageBuffers& buffers, CompositeStats& stats)
 {
     int rank = 0, ranks = 1;
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &ranks);
     const int p = swapRanks(ranks);
-    std::vector<std::uint32_t> out, in;
+    std::vector<std::uint32_t>& out = buffers.out;
+    std::vector<std::uint32_t>& in = buffers.in;
     PixelRange range{0, frame.pixels()};
     // Fold the ranks beyond the power of two into the first ones.
     if (rank >= p) {
@@ -68,14 +69,14 @@ void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, CompositeStats& sta
 }
 
 void gatherOnRoot(MPI_Comm comm, const PartialFrame& frame, const PlaneRequest& wanted, const glm::vec3& background,
-                  const RenderTarget& target, CompositeStats& stats)
+                  const RenderTarget& target, MessageBuffers& buffers, CompositeStats& stats)
 {
     int rank = 0, ranks = 1;
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &ranks);
     const int p = swapRanks(ranks);
     if (rank >= p) return;
-    std::vector<std::uint32_t> message;
+    std::vector<std::uint32_t>& message = buffers.out;
     if (rank != 0) {
         encodeFinal(frame, ownedRange(rank, ranks, frame.pixels()), wanted, message);
         sendWords(comm, 0, kGatherTag, message);

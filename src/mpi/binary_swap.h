@@ -19,6 +19,13 @@
 
 namespace phongrast::mpi {
 
+// The messages of a frame, kept from frame to frame: fresh buffers of tens of
+// megabytes are new pages every frame, which the kernel may stall on (huge
+// page compaction: 500 ms a 4K frame on this machine's VM, for 60 MB).
+struct MessageBuffers {
+    std::vector<std::uint32_t> out, in;
+};
+
 // The largest power of two <= ranks.
 int swapRanks(int ranks);
 // The pixels rank r owns after the swap (empty for r >= swapRanks(ranks)).
@@ -26,10 +33,10 @@ PixelRange ownedRange(int rank, int ranks, std::size_t pixels);
 
 // Fold and swap: on return, frame's pixels ownedRange(rank) are the whole
 // composite. Adds to stats' bytes and steps.
-void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, CompositeStats& stats);
+void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, MessageBuffers& buffers, CompositeStats& stats);
 // Ranks 1 .. p-1 send their range to rank 0, which writes every range into
 // target (the background where no rank covered a pixel).
 void gatherOnRoot(MPI_Comm comm, const PartialFrame& frame, const PlaneRequest& wanted, const glm::vec3& background,
-                  const RenderTarget& target, CompositeStats& stats);
+                  const RenderTarget& target, MessageBuffers& buffers, CompositeStats& stats);
 
 } // namespace phongrast::mpi

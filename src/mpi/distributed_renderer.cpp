@@ -17,6 +17,7 @@ struct DistributedRenderer::Impl {
     RenderOptions options;
     std::unique_ptr<Renderer> renderer;
     PartialFrame frame;
+    MessageBuffers buffers;
 };
 
 DistributedRenderer::DistributedRenderer(MPI_Comm comm, const RenderOptions& options) : impl_(std::make_unique<Impl>())
@@ -74,10 +75,10 @@ void DistributedRenderer::render(const SceneShare& share, const PlaneRequest& wa
     // the whole run instead.
     try {
         double start = MPI_Wtime();
-        compositeBinarySwap(s.comm, s.frame, local);
+        compositeBinarySwap(s.comm, s.frame, s.buffers, local);
         local.msComposite = 1e3 * (MPI_Wtime() - start);
         start = MPI_Wtime();
-        gatherOnRoot(s.comm, s.frame, wanted, share.scene.background, rootTarget, local);
+        gatherOnRoot(s.comm, s.frame, wanted, share.scene.background, rootTarget, s.buffers, local);
         local.msGather = 1e3 * (MPI_Wtime() - start);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "phongrast mpi: rank %d: compositing failed: %s; ending every rank\n", s.rank, e.what());
