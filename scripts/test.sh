@@ -2,6 +2,8 @@
 # The whole test suite: installs what is missing, builds everything
 # (library, CLI, tests, benchmarks) and runs the tests with ctest, then the
 # instruction-set-dependent ones again under lower PHONGRAST_ISA caps.
+# Where MPI is found, ctest includes the Mpi.* tests (mpirun with 1 to 4
+# ranks, --oversubscribe, allowed as root; cmake/mpi.cmake).
 #
 # Under CI (CI=true), or with PHONGRAST_SANITIZE_TESTS=1, it then also builds
 # the tests with AddressSanitizer and UBSan (build-asan/, ~8 minutes on 2
