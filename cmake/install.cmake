@@ -14,7 +14,9 @@ install(TARGETS phongrast phongrast_io phongrast_pick EXPORT phongrastTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS phongrast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/phongrast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# mpi_render.h is phongrast::mpi's (cmake/mpi.cmake), which is not installed yet.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/phongrast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN "mpi_render.h" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/include/phongrast/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/phongrast)
 
 install(EXPORT phongrastTargets NAMESPACE phongrast:: DESTINATION ${PHONGRAST_CMAKE_DIR})

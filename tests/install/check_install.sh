@@ -52,7 +52,8 @@ step="installing $build into $prefix"
 logged "$work/install.log" cmake --install "$build" --prefix "$prefix"
 
 step="checking the installed headers"
-expected=$( (cd "$source/include" && ls phongrast/*.h; echo phongrast/version.h) | sort -u)
+# (phongrast/mpi_render.h belongs to phongrast::mpi, which is not installed.)
+expected=$( (cd "$source/include" && ls phongrast/*.h | grep -vx 'phongrast/mpi_render.h'; echo phongrast/version.h) | sort -u)
 installed=$(cd "$prefix/include" && find . -type f | sed 's|^\./||' | sort)
 [[ $installed == "$expected" ]] ||
     fail "include/ is not the public headers (< missing, > not public): $(diff <(echo "$expected") <(echo "$installed") | grep '^[<>]' | tr '\n' ' ')"
