@@ -18,7 +18,9 @@ install(TARGETS phongrast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET phongrast_oiio)
   install(TARGETS phongrast_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/phongrast_modules)
 endif()
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/phongrast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# mpi_render.h is phongrast::mpi's (cmake/mpi.cmake), which is not installed yet.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/phongrast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN "mpi_render.h" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/include/phongrast/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/phongrast)
 
 install(EXPORT phongrastTargets NAMESPACE phongrast:: DESTINATION ${PHONGRAST_CMAKE_DIR})
