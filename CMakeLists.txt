@@ -223,7 +223,8 @@ if(PHONGRAST_TESTS)
   add_executable(phongrast_tests ${PHONGRAST_TEST_SOURCES})
   target_link_libraries(phongrast_tests PRIVATE phongrast_internal_io phongrast_flags GTest::gtest_main)
   # The viewer's window-free parts are tested without a window.
-  target_sources(phongrast_tests PRIVATE ${PHONGRAST_VIEWER_LOGIC_SOURCES} ${PROJECT_SOURCE_DIR}/src/cli/camera_orbit.cpp)
+  target_sources(phongrast_tests PRIVATE ${PHONGRAST_VIEWER_LOGIC_SOURCES} ${PROJECT_SOURCE_DIR}/src/cli/camera_orbit.cpp
+                 ${PROJECT_SOURCE_DIR}/src/cli/load_report.cpp)
   target_compile_definitions(phongrast_tests PRIVATE
     PHONGRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PHONGRAST_CLI_PATH="$<TARGET_FILE:phongrast_cli>"

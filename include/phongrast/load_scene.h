@@ -26,7 +26,13 @@
 // the directory of the file naming them. An absolute path, a ".." that
 // climbs out of that directory or a symbolic link that leads out of it is
 // refused unless LoadOptions::allowAnyPath says otherwise. Data URIs are
-// part of their file. (OBJ `mtllib` files are not read at all.)
+// part of their file. An OBJ's `mtllib` files follow the same rules; one that
+// does not exist is a warning (the geometry is still right), not an error.
+//
+// What a loader ignores (a texture, transparency) or repairs (a zero-length
+// normal, a self-intersecting polygon) is a LoadWarning, not silence: the
+// loaders append them to LoadOptions::warnings, and LoadOptions::strict
+// makes the first one an Error instead.
 #pragma once
 
 #include "phongrast/export.h"
@@ -59,11 +65,40 @@ struct LoadLimits {
     std::uint64_t maxBytes = std::uint64_t(4) << 30; // 4 GiB
 };
 
+// One kind of thing a loader ignored or repaired in one file, with where it
+// first happened and how often: "box.obj:12: map_Kd texture: not supported,
+// ignored (13 times)". Loaders report each kind once per file, counted.
+struct LoadWarning {
+    std::string feature;     // the kind: "map_Kd texture", "zero-length normal", "KHR_materials_clearcoat"
+    std::string file;        // the file it is in (as named to the loader)
+    std::string where;       // its first place: a line number ("12") or a JSON path ("materials[0]"); may be empty
+    std::string message;     // what was done about it: "not supported, ignored"
+    std::uint64_t count = 1; // how many times in this file
+};
+
+// "file:12: feature: message (N times)", or "file: where: ..." for a JSON
+// path; the count only when above 1.
+PHONGRAST_API std::string describe(const LoadWarning& warning);
+
 struct LoadOptions {
     LoadLimits limits;
     // Let a scene read files outside the directory of the file naming them
     // (absolute paths, "..", symbolic links leading out).
     bool allowAnyPath = false;
+    // Where the loaders append their warnings (nullptr: dropped). Not
+    // cleared first.
+    std::vector<LoadWarning>* warnings = nullptr;
+    // A warning is an Error instead ("file:12: feature: message (strict
+    // loading)"), so that nothing is ignored or repaired silently or not.
+    bool strict = false;
+    // Which of a glTF file's cameras a scene loaded from it uses, counting
+    // the nodes with a camera in the order the scene's hierarchy is walked
+    // (depth-first, children in order): 0, the first, by default; a number
+    // beyond the last is an Error. kQuickLookCamera: none (the quick-look
+    // camera). Files without cameras, and glTF sources of a JSON scene (the
+    // JSON's camera applies), ignore it.
+    static constexpr int kQuickLookCamera = -1;
+    int gltfCamera = 0;
 };
 
 // SCENE is "sphere:N", "torus:N", "quads:K", a .json scene file, or a mesh
@@ -80,6 +115,9 @@ PHONGRAST_API Scene loadScene(const std::string& scene, int width, int height, c
 PHONGRAST_API std::vector<Mesh> loadMeshFile(const std::string& path);
 PHONGRAST_API std::vector<Mesh> loadMeshFile(const std::string& path, const LoadOptions& options);
 
+// loadObj gives the whole file as one mesh with the quick-look material (or
+// the one material its faces use); loadMeshFile splits it into one mesh per
+// group and material, with the .mtl's coefficients.
 PHONGRAST_API Mesh loadObj(const std::string& path);
 PHONGRAST_API Mesh loadObj(const std::string& path, const LoadOptions& options);
 PHONGRAST_API Mesh loadPly(const std::string& path); // ASCII, binary little- and big-endian

@@ -150,6 +150,22 @@ PHONGRAST_API phongrast_error phongrast_scene_create(phongrast_scene** out) PHON
  * aspect). */
 PHONGRAST_API phongrast_error phongrast_scene_load(const char* scene, int width, int height,
                                                    phongrast_scene** out) PHONGRAST_NOEXCEPT;
+/* phongrast_scene_load with flags: PHONGRAST_LOAD_STRICT makes what the
+ * loaders would ignore or repair (a texture, a zero-length normal; see
+ * phongrast_scene_load_warning) an error, PHONGRAST_LOAD_QUICK_LOOK_CAMERA
+ * ignores a glTF file's cameras. Other bits are an invalid argument. */
+#define PHONGRAST_LOAD_STRICT 1u
+#define PHONGRAST_LOAD_QUICK_LOOK_CAMERA 2u
+PHONGRAST_API phongrast_error phongrast_scene_load_with_flags(const char* scene, int width, int height, unsigned flags,
+                                                              phongrast_scene** out) PHONGRAST_NOEXCEPT;
+/* What loading the scene ignored or repaired (phongrast::LoadWarning), one
+ * entry per kind and file, as "file:LINE: feature: what was done (N times)".
+ * A scene made by phongrast_scene_create has none. The text lives as long as
+ * the scene. */
+PHONGRAST_API phongrast_error phongrast_scene_load_warning_count(const phongrast_scene* scene,
+                                                                 size_t* out) PHONGRAST_NOEXCEPT;
+PHONGRAST_API phongrast_error phongrast_scene_load_warning(const phongrast_scene* scene, size_t index,
+                                                           const char** out) PHONGRAST_NOEXCEPT;
 /* Frees the scene and every handle of its meshes. NULL is ignored. Renderers
  * and pickers never keep a scene, so they may outlive it. Cannot fail. */
 PHONGRAST_API void phongrast_scene_destroy(phongrast_scene* scene) PHONGRAST_NOEXCEPT;

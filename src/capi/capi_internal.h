@@ -35,6 +35,8 @@ struct phongrast_scene {
     // come to name another mesh either).
     std::vector<std::unique_ptr<phongrast_mesh>> handles;
     std::unordered_map<phongrast::MeshId, phongrast_mesh*> live;
+    // What loading it warned about (phongrast::describe of each LoadWarning).
+    std::vector<std::string> loadWarnings;
 
     // A handle for a mesh just added to the scene (or loaded with it).
     // Handles are made eagerly, so that finding one (handleOf) only reads

@@ -99,15 +99,57 @@ phongrast_error phongrast_scene_create(phongrast_scene** out) noexcept
     });
 }
 
-phongrast_error phongrast_scene_load(const char* scene, int width, int height, phongrast_scene** out) noexcept
+namespace {
+
+// Both loading entry points, each naming itself in its errors.
+phongrast_error loadWithFlags(const char* function, const char* scene, int width, int height, unsigned flags,
+                              phongrast_scene** out) noexcept
 {
-    return guarded(__func__, [&] {
+    return guarded(function, [&] {
         phongrast_scene*& o = clearedOut(out, "out");
         notNull(scene, "scene");
+        if ((flags & ~(PHONGRAST_LOAD_STRICT | PHONGRAST_LOAD_QUICK_LOOK_CAMERA)) != 0)
+            throw capi::ArgumentError("flags " + std::to_string(flags) + " has bits that are no PHONGRAST_LOAD_ flag");
+        std::vector<LoadWarning> warnings;
+        LoadOptions options;
+        options.warnings = &warnings;
+        options.strict = (flags & PHONGRAST_LOAD_STRICT) != 0;
+        if (flags & PHONGRAST_LOAD_QUICK_LOOK_CAMERA) options.gltfCamera = LoadOptions::kQuickLookCamera;
         auto s = std::make_unique<phongrast_scene>();
-        s->prepared = PreparedScene(loadScene(scene, width, height));
+        s->prepared = PreparedScene(loadScene(scene, width, height, options));
         for (std::size_t i = 0; i < s->prepared.meshCount(); ++i) s->addHandle(s->prepared.meshId(i));
+        for (const LoadWarning& w : warnings) s->loadWarnings.push_back(describe(w));
         o = s.release();
+    });
+}
+
+} // namespace
+
+phongrast_error phongrast_scene_load(const char* scene, int width, int height, phongrast_scene** out) noexcept
+{
+    return loadWithFlags(__func__, scene, width, height, 0, out);
+}
+
+phongrast_error phongrast_scene_load_with_flags(const char* scene, int width, int height, unsigned flags,
+                                                phongrast_scene** out) noexcept
+{
+    return loadWithFlags(__func__, scene, width, height, flags, out);
+}
+
+phongrast_error phongrast_scene_load_warning_count(const phongrast_scene* scene, std::size_t* out) noexcept
+{
+    return guarded(__func__, [&] { deref(out, "out") = deref(scene, "scene").loadWarnings.size(); });
+}
+
+phongrast_error phongrast_scene_load_warning(const phongrast_scene* scene, std::size_t index, const char** out) noexcept
+{
+    return guarded(__func__, [&] {
+        const char*& o = deref(out, "out");
+        const phongrast_scene& s = deref(scene, "scene");
+        if (index >= s.loadWarnings.size())
+            throw capi::ArgumentError("index " + std::to_string(index) + " is beyond the scene's " +
+                                      std::to_string(s.loadWarnings.size()) + " load warnings");
+        o = s.loadWarnings[index].c_str();
     });
 }
 

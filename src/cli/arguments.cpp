@@ -88,6 +88,12 @@ bool parseLoadOption(ArgumentCursor& cursor, const std::string& arg, LoadOptions
     else if (arg == "--allow-any-path") {
         if (cursor.hasInlineValue()) throw UsageError(arg + " takes no value");
         options.allowAnyPath = true;
+    } else if (arg == "--strict") {
+        if (cursor.hasInlineValue()) throw UsageError(arg + " takes no value");
+        options.strict = true;
+    } else if (arg == "--gltf-camera") {
+        const std::string v = cursor.value(arg);
+        options.gltfCamera = v == "quick-look" ? LoadOptions::kQuickLookCamera : int(parseCount(arg, v, 0, 1'000'000'000));
     } else return false;
     return true;
 }

@@ -11,6 +11,7 @@
 #include "cli/arguments.h"
 #include "cli/camera_overrides.h"
 #include "cli/commands.h"
+#include "cli/load_report.h"
 
 #include "phongrast/error.h"
 #include "phongrast/pick.h"
@@ -124,7 +125,7 @@ nlohmann::ordered_json hitJson(const std::optional<PickHit>& hit, const Prepared
 int runPick(const std::vector<std::string>& args)
 {
     const PickJob job = parseJob(args);
-    PreparedScene scene(loadScene(job.scene, job.options.width, job.options.height, job.load));
+    PreparedScene scene(loadSceneReported(job.scene, job.options.width, job.options.height, job.load));
     if (!job.camera.empty()) scene.setCamera(placeCamera(scene, job.camera).at(0.0));
     const Picker picker(scene, job.options);
 

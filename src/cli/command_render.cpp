@@ -1,6 +1,7 @@
 // `phongrast render SCENE [options]` and `phongrast demo [options]`.
 #include "cli/arguments.h"
 #include "cli/camera_overrides.h"
+#include "cli/load_report.h"
 #include "cli/commands.h"
 #include "cli/frame_pattern.h"
 #include "cli/progress_bar.h"
@@ -222,7 +223,7 @@ int runRender(const std::vector<std::string>& args)
 {
     const RenderJob job = parseJob(args, true, "render.png");
     // Validated (and normals averaged) once, here, for every frame.
-    PreparedScene scene(loadScene(*job.scene, job.options.width, job.options.height, job.load));
+    PreparedScene scene(loadSceneReported(*job.scene, job.options.width, job.options.height, job.load));
     return runJob(scene, job);
 }
 

@@ -61,6 +61,11 @@ Loading (render and pick):
                         plus the files being read; K, M, G, T suffixes (1024-based). Default 4G
   --allow-any-path      let the scene read files outside the directory of the file naming them
                         (absolute paths, "..", symbolic links leading out)
+  --strict              what a loader would ignore or repair (a texture, a zero normal, a
+                        self-intersecting polygon; printed as warnings) is an error instead
+  --gltf-camera N|quick-look  a glTF file's camera N (camera nodes in hierarchy order, from 0;
+                        default 0, the first) or the quick-look camera; files without cameras
+                        use the quick-look camera
 
   -h, --help            this text
   --version             the library's version

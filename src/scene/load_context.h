@@ -10,6 +10,7 @@
 #pragma once
 
 #include "phongrast/load_scene.h"
+#include "scene/load_warnings.h"
 
 #include <cstdint>
 #include <functional>
@@ -90,12 +91,29 @@ class LoadContext {
 public:
     // Files from the file system (resolver empty) or through the resolver.
     LoadContext(const LoadOptions& options, FileResolver resolver, bool inMemory)
-        : options_(options), budget_(options.limits), resolver_(std::move(resolver)), inMemory_(inMemory)
+        : options_(options), budget_(options.limits), warnings_(options.warnings, options.strict),
+          resolver_(std::move(resolver)), inMemory_(inMemory)
     {
     }
 
     const LoadOptions& options() const { return options_; }
     LoadBudget& budget() { return budget_; }
+    // What the loaders of this scene ignored or repaired (load_warnings.h).
+    LoadWarnings& warnings() { return warnings_; }
+
+    // The camera a mesh file brings (a glTF camera node, picked by
+    // LoadOptions::gltfCamera); the first one offered is kept. A mesh-file
+    // scene uses it; a JSON scene has its own.
+    void offerCamera(const Camera& camera)
+    {
+        if (!camera_) camera_ = camera;
+    }
+    const std::optional<Camera>& camera() const { return camera_; }
+    // Whether the scene being loaded takes a mesh file's camera (a mesh-file
+    // scene does; loadMeshFile and JSON scenes do not, and their glTF
+    // cameras are not even mapped).
+    void wantCamera() { cameraWanted_ = true; }
+    bool cameraWanted() const { return cameraWanted_; }
 
     // The file the caller named (any path is allowed for it), counted as
     // held until the caller releases it (see HeldBytes).
@@ -119,12 +137,17 @@ public:
 private:
     LoadOptions options_;
     LoadBudget budget_;
+    LoadWarnings warnings_;
+    std::optional<Camera> camera_;
+    bool cameraWanted_ = false;
     FileResolver resolver_;
     bool inMemory_;
 };
 
 // The loaders, on the bytes of a file and the name that stands for it.
-Mesh loadObjBytes(std::string_view bytes, const std::string& name, LoadContext& context);
+// An OBJ as one mesh per group and material (wholeFile: as one mesh, see loadObj).
+std::vector<Mesh> loadObjBytes(std::string_view bytes, const std::string& name, LoadContext& context,
+                               bool wholeFile = false);
 Mesh loadPlyBytes(std::string_view bytes, const std::string& name, LoadContext& context);
 std::vector<Mesh> loadGltfBytes(std::string_view bytes, const std::string& name, LoadContext& context);
 Scene loadSceneJsonBytes(std::string_view bytes, const std::string& name, int width, int height, LoadContext& context);

@@ -31,10 +31,13 @@ auto loadFile(const std::string& path, const LoadOptions& options, const Load& l
     return load(std::string_view(bytes), context);
 }
 
-Scene sceneOfMeshes(std::vector<Mesh> meshes)
+// A mesh file's scene: its meshes, and the camera it brings (a glTF's).
+Scene sceneOfMeshFile(std::string_view bytes, const std::string& name, LoadContext& context)
 {
     Scene s;
-    s.meshes = std::move(meshes);
+    context.wantCamera();
+    s.meshes = loadMeshBytes(bytes, name, context);
+    s.camera = context.camera();
     return s;
 }
 
@@ -44,7 +47,7 @@ std::vector<Mesh> loadMeshBytes(std::string_view bytes, const std::string& name,
 {
     const std::string ext = lowerExtension(name);
     std::vector<Mesh> meshes;
-    if (ext == ".obj") meshes.push_back(loadObjBytes(bytes, name, context));
+    if (ext == ".obj") meshes = loadObjBytes(bytes, name, context);
     else if (ext == ".ply") meshes.push_back(loadPlyBytes(bytes, name, context));
     else if (ext == ".gltf" || ext == ".glb") meshes = loadGltfBytes(bytes, name, context);
     else unknownMeshFile(name);
@@ -63,7 +66,8 @@ std::vector<Mesh> loadMeshFile(const std::string& path, const LoadOptions& optio
 Mesh loadObj(const std::string& path) { return loadObj(path, LoadOptions{}); }
 Mesh loadObj(const std::string& path, const LoadOptions& options)
 {
-    return loadFile(path, options, [&](std::string_view bytes, LoadContext& c) { return loadObjBytes(bytes, path, c); });
+    return loadFile(path, options,
+                    [&](std::string_view bytes, LoadContext& c) { return std::move(loadObjBytes(bytes, path, c, true).front()); });
 }
 
 Mesh loadPly(const std::string& path) { return loadPly(path, LoadOptions{}); }
@@ -100,7 +104,8 @@ Scene loadScene(const std::string& scene, int width, int height, const LoadOptio
     }
     const std::string ext = lowerExtension(scene);
     if (ext == ".json") return loadSceneJson(scene, width, height, options);
-    if (isMeshFileName(scene)) return sceneOfMeshes(loadMeshFile(scene, options));
+    if (isMeshFileName(scene))
+        return loadFile(scene, options, [&](std::string_view bytes, LoadContext& c) { return sceneOfMeshFile(bytes, scene, c); });
     throw Error("'" + scene + "' is neither a procedural scene (sphere:N, torus:N, quads:K) nor a .json, .obj, .ply, "
                 ".gltf or .glb file");
 }
@@ -135,7 +140,8 @@ Scene loadSceneFromMemory(std::string_view bytes, const std::string& name, int w
     if (ext == ".json")
         return loadMemory(bytes, name, resolver, options,
                           [&](LoadContext& c) { return loadSceneJsonBytes(bytes, name, width, height, c); });
-    if (isMeshFileName(name)) return sceneOfMeshes(loadMeshFromMemory(bytes, name, resolver, options));
+    if (isMeshFileName(name))
+        return loadMemory(bytes, name, resolver, options, [&](LoadContext& c) { return sceneOfMeshFile(bytes, name, c); });
     throw Error(name + ": neither a .json scene nor a .obj, .ply, .gltf or .glb file (the name's extension gives the "
                        "format)");
 }

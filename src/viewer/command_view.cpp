@@ -31,6 +31,11 @@ std::vector<std::string> loadArguments(const LoadOptions& load)
     if (load.limits.maxBytes != defaults.limits.maxBytes)
         out.insert(out.end(), {"--max-memory", std::to_string(load.limits.maxBytes)});
     if (load.allowAnyPath) out.push_back("--allow-any-path");
+    if (load.strict) out.push_back("--strict");
+    if (load.gltfCamera != defaults.gltfCamera)
+        out.insert(out.end(), {"--gltf-camera", load.gltfCamera == LoadOptions::kQuickLookCamera
+                                                    ? std::string("quick-look")
+                                                    : std::to_string(load.gltfCamera)});
     return out;
 }
 

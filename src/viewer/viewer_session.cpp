@@ -2,6 +2,8 @@
 
 #include "viewer/render_command.h"
 
+#include "cli/load_report.h"
+
 #include "phongrast/camera_fit.h"
 #include "phongrast/error.h"
 #include "phongrast/image_io.h"
@@ -57,7 +59,7 @@ ViewerSession::ViewerSession(const ViewerSetup& setup)
 
 void ViewerSession::load()
 {
-    Scene scene = loadScene(setup_.scene, width_, height_, setup_.load);
+    Scene scene = cli::loadSceneReported(setup_.scene, width_, height_, setup_.load);
     loadedWidth_ = width_;
     loadedHeight_ = height_;
     ++loads_;
