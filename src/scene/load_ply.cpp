@@ -2,7 +2,12 @@
 // binary_big_endian. Reads element "vertex" (x, y, z and optionally nx, ny,
 // nz, of any scalar type) and element "face" (list property "vertex_indices"
 // or "vertex_index", any count and index types); every other property and
-// element is read past. Polygons are fan-triangulated in file order.
+// element is read past. Polygons are triangulated in their plane, correctly
+// when concave (polygon_triangulation.h; a face that comes before its
+// vertices, which no writer we know does, is a fan and a warning). A normal of
+// zero length or not finite is repaired (normal_repair.h) with a warning
+// naming the vertex ("vertex 12": ASCII lines and binary offsets are not at
+// hand where values are stored).
 //
 // Errors: "file:LINE: ..." in the header and in ASCII data, "file: byte N:
 // ..." in binary data (N = offset of the element or value that is wrong).
@@ -11,10 +16,13 @@
 #include "phongrast/error.h"
 #include "phongrast/load_scene.h"
 #include "scene/load_context.h"
+#include "scene/normal_repair.h"
+#include "scene/polygon_triangulation.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -79,8 +87,8 @@ struct VertexLayout {
 
 class PlyParser {
 public:
-    PlyParser(std::string_view bytes, const std::string& path, LoadBudget& budget)
-        : path_(path), bytes_(bytes), budget_(budget)
+    PlyParser(std::string_view bytes, const std::string& path, LoadBudget& budget, LoadWarnings& warnings)
+        : path_(path), bytes_(bytes), budget_(budget), warnings_(warnings)
     {
     }
 
@@ -92,6 +100,10 @@ public:
         if (format_ == Format::Ascii) readAscii();
         else readBinary();
         if (mesh_.triangles.empty()) throw Error(path_ + ": no faces (point clouds are not drawn)");
+        if (repairNormals_) {
+            repairMarkedNormals(mesh_);
+            budget_.require(path_ + " (vertices of repaired normals)", countOf(mesh_));
+        }
         return std::move(mesh_);
     }
 
@@ -288,8 +300,12 @@ private:
             // From the float values (what a float file means).
             const std::optional<glm::vec3> n =
                 unitInDouble({value(layout_.normal[0]), value(layout_.normal[1]), value(layout_.normal[2])});
-            if (!n) return "normal is zero or not finite";
-            mesh_.normals.push_back(*n);
+            if (!n) {
+                warnings_.add(path_, "vertex " + std::to_string(mesh_.positions.size() - 1), "zero-length or non-finite normal",
+                              "replaced by the averaged normal of its corners");
+                repairNormals_ = true;
+            }
+            mesh_.normals.push_back(n ? *n : glm::vec3(0.0f)); // the mark of normal_repair.h
         }
         return nullptr;
     }
@@ -312,8 +328,26 @@ private:
                 return e.what();
             }
         }
-        for (std::size_t k = 1; k + 1 < indices.size(); ++k)
-            mesh_.triangles.push_back({std::uint32_t(indices[0]), std::uint32_t(indices[k]), std::uint32_t(indices[k + 1])});
+        const std::uint64_t face = faceCount_++;
+        if (indices.size() == 3) {
+            mesh_.triangles.push_back({std::uint32_t(indices[0]), std::uint32_t(indices[1]), std::uint32_t(indices[2])});
+            return {};
+        }
+        const std::string where = "face " + std::to_string(face);
+        faceTriangles_.clear();
+        if (mesh_.positions.size() < vertexCount()) {
+            for (std::uint32_t k = 1; k + 1 < indices.size(); ++k) faceTriangles_.push_back({0u, k, k + 1});
+            warnings_.add(path_, where, "polygon before its vertices", "triangulated as a fan (not checked for concavity)");
+        } else {
+            facePositions_.clear();
+            for (long long i : indices) facePositions_.push_back(mesh_.positions[std::size_t(i)]);
+            const PolygonProblem problem = triangulatePolygon(facePositions_, faceTriangles_);
+            if (problem != PolygonProblem::None)
+                warnings_.add(path_, where, polygonProblemFeature(problem), polygonProblemMessage(problem));
+        }
+        for (const auto& t : faceTriangles_)
+            mesh_.triangles.push_back(
+                {std::uint32_t(indices[t[0]]), std::uint32_t(indices[t[1]]), std::uint32_t(indices[t[2]])});
         return {};
     }
 
@@ -500,13 +534,18 @@ private:
     int vertexElement_ = -1, faceElement_ = -1, faceList_ = -1;
     VertexLayout layout_;
     Mesh mesh_;
+    LoadWarnings& warnings_;
+    bool repairNormals_ = false; // a stored normal may be a mark (normal_repair.h)
+    std::uint64_t faceCount_ = 0; // faces seen, for the warnings' places
+    std::vector<glm::vec3> facePositions_;
+    std::vector<std::array<std::uint32_t, 3>> faceTriangles_;
 };
 
 } // namespace
 
 Mesh loadPlyBytes(std::string_view bytes, const std::string& name, LoadContext& context)
 {
-    return PlyParser(bytes, name, context.budget()).parse();
+    return PlyParser(bytes, name, context.budget(), context.warnings()).parse();
 }
 
 } // namespace phongrast
