@@ -191,9 +191,16 @@ TEST_F(LoadPaths, NestedFilesResolveAgainstTheirOwnDirectory)
 
 // OBJ's mtllib is read past, never opened: a path out of the directory is no
 // reason to refuse the file.
-TEST_F(LoadPaths, ObjMaterialLibrariesAreNotRead)
+// An OBJ's mtllib files follow the rules of every file a scene reads: an
+// absolute path or one climbing out is refused (a missing file inside is
+// only a warning, see test_assets.cpp).
+TEST_F(LoadPaths, ObjMaterialLibrariesFollowThePathRules)
 {
-    const std::string path =
-        write(scene / "mtl.obj", std::string("mtllib ") + (outside / "secret.obj").string() + "\nmtllib ../x.mtl\n" + kTriangleObj);
-    EXPECT_EQ(loadObj(path).triangles.size(), 1u);
+    const std::string absolute =
+        write(scene / "abs.obj", std::string("mtllib ") + (outside / "secret.mtl").string() + "\n" + kTriangleObj);
+    EXPECT_TRUE(mentions(errorOf([&] { loadObj(absolute); }), {absolute + ": line 1: mtllib: ", "is an absolute path (refused"}));
+    const std::string climbing = write(scene / "up.obj", std::string("mtllib ../outside/x.mtl\n") + kTriangleObj);
+    EXPECT_TRUE(mentions(errorOf([&] { loadObj(climbing); }), {climbing + ": line 1: mtllib: ", "refused"}));
+    write(outside / "x.mtl", "newmtl m\nKd 1 0 0\n");
+    EXPECT_EQ(loadObj(climbing, kAnyPath).triangles.size(), 1u);
 }

@@ -132,7 +132,6 @@ TEST(LoadObj, ErrorsNameFileAndLine)
         {"inf.obj", "v 0 0 1e39\n", ":1:", "not finite"},
         {"garbage.obj", "v 0 0 0\nv 1 0 x\n", ":2:", "bad vertex position 'x'"},
         {"short.obj", "v 0 0\n", ":1:", "needs 3 numbers"},
-        {"zero_normal.obj", "v 0 0 0\nvn 0 0 0\n", ":2:", "zero length"},
         {"zero_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", ":4:", "index 0 is out of range"},
         {"negative.obj", "v 0 0 0\nv 1 0 0\nf -3 1 2\n", ":3:", "index -3 is out of range"},
         {"normal_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//1\n", ":5:", "normal index 2"},
@@ -269,8 +268,11 @@ TEST(LoadPly, BinaryErrorsNameTheByteOffset)
     const float nan = std::nanf("");
     std::memcpy(&bad[data + 37 + 25], &nan, 4); // vertex 1's nx
     const std::string nanPath = writeTemp("nan_le.ply", bad);
-    EXPECT_TRUE(mentions(errorOf([&] { loadPly(nanPath); }),
-                         {nanPath + ": byte " + std::to_string(data + 37) + ": vertex 1: normal is zero or not finite"}));
+    std::vector<LoadWarning> warnings; // a bad normal is repaired (test_assets.cpp), not refused
+    EXPECT_EQ(loadPly(nanPath, LoadOptions{.warnings = &warnings}).triangles.size(), 4u);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(describe(warnings[0]),
+              nanPath + ": vertex 1: zero-length or non-finite normal: replaced by the averaged normal of its corners");
 
     const std::string trailing = writeTemp("trailing_le.ply", good + "xy");
     EXPECT_TRUE(mentions(errorOf([&] { loadPly(trailing); }),
@@ -341,11 +343,12 @@ TEST(LoadGltf, NodeHierarchyMaterialsAndAccessors)
     const glm::mat4 parent = glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3));
     const glm::mat4 child = parent * glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
     EXPECT_EQ(a.model, child);
+    // metallicFactor 0, roughnessFactor 0.5: gltf_material.h's mapping.
     EXPECT_EQ(a.material.kd, glm::vec3(0.5f, 0.25f, 1.0f));
     EXPECT_EQ(a.material.ka, 0.1f * glm::vec3(0.5f, 0.25f, 1.0f));
-    EXPECT_EQ(a.material.ks, glm::vec3(0.5f));
+    EXPECT_FLOAT_EQ(a.material.n, 7.5f);
+    EXPECT_FLOAT_EQ(a.material.ks.x, 0.04f * (7.5f + 2.0f) / 2.0f);
     EXPECT_EQ(a.material.ke, glm::vec3(0.1f, 0.0f, 0.0f));
-    EXPECT_EQ(a.material.n, 32.0f);
 
     const Mesh& b = meshes[1]; // "grandchild": matrix translation (0, 0, 5) below "child"
     EXPECT_EQ(b.name, "hierarchy.gltf: plain");

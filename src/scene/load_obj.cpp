@@ -1,7 +1,22 @@
-// Wavefront OBJ: v, vn and f statements (our own parser, so every error names
-// file:line). Faces are fan-triangulated in file order, keeping the file's
-// counter-clockwise winding. Corners "v", "v/vt", "v//vn" and "v/vt/vn" with
-// 1-based or negative (relative) indices are accepted.
+// Wavefront OBJ: v, vn, f, o, g, mtllib and usemtl statements (our own
+// parser, so every error names file:line). Faces keep the file's order and
+// counter-clockwise winding; those of more than three corners are
+// triangulated in their plane, correctly when concave (polygon_triangulation.h:
+// a face it cannot triangulate is a fan and a warning). Corners "v", "v/vt",
+// "v//vn" and "v/vt/vn" with 1-based or negative (relative) indices are
+// accepted.
+//
+// Groups and materials: one mesh per (o/g group, usemtl material) pair, in
+// the order of their first face, named "file.obj: group [material]", with
+// the material of the .mtl (obj_materials.h). One mesh per material rather
+// than a material per face: a Mesh has one Material, and every shading path
+// and ISA kernel reads it per mesh; a file's materials are few, so the cost
+// is a few more meshes. A file of one group and material stays one mesh
+// named after the file, as before.
+//
+// A normal of zero length or not finite is repaired, not refused: its
+// corners get the averaged normal (normal_repair.h) and a warning names its
+// first line.
 //
 // Normals: a Mesh has one normal per position, but OBJ corners may pair one
 // position with different normals; such a position is split into one vertex
@@ -11,6 +26,10 @@
 #include "phongrast/error.h"
 #include "phongrast/load_scene.h"
 #include "scene/load_context.h"
+#include "scene/mesh_split.h"
+#include "scene/normal_repair.h"
+#include "scene/obj_materials.h"
+#include "scene/polygon_triangulation.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 
@@ -25,13 +44,14 @@
 namespace phongrast {
 namespace {
 
-// Statements we read past: texture coordinates, grouping, materials, smoothing
-// groups, and the free-form / display statements of the OBJ spec that have no
-// meaning for a triangle rasterizer.
+// Statements we read past: texture coordinates, smoothing groups (normals
+// are averaged with the mesh's crease angle instead), and the free-form /
+// display statements of the OBJ spec that have no meaning for a triangle
+// rasterizer.
 bool isIgnoredStatement(std::string_view k)
 {
     static constexpr std::string_view ignored[] = {
-        "vt", "vp", "o", "g", "s", "usemtl", "mtllib", "l", "p", "mg", "cstype", "deg", "bmat", "step",
+        "vt", "vp", "s", "l", "p", "mg", "cstype", "deg", "bmat", "step",
         "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "lod", "bevel",
         "c_interp", "d_interp", "usemap", "maplib", "shadow_obj", "trace_obj", "ctech", "stech", "call",
         "csh"};
@@ -48,12 +68,13 @@ static_assert(kMaxLoadedVertices < std::size_t(INT32_MAX), "normal indices are s
 
 class ObjParser {
 public:
-    ObjParser(std::string_view text, const std::string& path, LoadBudget& budget)
-        : text_(text), path_(path), budget_(budget)
+    ObjParser(std::string_view text, const std::string& path, LoadContext& context)
+        : text_(text), path_(path), context_(context), budget_(context.budget())
     {
     }
 
-    Mesh parse()
+    // One mesh per group and material, or (wholeFile) the file as one mesh.
+    std::vector<Mesh> parse(bool wholeFile)
     {
         LineCursor lines(text_);
         std::string_view line;
@@ -67,10 +88,17 @@ public:
             else if (keyword == "vn") readNormal(tokens);
             else if (keyword == "f") readFace(tokens);
             else if (keyword == "vt") ++texcoordCount_; // counted so that vt indices can be checked
+            else if (keyword == "o" || keyword == "g" || keyword == "usemtl" || keyword == "mtllib")
+                readGrouping(keyword, line);
             else if (!isIgnoredStatement(keyword)) fail("unknown statement '" + printable(keyword) + "'");
         }
         if (corners_.empty()) throw Error(path_ + ": no faces (points and lines are not drawn)");
-        return buildMesh();
+        Mesh whole = buildMesh();
+        if (repairNormals_) {
+            repairMarkedNormals(whole);
+            budget_.require(path_ + " (vertices of repaired normals)", countOf(whole));
+        }
+        return splitIntoParts(std::move(whole), wholeFile);
     }
 
 private:
@@ -120,13 +148,52 @@ private:
         positions_.push_back(readVec3(tokens, "vertex position", true));
     }
 
+    // "vn x y z". A zero or non-finite normal is kept as the (0, 0, 0) mark
+    // of normal_repair.h and repaired once the mesh is made.
     void readNormal(TokenCursor& tokens)
     {
         if (normals_.size() >= kMaxLoadedVertices) fail("more than " + std::to_string(kMaxLoadedVertices) + " normals");
         requireBudget(0, 1, 0);
-        const std::optional<glm::vec3> n = unitInDouble(readVec3(tokens, "normal", false));
-        if (!n) fail("normal has zero length");
-        normals_.push_back(*n);
+        glm::vec3 v;
+        std::string_view token;
+        for (int i = 0; i < 3; ++i) {
+            if (!tokens.next(token)) fail("normal needs 3 numbers");
+            v[i] = toFloatOrNaN(number(token, "normal"));
+        }
+        if (!tokens.empty()) fail("normal has too many numbers");
+        const std::optional<glm::vec3> n = unitInDouble(v);
+        if (!n) {
+            context_.warnings().addLine(path_, line_, std::isfinite(v.x + v.y + v.z) ? "zero-length normal" : "non-finite normal",
+                                        "replaced by the averaged normal of its corners");
+            repairNormals_ = true;
+        }
+        normals_.push_back(n ? *n : glm::vec3(0.0f));
+    }
+
+    // o NAME, g NAME..., usemtl NAME, mtllib FILE...: names are the rest of
+    // the line (they may hold spaces). "o" starts an object and its groups.
+    void readGrouping(std::string_view keyword, std::string_view line)
+    {
+        const std::string_view rest = trimSpace(line.substr(std::size_t(keyword.data() + keyword.size() - line.data())));
+        if (keyword == "mtllib") readMaterialLibraries(rest, path_, line_, context_, materials_);
+        else if (keyword == "usemtl") material_ = std::string(rest);
+        else if (keyword == "o") {
+            object_ = std::string(rest);
+            group_.clear();
+        } else group_ = std::string(rest);
+        partKnown_ = false;
+    }
+
+    // The part (group and material) the next face belongs to.
+    std::uint32_t currentPart()
+    {
+        if (partKnown_) return part_;
+        const std::string label = object_.empty() || group_.empty() ? object_ + group_ : object_ + "/" + group_;
+        const auto [it, inserted] = partIndex_.try_emplace(label + '\0' + material_, std::uint32_t(parts_.size()));
+        if (inserted) parts_.push_back({label, material_, line_});
+        part_ = it->second;
+        partKnown_ = true;
+        return part_;
     }
 
     // A 1-based or negative (relative to the count so far) index into count items.
@@ -174,11 +241,65 @@ private:
         const std::size_t triangles = corners_.size() / 3 + face_.size() - 2;
         if (triangles > kMaxLoadedTriangles) fail("more than " + std::to_string(kMaxLoadedTriangles) + " triangles");
         requireBudget(0, 0, face_.size() - 2);
-        for (std::size_t i = 1; i + 1 < face_.size(); ++i) { // fan around the first corner
-            corners_.push_back(face_[0]);
-            corners_.push_back(face_[i]);
-            corners_.push_back(face_[i + 1]);
+        facePositions_.clear();
+        for (const Corner& c : face_) facePositions_.push_back(positions_[c.position]);
+        faceTriangles_.clear();
+        const PolygonProblem problem = triangulatePolygon(facePositions_, faceTriangles_);
+        if (problem != PolygonProblem::None)
+            context_.warnings().addLine(path_, line_, polygonProblemFeature(problem), polygonProblemMessage(problem));
+        const std::uint32_t part = currentPart();
+        for (const auto& t : faceTriangles_) {
+            for (std::uint32_t k : t) corners_.push_back(face_[k]);
+            partOfTriangle_.push_back(part);
         }
+    }
+
+    // The whole mesh cut by part (mesh_split.h), each named and given its
+    // material; one part keeps the whole mesh as it is.
+    std::vector<Mesh> splitIntoParts(Mesh whole, bool wholeFile)
+    {
+        std::vector<Material> materials(parts_.size());
+        for (std::size_t p = 0; p < parts_.size(); ++p) materials[p] = materialOf(parts_[p]);
+        std::vector<Mesh> out;
+        if (parts_.size() == 1 || wholeFile) {
+            bool oneMaterial = true;
+            for (const Part& p : parts_) oneMaterial = oneMaterial && p.material == parts_[0].material;
+            whole.material = oneMaterial ? materials[0] : quickLookMaterial();
+            out.push_back(std::move(whole));
+            return out;
+        }
+        std::vector<Mesh> split = splitByPart(whole, partOfTriangle_, parts_.size());
+        GeometryCount total;
+        for (const Mesh& m : split) total += countOf(m);
+        budget_.require(path_ + " (one mesh per group and material)", total);
+        for (std::size_t p = 0; p < split.size(); ++p) {
+            if (split[p].triangles.empty()) continue;
+            Mesh& m = split[p];
+            m.name = fileNameOf(path_);
+            const Part& part = parts_[p];
+            if (!part.label.empty() || !part.material.empty()) m.name += ":";
+            if (!part.label.empty()) m.name += " " + part.label;
+            if (!part.material.empty()) m.name += " [" + part.material + "]";
+            m.material = materials[p];
+            out.push_back(std::move(m));
+        }
+        return out;
+    }
+
+    struct Part {
+        std::string label, material;
+        std::size_t line; // of its first face
+    };
+
+    Material materialOf(const Part& part)
+    {
+        if (part.material.empty()) return quickLookMaterial();
+        if (const auto it = materials_.find(part.material); it != materials_.end()) return it->second;
+        std::string message = "'"; // appended: GCC 12 warns falsely (-Wrestrict) about "'" + string
+        message += printable(part.material);
+        message += "' is in no mtllib file; drawn with the quick-look material";
+        context_.warnings().addLine(path_, part.line, "undefined material", message);
+        return quickLookMaterial();
     }
 
     Mesh buildMesh()
@@ -229,7 +350,18 @@ private:
 
     std::string_view text_;
     const std::string& path_;
+    LoadContext& context_;
     LoadBudget& budget_;
+    bool repairNormals_ = false; // a used normal may be a mark (normal_repair.h)
+    ObjMaterials materials_;
+    std::string object_, group_, material_;
+    std::vector<Part> parts_;
+    std::unordered_map<std::string, std::uint32_t> partIndex_;
+    std::uint32_t part_ = 0;
+    bool partKnown_ = false;
+    std::vector<std::uint32_t> partOfTriangle_;
+    std::vector<glm::vec3> facePositions_;
+    std::vector<std::array<std::uint32_t, 3>> faceTriangles_;
     std::size_t line_ = 0;
     std::vector<glm::vec3> positions_, normals_;
     std::size_t texcoordCount_ = 0;
@@ -240,9 +372,9 @@ private:
 
 } // namespace
 
-Mesh loadObjBytes(std::string_view bytes, const std::string& name, LoadContext& context)
+std::vector<Mesh> loadObjBytes(std::string_view bytes, const std::string& name, LoadContext& context, bool wholeFile)
 {
-    return ObjParser(bytes, name, context.budget()).parse();
+    return ObjParser(bytes, name, context).parse(wholeFile);
 }
 
 } // namespace phongrast
