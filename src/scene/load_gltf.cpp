@@ -6,14 +6,26 @@
 // (list, strip or fan; indexed or not) becomes one Mesh with the node's world
 // matrix (T * R * S, or "matrix") as Mesh.model. POSITION and NORMAL must be
 // float VEC3 (the core glTF rule); indices are unsigned byte/short/int.
-// Points and lines are skipped. Textures are not decoded.
+// Points and lines are skipped. Textures are not decoded: a material that
+// has one gets a warning naming it, as do skins (drawn in their bind pose),
+// morph targets (drawn without) and extensions the file uses that are not
+// read here. extensionsRequired is checked before anything else, so a file
+// that needs one we lack (Draco, mesh quantization, ...) is refused by its
+// name rather than by the accessor errors it would cause.
+//
+// Cameras: the nodes with a camera, in the order of the hierarchy walk;
+// LoadOptions::gltfCamera picks one (the first by default) for the scene
+// (gltf_camera.h maps it).
 //
 // Errors read "file: what", naming the glTF object (mesh, primitive,
 // accessor, node); tinygltf's own parse errors are passed on.
 //
-// Material mapping (docs/SCENE_FORMAT.md): kd = baseColorFactor.rgb,
-// ka = 0.1 kd, ks = 0.5 grey, n = 32, ke = emissiveFactor; a primitive
+// Material mapping (gltf_material.h, docs/SCENE_FORMAT.md): metallic-
+// roughness or KHR_materials_pbrSpecularGlossiness to kd, ks, n, ka;
+// ke = emissiveFactor times KHR_materials_emissive_strength; a primitive
 // without a material gets the quick-look material.
+//
+// A NORMAL of zero length is repaired (normal_repair.h) with a warning.
 //
 // Every accessor is checked against its buffer view and buffer before it is
 // read, so a corrupt file is an Error, never an out-of-bounds read.
@@ -32,7 +44,10 @@
 // absence tinygltf otherwise only warns about.
 #include "phongrast/error.h"
 #include "phongrast/load_scene.h"
+#include "scene/gltf_camera.h"
+#include "scene/gltf_material.h"
 #include "scene/load_context.h"
+#include "scene/normal_repair.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 
@@ -40,6 +55,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -60,6 +76,15 @@ bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, i
     return true;
 }
 
+// Extensions this loader reads, or whose absence changes nothing it draws
+// (texture transforms, when textures are not drawn): a file may require
+// these. Any other required extension refuses the file.
+bool isSupportedExtension(const std::string& name)
+{
+    return name == "KHR_materials_emissive_strength" || name == "KHR_materials_pbrSpecularGlossiness" ||
+           name == "KHR_texture_transform";
+}
+
 class GltfReader {
 public:
     GltfReader(std::string_view bytes, const std::string& path, LoadContext& context)
@@ -73,10 +98,13 @@ public:
     std::vector<Mesh> read()
     {
         load();
-        const std::vector<Instance> instances = visitScene(rootNodes());
+        warnUnsupported();
+        std::vector<CameraNode> cameras;
+        const std::vector<Instance> instances = visitScene(rootNodes(), cameras);
         requireBudget(instances);
         makeMeshes(instances);
         if (meshes_.empty()) throw Error(path_ + ": no triangle primitives in the scene");
+        pickCamera(cameras);
         return std::move(meshes_);
     }
 
@@ -93,6 +121,7 @@ private:
         if (bytes_.size() > UINT32_MAX) fail("file is larger than the 4 GiB tinygltf can read");
         const bool binary = lowerExtension(path_) == ".glb";
         checkJsonDepth(bytes_, binary);
+        checkRequiredExtensions(binary);
         tinygltf::TinyGLTF loader;
         loader.SetImageLoader(ignoreImage, nullptr);
         loader.SetFsCallbacks(fileSystem());
@@ -112,19 +141,55 @@ private:
     // The JSON of a .gltf is the whole file; that of a .glb its first chunk
     // (12-byte header, then chunk length and type). A malformed .glb header
     // is left to tinygltf to report.
+    // The JSON text and its offset in the file; empty for a .glb whose
+    // header tinygltf will report.
+    static std::pair<std::string_view, std::size_t> jsonOf(std::string_view bytes, bool binary)
+    {
+        if (!binary) return {bytes, 0};
+        if (bytes.size() < 20 || bytes.substr(0, 4) != "glTF") return {{}, 0};
+        std::uint32_t length;
+        std::memcpy(&length, bytes.data() + 12, 4); // little-endian, as glTF requires
+        const std::size_t base = 20;
+        return {bytes.substr(base, std::min<std::size_t>(length, bytes.size() - base)), base};
+    }
+
     void checkJsonDepth(std::string_view bytes, bool binary) const
     {
-        std::string_view json = bytes;
-        std::size_t base = 0;
-        if (binary) {
-            if (bytes.size() < 20 || bytes.substr(0, 4) != "glTF") return;
-            std::uint32_t length;
-            std::memcpy(&length, bytes.data() + 12, 4); // little-endian, as glTF requires
-            base = 20;
-            json = json.substr(base, std::min<std::size_t>(length, bytes.size() - base));
-        }
+        const auto [json, base] = jsonOf(bytes, binary);
         if (const std::size_t at = jsonNestingBeyond(json, kMaxJsonDepth); at != std::string_view::npos)
             throwByteError(path_, base + at, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    }
+
+    // "requires KHR_draco_mesh_compression, which is not supported", before
+    // tinygltf parses (and complains about the accessors such an extension
+    // leaves without data). JSON that does not parse is left to tinygltf.
+    void checkRequiredExtensions(bool binary) const
+    {
+        const auto json = nlohmann::json::parse(jsonOf(bytes_, binary).first, nullptr, false);
+        if (json.is_discarded() || !json.is_object()) return;
+        const auto required = json.find("extensionsRequired");
+        if (required == json.end() || !required->is_array()) return;
+        for (const auto& e : *required)
+            if (e.is_string() && !isSupportedExtension(e.get<std::string>()))
+                fail("requires " + printable(e.get<std::string>(), 80) + ", which is not supported");
+    }
+
+    void warn(const std::string& where, const std::string& feature, const std::string& message) const
+    {
+        context_.warnings().add(path_, where, feature, message);
+    }
+
+    // What the file uses that is not drawn: extensions, skins, animations.
+    void warnUnsupported() const
+    {
+        for (const std::string& e : model_.extensionsUsed)
+            if (!isSupportedExtension(e) && e != "KHR_lights_punctual")
+                warn("extensionsUsed", printable(e, 80), "extension not supported, ignored");
+        if (std::find(model_.extensionsUsed.begin(), model_.extensionsUsed.end(), "KHR_lights_punctual") !=
+            model_.extensionsUsed.end())
+            warn("extensionsUsed", "KHR_lights_punctual", "the file's lights are not used (the quick-look lighting applies)");
+        if (!model_.skins.empty()) warn("skins", "skin", "not supported; meshes drawn in their bind pose");
+        if (!model_.animations.empty()) warn("animations", "animation", "not supported; the scene is drawn unanimated");
     }
 
     // Buffers and images through LoadContext (see the top of the file).
@@ -242,13 +307,19 @@ private:
         glm::mat4 world;
     };
 
+    // A node's camera and world matrix.
+    struct CameraNode {
+        int node, camera;
+        glm::mat4 world;
+    };
+
     // Walks the hierarchy with an explicit stack (a chain of 100k nodes would
     // overflow the call stack), listing the nodes with a mesh in depth-first,
     // child-list order. glTF nodes form disjoint strict trees: a node
     // reached a second time has two parents or is its own ancestor, and
     // walking such a graph could take exponential time (each node listing
     // the next one twice), so it is an error.
-    std::vector<Instance> visitScene(const std::vector<int>& roots) const
+    std::vector<Instance> visitScene(const std::vector<int>& roots, std::vector<CameraNode>& cameras) const
     {
         std::vector<Instance> instances;
         std::vector<bool> reached(model_.nodes.size(), false);
@@ -275,6 +346,7 @@ private:
                          ", which does not exist");
                 instances.push_back({node.mesh, world});
             }
+            if (node.camera >= 0) cameras.push_back({index, node.camera, world});
             for (auto c = node.children.rbegin(); c != node.children.rend(); ++c)
                 push(*c, world, "as a child of node " + std::to_string(index));
         }
@@ -365,24 +437,118 @@ private:
 
     // ---- meshes ---------------------------------------------------------
 
+    // Each material mapped once (gltf_material.h), its warnings given once.
     Material material(int index) const
     {
         if (index < 0) return quickLookMaterial();
         if (std::size_t(index) >= model_.materials.size()) fail("material " + std::to_string(index) + " does not exist");
+        if (materials_.size() != model_.materials.size()) materials_.resize(model_.materials.size());
+        std::optional<Material>& cached = materials_[std::size_t(index)];
+        if (!cached) cached = mapMaterial(index);
+        return *cached;
+    }
+
+    Material mapMaterial(int index) const
+    {
         const tinygltf::Material& m = model_.materials[std::size_t(index)];
-        Material out = quickLookMaterial();
-        const std::vector<double>& base = m.pbrMetallicRoughness.baseColorFactor;
-        if (base.size() >= 3) out.kd = glm::vec3(float(base[0]), float(base[1]), float(base[2]));
-        out.ka = 0.1f * out.kd;
-        out.ks = glm::vec3(0.5f);
-        out.n = 32.0f;
-        if (m.emissiveFactor.size() == 3)
-            out.ke = glm::vec3(float(m.emissiveFactor[0]), float(m.emissiveFactor[1]), float(m.emissiveFactor[2]));
-        const glm::vec3 coefficients[] = {out.ke, out.kd};
-        for (const glm::vec3& c : coefficients)
-            if (!std::isfinite(c.x + c.y + c.z) || glm::any(glm::lessThan(c, glm::vec3(0.0f))))
-                fail("material " + std::to_string(index) + ": colour factors must be finite and >= 0");
+        const std::string where = "materials[" + std::to_string(index) + "]";
+        const auto bad = [&](const std::string& what) { fail("material " + std::to_string(index) + ": " + what); };
+        // Factors: finite numbers; colours also >= 0.
+        const auto number = [&](const tinygltf::Value& v, const char* what, double fallback) {
+            if (!v.IsNumber()) return fallback;
+            const double d = v.GetNumberAsDouble();
+            if (!std::isfinite(d) || d < 0) bad(std::string(what) + " must be finite and >= 0");
+            return d;
+        };
+        const auto colour = [&](const std::vector<double>& v, glm::vec3 fallback) {
+            if (v.size() >= 3) fallback = glm::vec3(float(v[0]), float(v[1]), float(v[2]));
+            if (!std::isfinite(fallback.x + fallback.y + fallback.z) || glm::any(glm::lessThan(fallback, glm::vec3(0.0f))))
+                bad("colour factors must be finite and >= 0");
+            return fallback;
+        };
+        const auto valueColour = [&](const tinygltf::Value& v, glm::vec3 fallback) {
+            std::vector<double> c;
+            if (v.IsArray())
+                for (std::size_t i = 0; i < v.ArrayLen() && i < 3; ++i)
+                    c.push_back(v.Get(int(i)).IsNumber() ? v.Get(int(i)).GetNumberAsDouble() : -1.0);
+            return colour(c, fallback);
+        };
+        const auto texture = [&](int textureIndex, const std::string& name) {
+            if (textureIndex >= 0)
+                warn(where + "." + name, "texture", "textures are not supported; the material's factors alone are used");
+        };
+        const glm::vec3 emissive = colour(m.emissiveFactor, glm::vec3(0.0f));
+        float strength = 1.0f;
+        Material out;
+        for (const auto& [name, value] : m.extensions) {
+            if (name == "KHR_materials_emissive_strength")
+                strength = float(number(value.Get("emissiveStrength"), "emissiveStrength", 1.0));
+            else if (name != "KHR_materials_pbrSpecularGlossiness")
+                warn(where + ".extensions", printable(name, 80), "material extension not supported, ignored");
+        }
+        if (const auto sg = m.extensions.find("KHR_materials_pbrSpecularGlossiness"); sg != m.extensions.end()) {
+            const tinygltf::Value& v = sg->second;
+            GltfSpecularGlossiness g;
+            g.diffuse = valueColour(v.Get("diffuseFactor"), glm::vec3(1.0f));
+            g.specular = valueColour(v.Get("specularFactor"), glm::vec3(1.0f));
+            g.glossiness = float(number(v.Get("glossinessFactor"), "glossinessFactor", 1.0));
+            g.emissive = emissive;
+            g.emissiveStrength = strength;
+            for (const char* t : {"diffuseTexture", "specularGlossinessTexture"})
+                if (v.Has(t)) texture(0, std::string("extensions.KHR_materials_pbrSpecularGlossiness.") + t);
+            out = phongOf(g);
+        } else {
+            const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+            GltfMetallicRoughness g;
+            g.baseColor = colour(pbr.baseColorFactor, glm::vec3(1.0f));
+            if (!std::isfinite(pbr.metallicFactor) || !std::isfinite(pbr.roughnessFactor))
+                bad("metallicFactor and roughnessFactor must be finite");
+            g.metallic = float(pbr.metallicFactor);
+            g.roughness = float(pbr.roughnessFactor);
+            g.emissive = emissive;
+            g.emissiveStrength = strength;
+            texture(pbr.baseColorTexture.index, "pbrMetallicRoughness.baseColorTexture");
+            texture(pbr.metallicRoughnessTexture.index, "pbrMetallicRoughness.metallicRoughnessTexture");
+            out = phongOf(g);
+        }
+        if (!std::isfinite(out.ke.x + out.ke.y + out.ke.z)) bad("emissive colour is not finite in single precision");
+        texture(m.normalTexture.index, "normalTexture");
+        texture(m.occlusionTexture.index, "occlusionTexture");
+        texture(m.emissiveTexture.index, "emissiveTexture");
+        if (!m.alphaMode.empty() && m.alphaMode != "OPAQUE")
+            warn(where + ".alphaMode", "transparency (alphaMode " + printable(m.alphaMode) + ")", "not supported, drawn opaque");
         return out;
+    }
+
+    // The camera LoadOptions::gltfCamera picks, for a scene that wants one.
+    void pickCamera(const std::vector<CameraNode>& cameras) const
+    {
+        if (!context_.cameraWanted()) return;
+        const int wanted = context_.options().gltfCamera;
+        if (wanted == LoadOptions::kQuickLookCamera || (cameras.empty() && wanted == 0)) return;
+        if (wanted < 0 || std::size_t(wanted) >= cameras.size())
+            fail("camera " + std::to_string(wanted) + " asked for (LoadOptions::gltfCamera, --gltf-camera), but the scene has " +
+                 std::to_string(cameras.size()) + " camera node" + (cameras.size() == 1 ? "" : "s") + " (counting from 0)");
+        const CameraNode& c = cameras[std::size_t(wanted)];
+        const std::string where = "node " + std::to_string(c.node) + " camera " + std::to_string(c.camera);
+        if (std::size_t(c.camera) >= model_.cameras.size()) fail(where + ": camera does not exist");
+        const tinygltf::Camera& gc = model_.cameras[std::size_t(c.camera)];
+        GltfCamera g;
+        if (gc.type == "orthographic") {
+            g.orthographic = true;
+            g.ymag = gc.orthographic.ymag;
+            g.znear = gc.orthographic.znear;
+            g.zfar = gc.orthographic.zfar;
+        } else if (gc.type == "perspective") {
+            g.yfov = gc.perspective.yfov;
+            g.znear = gc.perspective.znear;
+            if (gc.perspective.zfar > 0) g.zfar = gc.perspective.zfar;
+        } else {
+            fail(where + ": type '" + printable(gc.type) + "' is neither perspective nor orthographic");
+        }
+        std::vector<PlacedPositions> placed;
+        for (const Mesh& m : meshes_) placed.push_back({m.positions, &m.model});
+        context_.offerCamera(cameraOf(g, c.world, boundingSphere(placed), path_ + ": " + where));
     }
 
     // Triangles of a list, strip or fan, with the winding rules of the glTF
@@ -501,6 +667,8 @@ private:
             if (!isTriangleMode(mode)) continue;
             const std::string where = primitiveLabel(meshIndex, pi);
             const int positions = positionAccessor(prim, where);
+            bool repair = false;
+            if (!prim.targets.empty()) warn(where + " targets", "morph targets", "not supported; drawn without them");
             Mesh mesh;
             mesh.name = fileNameOf(path_) + ": " + meshName;
             if (gm.primitives.size() > 1) mesh.name.append("#").append(std::to_string(pi));
@@ -514,8 +682,12 @@ private:
                          std::to_string(mesh.positions.size()) + " positions");
                 for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
                     const std::optional<glm::vec3> n = unitInDouble(mesh.normals[i]); // finite, checked above
-                    if (!n) fail(where + " NORMAL: element " + std::to_string(i) + " is zero");
-                    mesh.normals[i] = *n;
+                    if (!n) {
+                        warn(where + " NORMAL: element " + std::to_string(i), "zero-length normal",
+                             "replaced by the averaged normal of its corners");
+                        repair = true;
+                    }
+                    mesh.normals[i] = n ? *n : glm::vec3(0.0f); // the mark of normal_repair.h
                 }
             }
             std::vector<std::uint32_t> indices;
@@ -534,6 +706,12 @@ private:
             // empty list) is skipped like points and lines: a mesh that
             // draws nothing, and may have no normals to draw with.
             if (mesh.triangles.empty()) continue;
+            if (repair) {
+                const std::size_t before = mesh.positions.size();
+                repairMarkedNormals(mesh);
+                const std::uint64_t grown = mesh.positions.size() - before;
+                context_.budget().require(path_ + ": " + where + " (vertices of repaired normals)", {grown, grown, 0});
+            }
             out.push_back(std::move(mesh));
         }
         return out;
@@ -546,6 +724,7 @@ private:
     std::string refusal_;         // the first file the callbacks refused
     tinygltf::Model model_;
     std::vector<Mesh> meshes_;
+    mutable std::vector<std::optional<Material>> materials_; // mapped on first use
 };
 
 } // namespace
