@@ -121,6 +121,7 @@ private:
         if (bytes_.size() > UINT32_MAX) fail("file is larger than the 4 GiB tinygltf can read");
         const bool binary = lowerExtension(path_) == ".glb";
         checkJsonDepth(bytes_, binary);
+        checkVersion(binary);
         checkRequiredExtensions(binary);
         tinygltf::TinyGLTF loader;
         loader.SetImageLoader(ignoreImage, nullptr);
@@ -158,6 +159,24 @@ private:
         const auto [json, base] = jsonOf(bytes, binary);
         if (const std::size_t at = jsonNestingBeyond(json, kMaxJsonDepth); at != std::string_view::npos)
             throwByteError(path_, base + at, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    }
+
+    // glTF 1.0 files (which tinygltf half reads, to "no triangle
+    // primitives" or "Invalid glTF binary") are refused as what they are.
+    void checkVersion(bool binary) const
+    {
+        if (binary && bytes_.size() >= 8 && bytes_.substr(0, 4) == "glTF") {
+            std::uint32_t version;
+            std::memcpy(&version, bytes_.data() + 4, 4);
+            if (version != 2) fail("binary glTF version " + std::to_string(version) + " is not supported (only glTF 2.0)");
+        }
+        const auto json = nlohmann::json::parse(jsonOf(bytes_, binary).first, nullptr, false);
+        if (json.is_discarded() || !json.is_object()) return;
+        const auto asset = json.find("asset");
+        if (asset == json.end() || !asset->is_object()) return;
+        const auto version = asset->find("version");
+        if (version != asset->end() && version->is_string() && version->get<std::string>().substr(0, 2) != "2.")
+            fail("glTF version " + printable(version->get<std::string>()) + " is not supported (only glTF 2.0)");
     }
 
     // "requires KHR_draco_mesh_compression, which is not supported", before
