@@ -176,7 +176,7 @@ private:
     {
         const std::string_view rest = trimSpace(line.substr(std::size_t(keyword.data() + keyword.size() - line.data())));
         if (keyword == "mtllib") readMaterialLibraries(rest, path_, line_, context_, materials_);
-        else if (keyword == "usemtl") material_ = std::string(rest);
+        else if (keyword == "usemtl") material_ = std::string(rest); // "" is a name too (see obj_materials.cpp)
         else if (keyword == "o") {
             object_ = std::string(rest);
             group_.clear();
@@ -189,7 +189,8 @@ private:
     {
         if (partKnown_) return part_;
         const std::string label = object_.empty() || group_.empty() ? object_ + group_ : object_ + "/" + group_;
-        const auto [it, inserted] = partIndex_.try_emplace(label + '\0' + material_, std::uint32_t(parts_.size()));
+        const std::string key = label + (material_ ? '\1' + *material_ : std::string(1, '\0'));
+        const auto [it, inserted] = partIndex_.try_emplace(key, std::uint32_t(parts_.size()));
         if (inserted) parts_.push_back({label, material_, line_});
         part_ = it->second;
         partKnown_ = true;
@@ -277,9 +278,10 @@ private:
             Mesh& m = split[p];
             m.name = fileNameOf(path_);
             const Part& part = parts_[p];
-            if (!part.label.empty() || !part.material.empty()) m.name += ":";
+            const bool named = part.material && !part.material->empty();
+            if (!part.label.empty() || named) m.name += ":";
             if (!part.label.empty()) m.name += " " + part.label;
-            if (!part.material.empty()) m.name += " [" + part.material + "]";
+            if (named) m.name += " [" + *part.material + "]";
             m.material = materials[p];
             out.push_back(std::move(m));
         }
@@ -287,16 +289,17 @@ private:
     }
 
     struct Part {
-        std::string label, material;
+        std::string label;
+        std::optional<std::string> material; // none: no usemtl
         std::size_t line; // of its first face
     };
 
     Material materialOf(const Part& part)
     {
-        if (part.material.empty()) return quickLookMaterial();
-        if (const auto it = materials_.find(part.material); it != materials_.end()) return it->second;
+        if (!part.material) return quickLookMaterial();
+        if (const auto it = materials_.find(*part.material); it != materials_.end()) return it->second;
         std::string message = "'"; // appended: GCC 12 warns falsely (-Wrestrict) about "'" + string
-        message += printable(part.material);
+        message += printable(*part.material);
         message += "' is in no mtllib file; drawn with the quick-look material";
         context_.warnings().addLine(path_, part.line, "undefined material", message);
         return quickLookMaterial();
@@ -354,7 +357,8 @@ private:
     LoadBudget& budget_;
     bool repairNormals_ = false; // a used normal may be a mark (normal_repair.h)
     ObjMaterials materials_;
-    std::string object_, group_, material_;
+    std::string object_, group_;
+    std::optional<std::string> material_; // of the last usemtl
     std::vector<Part> parts_;
     std::unordered_map<std::string, std::uint32_t> partIndex_;
     std::uint32_t part_ = 0;

@@ -41,9 +41,9 @@ public:
             if (!tokens.next(keyword)) continue;
             if (keyword == "newmtl") {
                 finish();
-                const std::string_view name = restAfter(line, keyword);
-                if (name.empty()) fail("newmtl needs a name");
-                name_ = std::string(name);
+                // An empty name is a name (Blender writes "newmtl " for a
+                // material without one, and "usemtl " for its faces).
+                name_ = std::string(restAfter(line, keyword));
                 current_ = quickLookMaterial();
                 hasKa_ = false;
                 open_ = true;
