@@ -1,6 +1,7 @@
 #include "scene/gltf_camera.h"
 
 #include "phongrast/error.h"
+#include "scene/text_reader.h"
 
 #include <cmath>
 #include <numbers>
@@ -28,12 +29,15 @@ Camera cameraOf(const GltfCamera& g, const glm::mat4& world, const glm::vec4& sp
         if (!(g.znear >= 0 && std::isfinite(g.znear))) fail("orthographic znear must be at least 0");
         if (!g.zfar) fail("orthographic zfar is required");
         c.projection = Projection::Orthographic;
-        c.orthoHeight = float(2.0 * std::abs(g.ymag));
+        c.orthoHeight = toFloatOrNaN(2.0 * std::abs(g.ymag));
+        if (!std::isfinite(c.orthoHeight)) fail("orthographic ymag is beyond float range");
     }
-    c.near = float(g.znear);
+    c.near = toFloatOrNaN(g.znear);
+    if (!std::isfinite(c.near)) fail("znear is beyond float range");
     if (g.zfar) {
         if (!(*g.zfar > g.znear && std::isfinite(*g.zfar))) fail("zfar must be greater than znear");
-        c.far = float(*g.zfar);
+        c.far = toFloatOrNaN(*g.zfar);
+        if (!std::isfinite(c.far) || !(c.far > c.near)) fail("zfar is beyond float range or rounds to znear");
     } else {
         // Just beyond everything there is to see, and never at the near plane.
         const float reach = glm::length(glm::vec3(sphere) - c.eye) + sphere.w;
