@@ -292,6 +292,14 @@ TEST(LoadObj, MissingOrUndefinedMaterialsAreWarningsNotErrors)
     EXPECT_TRUE(mentions(errorOf([&] { loadMeshFile(bad); }), {badMtl + ":2: Kd value -1 is outside 0"}));
 }
 
+TEST(LoadObj, Utf16IsRefusedByNameAndAUtf8MarkIsSkipped)
+{
+    const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    EXPECT_EQ(loadObj(writeTemp("bom.obj", "\xEF\xBB\xBF" + triangle)).triangles.size(), 1u);
+    const std::string utf16 = writeTemp("utf16.obj", std::string("\xFE\xFF\0v", 4));
+    EXPECT_EQ(errorOf([&] { loadObj(utf16); }), utf16 + ":1: UTF-16 text is not supported (OBJ files are read as ASCII or UTF-8)");
+}
+
 // ---- repaired normals ---------------------------------------------------------
 
 // The zero normal of the fold's edge vertex becomes, at each corner, the
@@ -355,7 +363,9 @@ std::string quadGltf(const std::string& moreNodes, const std::string& cameras, c
     std::string nodes = R"([{"mesh": 0})" + moreNodes + "]";
     std::string roots = "[0";
     int count = 1;
-    for (std::size_t at = moreNodes.find('{'); at != std::string::npos; at = moreNodes.find('{', at + 1)) roots += "," + std::to_string(count++);
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "," + string.
+    for (std::size_t at = moreNodes.find('{'); at != std::string::npos; at = moreNodes.find('{', at + 1))
+        roots.append(",").append(std::to_string(count++));
     roots += "]";
     std::string text = R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": )" + roots + R"(}], "nodes": )" + nodes;
     text += R"(, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1)";

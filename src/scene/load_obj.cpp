@@ -378,6 +378,11 @@ private:
 
 std::vector<Mesh> loadObjBytes(std::string_view bytes, const std::string& name, LoadContext& context, bool wholeFile)
 {
+    // A UTF-8 byte order mark is no statement; UTF-16 text is not read
+    // (said so, rather than as an unknown statement of odd bytes).
+    if (bytes.substr(0, 3) == "\xEF\xBB\xBF") bytes.remove_prefix(3);
+    if (bytes.substr(0, 2) == "\xFE\xFF" || bytes.substr(0, 2) == "\xFF\xFE")
+        throwLineError(name, 1, "UTF-16 text is not supported (OBJ files are read as ASCII or UTF-8)");
     return ObjParser(bytes, name, context).parse(wholeFile);
 }
 
