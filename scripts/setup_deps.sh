@@ -9,7 +9,7 @@ packages=(
   build-essential cmake pkg-config
   libembree-dev libtbb-dev libglm-dev libbenchmark-dev libopenimageio-dev libgtest-dev
   nlohmann-json3-dev libtinygltf-dev
-  assimp-testmodels   # real meshes (Wuson.ply) for tests and benchmarks
+  assimp-testmodels   # real meshes (Wuson.ply) for tests and benchmarks; tests/test_asset_sweep.cpp draws them all
   # optional parts, built or used when found:
   libosmesa6-dev      # Mesa llvmpipe for bench/osmesa_* (phongrast_bench_llvmpipe)
   python3-matplotlib  # scripts/plot_bench.py

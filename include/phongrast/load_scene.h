@@ -11,7 +11,7 @@
 //   glTF                               "file: mesh 0 primitive 1 indices: what"
 // Meshes keep the file's triangle order and counter-clockwise winding, are
 // named after the file and get the quick-look material unless the file has
-// its own (glTF). A loader never returns a mesh without triangles: a glTF
+// its own (glTF, an OBJ's mtllib). A loader never returns a mesh without triangles: a glTF
 // primitive that makes none (points, lines, a strip of two vertices) is
 // skipped, and a file that makes none at all is an error.
 //
