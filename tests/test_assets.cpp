@@ -271,6 +271,23 @@ TEST(LoadObj, MaterialColoursAreThePhongEquationsOfTheMtl)
     EXPECT_LT(glm::length(right - wantRight), 1e-5f) << right.x << " " << right.y << " " << right.z;
 }
 
+// Normals of a file without them are averaged over the whole file before it
+// is cut by material: no seam where the material changes.
+TEST(LoadObj, GroupsOfAFileWithoutNormalsShareTheirAveragedNormals)
+{
+    const std::string path = writeTemp("fold.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv -1 0 0.2\ng a\nf 1 2 3\ng b\nf 1 3 4\n");
+    const std::vector<Mesh> meshes = loadMeshFile(path);
+    ASSERT_EQ(meshes.size(), 2u);
+    const auto normalAt = [](const Mesh& m, const glm::vec3& p) {
+        for (std::size_t i = 0; i < m.positions.size(); ++i)
+            if (m.positions[i] == p) return m.normals.at(i);
+        return glm::vec3(0.0f);
+    };
+    const glm::vec3 a = normalAt(meshes[0], {0, 0, 0}), b = normalAt(meshes[1], {0, 0, 0});
+    EXPECT_LT(glm::length(a - b), 1e-6f);
+    EXPECT_GT(a.x, 0.0f); // tilted by the second face, not face 1's +Z
+}
+
 TEST(LoadObj, MissingOrUndefinedMaterialsAreWarningsNotErrors)
 {
     const std::string path = writeTemp("missing_mtl.obj", "mtllib nowhere.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");

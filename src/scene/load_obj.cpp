@@ -25,6 +25,7 @@
 // leave seams that are neither the file's nor ours).
 #include "phongrast/error.h"
 #include "phongrast/load_scene.h"
+#include "phongrast/vertex_normals.h"
 #include "scene/load_context.h"
 #include "scene/mesh_split.h"
 #include "scene/normal_repair.h"
@@ -268,6 +269,13 @@ private:
             whole.material = oneMaterial ? materials[0] : quickLookMaterial();
             out.push_back(std::move(whole));
             return out;
+        }
+        // Averaged before the cut, over the whole file: averaged per part, a
+        // smooth surface would show a seam where its material changes. (So a
+        // JSON scene's "crease" does not apply to an OBJ of several parts.)
+        if (whole.normals.empty()) {
+            computeVertexNormals(whole, whole.creaseDegrees); // keeps triangle order and count
+            budget_.require(path_ + " (normals averaged over all groups)", countOf(whole));
         }
         std::vector<Mesh> split = splitByPart(whole, partOfTriangle_, parts_.size());
         GeometryCount total;
