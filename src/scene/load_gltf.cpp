@@ -655,7 +655,7 @@ private:
             if (mesh.triangles.empty()) continue;
             if (repair) {
                 const std::size_t before = mesh.positions.size();
-                repairMarkedNormals(mesh);
+                repairMarkedNormals(mesh, path_ + ": " + where);
                 const std::uint64_t grown = mesh.positions.size() - before;
                 context_.budget().require(path_ + ": " + where + " (vertices of repaired normals)", {grown, grown, 0});
             }

@@ -96,7 +96,7 @@ public:
         if (corners_.empty()) throw Error(path_ + ": no faces (points and lines are not drawn)");
         Mesh whole = buildMesh();
         if (repairNormals_) {
-            repairMarkedNormals(whole);
+            repairMarkedNormals(whole, path_);
             budget_.require(path_ + " (vertices of repaired normals)", countOf(whole));
         }
         return splitIntoParts(std::move(whole), wholeFile);
@@ -274,7 +274,11 @@ private:
         // smooth surface would show a seam where its material changes. (So a
         // JSON scene's "crease" does not apply to an OBJ of several parts.)
         if (whole.normals.empty()) {
-            computeVertexNormals(whole, whole.creaseDegrees); // keeps triangle order and count
+            try {
+                computeVertexNormals(whole, whole.creaseDegrees); // keeps triangle order and count
+            } catch (const Error& e) {
+                throw Error(path_ + ": " + e.what());
+            }
             budget_.require(path_ + " (normals averaged over all groups)", countOf(whole));
         }
         std::vector<Mesh> split = splitByPart(whole, partOfTriangle_, parts_.size());

@@ -101,7 +101,7 @@ public:
         else readBinary();
         if (mesh_.triangles.empty()) throw Error(path_ + ": no faces (point clouds are not drawn)");
         if (repairNormals_) {
-            repairMarkedNormals(mesh_);
+            repairMarkedNormals(mesh_, path_);
             budget_.require(path_ + " (vertices of repaired normals)", countOf(mesh_));
         }
         return std::move(mesh_);

@@ -1,5 +1,6 @@
 #include "scene/normal_repair.h"
 
+#include "phongrast/error.h"
 #include "phongrast/vertex_normals.h"
 
 #include <cmath>
@@ -10,7 +11,7 @@
 
 namespace phongrast {
 
-std::size_t repairMarkedNormals(Mesh& mesh)
+std::size_t repairMarkedNormals(Mesh& mesh, const std::string& where)
 {
     std::vector<bool> bad(mesh.normals.size(), false);
     std::size_t badCount = 0;
@@ -26,7 +27,11 @@ std::size_t repairMarkedNormals(Mesh& mesh)
     Mesh averaged;
     averaged.positions = mesh.positions;
     averaged.triangles = mesh.triangles;
-    computeVertexNormals(averaged, mesh.creaseDegrees);
+    try {
+        computeVertexNormals(averaged, mesh.creaseDegrees);
+    } catch (const Error& e) {
+        throw Error(where + ": repairing normals: " + e.what());
+    }
 
     // A marked vertex takes its first corner's normal in place; a corner with
     // another normal gets a vertex of its own (one per distinct normal).

@@ -9,6 +9,7 @@
 #include "phongrast/scene.h"
 
 #include <cstddef>
+#include <string>
 
 namespace phongrast {
 
@@ -20,7 +21,8 @@ inline bool isMarkedBadNormal(const glm::vec3& n) { return n.x == 0.0f && n.y ==
 // positions may grow (by at most three per triangle); a marked vertex no
 // triangle uses gets +Z (it is never drawn), as does a corner of faces
 // without area. Triangle order and count are kept. Returns the count of
-// vertices repaired. Throws Error when averaging does (vertex_normals.h).
-std::size_t repairMarkedNormals(Mesh& mesh);
+// vertices repaired. Throws Error "where: ..." when averaging does
+// (vertex_normals.h).
+std::size_t repairMarkedNormals(Mesh& mesh, const std::string& where);
 
 } // namespace phongrast
