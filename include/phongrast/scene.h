@@ -98,11 +98,16 @@ struct Camera {
     std::optional<CameraMatrices> matrices;
 };
 
-// Indexed triangles with optional per-vertex normals.
+// Indexed triangles with optional per-vertex normals and colours.
 struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;     // empty, or one unit normal per position
+    // Empty, or one linear RGB colour (finite, >= 0) per position: the
+    // vertex's diffuse and ambient coefficients, kd = ka = colour, in place of
+    // the material's kd and ka (whose ke, ks and n still apply); interpolated
+    // across triangles like the normals (see README, "Per-vertex colours").
+    std::vector<glm::vec3> colors;
     std::vector<glm::uvec3> triangles;  // counter-clockwise seen from the front
     glm::mat4 model{1.0f};              // object -> world
     Material material;

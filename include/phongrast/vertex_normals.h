@@ -15,8 +15,9 @@
 
 namespace phongrast {
 
-// Replaces mesh.positions, normals and triangles with a mesh that has one
-// normal per vertex; triangle order and count are kept.
+// Replaces mesh.positions, normals and triangles (and colours, when it has
+// them) with a mesh that has one normal per vertex; triangle order and count
+// are kept. Vertices of different colours stay apart even where they weld.
 PHONGRAST_API void computeVertexNormals(Mesh& mesh, float creaseDegrees);
 
 } // namespace phongrast

@@ -104,6 +104,15 @@ bool allFiniteNonZero(const glm::vec3* v, std::size_t n)
     return zero == 0;
 }
 
+// Finite and >= 0 for sure when no word has its sign bit set or is inf or
+// NaN (-0, which passes the per-element test, fails only the block test).
+bool allFiniteNonNegative(const glm::vec3* v, std::size_t n)
+{
+    std::uint32_t acc = 0;
+    for (std::size_t w = 0; w < 3 * n; ++w) acc |= nonFiniteBit(word(v, w)) | word(v, w);
+    return (acc >> 31) == 0;
+}
+
 // Every index < n for sure when their OR is (no index exceeds their OR); else
 // compared one by one.
 bool allBelow(const glm::uvec3* t, std::size_t count, std::size_t n)
@@ -320,6 +329,17 @@ void validateMeshGeometry(const Mesh& mesh, const std::string& where)
                 [&](std::size_t first, std::size_t n) { return allFiniteNonZero(normals + first, n); },
                 [&](std::size_t i) { return !finite(normals[i]) || glm::length(normals[i]) == 0.0f; }))
             throw Error(where + ": normal " + std::to_string(*i) + " is not a finite non-zero vector");
+    }
+    if (!mesh.colors.empty()) {
+        if (mesh.colors.size() != mesh.positions.size())
+            throw Error(where + ": " + std::to_string(mesh.colors.size()) + " colours for " +
+                        std::to_string(mesh.positions.size()) + " positions");
+        const glm::vec3* colors = mesh.colors.data();
+        if (const auto i = firstBad(
+                mesh.colors.size(),
+                [&](std::size_t first, std::size_t n) { return allFiniteNonNegative(colors + first, n); },
+                [&](std::size_t i) { return !finite(colors[i]) || glm::any(glm::lessThan(colors[i], glm::vec3(0.0f))); }))
+            throw Error(where + ": colour " + std::to_string(*i) + " is not finite and >= 0 (it is a kd and ka)");
     }
     const glm::uvec3* triangles = mesh.triangles.data();
     const std::size_t vertexCount = mesh.positions.size();

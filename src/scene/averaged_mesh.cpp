@@ -12,6 +12,7 @@ std::optional<Mesh> averagedNormals(const Mesh& source, std::vector<glm::vec3> p
     Mesh averaged;
     averaged.positions = std::move(positions);
     averaged.triangles = source.triangles;
+    averaged.colors = source.colors; // split with the vertices
     try {
         computeVertexNormals(averaged, creaseDegrees);
     } catch (const Error& e) {

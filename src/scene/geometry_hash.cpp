@@ -38,7 +38,10 @@ std::uint64_t geometryHash(const Mesh& mesh)
     const auto* positions = reinterpret_cast<const unsigned char*>(mesh.positions.data());
     const auto* triangles = reinterpret_cast<const unsigned char*>(mesh.triangles.data());
     const std::uint64_t h = hashBytes(positions, mesh.positions.size() * sizeof(glm::vec3), 0x70686f6e67ull);
-    return hashBytes(triangles, mesh.triangles.size() * sizeof(glm::uvec3), h);
+    const std::uint64_t g = hashBytes(triangles, mesh.triangles.size() * sizeof(glm::uvec3), h);
+    if (mesh.colors.empty()) return g; // the hash of a mesh without colours is what it always was
+    const auto* colors = reinterpret_cast<const unsigned char*>(mesh.colors.data());
+    return hashBytes(colors, mesh.colors.size() * sizeof(glm::vec3), g ^ 0x636f6c6f7572ull);
 }
 
 } // namespace phongrast

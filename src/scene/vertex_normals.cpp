@@ -244,8 +244,8 @@ private:
     std::vector<std::pair<VecKey, std::uint32_t>> byNormal_;
 };
 
-// The output vertices: per welded vertex, corners whose normals and
-// positions compare equal share one ("classes", numbered per vertex from
+// The output vertices: per welded vertex, corners whose normals,
+// positions and colours (when the mesh has them) compare equal share one ("classes", numbered per vertex from
 // base[w]), which keeps the normal of its first corner in face order, the
 // one the numbering in computeVertexNormals meets first.
 struct CornerClasses {
@@ -260,7 +260,8 @@ CornerClasses classifyCorners(const Mesh& mesh, const Corners& c, const VertexSu
     classes.of.resize(3 * mesh.triangles.size());
     classes.base.resize(c.at.size());
     CornerNormals normals(c, sums);
-    std::vector<std::tuple<VecKey, VecKey, std::uint32_t>> byVertex;
+    std::vector<std::tuple<VecKey, VecKey, VecKey, std::uint32_t>> byVertex;
+    const bool colored = !mesh.colors.empty();
     for (std::size_t w = 0; w < c.at.size(); ++w) {
         classes.base[w] = classes.normal.size();
         const std::vector<std::uint32_t>& corners = c.at[w];
@@ -269,12 +270,15 @@ CornerClasses classifyCorners(const Mesh& mesh, const Corners& c, const VertexSu
         byVertex.clear();
         for (std::uint32_t i = 0; i < corners.size(); ++i) {
             const std::uint32_t corner = corners[i];
-            byVertex.emplace_back(keyOf(normalOf[i]), keyOf(mesh.positions[mesh.triangles[corner / 3][corner % 3]]), i);
+            const unsigned original = mesh.triangles[corner / 3][corner % 3];
+            byVertex.emplace_back(keyOf(normalOf[i]), keyOf(mesh.positions[original]),
+                                  keyOf(colored ? mesh.colors[original] : glm::vec3(0.0f)), i);
         }
         std::sort(byVertex.begin(), byVertex.end()); // a class's corners in face order
         for (std::size_t i = 0; i < byVertex.size(); ++i) {
-            const auto& [n, p, k] = byVertex[i];
-            if (i == 0 || n != std::get<0>(byVertex[i - 1]) || p != std::get<1>(byVertex[i - 1]))
+            const auto& [n, p, rgb, k] = byVertex[i];
+            if (i == 0 || n != std::get<0>(byVertex[i - 1]) || p != std::get<1>(byVertex[i - 1]) ||
+                rgb != std::get<2>(byVertex[i - 1]))
                 classes.normal.push_back(normalOf[k]);
             classes.of[corners[k]] = std::uint32_t(classes.normal.size() - 1 - classes.base[w]);
         }
@@ -294,7 +298,7 @@ void computeVertexNormals(Mesh& mesh, float creaseDegrees)
     // Output vertices numbered in order of first use, face by face.
     const std::size_t faceCount = mesh.triangles.size();
     std::vector<std::uint32_t> indexOfClass(classes.normal.size(), ~0u);
-    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec3> positions, normals, colors;
     std::vector<glm::uvec3> triangles(faceCount);
     for (std::size_t f = 0; f < faceCount; ++f) {
         for (int k = 0; k < 3; ++k) {
@@ -304,12 +308,14 @@ void computeVertexNormals(Mesh& mesh, float creaseDegrees)
                 indexOfClass[cls] = std::uint32_t(positions.size());
                 positions.push_back(mesh.positions[original]);
                 normals.push_back(classes.normal[cls]);
+                if (!mesh.colors.empty()) colors.push_back(mesh.colors[original]);
             }
             triangles[f][k] = indexOfClass[cls];
         }
     }
     mesh.positions = std::move(positions);
     mesh.normals = std::move(normals);
+    mesh.colors = std::move(colors);
     mesh.triangles = std::move(triangles);
 }
 
