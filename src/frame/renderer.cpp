@@ -132,7 +132,8 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
     const auto frontEndDone = std::chrono::steady_clock::now();
     std::vector<ShadeParams> params(frame.meshes.size());
     for (std::size_t i = 0; i < frame.meshes.size(); ++i)
-        params[i] = {&frame.meshes[i].mesh->material, &frame.lights, frame.meshes[i].shading};
+        params[i] = {&frame.meshes[i].mesh->material, &frame.lights, frame.meshes[i].shading,
+                     !frame.meshes[i].mesh->colors.empty()};
     const TileOutput output(target, frame.background, options.width, options.height);
     const TileJob job{&grid, batches.data(), batchCount, &params, &kernels, &output};
     tbb::combinable<TileCounters> tileCounters;

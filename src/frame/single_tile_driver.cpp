@@ -28,7 +28,7 @@ void prepareSingleTile(const Scene& scene, const RenderOptions& options, const K
         outcodes.resize(f.vertices[m].size()); // the vertex stage's (bit-identical to computeOutcodes)
         kernels.transformVertices(f.frame, mesh, 0, f.vertices[m].size(), f.vertices[m].data(), f.screen[m].data(),
                                   outcodes.data());
-        f.params.push_back({&mesh.mesh->material, &f.frame.lights, mesh.shading});
+        f.params.push_back({&mesh.mesh->material, &f.frame.lights, mesh.shading, !mesh.mesh->colors.empty()});
         const std::uint32_t count = std::uint32_t(mesh.mesh->triangles.size());
         for (std::uint32_t t = 0; t < count; ++t) {
             const int n =

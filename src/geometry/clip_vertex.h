@@ -11,7 +11,8 @@ struct ClipVertex {
     glm::vec4 clip;      // projection * eye position
     glm::vec3 eyePos;    // eye-space position (Phong lighting)
     glm::vec3 eyeNormal; // eye-space normal, unit at mesh vertices (Phong, Gouraud)
-    glm::vec3 color;     // lit colour (Gouraud, Flat)
+    glm::vec3 color;     // Gouraud: the lit colour; Flat and Phong: the mesh's vertex colour (kd = ka), if it
+                         // has colours (Mesh::colors), else 0
 };
 
 inline ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t)

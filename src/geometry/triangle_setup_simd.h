@@ -41,7 +41,9 @@ inline constexpr std::int32_t kLaneSetupSpread = 1 << 14; // subpixels: 64 pixel
 // A ClipVertex as floats (the flat colour's gathers read its eye position).
 inline constexpr int kClipVertexFloats = int(sizeof(ClipVertex) / sizeof(float));
 inline constexpr int kEyePositionFloat = int(offsetof(ClipVertex, eyePos) / sizeof(float));
-static_assert(sizeof(ClipVertex) % sizeof(float) == 0 && offsetof(ClipVertex, eyePos) % sizeof(float) == 0);
+inline constexpr int kColorFloat = int(offsetof(ClipVertex, color) / sizeof(float));
+static_assert(sizeof(ClipVertex) % sizeof(float) == 0 && offsetof(ClipVertex, eyePos) % sizeof(float) == 0 &&
+              offsetof(ClipVertex, color) % sizeof(float) == 0);
 
 // One Plane (a, b, c) of W lanes, and the planes a set-up computes for
 // each lane's RasterTriangle.
@@ -86,8 +88,12 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     const bool interpolates = mesh.shading != Shading::Flat;
     const bool perspective = vp.interpolation == Interpolation::Perspective;
     AssemblyCounters& counters = *job.counters;
-    LightingLanes<W> lighting; // flat colours: the mesh's lighting constants, broadcast once per call
-    if (!interpolates) lighting.prepare(mesh.mesh->material, frame.lights);
+    // Flat colours: the mesh's lighting constants, broadcast once per call;
+    // with vertex colours (which the vertex stage left in ClipVertex::color),
+    // kd = ka = their average over the triangle.
+    const bool colored = !mesh.mesh->colors.empty();
+    LightingLanes<W> lighting;
+    if (!interpolates) lighting.prepare(mesh.mesh->material, frame.lights, colored);
     // Flat views for the gathers: a uvec3 is three packed words, a
     // ScreenVertex four (x, y, z, 1/w; gatherQuads moves their bits as floats).
     static_assert(sizeof(glm::uvec3) == 12 && sizeof(ScreenVertex) == 16);
@@ -284,7 +290,20 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 const vvec3<W> N = unitFaceNormals<W>(P, F(1.0f));
                 const vvec3<W> sum = (P[0] + P[1]) + P[2];
                 const vvec3<W> centroid = {sum.x / F(3.0f), sum.y / F(3.0f), sum.z / F(3.0f)};
-                const vvec3<W> c = shadePoints(lighting, centroid, N);
+                vvec3<W> c;
+                if (colored) {
+                    vvec3<W> C[3];
+                    for (int v = 0; v < 3; ++v) {
+                        const I word = index[v] * I(kClipVertexFloats) + I(kColorFloat);
+                        C[v] = {gather(vertexFloats, word), gather(vertexFloats, word + I(1)),
+                                gather(vertexFloats, word + I(2))};
+                    }
+                    const vvec3<W> colorSum = (C[0] + C[1]) + C[2];
+                    const vvec3<W> color = {colorSum.x / F(3.0f), colorSum.y / F(3.0f), colorSum.z / F(3.0f)};
+                    c = shadePointsColored(lighting, centroid, N, color);
+                } else {
+                    c = shadePoints(lighting, centroid, N);
+                }
                 c.x.store(flat[0]), c.y.store(flat[1]), c.z.store(flat[2]);
             }
         }

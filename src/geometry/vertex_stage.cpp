@@ -27,10 +27,14 @@ ClipVertex transformVertex(const MeshFrame& m, std::size_t i)
 void runVertexStage(const MeshFrame& m, const EyeLights& lights, std::vector<ClipVertex>& out)
 {
     out.resize(m.mesh->positions.size());
+    const std::vector<glm::vec3>& colors = m.mesh->colors; // empty, or one per position (validated)
     for (std::size_t i = 0; i < out.size(); ++i) {
         out[i] = transformVertex(m, i);
         if (m.shading == Shading::Gouraud)
-            out[i].color = shadePoint(m.mesh->material, lights, out[i].eyePos, out[i].eyeNormal);
+            out[i].color = shadePoint(colors.empty() ? m.mesh->material : withVertexColor(m.mesh->material, colors[i]),
+                                      lights, out[i].eyePos, out[i].eyeNormal);
+        else if (!colors.empty())
+            out[i].color = colors[i]; // the coefficients, interpolated (Phong) or averaged (Flat) later
     }
 }
 
@@ -39,7 +43,10 @@ glm::vec3 flatColor(const MeshFrame& m, const EyeLights& lights, const ClipVerte
 {
     const glm::vec3 normal = unitFaceNormal(a.eyePos, b.eyePos, c.eyePos, glm::vec3(0.0f, 0.0f, 1.0f));
     const glm::vec3 centroid = (a.eyePos + b.eyePos + c.eyePos) / 3.0f;
-    return shadePoint(m.mesh->material, lights, centroid, normal);
+    if (m.mesh->colors.empty()) return shadePoint(m.mesh->material, lights, centroid, normal);
+    // The vertex colours at the centroid: their average (the vertex stage put them in color).
+    const glm::vec3 color = (a.color + b.color + c.color) / 3.0f;
+    return shadePoint(withVertexColor(m.mesh->material, color), lights, centroid, normal);
 }
 
 bool isFinite(const ClipVertex& v)

@@ -15,7 +15,9 @@ ClipVertex transformVertex(const MeshFrame& mesh, std::size_t index);
 void runVertexStage(const MeshFrame& mesh, const EyeLights& lights, std::vector<ClipVertex>& out);
 
 // The flat colour of triangle t: lit once at the centroid with the unit
-// geometric normal normalize((b - a) x (c - a)), in eye space.
+// geometric normal normalize((b - a) x (c - a)), in eye space; for a mesh
+// with colours, with kd = ka = the average of the three vertex colours (the
+// colour at the centroid).
 glm::vec3 flatColor(const MeshFrame& mesh, const EyeLights& lights, const ClipVertex& a,
                     const ClipVertex& b, const ClipVertex& c);
 

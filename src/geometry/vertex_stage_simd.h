@@ -39,8 +39,11 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
     const glm::mat4& C = mesh.clipFromObject;
     const glm::mat3& Nm = mesh.normalToEye;
     const bool gouraud = mesh.shading == Shading::Gouraud;
+    // Vertex colours (empty, or one per position): Gouraud lights each vertex
+    // with kd = ka = its colour, Flat and Phong keep the colour in color.
+    const glm::vec3* colors = mesh.mesh->colors.empty() ? nullptr : mesh.mesh->colors.data();
     LightingLanes<W> lighting;
-    if (gouraud) lighting.prepare(mesh.mesh->material, lights);
+    if (gouraud) lighting.prepare(mesh.mesh->material, lights, colors != nullptr);
     // The lanes read positions and normals [begin, end) (the tail lanes
     // repeat vertex i): both arrays must hold them.
     PHONGRAST_DCHECK_LE(begin, end);
@@ -108,8 +111,18 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
                                   vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
         P.x.store(res.eyePos[0]), P.y.store(res.eyePos[1]), P.z.store(res.eyePos[2]);
         N.x.store(res.eyeNormal[0]), N.y.store(res.eyeNormal[1]), N.z.store(res.eyeNormal[2]);
-        const vvec3<W> color = gouraud ? shadePoints(lighting, P, N)
-                                       : vvec3<W>{F(0.0f), F(0.0f), F(0.0f)};
+        vvec3<W> color = {F(0.0f), F(0.0f), F(0.0f)};
+        if (colors) {
+            alignas(64) float rgb[3][W];
+            for (int k = 0; k < W; ++k) {
+                const std::size_t v = i + std::size_t(k < n ? k : 0);
+                rgb[0][k] = colors[v].x, rgb[1][k] = colors[v].y, rgb[2][k] = colors[v].z;
+            }
+            const vvec3<W> albedo = {F::load(rgb[0]), F::load(rgb[1]), F::load(rgb[2])};
+            color = gouraud ? shadePointsColored(lighting, P, N, albedo) : albedo;
+        } else if (gouraud) {
+            color = shadePoints(lighting, P, N);
+        }
         color.x.store(res.color[0]), color.y.store(res.color[1]), color.z.store(res.color[2]);
         for (int k = 0; k < n; ++k) {
             ClipVertex& v = out[i + std::size_t(k)];

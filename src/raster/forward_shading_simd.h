@@ -17,7 +17,7 @@
 
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
-template<Shading S, int W, SlotOrder O>
+template<Shading S, int W, SlotOrder O, bool C>
 void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
                          TileCounters& counters)
 {
@@ -29,7 +29,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     const DepthLanes<W> depth(t, tile);
     if (hiddenByTileDepth<O>(t, tile, s, counters)) return;
     ShadeInputs<W> in;
-    broadcastInputs<S, W>(t, in); // once per triangle, not per vector
+    broadcastInputs<S, W, C>(t, in); // once per triangle, not per vector
     LightingCache<W> lighting;    // prepared at the first pixel lit
     std::uint64_t shaded = 0;
     DepthColumn<W> column;
@@ -49,7 +49,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         in.dy = F(dy);
         if constexpr (S == Shading::Phong)
             setPixels(in, toFloat(I(tile.x0 + x) + I::iota()), float(tile.y0 + y), z);
-        storeColor<W>(tile, o, pass, shadeInputs<S, W>(in, lighting.of(p)));
+        storeColor<W>(tile, o, pass, shadeInputs<S, W, C>(in, lighting.of(p)));
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
@@ -69,8 +69,9 @@ template<int W> void rasterizeAndShade(const TileBin& bin, TileBuffers& tile, Ti
         drawBin<W, O>(bin, tile, counters,
                          [triangles, params, firstSlot, t, c](std::uint32_t i) __attribute__((always_inline)) {
                              const ShadeParams& p = *params[i];
-                             withShading(p.shading, [&](auto s) {
-                                 rasterizeAndShadeAs<decltype(s)::value, W, O>(*triangles[i], p, firstSlot + i, *t, *c);
+                             withShadingOf(p, [&](auto s, auto colored) {
+                                 rasterizeAndShadeAs<decltype(s)::value, W, O, decltype(colored)::value>(
+                                     *triangles[i], p, firstSlot + i, *t, *c);
                              });
                          });
     });

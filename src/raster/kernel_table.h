@@ -50,6 +50,10 @@ struct ShadeParams {
     const Material* material;
     const EyeLights* lights;
     Shading shading;
+    // The mesh has vertex colours (Mesh::colors): Phong interpolates them
+    // from ClipVertex::color as kd = ka per pixel. (Flat and Gouraud colours
+    // were lit with them before the tiles.)
+    bool vertexColors = false;
 };
 
 // How a call's visit order relates to slots, which picks the cheapest exact

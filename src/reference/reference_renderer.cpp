@@ -80,7 +80,10 @@ glm::vec3 shadePixel(const RasterTriangle& t, const MeshFrame& mesh, const Frame
     const Barycentrics b = barycentrics(t, frame, e);
     if (mesh.shading == Shading::Gouraud) return mix(b, t.vertex[0]->color, t.vertex[1]->color, t.vertex[2]->color);
     const LitPoint lit = phongLitPoint(t, frame, b, x, y, depth);
-    return shadePoint(mesh.mesh->material, frame.lights, lit.P, lit.N);
+    if (mesh.mesh->colors.empty()) return shadePoint(mesh.mesh->material, frame.lights, lit.P, lit.N);
+    // kd = ka = the vertex colours interpolated (perspective-correct, like the normal).
+    const glm::vec3 color = mix(b, t.vertex[0]->color, t.vertex[1]->color, t.vertex[2]->color);
+    return shadePoint(withVertexColor(mesh.mesh->material, color), frame.lights, lit.P, lit.N);
 }
 
 // Where probeReferencePixel() wants its pixel described.

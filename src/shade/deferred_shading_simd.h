@@ -21,14 +21,14 @@ namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 // triangle's pixels, or the row's end). The run's constants stay in this
 // loop: t's inputs broadcast once, the lighting inlined (flatten), no
 // per-vector dispatch.
-template<Shading S, int W>
+template<Shading S, int W, bool C>
 [[gnu::flatten]] int shadeRun(const RasterTriangle& t, std::uint32_t slot, const LightingLanes<W>& lighting,
                               const TileBuffers& tile, int x, int y, TileCounters& counters)
 {
     using I = vint<W>;
     using B = vbool<W>;
     ShadeInputs<W> in;
-    broadcastInputs<S, W>(t, in);
+    broadcastInputs<S, W, C>(t, in);
     in.dy = vfloat<W>(float(tile.y0 + y - t.minY));
     const int offsetX = tile.x0 - t.minX; // dx as DepthLanes::dx computes it
     const I mine{std::int32_t(slot)};
@@ -44,7 +44,7 @@ template<Shading S, int W>
         in.dx = toFloat(I(offsetX + x) + I::iota());
         if constexpr (S == Shading::Phong)
             setPixels(in, toFloat(I(tile.x0 + x) + I::iota()), float(tile.y0 + y), vfloat<W>::load(tile.depth + o));
-        storeColor<W>(tile, o, active, shadeInputs<S, W>(in, lighting));
+        storeColor<W>(tile, o, active, shadeInputs<S, W, C>(in, lighting));
         shaded += std::uint64_t(popcount(active));
     }
     counters.pixelsShaded += shaded;
@@ -84,8 +84,9 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
             if (none(active & (slots != I(std::int32_t(s0))))) {
                 const ShadeParams& p = *paramsBySlot[s0 - 1];
                 const LightingLanes<W>& lanes = lighting.of(p);
-                x = withShading(p.shading, [&](auto c) {
-                    return shadeRun<decltype(c)::value, W>(*bySlot[s0 - 1], s0, lanes, tile, x, y, counters);
+                x = withShadingOf(p, [&](auto s, auto c) {
+                    return shadeRun<decltype(s)::value, W, decltype(c)::value>(*bySlot[s0 - 1], s0, lanes, tile, x, y,
+                                                                                counters);
                 });
                 continue;
             }
@@ -105,9 +106,10 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
                 group &= todo;
                 const B mask = (I(std::int32_t(group)) & laneBits) != I(0);
                 const LightingLanes<W>& lanes = lighting.of(*p);
-                storeColor<W>(tile, o, mask, withShading(p->shading, [&](auto c) {
-                                  return shadeBlended<decltype(c)::value, W>(bySlot, slots, slot, group, lanes, px,
-                                                                             tile.y0 + y, vfloat<W>::load(tile.depth + o));
+                storeColor<W>(tile, o, mask, withShadingOf(*p, [&](auto s, auto c) {
+                                  return shadeBlended<decltype(s)::value, W, decltype(c)::value>(
+                                      bySlot, slots, slot, group, lanes, px, tile.y0 + y,
+                                      vfloat<W>::load(tile.depth + o));
                               }));
                 todo &= ~group;
             }

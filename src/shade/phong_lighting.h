@@ -34,6 +34,16 @@ inline glm::vec3 reflectedTerms(const Material& m, const glm::vec3& N, const glm
     return m.kd * nDotL + m.ks * std::pow(rDotV, m.n);
 }
 
+// The coefficients at a vertex (or a point between vertices) of a mesh with
+// colours (Mesh::colors): its colour is both kd and ka, the material gives
+// ke, ks and n.
+inline Material withVertexColor(Material m, const glm::vec3& color)
+{
+    m.kd = color;
+    m.ka = color;
+    return m;
+}
+
 // P: eye-space position, N: unit eye-space normal.
 inline glm::vec3 shadePoint(const Material& m, const EyeLights& lights, const glm::vec3& P,
                             const glm::vec3& N)

@@ -13,7 +13,11 @@
 // - R.V is computed as 2 (N.L)(N.V) - L.V, which is R.V for R = 2 (N.L) N - L
 //   without forming R (N.V is shared by all lights);
 // - the power is fastPow (simd/vmath.h): relative error <= (n - 1) 2^-24 for
-//   an integer n <= 1024, absolute error < 5e-7 otherwise.
+//   an integer n <= 1024, absolute error < 5e-7 otherwise;
+// - with per-point kd = ka = c (vertex colours, shadePointsColored), the
+//   diffuse and ambient terms are summed before the one product with c:
+//   ke + c (Ia + sum fatt Ip N.L) + sum fatt Ip ks (R.V)^n, the same terms
+//   in another order.
 #pragma once
 
 #ifndef PHONGRAST_ISA_NAMESPACE
@@ -49,14 +53,18 @@ template<int W> inline vvec3<W> broadcastProduct(const glm::vec3& a, const glm::
     return {vfloat<W>(a.x * b.x), vfloat<W>(a.y * b.y), vfloat<W>(a.z * b.z)};
 }
 
-template<int W> inline PointLightLanes<W> pointLightLanes(const Material& m, const EyePointLight& light)
+// kd: the material's, or 1 for per-point colours (kdIp is then Ip).
+template<int W>
+inline PointLightLanes<W> pointLightLanes(const glm::vec3& kd, const Material& m, const EyePointLight& light)
 {
-    return {broadcast<W>(light.position), broadcastProduct<W>(m.kd, light.intensity), broadcastProduct<W>(m.ks, light.intensity),
+    return {broadcast<W>(light.position), broadcastProduct<W>(kd, light.intensity), broadcastProduct<W>(m.ks, light.intensity),
             vfloat<W>(light.c1), vfloat<W>(light.c2), vfloat<W>(light.c3)};
 }
-template<int W> inline DirectionalLightLanes<W> directionalLightLanes(const Material& m, const EyeDirectionalLight& light)
+template<int W>
+inline DirectionalLightLanes<W> directionalLightLanes(const glm::vec3& kd, const Material& m,
+                                                      const EyeDirectionalLight& light)
 {
-    return {broadcast<W>(light.towardsLight), broadcastProduct<W>(m.kd, light.intensity),
+    return {broadcast<W>(light.towardsLight), broadcastProduct<W>(kd, light.intensity),
             broadcastProduct<W>(m.ks, light.intensity)};
 }
 
@@ -104,8 +112,13 @@ template<int W> struct EyeFromPixelLanes {
 template<int W> struct LightingLanes {
     const Material* material;
     const EyeLights* lights;
+    // Prepared for per-point kd = ka (vertex colours, shadePointsColored):
+    // base is ke, ambient Ia, and each light's kdIp its Ip.
+    bool vertexColors;
+    glm::vec3 kd; // the kd the lights' kdIp hold: the material's, or 1
     EyeFromPixelLanes<W> eyeFromPixel;
-    vvec3<W> base; // ke + Ia ka
+    vvec3<W> base;    // ke + Ia ka (vertexColors: ke)
+    vvec3<W> ambient; // vertexColors: Ia
     PowExponent n;
     int points, directionals;           // lights held below: min(count, kLaneLights)
     std::size_t pointCount, directionalCount; // all the lights
@@ -113,20 +126,29 @@ template<int W> struct LightingLanes {
     DirectionalLightLanes<W> directional[kLaneLights];
 
     // Unset until prepare().
-    void prepare(const Material& m, const EyeLights& l)
+    void prepare(const Material& m, const EyeLights& l, bool colors = false)
     {
         material = &m;
         lights = &l;
+        vertexColors = colors;
         eyeFromPixel.prepare(l.eyeFromPixel);
-        base = {vfloat<W>(m.ke.x + l.ambient.x * m.ka.x), vfloat<W>(m.ke.y + l.ambient.y * m.ka.y),
-                vfloat<W>(m.ke.z + l.ambient.z * m.ka.z)};
+        if (colors) {
+            kd = glm::vec3(1.0f);
+            base = broadcast<W>(m.ke);
+            ambient = broadcast<W>(l.ambient);
+        } else {
+            kd = m.kd;
+            base = {vfloat<W>(m.ke.x + l.ambient.x * m.ka.x), vfloat<W>(m.ke.y + l.ambient.y * m.ka.y),
+                    vfloat<W>(m.ke.z + l.ambient.z * m.ka.z)};
+        }
         n = powExponent(m.n);
         pointCount = l.points.size();
         directionalCount = l.directionals.size();
         points = int(pointCount < std::size_t(kLaneLights) ? pointCount : std::size_t(kLaneLights));
         directionals = int(directionalCount < std::size_t(kLaneLights) ? directionalCount : std::size_t(kLaneLights));
-        for (int j = 0; j < points; ++j) point[j] = pointLightLanes<W>(m, l.points[std::size_t(j)]);
-        for (int j = 0; j < directionals; ++j) directional[j] = directionalLightLanes<W>(m, l.directionals[std::size_t(j)]);
+        for (int j = 0; j < points; ++j) point[j] = pointLightLanes<W>(kd, m, l.points[std::size_t(j)]);
+        for (int j = 0; j < directionals; ++j)
+            directional[j] = directionalLightLanes<W>(kd, m, l.directionals[std::size_t(j)]);
     }
 };
 
@@ -138,10 +160,11 @@ template<int W> struct LitPoints {
 
 // Adds fatt Ip (kd N.L + ks (R.V)^n) where N.L > 0, for a unit L (or L = 0,
 // which is never lit), with kdIp = kd Ip and ksIp = ks Ip; pow raises to n
-// (one of vmath.h's fastPow paths).
-template<int W, class Pow>
+// (one of vmath.h's fastPow paths). Colored (per-point kd, kdIp = Ip): the
+// diffuse part goes to D instead, to be multiplied by kd once all lights are in.
+template<bool Colored, int W, class Pow>
 inline void addLight(const LitPoints<W>& s, const Pow& pow, const vvec3<W>& L, vfloat<W> fatt, const vvec3<W>& kdIp,
-                     const vvec3<W>& ksIp, vvec3<W>& I)
+                     const vvec3<W>& ksIp, vvec3<W>& I, vvec3<W>& D)
 {
     using F = vfloat<W>;
     const F nDotL = dot(s.N, L);
@@ -150,9 +173,14 @@ inline void addLight(const LitPoints<W>& s, const Pow& pow, const vvec3<W>& L, v
     const F rDotV = max(madd(nDotL + nDotL, s.nDotV, -dot(L, s.V)), F(0.0f));
     const F diffuse = select(lit, fatt * nDotL, F(0.0f));
     const F specular = select(lit, fatt * pow(rDotV), F(0.0f));
-    I.x = madd(diffuse, kdIp.x, madd(specular, ksIp.x, I.x));
-    I.y = madd(diffuse, kdIp.y, madd(specular, ksIp.y, I.y));
-    I.z = madd(diffuse, kdIp.z, madd(specular, ksIp.z, I.z));
+    if constexpr (Colored) {
+        D.x = madd(diffuse, kdIp.x, D.x), D.y = madd(diffuse, kdIp.y, D.y), D.z = madd(diffuse, kdIp.z, D.z);
+        I.x = madd(specular, ksIp.x, I.x), I.y = madd(specular, ksIp.y, I.y), I.z = madd(specular, ksIp.z, I.z);
+    } else {
+        I.x = madd(diffuse, kdIp.x, madd(specular, ksIp.x, I.x));
+        I.y = madd(diffuse, kdIp.y, madd(specular, ksIp.y, I.y));
+        I.z = madd(diffuse, kdIp.z, madd(specular, ksIp.z, I.z));
+    }
 }
 
 // fatt = min(1 / den, 1) with den = c1 + c2 d + c3 d^2 >= 0 (the
@@ -168,9 +196,9 @@ template<int W> inline vfloat<W> attenuation(const PointLightLanes<W>& light, vf
     return rcp(min(max(den, F(1.0f)), F(3.40282347e38f)));
 }
 
-template<int W, class Pow>
+template<bool Colored, int W, class Pow>
 inline void addPointLight(const LitPoints<W>& s, const Pow& pow, const vvec3<W>& P, const PointLightLanes<W>& light,
-                          vvec3<W>& I)
+                          vvec3<W>& I, vvec3<W>& D)
 {
     using F = vfloat<W>;
     const vvec3<W> toLight = light.position - P;
@@ -180,22 +208,26 @@ inline void addPointLight(const LitPoints<W>& s, const Pow& pow, const vvec3<W>&
     // has no precision left there either).
     const F d2 = max(dot(toLight, toLight), F(1.17549435e-38f));
     const F invD = rsqrt(d2);
-    addLight(s, pow, toLight * invD, attenuation(light, d2 * invD), light.kdIp, light.ksIp, I);
+    addLight<Colored>(s, pow, toLight * invD, attenuation(light, d2 * invD), light.kdIp, light.ksIp, I, D);
 }
 
-template<int W, class Pow>
+template<bool Colored, int W, class Pow>
 inline void addDirectionalLight(const LitPoints<W>& s, const Pow& pow, const DirectionalLightLanes<W>& light,
-                                vvec3<W>& I)
+                                vvec3<W>& I, vvec3<W>& D)
 {
-    addLight(s, pow, light.towardsLight, vfloat<W>(1.0f), light.kdIp, light.ksIp, I);
+    addLight<Colored>(s, pow, light.towardsLight, vfloat<W>(1.0f), light.kdIp, light.ksIp, I, D);
 }
 
-// shadePoints with the power's path chosen (pow).
-template<int W, class Pow>
-inline vvec3<W> shadePointsWith(const LightingLanes<W>& c, const Pow& pow, const vvec3<W>& P, const vvec3<W>& N)
+// shadePoints with the power's path chosen (pow); Colored: kd = ka = color
+// per point, c prepared for it (LightingLanes::vertexColors).
+template<bool Colored, int W, class Pow>
+inline vvec3<W> shadePointsWith(const LightingLanes<W>& c, const Pow& pow, const vvec3<W>& P, const vvec3<W>& N,
+                                const vvec3<W>& color)
 {
     using F = vfloat<W>;
     vvec3<W> I = c.base;
+    vvec3<W> D; // Colored: Ia + sum fatt Ip N.L, the factor of kd = ka
+    if constexpr (Colored) D = c.ambient;
     const F p2 = dot(P, P);
     const vbool<W> away = p2 > F(0.0f);
     const F invP = rsqrt(select(away, p2, F(1.0f)));
@@ -203,20 +235,31 @@ inline vvec3<W> shadePointsWith(const LightingLanes<W>& c, const Pow& pow, const
     s.N = N;
     s.V = select(away, vvec3<W>{-P.x * invP, -P.y * invP, -P.z * invP}, vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
     s.nDotV = dot(N, s.V);
-    for (int j = 0; j < c.points; ++j) addPointLight(s, pow, P, c.point[j], I);
-    for (int j = 0; j < c.directionals; ++j) addDirectionalLight(s, pow, c.directional[j], I);
+    for (int j = 0; j < c.points; ++j) addPointLight<Colored>(s, pow, P, c.point[j], I, D);
+    for (int j = 0; j < c.directionals; ++j) addDirectionalLight<Colored>(s, pow, c.directional[j], I, D);
     // Lights beyond kLaneLights (rare): broadcast here, the same arithmetic.
     for (std::size_t j = std::size_t(c.points); j < c.pointCount; ++j)
-        addPointLight(s, pow, P, pointLightLanes<W>(*c.material, c.lights->points[j]), I);
+        addPointLight<Colored>(s, pow, P, pointLightLanes<W>(c.kd, *c.material, c.lights->points[j]), I, D);
     for (std::size_t j = std::size_t(c.directionals); j < c.directionalCount; ++j)
-        addDirectionalLight(s, pow, directionalLightLanes<W>(*c.material, c.lights->directionals[j]), I);
+        addDirectionalLight<Colored>(s, pow, directionalLightLanes<W>(c.kd, *c.material, c.lights->directionals[j]), I,
+                                     D);
+    if constexpr (Colored) I = {madd(color.x, D.x, I.x), madd(color.y, D.y, I.y), madd(color.z, D.z, I.z)};
     return I;
 }
 
 // P: eye-space positions, N: unit eye-space normals. Unclamped RGB.
 template<int W> inline vvec3<W> shadePoints(const LightingLanes<W>& c, const vvec3<W>& P, const vvec3<W>& N)
 {
-    return withPow<W>(c.n, [&](const auto& pow) { return shadePointsWith(c, pow, P, N); });
+    return withPow<W>(c.n, [&](const auto& pow) { return shadePointsWith<false>(c, pow, P, N, N); });
+}
+
+// The same with kd = ka = color per point (vertex colours), for c prepared
+// with vertexColors.
+template<int W>
+inline vvec3<W> shadePointsColored(const LightingLanes<W>& c, const vvec3<W>& P, const vvec3<W>& N,
+                                   const vvec3<W>& color)
+{
+    return withPow<W>(c.n, [&](const auto& pow) { return shadePointsWith<true>(c, pow, P, N, color); });
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE

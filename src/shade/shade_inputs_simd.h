@@ -4,7 +4,10 @@
 // from the planes (b_i = bary_i / (bary0 + bary1 + bary2) with rcp; FMA is
 // fine here), Gouraud colours interpolated, Phong's normal interpolated and
 // its point found from the pixel
-// (shade/eye_from_pixel.h), lit by shade/phong_lighting_simd.h.
+// (shade/eye_from_pixel.h), lit by shade/phong_lighting_simd.h. Phong of a
+// mesh with vertex colours (template flag C) also interpolates the colours,
+// its kd = ka, from the same barycentrics: no plane of its own in the
+// record, the colours ride in the ClipVertex the normals come from.
 #pragma once
 
 #ifndef PHONGRAST_ISA_NAMESPACE
@@ -45,6 +48,7 @@ template<int W> struct ShadeInputs {
     vfloat<W> dx, dy;                  // offsets from the triangle's box origin
     VPlane<W> bary0, bary1, bary2;     // not for Flat
     vvec3<W> attribute[2][3];          // Gouraud: [0][v] colour; Phong: [0][v] eye position, [1][v] normal
+    vvec3<W> color[3];                 // Phong with vertex colours: [v] kd = ka
     vvec3<W> flat;                     // Flat: the colour
     vfloat<W> orientation;             // Phong: -1 where set-up swapped vertices 1 and 2, else 1
     vfloat<W> vertexW[3];              // Phong: the vertices' clip w (eye depth)
@@ -52,8 +56,9 @@ template<int W> struct ShadeInputs {
 };
 
 // Colour of W pixels from their inputs; `lighting` (Phong only) holds the
-// constants of their material and lights.
-template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const LightingLanes<W>& lighting)
+// constants of their material and lights (prepared for vertex colours when C).
+template<Shading S, int W, bool C = false>
+inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const LightingLanes<W>& lighting)
 {
     using F = vfloat<W>;
     if constexpr (S == Shading::Flat) {
@@ -82,7 +87,8 @@ template<Shading S, int W> inline vvec3<W> shadeInputs(const ShadeInputs<W>& in,
             // geometricNormal() of each lane's triangle: its eye positions are in
             // set-up order, the orientation undoes set-up's swap.
             if (!all(hasLength)) N = select(hasLength, N, unitFaceNormals<W>(in.attribute[0], in.orientation));
-            return shadePoints(lighting, P, N);
+            if constexpr (C) return shadePointsColored(lighting, P, N, lerp3(in.color));
+            else return shadePoints(lighting, P, N);
         }
     }
 }
@@ -93,9 +99,11 @@ template<int W> inline VPlane<W> select(vbool<W> m, const VPlane<W>& t, const VP
     return {select(m, t.a, f.a), select(m, t.b, f.b), select(m, t.c, f.c)};
 }
 
-// Calls f(lanes, value) for each input of `in` that shading S reads, with
-// t's value of it (a float, glm::vec3 or Plane); dx, dy are the caller's.
-template<Shading S, int W, class Field> inline void forEachInput(const RasterTriangle& t, ShadeInputs<W>& in, Field&& f)
+// Calls f(lanes, value) for each input of `in` that shading S (with vertex
+// colours when C) reads, with t's value of it (a float, glm::vec3 or Plane);
+// dx, dy are the caller's.
+template<Shading S, int W, bool C, class Field>
+inline void forEachInput(const RasterTriangle& t, ShadeInputs<W>& in, Field&& f)
 {
     if constexpr (S == Shading::Flat) {
         f(in.flat, t.flatColor);
@@ -110,6 +118,7 @@ template<Shading S, int W, class Field> inline void forEachInput(const RasterTri
                 f(in.attribute[0][v], t.vertex[v]->eyePos);
                 f(in.attribute[1][v], t.vertex[v]->eyeNormal);
                 f(in.vertexW[v], t.vertex[v]->clip.w);
+                if constexpr (C) f(in.color[v], t.vertex[v]->color);
             }
         }
         if constexpr (S == Shading::Phong) f(in.orientation, t.frontFacing ? -1.0f : 1.0f);
@@ -118,15 +127,16 @@ template<Shading S, int W, class Field> inline void forEachInput(const RasterTri
 
 // t's lighting inputs broadcast to every lane of `in` (the fields shading S
 // does not read are left as they were).
-template<Shading S, int W> inline void broadcastInputs(const RasterTriangle& t, ShadeInputs<W>& in)
+template<Shading S, int W, bool C = false> inline void broadcastInputs(const RasterTriangle& t, ShadeInputs<W>& in)
 {
-    forEachInput<S, W>(t, in, [](auto& lanes, const auto& value) { lanes = broadcast<W>(value); });
+    forEachInput<S, W, C>(t, in, [](auto& lanes, const auto& value) { lanes = broadcast<W>(value); });
 }
 
 // The same into the lanes of m only.
-template<Shading S, int W> inline void blendInputs(const RasterTriangle& t, vbool<W> m, ShadeInputs<W>& in)
+template<Shading S, int W, bool C = false>
+inline void blendInputs(const RasterTriangle& t, vbool<W> m, ShadeInputs<W>& in)
 {
-    forEachInput<S, W>(t, in, [m](auto& lanes, const auto& value) { lanes = select(m, broadcast<W>(value), lanes); });
+    forEachInput<S, W, C>(t, in, [m](auto& lanes, const auto& value) { lanes = select(m, broadcast<W>(value), lanes); });
 }
 
 // The lighting constants (LightingLanes) of the material last asked for,
@@ -138,8 +148,9 @@ template<int W> struct LightingCache {
     bool ready = false;
     const LightingLanes<W>& of(const ShadeParams& p)
     {
-        if (p.shading == Shading::Phong && (!ready || lanes.material != p.material || lanes.lights != p.lights)) {
-            lanes.prepare(*p.material, *p.lights);
+        if (p.shading == Shading::Phong && (!ready || lanes.material != p.material || lanes.lights != p.lights ||
+                                            lanes.vertexColors != p.vertexColors)) {
+            lanes.prepare(*p.material, *p.lights, p.vertexColors);
             ready = true;
         }
         return lanes;
@@ -164,7 +175,7 @@ template<int W> inline void setPixels(ShadeInputs<W>& in, vfloat<W> x, float y, 
 // would cost W scalar copies of each. The same floats reach the lighting as
 // on the one-triangle path, so a pixel's colour does not depend on its
 // neighbours.
-template<Shading S, int W>
+template<Shading S, int W, bool C = false>
 inline vvec3<W> shadeBlended(const RasterTriangle* const* bySlot, vint<W> slots, const std::uint32_t* slot,
                              unsigned group, const LightingLanes<W>& lighting, vint<W> px, int py, vfloat<W> depth)
 {
@@ -172,13 +183,13 @@ inline vvec3<W> shadeBlended(const RasterTriangle* const* bySlot, vint<W> slots,
     ShadeInputs<W> in;
     const std::uint32_t first = slot[__builtin_ctz(group)];
     const RasterTriangle& t0 = *bySlot[first - 1];
-    broadcastInputs<S, W>(t0, in);
+    broadcastInputs<S, W, C>(t0, in);
     I originX(t0.minX), originY(t0.minY);
     for (unsigned rest = group & ~bits(slots == I(std::int32_t(first))); rest != 0;) {
         const std::uint32_t sk = slot[__builtin_ctz(rest)];
         const vbool<W> m = slots == I(std::int32_t(sk));
         const RasterTriangle& t = *bySlot[sk - 1];
-        blendInputs<S, W>(t, m, in);
+        blendInputs<S, W, C>(t, m, in);
         originX = select(m, I(t.minX), originX);
         originY = select(m, I(t.minY), originY);
         rest &= ~bits(m);
@@ -187,7 +198,7 @@ inline vvec3<W> shadeBlended(const RasterTriangle* const* bySlot, vint<W> slots,
     in.dx = toFloat(px - originX);
     in.dy = toFloat(I(py) - originY);
     if constexpr (S == Shading::Phong) setPixels(in, toFloat(px), float(py), depth);
-    return shadeInputs<S, W>(in, lighting);
+    return shadeInputs<S, W, C>(in, lighting);
 }
 
 template<int W> inline void storeColor(const TileBuffers& tile, std::size_t o, vbool<W> m, const vvec3<W>& c)
@@ -198,16 +209,19 @@ template<int W> inline void storeColor(const TileBuffers& tile, std::size_t o, v
     select(m, c.z, F::load(tile.blue + o)).store(tile.blue + o);
 }
 
-// Calls body(std::integral_constant<Shading, s>{}): one switch from the
-// run-time shading to the kernels compiled for each.
-template<class Body> inline decltype(auto) withShading(Shading s, Body&& body)
+// Calls body(shading, colored), std::integral_constant<Shading, s> and
+// std::bool_constant: one switch from p's run-time shading to the kernels
+// compiled for each, and whether it interpolates vertex colours per pixel
+// (Phong of a mesh with colours; Flat and Gouraud colours were lit with them).
+template<class Body> inline decltype(auto) withShadingOf(const ShadeParams& p, Body&& body)
 {
-    switch (s) {
-    case Shading::Flat: return body(std::integral_constant<Shading, Shading::Flat>{});
-    case Shading::Gouraud: return body(std::integral_constant<Shading, Shading::Gouraud>{});
+    switch (p.shading) {
+    case Shading::Flat: return body(std::integral_constant<Shading, Shading::Flat>{}, std::false_type{});
+    case Shading::Gouraud: return body(std::integral_constant<Shading, Shading::Gouraud>{}, std::false_type{});
     case Shading::Phong: break;
     }
-    return body(std::integral_constant<Shading, Shading::Phong>{});
+    if (p.vertexColors) return body(std::integral_constant<Shading, Shading::Phong>{}, std::true_type{});
+    return body(std::integral_constant<Shading, Shading::Phong>{}, std::false_type{});
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE
