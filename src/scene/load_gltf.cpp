@@ -13,7 +13,9 @@
 //
 // Material mapping (docs/SCENE_FORMAT.md): kd = baseColorFactor.rgb,
 // ka = 0.1 kd, ks = 0.5 grey, n = 32, ke = emissiveFactor; a primitive
-// without a material gets the quick-look material.
+// without a material gets the quick-look material. COLOR_0 (VEC3 or VEC4,
+// float or normalised unsigned byte/short, alpha ignored) times
+// baseColorFactor.rgb becomes Mesh::colors (each vertex's kd = ka).
 //
 // Every accessor is checked against its buffer view and buffer before it is
 // read, so a corrupt file is an Error, never an out-of-bounds read.
@@ -345,6 +347,38 @@ private:
         return out;
     }
 
+    // COLOR_0: VEC3 or VEC4 (alpha ignored) of float, or of unsigned byte or
+    // short normalised (divided by 255 or 65535), as glTF 3.7.2.1 allows.
+    std::vector<glm::vec3> readColors(int a, const std::string& what) const
+    {
+        if (a < 0 || std::size_t(a) >= model_.accessors.size()) fail(what + ": accessor " + std::to_string(a) + " does not exist");
+        const tinygltf::Accessor& acc = model_.accessors[std::size_t(a)];
+        const std::string where = what + " (accessor " + std::to_string(a) + ")";
+        const int type = acc.type == TINYGLTF_TYPE_VEC4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3;
+        const View v = accessorView(a, type, what);
+        const int ct = acc.componentType;
+        if (ct != TINYGLTF_COMPONENT_TYPE_FLOAT && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+            fail(where + ": components must be float, unsigned byte or unsigned short");
+        std::vector<glm::vec3> out(v.count);
+        for (std::size_t i = 0; i < v.count; ++i) {
+            const unsigned char* p = v.data + i * v.stride;
+            for (int k = 0; k < 3; ++k) {
+                if (ct == TINYGLTF_COMPONENT_TYPE_FLOAT) std::memcpy(&out[i][k], p + 4 * k, 4);
+                else if (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) out[i][k] = float(p[k]) / 255.0f;
+                else {
+                    std::uint16_t s;
+                    std::memcpy(&s, p + 2 * k, 2);
+                    out[i][k] = float(s) / 65535.0f;
+                }
+            }
+            if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z) ||
+                glm::any(glm::lessThan(out[i], glm::vec3(0.0f))))
+                fail(where + ": element " + std::to_string(i) + " is not finite and >= 0");
+        }
+        return out;
+    }
+
     std::vector<std::uint32_t> readIndices(int a, const std::string& what) const
     {
         const View v = accessorView(a, TINYGLTF_TYPE_SCALAR, what);
@@ -517,6 +551,16 @@ private:
                     if (!n) fail(where + " NORMAL: element " + std::to_string(i) + " is zero");
                     mesh.normals[i] = *n;
                 }
+            }
+            if (const auto col = prim.attributes.find("COLOR_0"); col != prim.attributes.end()) {
+                // The base colour is baseColorFactor times COLOR_0 (glTF 3.9.2):
+                // the vertex's kd = ka (a primitive without material: factor 1).
+                mesh.colors = readColors(col->second, where + " COLOR_0");
+                if (mesh.colors.size() != mesh.positions.size())
+                    fail(where + ": " + std::to_string(mesh.colors.size()) + " COLOR_0 colours for " +
+                         std::to_string(mesh.positions.size()) + " positions");
+                const glm::vec3 factor = prim.material >= 0 ? mesh.material.kd : glm::vec3(1.0f);
+                for (glm::vec3& c : mesh.colors) c *= factor;
             }
             std::vector<std::uint32_t> indices;
             if (prim.indices >= 0) indices = readIndices(prim.indices, where + " indices");

@@ -1,5 +1,5 @@
-// Wavefront OBJ: v, vn and f statements (our own parser, so every error names
-// file:line). Faces are fan-triangulated in file order, keeping the file's
+// Wavefront OBJ: v (with an optional r g b colour), vn and f statements (our
+// own parser, so every error names file:line). Faces are fan-triangulated in file order, keeping the file's
 // counter-clockwise winding. Corners "v", "v/vt", "v//vn" and "v/vt/vn" with
 // 1-based or negative (relative) indices are accepted.
 //
@@ -92,7 +92,9 @@ private:
         return v;
     }
 
-    glm::vec3 readVec3(TokenCursor& tokens, const char* what, bool allowExtra)
+    // extraOut, when given, receives up to 4 numbers after the third, extraCount their count.
+    glm::vec3 readVec3(TokenCursor& tokens, const char* what, bool allowExtra,
+                       std::array<double, 4>* extraOut = nullptr, int* extraCount = nullptr)
     {
         std::array<double, 3> xyz{};
         std::string_view token;
@@ -100,13 +102,15 @@ private:
             if (!tokens.next(token)) fail(std::string(what) + " needs 3 numbers");
             xyz[i] = number(token, what);
         }
-        // "v x y z w" and the common "v x y z r g b" vertex colours: read and ignored.
+        // "v x y z w" and the common "v x y z r g b" vertex colours.
         int extra = 0;
         while (tokens.next(token)) {
-            number(token, what);
+            const double e = number(token, what);
+            if (extra < 4 && extraOut) (*extraOut)[std::size_t(extra)] = e;
             ++extra;
         }
         if (extra > 0 && (!allowExtra || extra > 4)) fail(std::string(what) + " has too many numbers");
+        if (extraCount) *extraCount = extra;
         const glm::vec3 v{toFloatOrNaN(xyz[0]), toFloatOrNaN(xyz[1]), toFloatOrNaN(xyz[2])};
         if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) fail(std::string(what) + " is not finite");
         return v;
@@ -117,7 +121,17 @@ private:
         if (positions_.size() >= kMaxLoadedVertices)
             fail("more than " + std::to_string(kMaxLoadedVertices) + " vertices");
         requireBudget(1, 0, 0);
-        positions_.push_back(readVec3(tokens, "vertex position", true));
+        std::array<double, 4> extra{};
+        int extraCount = 0;
+        positions_.push_back(readVec3(tokens, "vertex position", true, &extra, &extraCount));
+        // "v x y z r g b": the vertex's colour (kd = ka); a mesh has colours
+        // only when every vertex gives one (as with normals, mixing is dropped).
+        if (extraCount == 3) {
+            const glm::vec3 c{toFloatOrNaN(extra[0]), toFloatOrNaN(extra[1]), toFloatOrNaN(extra[2])};
+            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) fail("vertex colour is not finite");
+            if (c.x < 0.0f || c.y < 0.0f || c.z < 0.0f) fail("vertex colour is negative");
+            colors_.push_back(c);
+        }
     }
 
     void readNormal(TokenCursor& tokens)
@@ -187,6 +201,7 @@ private:
         mesh.name = fileNameOf(path_);
         mesh.material = quickLookMaterial();
         mesh.triangles.reserve(corners_.size() / 3);
+        if (colors_.size() == positions_.size()) mesh.colors = colors_; // else some vertex has none: dropped
         if (anyFaceWithoutNormals_) {
             mesh.positions = std::move(positions_);
             for (std::size_t i = 0; i < corners_.size(); i += 3)
@@ -213,6 +228,7 @@ private:
                 const GeometryCount more{mesh.positions.size() + 1, mesh.positions.size() + 1, corners_.size() / 3};
                 if (!budget_.fits(more)) budget_.require(path_ + " (vertices split by normal)", more);
                 mesh.positions.push_back(positions_[c.position]);
+                if (!mesh.colors.empty()) mesh.colors.push_back(colors_[c.position]);
                 splitNormals_.push_back(std::uint32_t(c.normal));
             }
             return it->second;
@@ -232,6 +248,7 @@ private:
     LoadBudget& budget_;
     std::size_t line_ = 0;
     std::vector<glm::vec3> positions_, normals_;
+    std::vector<glm::vec3> colors_; // of the positions that gave one
     std::size_t texcoordCount_ = 0;
     std::vector<Corner> face_, corners_;
     std::vector<std::uint32_t> splitNormals_;

@@ -1,6 +1,6 @@
 // PLY (Stanford polygon format): ASCII, binary_little_endian and
 // binary_big_endian. Reads element "vertex" (x, y, z and optionally nx, ny,
-// nz, of any scalar type) and element "face" (list property "vertex_indices"
+// nz, of any scalar type, and red, green, blue as uchar, ushort or float) and element "face" (list property "vertex_indices"
 // or "vertex_index", any count and index types); every other property and
 // element is read past. Polygons are fan-triangulated in file order.
 //
@@ -75,6 +75,11 @@ struct VertexLayout {
     int xyz[3] = {-1, -1, -1};
     int normal[3] = {-1, -1, -1};
     bool hasNormals() const { return normal[0] >= 0; }
+    // red green blue: uchar or ushort (divided by their largest value) or
+    // float or double (as they are); the vertex's kd = ka (Mesh::colors).
+    int color[3] = {-1, -1, -1};
+    double colorDivisor[3] = {1.0, 1.0, 1.0};
+    bool hasColors() const { return color[0] >= 0; }
 };
 
 class PlyParser {
@@ -201,6 +206,27 @@ private:
         return -1;
     }
 
+    // Finds the vertex colour properties red green blue, all three or none.
+    void findColors(const Element& e)
+    {
+        static const char* names[3] = {"red", "green", "blue"};
+        int found = 0;
+        for (int k = 0; k < 3; ++k) {
+            layout_.color[k] = findProperty(e, names[k]);
+            if (layout_.color[k] < 0) continue;
+            ++found;
+            const Property& p = e.properties[std::size_t(layout_.color[k])];
+            if (p.isList) throwLineError(path_, e.headerLine, std::string("vertex property ") + names[k] + " is a list");
+            if (p.type == Type::UInt8) layout_.colorDivisor[k] = 255.0;
+            else if (p.type == Type::UInt16) layout_.colorDivisor[k] = 65535.0;
+            else if (isInteger(p.type))
+                throwLineError(path_, e.headerLine, std::string("vertex colour ") + names[k] +
+                                                        " must be uchar, ushort, float or double");
+        }
+        if (found != 0 && found != 3)
+            throwLineError(path_, e.headerLine, "element vertex has some of red, green, blue but not all three");
+    }
+
     // Finds x y z (nx ny nz) and the face index list, and reserves memory.
     void checkLayout()
     {
@@ -226,6 +252,7 @@ private:
                 }
                 if (normalsFound != 0 && normalsFound != 3)
                     throwLineError(path_, e.headerLine, "element vertex has some of nx, ny, nz but not all three");
+                findColors(e);
             } else if (e.name == "face") {
                 faceElement_ = int(i);
                 faceList_ = findProperty(e, "vertex_indices");
@@ -270,6 +297,7 @@ private:
                         reserved_);
         mesh_.positions.reserve(vertices);
         if (layout_.hasNormals()) mesh_.normals.reserve(vertices);
+        if (layout_.hasColors()) mesh_.colors.reserve(vertices);
         mesh_.triangles.reserve(faces);
     }
 
@@ -290,6 +318,13 @@ private:
                 unitInDouble({value(layout_.normal[0]), value(layout_.normal[1]), value(layout_.normal[2])});
             if (!n) return "normal is zero or not finite";
             mesh_.normals.push_back(*n);
+        }
+        if (layout_.hasColors()) {
+            glm::vec3 c;
+            for (int k = 0; k < 3; ++k) c[k] = toFloatOrNaN(values[layout_.color[k]] / layout_.colorDivisor[k]);
+            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) return "colour is not finite";
+            if (c.x < 0.0f || c.y < 0.0f || c.z < 0.0f) return "colour is negative";
+            mesh_.colors.push_back(c);
         }
         return nullptr;
     }
