@@ -180,6 +180,8 @@ typedef struct phongrast_mesh_desc {
     phongrast_material material;
     phongrast_shading shading;
     float crease_degrees;    /* averaged normals: an edge sharper than this stays sharp, in [0, 180] */
+    const float* colors;     /* NULL, or 3 * vertex_count floats (r g b per vertex, linear, finite, >= 0):
+                                each vertex's kd and ka, in place of the material's (Mesh::colors) */
 } phongrast_mesh_desc;
 
 /* phongrast::Mesh's defaults: no name and no geometry, identity model, the

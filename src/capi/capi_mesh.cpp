@@ -32,6 +32,7 @@ Mesh toMesh(const phongrast_mesh_desc& d)
     if (d.name) mesh.name = d.name;
     mesh.positions = vec3s(d.positions, d.vertex_count, "desc->positions");
     if (d.normals) mesh.normals = vec3s(d.normals, d.vertex_count, "desc->normals");
+    if (d.colors) mesh.colors = vec3s(d.colors, d.vertex_count, "desc->colors");
     if (d.triangle_count > std::vector<glm::uvec3>().max_size())
         throw ArgumentError("desc->indices: " + std::to_string(d.triangle_count) +
                             " triangles of 3 indices are more than memory can hold");
@@ -75,6 +76,7 @@ void phongrast_mesh_desc_init(phongrast_mesh_desc* desc) noexcept
     phongrast_material_init(&desc->material);
     desc->shading = static_cast<phongrast_shading>(m.shading);
     desc->crease_degrees = m.creaseDegrees;
+    desc->colors = nullptr;
 }
 
 phongrast_error phongrast_scene_add_mesh(phongrast_scene* scene, const phongrast_mesh_desc* desc,
