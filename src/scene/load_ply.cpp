@@ -1,7 +1,8 @@
 // PLY (Stanford polygon format): ASCII, binary_little_endian and
 // binary_big_endian. Reads element "vertex" (x, y, z and optionally nx, ny,
-// nz, of any scalar type, and red, green, blue as uchar, ushort or float) and element "face" (list property "vertex_indices"
-// or "vertex_index", any count and index types); every other property and
+// nz, of any scalar type, and red, green, blue: integers normalised, floats
+// as they are) and element "face" (list property "vertex_indices" or
+// "vertex_index", any count and index types); every other property and
 // element is read past. Polygons are fan-triangulated in file order.
 //
 // Errors: "file:LINE: ..." in the header and in ASCII data, "file: byte N:
@@ -75,8 +76,10 @@ struct VertexLayout {
     int xyz[3] = {-1, -1, -1};
     int normal[3] = {-1, -1, -1};
     bool hasNormals() const { return normal[0] >= 0; }
-    // red green blue: uchar or ushort (divided by their largest value) or
-    // float or double (as they are); the vertex's kd = ka (Mesh::colors).
+    // red green blue: integers divided by their type's largest value (uchar
+    // by 255), float or double as they are; the vertex's kd = ka (Mesh::colors).
+    // Only all three make a colour; one or two alone are skipped like any
+    // other property.
     int color[3] = {-1, -1, -1};
     double colorDivisor[3] = {1.0, 1.0, 1.0};
     bool hasColors() const { return color[0] >= 0; }
@@ -206,25 +209,27 @@ private:
         return -1;
     }
 
-    // Finds the vertex colour properties red green blue, all three or none.
+    // Finds the vertex colour properties red green blue (all three, scalars).
     void findColors(const Element& e)
     {
         static const char* names[3] = {"red", "green", "blue"};
-        int found = 0;
+        int color[3];
         for (int k = 0; k < 3; ++k) {
-            layout_.color[k] = findProperty(e, names[k]);
-            if (layout_.color[k] < 0) continue;
-            ++found;
-            const Property& p = e.properties[std::size_t(layout_.color[k])];
-            if (p.isList) throwLineError(path_, e.headerLine, std::string("vertex property ") + names[k] + " is a list");
-            if (p.type == Type::UInt8) layout_.colorDivisor[k] = 255.0;
-            else if (p.type == Type::UInt16) layout_.colorDivisor[k] = 65535.0;
-            else if (isInteger(p.type))
-                throwLineError(path_, e.headerLine, std::string("vertex colour ") + names[k] +
-                                                        " must be uchar, ushort, float or double");
+            color[k] = findProperty(e, names[k]);
+            if (color[k] < 0 || e.properties[std::size_t(color[k])].isList) return; // no colour: skipped
         }
-        if (found != 0 && found != 3)
-            throwLineError(path_, e.headerLine, "element vertex has some of red, green, blue but not all three");
+        for (int k = 0; k < 3; ++k) {
+            layout_.color[k] = color[k];
+            switch (e.properties[std::size_t(color[k])].type) {
+            case Type::Int8: layout_.colorDivisor[k] = 127.0; break;
+            case Type::UInt8: layout_.colorDivisor[k] = 255.0; break;
+            case Type::Int16: layout_.colorDivisor[k] = 32767.0; break;
+            case Type::UInt16: layout_.colorDivisor[k] = 65535.0; break;
+            case Type::Int32: layout_.colorDivisor[k] = 2147483647.0; break;
+            case Type::UInt32: layout_.colorDivisor[k] = 4294967295.0; break;
+            case Type::Float32: case Type::Float64: layout_.colorDivisor[k] = 1.0; break;
+            }
+        }
     }
 
     // Finds x y z (nx ny nz) and the face index list, and reserves memory.
