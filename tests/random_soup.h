@@ -54,4 +54,16 @@ inline Scene randomSoup(unsigned seed, int count, float sizeNdc, int width, int 
     return scene;
 }
 
+// Gives every mesh of the scene random vertex colours in [0, 1] (its kd = ka
+// per vertex), keeping its material's ke, ks and n.
+inline void addRandomColors(Scene& scene, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> channel(0.0f, 1.0f);
+    for (Mesh& m : scene.meshes) {
+        m.colors.resize(m.positions.size());
+        for (glm::vec3& c : m.colors) c = {channel(rng), channel(rng), channel(rng)};
+    }
+}
+
 } // namespace phongrast::testing

@@ -120,7 +120,7 @@ Scene richScene()
 // What a test hands the C functions for a mesh: the desc and the arrays it
 // points into.
 struct CMesh {
-    std::vector<float> positions, normals;
+    std::vector<float> positions, normals, colors;
     std::vector<std::uint32_t> indices;
     phongrast_mesh_desc desc;
 };
@@ -133,10 +133,12 @@ CMesh toDesc(const Mesh& m)
     phongrast_mesh_desc_init(&c.desc);
     for (const glm::vec3& p : m.positions) c.positions.insert(c.positions.end(), {p.x, p.y, p.z});
     for (const glm::vec3& n : m.normals) c.normals.insert(c.normals.end(), {n.x, n.y, n.z});
+    for (const glm::vec3& k : m.colors) c.colors.insert(c.colors.end(), {k.x, k.y, k.z});
     for (const glm::uvec3& t : m.triangles) c.indices.insert(c.indices.end(), {t.x, t.y, t.z});
     c.desc.name = m.name.c_str();
     c.desc.positions = c.positions.data();
     c.desc.normals = m.normals.empty() ? nullptr : c.normals.data();
+    c.desc.colors = m.colors.empty() ? nullptr : c.colors.data();
     c.desc.vertex_count = m.positions.size();
     c.desc.indices = c.indices.data();
     c.desc.triangle_count = m.triangles.size();
@@ -279,6 +281,25 @@ TEST(CApi, RendersTheSameBytesAsTheCppApi)
     const std::vector<std::uint32_t> viaCpp = renderCpp(PreparedScene(scene), cppOptions());
     EXPECT_GT(covered(viaCpp), std::size_t(kW * kH / 10));
     EXPECT_EQ(viaC, viaCpp);
+}
+
+// A mesh's vertex colours (phongrast_mesh_desc::colors) reach the renderer:
+// the same bytes as C++, and not the image without them.
+TEST(CApi, VertexColorsRenderAsInTheCppApi)
+{
+    Scene scene = richScene();
+    for (Mesh& m : scene.meshes) {
+        m.colors.resize(m.positions.size());
+        for (std::size_t i = 0; i < m.colors.size(); ++i)
+            m.colors[i] = {float(i % 7) / 6.0f, float(i % 5) / 4.0f, float(i % 3) / 2.0f};
+    }
+    const CScene c = toCScene(scene);
+    const CRenderer renderer = cRenderer(cOptions());
+    const std::vector<std::uint32_t> viaC = renderC(renderer.get(), c.get());
+    const std::vector<std::uint32_t> viaCpp = renderCpp(PreparedScene(scene), cppOptions());
+    EXPECT_GT(covered(viaCpp), std::size_t(kW * kH / 10));
+    EXPECT_EQ(viaC, viaCpp);
+    EXPECT_NE(viaCpp, renderCpp(PreparedScene(richScene()), cppOptions()));
 }
 
 TEST(CApi, EveryPlaneOfATargetAndTheStatsMatchTheCppApi)
@@ -500,6 +521,7 @@ TEST(CApi, MeshDescDefaultsAreTheCppDefaults)
     EXPECT_EQ(desc.name, nullptr);
     EXPECT_EQ(desc.positions, nullptr);
     EXPECT_EQ(desc.normals, nullptr);
+    EXPECT_EQ(desc.colors, nullptr);
     EXPECT_EQ(desc.indices, nullptr);
     EXPECT_EQ(desc.vertex_count, 0u);
     EXPECT_EQ(desc.triangle_count, 0u);

@@ -385,6 +385,125 @@ TEST_P(KernelEquivalence, VertexStageMatchesTheScalarOne)
     }
 }
 
+// Vertex colours (Mesh::colors, kd = ka per vertex): Flat lit with their
+// average in set-up's lanes, Gouraud in the vertex stage's, Phong
+// interpolated per pixel from the records' vertices, on both paths and in
+// every visit order, through clipping (the largest classes) too.
+TEST_P(KernelEquivalence, VertexColorsOnRandomSoups)
+{
+    const RenderOptions o = smallImage(160, 120);
+    const struct { float size; int count; } classes[] = {{0.004f, 1200}, {0.03f, 500}, {0.15f, 150}, {0.6f, 30}, {3.0f, 12}};
+    unsigned seed = 500;
+    for (const auto& c : classes) {
+        Scene soup = randomSoup(seed, c.count, c.size, o.width, o.height);
+        phongrast::testing::addRandomColors(soup, seed++);
+        compareAllShadings(soup, o, "coloured soup size " + std::to_string(c.size));
+    }
+}
+
+// Coloured and plain meshes in one tile, in every shading: the lighting
+// constants prepared for per-pixel colours must not leak into a plain
+// mesh's vectors nor the other way round (runs and blended vectors alike);
+// five lights, one more than the kernels hold broadcast.
+TEST_P(KernelEquivalence, VertexColorsAndPlainMeshesShareTiles)
+{
+    RenderOptions o = smallImage(150, 90);
+    Scene scene = randomSoup(77, 120, 0.35f, o.width, o.height);
+    const Mesh soup = scene.meshes[0];
+    scene.meshes.clear();
+    for (int k = 0; k < 6; ++k) {
+        Mesh m;
+        m.name = "part " + std::to_string(k);
+        m.shading = kShadings[k % 3];
+        m.material = soup.material;
+        m.material.n = float(4 << (k % 3));
+        for (std::size_t t = std::size_t(k); t < soup.triangles.size(); t += 6) {
+            const unsigned b = unsigned(m.positions.size());
+            for (int v = 0; v < 3; ++v) {
+                m.positions.push_back(soup.positions[soup.triangles[t][v]]);
+                m.normals.push_back(soup.normals[soup.triangles[t][v]]);
+                if (k < 3) m.colors.push_back({0.1f + 0.3f * float(v), 0.9f - 0.2f * float(k), 0.25f * float(v + k)});
+            }
+            m.triangles.push_back({b, b + 1, b + 2});
+        }
+        scene.meshes.push_back(m);
+    }
+    Lighting& l = *scene.lighting;
+    l.points.push_back({{0.5f, -1.0f, 0.0f}, {0.4f, 0.5f, 0.2f}, 1.0f, 0.0f, 0.1f, Space::World});
+    l.directionals.push_back({glm::normalize(glm::vec3(1, 0.2f, 1)), {0.2f, 0.1f, 0.3f}, Space::World});
+    l.points.push_back({{-0.3f, 0.8f, 0.2f}, {0.2f, 0.3f, 0.4f}, 1.0f, 0.3f, 0.0f, Space::World});
+    l.points.push_back({{0.0f, 0.0f, 1.0f}, {0.3f, 0.3f, 0.3f}, 1.0f, 0.0f, 0.0f, Space::World});
+    for (int tile : {0, 16}) {
+        o.shading.reset(); // each mesh's own shading
+        const std::string what = "coloured and plain meshes, tiles " + std::to_string(tile);
+        Framebuffer ref, fast;
+        renderReference(scene, o, ref);
+        for (KernelPath path : {KernelPath::Forward, KernelPath::Deferred}) {
+            renderSingleTile(scene, o, kernels(), path, fast, tile, tile);
+            EXPECT_TRUE(sameImage(ref, fast, 1)) << what << (path == KernelPath::Forward ? ", forward" : ", deferred");
+        }
+        compareAllShadings(scene, o, what, tile, tile);
+    }
+}
+
+TEST_P(KernelEquivalence, VertexColorsThroughTheTiledRenderer)
+{
+    RenderOptions o = smallImage(200, 120);
+    o.isa = GetParam();
+    Scene scene = *makeProceduralScene("sphere:10000", o.width, o.height);
+    phongrast::testing::addRandomColors(scene, 9);
+    for (Shading s : kShadings)
+        for (int threads : {1, 3}) {
+            o.shading = s;
+            o.threads = threads;
+            o.raiseThreadLimit = true;
+            Framebuffer ref, fast;
+            renderReference(scene, o, ref);
+            Renderer renderer(o);
+            ASSERT_EQ(renderer.isa(), GetParam());
+            renderer.render(scene, fast);
+            EXPECT_TRUE(sameImage(ref, fast, 1)) << "coloured sphere, " << shadingName(s) << ", " << threads << " threads";
+        }
+}
+
+// The vertex stage with colours: Gouraud lit with kd = ka = the vertex's
+// colour (within 1e-5 of the scalar lighting), Flat and Phong handed the
+// colour itself, bit for bit.
+TEST_P(KernelEquivalence, VertexStageCarriesVertexColors)
+{
+    const RenderOptions o = smallImage(64, 64);
+    Scene scene = *makeProceduralScene("torus:500", o.width, o.height);
+    phongrast::testing::addRandomColors(scene, 4);
+    for (Shading s : kShadings) {
+        RenderOptions so = o;
+        so.shading = s;
+        FrameContext frame;
+        makeFrameContext(scene, so, frame);
+        const MeshFrame& mesh = frame.meshes[0];
+        ASSERT_EQ(mesh.mesh->colors.size(), mesh.mesh->positions.size());
+        std::vector<ClipVertex> expected, actual(mesh.mesh->positions.size());
+        std::vector<ScreenVertex> screen(actual.size());
+        std::vector<std::uint8_t> outcodes(actual.size());
+        runVertexStage(mesh, frame.lights, expected);
+        const std::size_t n = actual.size();
+        kernels().transformVertices(frame, mesh, 0, 5, actual.data(), screen.data(), outcodes.data());
+        kernels().transformVertices(frame, mesh, 5, n, actual.data(), screen.data(), outcodes.data());
+        for (std::size_t i = 0; i < n; ++i) {
+            if (s == Shading::Gouraud) {
+                const glm::vec3 lit = shadePoint(withVertexColor(mesh.mesh->material, mesh.mesh->colors[i]), frame.lights,
+                                                 expected[i].eyePos, expected[i].eyeNormal);
+                for (int k = 0; k < 3; ++k) {
+                    ASSERT_EQ(lit[k], expected[i].color[k]) << "reference colour of " << i;
+                    ASSERT_NEAR(expected[i].color[k], actual[i].color[k], 1e-5f) << "colour of " << i;
+                }
+            } else {
+                ASSERT_EQ(0, std::memcmp(&mesh.mesh->colors[i], &expected[i].color, sizeof(glm::vec3))) << i;
+                ASSERT_EQ(0, std::memcmp(&expected[i].color, &actual[i].color, sizeof(glm::vec3))) << i;
+            }
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllIsas, KernelEquivalence, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& i) { return std::string(isaName(i.param)); });
 

@@ -95,6 +95,24 @@ TEST(TiledRenderer, ImageDoesNotDependOnThreadCount)
     }
 }
 
+// Meshes with vertex colours (kd = ka per vertex): the reference's image at
+// every thread count, and the same bytes at each.
+TEST(TiledRenderer, VertexColorsMatchTheReferenceAtEveryThreadCount)
+{
+    Scene sphere = *makeProceduralScene("sphere:20000", 320, 200);
+    Scene soup = randomSoup(8, 400, 0.2f, 320, 200);
+    phongrast::testing::addRandomColors(sphere, 1);
+    phongrast::testing::addRandomColors(soup, 2);
+    for (Shading s : kShadings)
+        for (const Scene* scene : {&sphere, &soup}) {
+            const Framebuffer one = renderFast(*scene, options(320, 200, s, 1));
+            EXPECT_TRUE(sameImage(renderRef(*scene, options(320, 200, s, 1)), one, 1)) << "shading " << int(s);
+            for (int threads : {2, 4, 7})
+                EXPECT_TRUE(identicalImage(one, renderFast(*scene, options(320, 200, s, threads))))
+                    << threads << " threads, shading " << int(s);
+        }
+}
+
 TEST(TiledRenderer, ImageDoesNotDependOnTileSize)
 {
     const Scene scene = randomSoup(11, 300, 0.3f, 200, 120);

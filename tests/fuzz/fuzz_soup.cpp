@@ -9,8 +9,8 @@
 //   1 or 2 threads; the camera (perspective or orthographic, eye, target,
 //   up, field of view, near and far); ambient, point and directional lights
 //   in world or eye space; one or two meshes with their own material,
-//   shading, crease angle, model matrix and, or not, normals, whose
-//   triangles index a small pool of vertices (so that meshes share vertices,
+//   shading, crease angle, model matrix and, or not, normals and vertex
+//   colours, whose triangles index a small pool of vertices (so that meshes share vertices,
 //   and degenerate and repeated triangles occur), of a size chosen per mesh
 //   (1e-2 .. 1e4) with outlier vertices.
 //
@@ -122,6 +122,10 @@ Mesh randomMesh(Choices& c, int index)
     model = glm::scale(model, glm::vec3(c.in(0.1f, 10.0f), c.in(0.1f, 10.0f), c.in(0.1f, 10.0f)) *
                                   (c.below(8) == 0 ? -1.0f : 1.0f)); // sometimes mirrored
     m.model = model;
+    // Vertex colours (kd = ka per vertex) for a third of the meshes; chosen
+    // last, so that the bytes before them mean what they always meant.
+    if (c.below(3) == 0)
+        for (std::size_t i = 0; i < m.positions.size(); ++i) m.colors.push_back(c.vec3(0.0f, 1.0f));
     return m;
 }
 
@@ -183,8 +187,9 @@ void describe(const Scene& s, const RenderOptions& o)
                      v(m.material.kd).c_str(), v(m.material.ks).c_str());
         for (int i = 0; i < 4; ++i) std::fprintf(stderr, "  model column %d %s %.9g\n", i, v(glm::vec3(m.model[i])).c_str(), m.model[i][3]);
         for (std::size_t i = 0; i < m.positions.size(); ++i)
-            std::fprintf(stderr, "  v%zu %s%s\n", i, v(m.positions[i]).c_str(),
-                         m.normals.empty() ? "" : (" n " + v(m.normals[i])).c_str());
+            std::fprintf(stderr, "  v%zu %s%s%s\n", i, v(m.positions[i]).c_str(),
+                         m.normals.empty() ? "" : (" n " + v(m.normals[i])).c_str(),
+                         m.colors.empty() ? "" : (" rgb " + v(m.colors[i])).c_str());
         for (std::size_t i = 0; i < m.triangles.size(); ++i)
             std::fprintf(stderr, "  t%zu %u %u %u\n", i, m.triangles[i].x, m.triangles[i].y, m.triangles[i].z);
     }
