@@ -29,7 +29,8 @@
 //
 //   build/phongrast_bench --benchmark_filter='PhongCost/|Machine/' --benchmark_min_time=2
 //
-// FirstFrame/ times a new Renderer's first frame instead.
+// FirstFrame/ times a new Renderer's first frame instead. FrameColours/ is
+// Frame/ of sphere:1000000 with a colour per vertex (kd = ka per vertex).
 #include "bench/frame_timing.h"
 #include "phongrast/load_scene.h"
 #include "phongrast/procedural.h"
@@ -53,11 +54,26 @@ namespace {
 constexpr int kWidth = 1920, kHeight = 1080;
 const char* const kWuson = "/usr/share/assimp/models/PLY/Wuson.ply";
 
+// A scene name with the suffix "+colours" is that scene with a colour per
+// vertex (Mesh::colors: kd = ka per vertex), a smooth pattern over position.
+constexpr const char* kColoursSuffix = "+colours";
+
 const Scene& benchScene(const std::string& name)
 {
     static std::map<std::string, std::unique_ptr<Scene>> cache;
     auto& slot = cache[name];
-    if (!slot) slot = std::make_unique<Scene>(loadScene(name, kWidth, kHeight));
+    if (slot) return *slot;
+    const std::string suffix = kColoursSuffix;
+    const bool colours = name.size() > suffix.size() && name.ends_with(suffix);
+    slot = std::make_unique<Scene>(loadScene(colours ? name.substr(0, name.size() - suffix.size()) : name, kWidth, kHeight));
+    if (colours)
+        for (Mesh& m : slot->meshes) {
+            m.colors.resize(m.positions.size());
+            for (std::size_t i = 0; i < m.colors.size(); ++i) {
+                const glm::vec3 p = m.positions[i];
+                m.colors[i] = glm::vec3(0.5f) + 0.4f * glm::sin(glm::vec3(3.0f * p.x, 4.0f * p.y + 1.0f, 5.0f * p.z + 2.0f));
+            }
+        }
     return *slot;
 }
 
@@ -210,6 +226,17 @@ int registerFrames()
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();
                 }
+    // What vertex colours cost: FrameColours/<scene>/<shading>/threads:N, the
+    // Frame/ benchmark of the same scene with a colour per vertex.
+    for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (int t : threadCounts) {
+            const std::string name = std::string("FrameColours/sphere:1000000/") + shadingName(s) + "/threads:" +
+                                     std::to_string(t);
+            benchmark::RegisterBenchmark(name.c_str(), frame, std::string("sphere:1000000") + kColoursSuffix, s, t, 0,
+                                         true)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+        }
     // The scaling ratio: Scaling/<scene>/<shading>/threads:N, N = 2 and
     // nproc, after N = 1, the control (two one-thread Renderers in turn: its
     // speedup, ideally 1, shows the method's own noise).
