@@ -72,9 +72,12 @@ template<int W> inline vvec3<W> unitFaceNormals(const vvec3<W> P[3], vfloat<W> o
     return select(hasLength, vvec3<W>{n.x / safe, n.y / safe, n.z / safe}, vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
 }
 
-template<int W>
-SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
-                             TriangleSummary* summary, std::size_t capacity)
+// Colored: the mesh has vertex colours, which flat shading averages (a
+// separate instantiation, so that a mesh without them runs the code it
+// always ran).
+template<int W, bool Colored>
+SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
+                               TriangleSummary* summary, std::size_t capacity)
 {
     using F = vfloat<W>;
     using I = vint<W>;
@@ -91,9 +94,8 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     // Flat colours: the mesh's lighting constants, broadcast once per call;
     // with vertex colours (which the vertex stage left in ClipVertex::color),
     // kd = ka = their average over the triangle.
-    const bool colored = !mesh.mesh->colors.empty();
     LightingLanes<W> lighting;
-    if (!interpolates) lighting.prepare(mesh.mesh->material, frame.lights, colored);
+    if (!interpolates) lighting.prepare(mesh.mesh->material, frame.lights, Colored);
     // Flat views for the gathers: a uvec3 is three packed words, a
     // ScreenVertex four (x, y, z, 1/w; gatherQuads moves their bits as floats).
     static_assert(sizeof(glm::uvec3) == 12 && sizeof(ScreenVertex) == 16);
@@ -291,7 +293,7 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
                 const vvec3<W> sum = (P[0] + P[1]) + P[2];
                 const vvec3<W> centroid = {sum.x / F(3.0f), sum.y / F(3.0f), sum.z / F(3.0f)};
                 vvec3<W> c;
-                if (colored) {
+                if constexpr (Colored) {
                     vvec3<W> C[3];
                     for (int v = 0; v < 3; ++v) {
                         const I word = index[v] * I(kClipVertexFloats) + I(kColorFloat);
@@ -357,6 +359,14 @@ SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint
     }
     PHONGRAST_DCHECK_LE(written, capacity);
     return {t < end ? t : end, std::uint32_t(written)};
+}
+
+template<int W>
+SetupProgress setupTriangles(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
+                             TriangleSummary* summary, std::size_t capacity)
+{
+    if (job.mesh->mesh->colors.empty()) return setupTrianglesOf<W, false>(job, first, end, out, summary, capacity);
+    return setupTrianglesOf<W, true>(job, first, end, out, summary, capacity);
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE

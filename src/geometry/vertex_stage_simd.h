@@ -23,9 +23,11 @@ namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 // (m0 x + m1 y) + (m2 z + m3 w), mat3 * vec3 is (m0 x + m1 y) + m2 z, no
 // FMA), so they are bit-identical to transformVertex: clip coordinates decide
 // coverage and depth. out[i] receives vertex i, for i in [begin, end).
-template<int W>
-void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin, std::size_t end,
-                       ClipVertex* out, ScreenVertex* screen, std::uint8_t* outcodes)
+// Colored: the mesh has vertex colours (a separate instantiation, so that a
+// mesh without them runs the code it always ran).
+template<int W, bool Colored>
+void transformVerticesOf(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin, std::size_t end,
+                         ClipVertex* out, ScreenVertex* screen, std::uint8_t* outcodes)
 {
     using F = vfloat<W>;
     using I = vint<W>;
@@ -41,9 +43,8 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
     const bool gouraud = mesh.shading == Shading::Gouraud;
     // Vertex colours (empty, or one per position): Gouraud lights each vertex
     // with kd = ka = its colour, Flat and Phong keep the colour in color.
-    const glm::vec3* colors = mesh.mesh->colors.empty() ? nullptr : mesh.mesh->colors.data();
     LightingLanes<W> lighting;
-    if (gouraud) lighting.prepare(mesh.mesh->material, lights, colors != nullptr);
+    if (gouraud) lighting.prepare(mesh.mesh->material, lights, Colored);
     // The lanes read positions and normals [begin, end) (the tail lanes
     // repeat vertex i): both arrays must hold them.
     PHONGRAST_DCHECK_LE(begin, end);
@@ -112,7 +113,8 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
         P.x.store(res.eyePos[0]), P.y.store(res.eyePos[1]), P.z.store(res.eyePos[2]);
         N.x.store(res.eyeNormal[0]), N.y.store(res.eyeNormal[1]), N.z.store(res.eyeNormal[2]);
         vvec3<W> color = {F(0.0f), F(0.0f), F(0.0f)};
-        if (colors) {
+        if constexpr (Colored) {
+            const glm::vec3* colors = mesh.mesh->colors.data(); // one per position (validated)
             alignas(64) float rgb[3][W];
             for (int k = 0; k < W; ++k) {
                 const std::size_t v = i + std::size_t(k < n ? k : 0);
@@ -134,6 +136,14 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
             outcodes[i + std::size_t(k)] = std::uint8_t(codes[k]);
         }
     }
+}
+
+template<int W>
+void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin, std::size_t end,
+                       ClipVertex* out, ScreenVertex* screen, std::uint8_t* outcodes)
+{
+    if (mesh.mesh->colors.empty()) transformVerticesOf<W, false>(frame, mesh, begin, end, out, screen, outcodes);
+    else transformVerticesOf<W, true>(frame, mesh, begin, end, out, screen, outcodes);
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE
