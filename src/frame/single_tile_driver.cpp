@@ -70,6 +70,8 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
     if (out.width != width || out.height != height) out.resize(width, height);
     TileCounters counters;
     std::vector<std::uint32_t> visit;
+    const bool vertexColors =
+        std::any_of(f.params.begin(), f.params.end(), [](const ShadeParams& p) { return p.vertexColors; });
     std::mt19937 shuffle(12345);
     for (int ty = 0; ty < f.tilesY; ++ty) {
         for (int tx = 0; tx < f.tilesX; ++tx) {
@@ -86,10 +88,11 @@ TileCounters drawSingleTile(SingleTileFrame& f, const KernelTable& kernels, Kern
             if (order == SlotOrder::Descending) std::reverse(visit.begin(), visit.end());
             if (order == SlotOrder::Any) std::shuffle(visit.begin(), visit.end(), shuffle);
             const TileBin drawn{f.bySlot.data(), f.paramsBySlot.data(), f.nearest.data(), visit.data(), visit.size(), 1,
-                                order};
+                                order, vertexColors};
             if (path == KernelPath::Forward) kernels.rasterizeAndShade(drawn, tile, counters);
             else kernels.rasterizeVisibility(drawn, tile, counters);
-            if (path == KernelPath::Deferred) kernels.shadeTile(f.bySlot.data(), f.paramsBySlot.data(), tile, counters);
+            if (path == KernelPath::Deferred)
+                kernels.shadeTile(f.bySlot.data(), f.paramsBySlot.data(), tile, counters, vertexColors);
             for (int y = 0; y < tile.height; ++y)
                 for (int x = 0; x < tile.width; ++x) {
                     const std::size_t s = std::size_t(y) * std::size_t(f.stride) + std::size_t(x);

@@ -164,6 +164,7 @@ struct Gathered {
     double perPixelArea;    // box area weighted by lighting cost (kDeferredOverdraw)
     std::uint64_t frontArea; // box area of the front faces (kFrontCoverage)
     std::size_t fronts;      // front faces, listed first in scratch.visit; back faces after them, in reverse
+    bool vertexColors;       // some triangle's ShadeParams has vertexColors (KernelTable::shadeTile)
 };
 
 // The tile's triangles in submission order (slot k + 1 is triangles[k]),
@@ -194,7 +195,7 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     s.triangleIdOfSlot.resize(total + 1);
     s.objectIdOfSlot.resize(total + 1);
     s.triangleIdOfSlot[0] = s.objectIdOfSlot[0] = 0; // the background's
-    Gathered g{0.0, 0, 0};
+    Gathered g{0.0, 0, 0, false};
     if (total == 0) return g;
     // Front faces are listed from the start of visit, back faces from its end.
     std::uint32_t* frontOut = s.visit.data();
@@ -228,6 +229,7 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
         }
         g.perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[tile].all);
         g.frontArea += batch.binArea[tile].front;
+        g.vertexColors = g.vertexColors || params->vertexColors;
     }
     PHONGRAST_DCHECK_EQ(k, total);
     g.fronts = std::size_t(frontOut - s.visit.data());
@@ -251,13 +253,13 @@ int planVisits(TileScratch& s, const Gathered& g, std::uint64_t tileArea, TileBi
         if (reversed) std::reverse(visit, visit + fronts);
         else std::reverse(visit + fronts, visit + count);
         // The back faces' slots are interleaved with the front faces'.
-        bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, fronts, 1, direction};
+        bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, fronts, 1, direction, g.vertexColors};
         bins[1] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit + fronts, count - fronts, 1,
-                   SlotOrder::Any};
+                   SlotOrder::Any, g.vertexColors};
         return 2;
     }
     for (std::uint32_t n = 0; n < std::uint32_t(count); ++n) visit[n] = reversed ? std::uint32_t(count) - 1 - n : n;
-    bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, count, 1, direction};
+    bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, count, 1, direction, g.vertexColors};
     return 1;
 }
 
@@ -338,7 +340,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
         else kernels.rasterizeAndShade(bins[c], b, counters);
     }
     if constexpr (dcheck::kOn) dcheckSlots(b, s.triangles.size());
-    if (deferred && shade) kernels.shadeTile(s.triangles.data(), s.params.data(), b, counters);
+    if (deferred && shade) kernels.shadeTile(s.triangles.data(), s.params.data(), b, counters, g.vertexColors);
     writeTile(b, s, job);
     return true;
 }

@@ -56,9 +56,10 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     afterTriangle<W>(t, tile, s);
 }
 
-template<int W> void rasterizeAndShade(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
+// AnyColored: some of bin.params has vertexColors (a separate instantiation,
+// so that a tile without them runs the code it always ran).
+template<int W, bool AnyColored> void rasterizeAndShadeOf(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
 {
-    if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
     withSlotOrder(bin.order, [&](auto order) {
         constexpr SlotOrder O = decltype(order)::value;
         const RasterTriangle* const* const triangles = bin.triangles;
@@ -69,12 +70,19 @@ template<int W> void rasterizeAndShade(const TileBin& bin, TileBuffers& tile, Ti
         drawBin<W, O>(bin, tile, counters,
                          [triangles, params, firstSlot, t, c](std::uint32_t i) __attribute__((always_inline)) {
                              const ShadeParams& p = *params[i];
-                             withShadingOf(p, [&](auto s, auto colored) {
+                             withShadingOf<AnyColored>(p, [&](auto s, auto colored) {
                                  rasterizeAndShadeAs<decltype(s)::value, W, O, decltype(colored)::value>(
                                      *triangles[i], p, firstSlot + i, *t, *c);
                              });
                          });
     });
+}
+
+template<int W> void rasterizeAndShade(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
+{
+    if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
+    if (bin.vertexColors) rasterizeAndShadeOf<W, true>(bin, tile, counters);
+    else rasterizeAndShadeOf<W, false>(bin, tile, counters);
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE

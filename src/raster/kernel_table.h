@@ -84,6 +84,9 @@ struct TileBin {
     std::size_t count; // entries of visit
     std::uint32_t firstSlot;
     SlotOrder order;
+    // Some of params may have vertexColors set; false: none has, and
+    // rasterizeAndShade runs without the code for them.
+    bool vertexColors = true;
 };
 
 
@@ -142,8 +145,10 @@ struct KernelTable {
     // Deferred lighting of the whole tile after the visibility pass: colours
     // every pixel whose slot is not 0 as bySlot[slot - 1] with
     // paramsBySlot[slot - 1] (those are exactly the pixels each triangle won).
+    // vertexColors: some of those ShadeParams may have vertexColors set (when
+    // false, none has: the kernel then runs without the code for them).
     void (*shadeTile)(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot,
-                      TileBuffers& tile, TileCounters& counters);
+                      TileBuffers& tile, TileCounters& counters, bool vertexColors);
     // Forward path, the same triangles, slots and orders, triangles[i] lit
     // with bin.params[i]: coverage, depth, lighting and all writes in one pass.
     void (*rasterizeAndShade)(const TileBin& bin, TileBuffers& tile, TileCounters& counters);

@@ -55,10 +55,12 @@ template<Shading S, int W, bool C>
 // vector whose pixels all belong to one triangle is lit from that triangle's
 // broadcast data; otherwise its lanes' triangles are blended in
 // (shadeBlended), and lanes are lit together per distinct ShadeParams
-// (material and shading).
-template<int W>
-void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot, TileBuffers& tile,
-               TileCounters& counters)
+// (material and shading). AnyColored: some triangle's ShadeParams has
+// vertexColors (a separate instantiation, so that a tile without them runs
+// the code it always ran).
+template<int W, bool AnyColored>
+void shadeTileOf(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot, TileBuffers& tile,
+                 TileCounters& counters)
 {
     using I = vint<W>;
     using B = vbool<W>;
@@ -84,7 +86,7 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
             if (none(active & (slots != I(std::int32_t(s0))))) {
                 const ShadeParams& p = *paramsBySlot[s0 - 1];
                 const LightingLanes<W>& lanes = lighting.of(p);
-                x = withShadingOf(p, [&](auto s, auto c) {
+                x = withShadingOf<AnyColored>(p, [&](auto s, auto c) {
                     return shadeRun<decltype(s)::value, W, decltype(c)::value>(*bySlot[s0 - 1], s0, lanes, tile, x, y,
                                                                                 counters);
                 });
@@ -106,7 +108,7 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
                 group &= todo;
                 const B mask = (I(std::int32_t(group)) & laneBits) != I(0);
                 const LightingLanes<W>& lanes = lighting.of(*p);
-                storeColor<W>(tile, o, mask, withShadingOf(*p, [&](auto s, auto c) {
+                storeColor<W>(tile, o, mask, withShadingOf<AnyColored>(*p, [&](auto s, auto c) {
                                   return shadeBlended<decltype(s)::value, W, decltype(c)::value>(
                                       bySlot, slots, slot, group, lanes, px, tile.y0 + y,
                                       vfloat<W>::load(tile.depth + o));
@@ -116,6 +118,14 @@ void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* pa
             x += W;
         }
     }
+}
+
+template<int W>
+void shadeTile(const RasterTriangle* const* bySlot, const ShadeParams* const* paramsBySlot, TileBuffers& tile,
+               TileCounters& counters, bool vertexColors)
+{
+    if (vertexColors) shadeTileOf<W, true>(bySlot, paramsBySlot, tile, counters);
+    else shadeTileOf<W, false>(bySlot, paramsBySlot, tile, counters);
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE

@@ -213,14 +213,17 @@ template<int W> inline void storeColor(const TileBuffers& tile, std::size_t o, v
 // std::bool_constant: one switch from p's run-time shading to the kernels
 // compiled for each, and whether it interpolates vertex colours per pixel
 // (Phong of a mesh with colours; Flat and Gouraud colours were lit with them).
-template<class Body> inline decltype(auto) withShadingOf(const ShadeParams& p, Body&& body)
+// MayColor false: the caller knows p has no vertex colours, and the kernels
+// for them are not instantiated.
+template<bool MayColor = true, class Body> inline decltype(auto) withShadingOf(const ShadeParams& p, Body&& body)
 {
     switch (p.shading) {
     case Shading::Flat: return body(std::integral_constant<Shading, Shading::Flat>{}, std::false_type{});
     case Shading::Gouraud: return body(std::integral_constant<Shading, Shading::Gouraud>{}, std::false_type{});
     case Shading::Phong: break;
     }
-    if (p.vertexColors) return body(std::integral_constant<Shading, Shading::Phong>{}, std::true_type{});
+    if constexpr (MayColor)
+        if (p.vertexColors) return body(std::integral_constant<Shading, Shading::Phong>{}, std::true_type{});
     return body(std::integral_constant<Shading, Shading::Phong>{}, std::false_type{});
 }
 
