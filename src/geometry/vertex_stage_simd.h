@@ -23,9 +23,11 @@ namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 // (m0 x + m1 y) + (m2 z + m3 w), mat3 * vec3 is (m0 x + m1 y) + m2 z, no
 // FMA), so they are bit-identical to transformVertex: clip coordinates decide
 // coverage and depth. out[i] receives vertex i, for i in [begin, end).
-template<int W>
-void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin, std::size_t end,
-                       ClipVertex* out, ScreenVertex* screen, std::uint8_t* outcodes)
+// Colored: the mesh has vertex colours (a separate instantiation, so that a
+// mesh without them runs the code it always ran).
+template<int W, bool Colored>
+void transformVerticesOf(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin, std::size_t end,
+                         ClipVertex* out, ScreenVertex* screen, std::uint8_t* outcodes)
 {
     using F = vfloat<W>;
     using I = vint<W>;
@@ -39,8 +41,10 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
     const glm::mat4& C = mesh.clipFromObject;
     const glm::mat3& Nm = mesh.normalToEye;
     const bool gouraud = mesh.shading == Shading::Gouraud;
+    // Vertex colours (empty, or one per position): Gouraud lights each vertex
+    // with kd = ka = its colour, Flat and Phong keep the colour in color.
     LightingLanes<W> lighting;
-    if (gouraud) lighting.prepare(mesh.mesh->material, lights);
+    if (gouraud) lighting.prepare(mesh.mesh->material, lights, Colored);
     // The lanes read positions and normals [begin, end) (the tail lanes
     // repeat vertex i): both arrays must hold them.
     PHONGRAST_DCHECK_LE(begin, end);
@@ -108,8 +112,19 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
                                   vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
         P.x.store(res.eyePos[0]), P.y.store(res.eyePos[1]), P.z.store(res.eyePos[2]);
         N.x.store(res.eyeNormal[0]), N.y.store(res.eyeNormal[1]), N.z.store(res.eyeNormal[2]);
-        const vvec3<W> color = gouraud ? shadePoints(lighting, P, N)
-                                       : vvec3<W>{F(0.0f), F(0.0f), F(0.0f)};
+        vvec3<W> color = {F(0.0f), F(0.0f), F(0.0f)};
+        if constexpr (Colored) {
+            const glm::vec3* colors = mesh.mesh->colors.data(); // one per position (validated)
+            alignas(64) float rgb[3][W];
+            for (int k = 0; k < W; ++k) {
+                const std::size_t v = i + std::size_t(k < n ? k : 0);
+                rgb[0][k] = colors[v].x, rgb[1][k] = colors[v].y, rgb[2][k] = colors[v].z;
+            }
+            const vvec3<W> albedo = {F::load(rgb[0]), F::load(rgb[1]), F::load(rgb[2])};
+            color = gouraud ? shadePointsColored(lighting, P, N, albedo) : albedo;
+        } else if (gouraud) {
+            color = shadePoints(lighting, P, N);
+        }
         color.x.store(res.color[0]), color.y.store(res.color[1]), color.z.store(res.color[2]);
         for (int k = 0; k < n; ++k) {
             ClipVertex& v = out[i + std::size_t(k)];
@@ -121,6 +136,14 @@ void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::si
             outcodes[i + std::size_t(k)] = std::uint8_t(codes[k]);
         }
     }
+}
+
+template<int W>
+void transformVertices(const FrameContext& frame, const MeshFrame& mesh, std::size_t begin, std::size_t end,
+                       ClipVertex* out, ScreenVertex* screen, std::uint8_t* outcodes)
+{
+    if (mesh.mesh->colors.empty()) transformVerticesOf<W, false>(frame, mesh, begin, end, out, screen, outcodes);
+    else transformVerticesOf<W, true>(frame, mesh, begin, end, out, screen, outcodes);
 }
 
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE

@@ -1,7 +1,8 @@
 // PLY (Stanford polygon format): ASCII, binary_little_endian and
 // binary_big_endian. Reads element "vertex" (x, y, z and optionally nx, ny,
-// nz, of any scalar type) and element "face" (list property "vertex_indices"
-// or "vertex_index", any count and index types); every other property and
+// nz, of any scalar type, and red, green, blue: integers normalised, floats
+// as they are) and element "face" (list property "vertex_indices" or
+// "vertex_index", any count and index types); every other property and
 // element is read past. Polygons are triangulated in their plane, correctly
 // when concave (polygon_triangulation.h; a face that comes before its
 // vertices, which no writer we know does, is a fan and a warning). A normal of
@@ -83,6 +84,13 @@ struct VertexLayout {
     int xyz[3] = {-1, -1, -1};
     int normal[3] = {-1, -1, -1};
     bool hasNormals() const { return normal[0] >= 0; }
+    // red green blue: integers divided by their type's largest value (uchar
+    // by 255), float or double as they are; the vertex's kd = ka (Mesh::colors).
+    // Only all three make a colour; one or two alone are skipped like any
+    // other property.
+    int color[3] = {-1, -1, -1};
+    double colorDivisor[3] = {1.0, 1.0, 1.0};
+    bool hasColors() const { return color[0] >= 0; }
 };
 
 class PlyParser {
@@ -213,6 +221,29 @@ private:
         return -1;
     }
 
+    // Finds the vertex colour properties red green blue (all three, scalars).
+    void findColors(const Element& e)
+    {
+        static const char* names[3] = {"red", "green", "blue"};
+        int color[3];
+        for (int k = 0; k < 3; ++k) {
+            color[k] = findProperty(e, names[k]);
+            if (color[k] < 0 || e.properties[std::size_t(color[k])].isList) return; // no colour: skipped
+        }
+        for (int k = 0; k < 3; ++k) {
+            layout_.color[k] = color[k];
+            switch (e.properties[std::size_t(color[k])].type) {
+            case Type::Int8: layout_.colorDivisor[k] = 127.0; break;
+            case Type::UInt8: layout_.colorDivisor[k] = 255.0; break;
+            case Type::Int16: layout_.colorDivisor[k] = 32767.0; break;
+            case Type::UInt16: layout_.colorDivisor[k] = 65535.0; break;
+            case Type::Int32: layout_.colorDivisor[k] = 2147483647.0; break;
+            case Type::UInt32: layout_.colorDivisor[k] = 4294967295.0; break;
+            case Type::Float32: case Type::Float64: layout_.colorDivisor[k] = 1.0; break;
+            }
+        }
+    }
+
     // Finds x y z (nx ny nz) and the face index list, and reserves memory.
     void checkLayout()
     {
@@ -238,6 +269,7 @@ private:
                 }
                 if (normalsFound != 0 && normalsFound != 3)
                     throwLineError(path_, e.headerLine, "element vertex has some of nx, ny, nz but not all three");
+                findColors(e);
             } else if (e.name == "face") {
                 faceElement_ = int(i);
                 faceList_ = findProperty(e, "vertex_indices");
@@ -282,6 +314,7 @@ private:
                         reserved_);
         mesh_.positions.reserve(vertices);
         if (layout_.hasNormals()) mesh_.normals.reserve(vertices);
+        if (layout_.hasColors()) mesh_.colors.reserve(vertices);
         mesh_.triangles.reserve(faces);
     }
 
@@ -306,6 +339,13 @@ private:
                 repairNormals_ = true;
             }
             mesh_.normals.push_back(n ? *n : glm::vec3(0.0f)); // the mark of normal_repair.h
+        }
+        if (layout_.hasColors()) {
+            glm::vec3 c;
+            for (int k = 0; k < 3; ++k) c[k] = toFloatOrNaN(values[layout_.color[k]] / layout_.colorDivisor[k]);
+            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) return "colour is not finite";
+            if (c.x < 0.0f || c.y < 0.0f || c.z < 0.0f) return "colour is negative";
+            mesh_.colors.push_back(c);
         }
         return nullptr;
     }

@@ -12,7 +12,7 @@ std::vector<Mesh> splitByPart(const Mesh& whole, const std::vector<std::uint32_t
     for (Mesh& m : parts) copySettings(whole, m);
     std::unordered_map<std::uint64_t, std::uint32_t> index; // (part, vertex) -> the part's vertex
     index.reserve(whole.positions.size());
-    const bool normals = !whole.normals.empty();
+    const bool normals = !whole.normals.empty(), colors = !whole.colors.empty();
     for (std::size_t t = 0; t < whole.triangles.size(); ++t) {
         const std::uint32_t p = partOfTriangle[t];
         Mesh& part = parts[p];
@@ -23,6 +23,7 @@ std::vector<Mesh> splitByPart(const Mesh& whole, const std::vector<std::uint32_t
             if (inserted) {
                 part.positions.push_back(whole.positions[v]);
                 if (normals) part.normals.push_back(whole.normals[v]);
+                if (colors) part.colors.push_back(whole.colors[v]);
             }
             tri[k] = it->second;
         }

@@ -11,7 +11,7 @@
 namespace phongrast {
 
 // partCount meshes; part p holds whole's triangles of part p in their order,
-// and only the vertices they use (with their normals), numbered in the order
+// and only the vertices they use (with their normals and colours), numbered in the order
 // of first use. A part without triangles comes out empty. Settings (model,
 // material, shading, crease, name) are whole's.
 std::vector<Mesh> splitByPart(const Mesh& whole, const std::vector<std::uint32_t>& partOfTriangle, std::size_t partCount);

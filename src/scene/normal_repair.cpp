@@ -55,6 +55,7 @@ std::size_t repairMarkedNormals(Mesh& mesh, const std::string& where)
             if (inserted) {
                 mesh.positions.push_back(mesh.positions[v]);
                 mesh.normals.push_back(n);
+                if (!mesh.colors.empty()) mesh.colors.push_back(mesh.colors[v]); // a copy keeps its colour
             }
             v = it->second;
         }
