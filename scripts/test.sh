@@ -26,8 +26,9 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 # (PHONGRAST_ISA caps every part, picking included): a test that assumes the
 # machine's instruction set fails here, not on a user's older CPU. The tests
 # that depend on the instruction set: kernels, SIMD operations, the tiled
-# renderer, render targets, picking, the C API. ~1 minute each on 2 cores.
-isa_dependent='*Isa*:*KernelEquivalence.*:*LaneSetup.*:*SimdOps.*:CpuDispatch.*:TiledRenderer*:*RenderTarget*:Pick*:CApi.*:ExtremeCoordinates.*:PreparedScene.*:IndependentChecks.*:*GoldenImages.*'
+# renderer, render targets, picking, the C API, vertex colours. ~1 minute each
+# on 2 cores.
+isa_dependent='*Isa*:*KernelEquivalence.*:*LaneSetup.*:*SimdOps.*:CpuDispatch.*:TiledRenderer*:*RenderTarget*:Pick*:CApi.*:ExtremeCoordinates.*:PreparedScene.*:IndependentChecks.*:*GoldenImages.*:VertexColors*'
 for cap in avx2 sse4; do
     echo "test.sh: the instruction-set-dependent tests with PHONGRAST_ISA=$cap"
     PHONGRAST_ISA=$cap "$root/build/phongrast_tests" --gtest_brief=1 --gtest_filter="$isa_dependent"
