@@ -7,8 +7,8 @@
 #
 # Under CI (CI=true), or with PHONGRAST_SANITIZE_TESTS=1, it then also builds
 # the tests with AddressSanitizer and UBSan (build-asan/, ~8 minutes on 2
-# cores) and runs the SIMD kernels', the render targets' and the C API's
-# tests under them: a vector load or store past a tile plane's end, or a
+# cores) and runs the SIMD kernels', the render targets', the C API's, the
+# PNG writer's and the vertex colours' tests under them: a vector load or store past a tile plane's end, or a
 # write past a caller's plane, leaves the image unchanged, so only the
 # sanitizer sees it. That build has the hot paths' checks on too
 # (src/debug/dcheck.h: indices, slot counts, tile bounds, which a gather or
@@ -40,7 +40,7 @@ if [ "${CI:-}" = "true" ] || [ "${PHONGRAST_SANITIZE_TESTS:-0}" = "1" ]; then
     cmake --build "$root/build-asan" -j"$jobs" --target phongrast_tests
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
         "$root/build-asan/phongrast_tests" --gtest_brief=1 \
-        --gtest_filter='*KernelEquivalence.*:*TiledRendererIsa.*:*SimdOps.*:TiledRenderer.*:*RenderTarget*:CApi*:ExtremeCoordinates.*:Dcheck.*'
+        --gtest_filter='*KernelEquivalence.*:*TiledRendererIsa.*:*SimdOps.*:TiledRenderer.*:*RenderTarget*:CApi*:ExtremeCoordinates.*:Dcheck.*:ImageFiles.*:VertexColors*'
 fi
 
 if [ "${CI:-}" = "true" ] || [ "${PHONGRAST_FUZZ_TESTS:-0}" = "1" ]; then
