@@ -139,4 +139,15 @@ bool isMeshFileName(const std::string& name);
 // not procedural. Throws the Error makeProceduralScene would for a bad count.
 std::optional<GeometryCount> proceduralCount(const std::string& name);
 
+// PLY read by range (src/mpi's shares). countPlyTriangles: the triangles the
+// file's faces make, every element read and checked as loadPlyBytes does but
+// nothing kept; nullopt, after the header alone, when the vertices have no
+// normals of their own (averaged ones need every face). loadPlyTriangleRange:
+// the mesh with every vertex and only triangles first .. first + count - 1
+// (with the file's vertex numbers); Error naming the file when the faces make
+// fewer.
+std::optional<std::uint64_t> countPlyTriangles(std::string_view bytes, const std::string& name, LoadContext& context);
+Mesh loadPlyTriangleRange(std::string_view bytes, const std::string& name, LoadContext& context, std::uint64_t first,
+                          std::uint64_t count);
+
 } // namespace phongrast

@@ -84,6 +84,24 @@ public:
     {
     }
 
+    // Reading by range (a distributed rank's share): every element is read
+    // and checked as parse() does, but only triangles first .. first + count
+    // - 1 of the fan-triangulated faces are stored (with the file's vertex
+    // numbers), and with countOnly no vertex either.
+    struct Range {
+        std::uint64_t first = 0, count = 0;
+        bool countOnly = false;
+    };
+    void setRange(const Range& range) { range_ = range; }
+    // After parse(): the triangles of the whole file.
+    std::uint64_t trianglesInFile() const { return trianglesSeen_; }
+    // Reads the header only and tells whether the vertices have nx ny nz.
+    bool headerHasNormals()
+    {
+        readHeader();
+        return layout_.hasNormals();
+    }
+
     Mesh parse()
     {
         readHeader();
@@ -91,7 +109,11 @@ public:
         mesh_.material = quickLookMaterial();
         if (format_ == Format::Ascii) readAscii();
         else readBinary();
-        if (mesh_.triangles.empty()) throw Error(path_ + ": no faces (point clouds are not drawn)");
+        if (trianglesSeen_ == 0) throw Error(path_ + ": no faces (point clouds are not drawn)");
+        if (range_ && (range_->first > trianglesSeen_ || range_->count > trianglesSeen_ - range_->first))
+            throw Error(path_ + ": triangles " + std::to_string(range_->first) + " .. " +
+                        std::to_string(range_->first + range_->count) + " (exclusive) asked for, but the faces make " +
+                        std::to_string(trianglesSeen_));
         return std::move(mesh_);
     }
 
@@ -263,7 +285,11 @@ private:
         // The scene's budget is asked before reserving: with the counts the
         // file's size allows (an honest file's own), and again for the
         // triangles a polygon adds beyond one per face (addFace).
-        const std::size_t vertices = plausible(vertexElement_), faces = plausible(faceElement_);
+        std::size_t vertices = plausible(vertexElement_), faces = plausible(faceElement_);
+        if (range_) {
+            faces = std::size_t(std::min<std::uint64_t>(faces, range_->count));
+            if (range_->countOnly) vertices = faces = 0;
+        }
         reserved_ = {vertices, layout_.hasNormals() ? vertices : 0, faces};
         budget_.require(path_ + ":" + std::to_string(elements_[std::size_t(vertexElement_)].headerLine) +
                             " (the counts of the header)",
@@ -283,13 +309,14 @@ private:
         const auto value = [&](auto property) { return toFloatOrNaN(values[property]); };
         const glm::vec3 p(value(layout_.xyz[0]), value(layout_.xyz[1]), value(layout_.xyz[2]));
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return "position is not finite";
-        mesh_.positions.push_back(p);
+        const bool store = !range_ || !range_->countOnly;
+        if (store) mesh_.positions.push_back(p);
         if (layout_.hasNormals()) {
             // From the float values (what a float file means).
             const std::optional<glm::vec3> n =
                 unitInDouble({value(layout_.normal[0]), value(layout_.normal[1]), value(layout_.normal[2])});
             if (!n) return "normal is zero or not finite";
-            mesh_.normals.push_back(*n);
+            if (store) mesh_.normals.push_back(*n);
         }
         return nullptr;
     }
@@ -302,7 +329,7 @@ private:
             if (i < 0 || std::uint64_t(i) >= vertexCount())
                 return "vertex index " + std::to_string(i) + " is out of range (" + std::to_string(vertexCount()) +
                        " vertices)";
-        if (mesh_.triangles.size() + indices.size() - 2 > kMaxLoadedTriangles)
+        if (trianglesSeen_ + indices.size() - 2 > kMaxLoadedTriangles)
             return "more than " + std::to_string(kMaxLoadedTriangles) + " triangles";
         if (GeometryCount more{reserved_.vertices, reserved_.normals, mesh_.triangles.size() + indices.size() - 2};
             more.triangles > reserved_.triangles && !budget_.fits(more)) {
@@ -312,8 +339,9 @@ private:
                 return e.what();
             }
         }
-        for (std::size_t k = 1; k + 1 < indices.size(); ++k)
-            mesh_.triangles.push_back({std::uint32_t(indices[0]), std::uint32_t(indices[k]), std::uint32_t(indices[k + 1])});
+        for (std::size_t k = 1; k + 1 < indices.size(); ++k, ++trianglesSeen_)
+            if (!range_ || (trianglesSeen_ - range_->first < range_->count && trianglesSeen_ >= range_->first))
+                mesh_.triangles.push_back({std::uint32_t(indices[0]), std::uint32_t(indices[k]), std::uint32_t(indices[k + 1])});
         return {};
     }
 
@@ -500,6 +528,8 @@ private:
     int vertexElement_ = -1, faceElement_ = -1, faceList_ = -1;
     VertexLayout layout_;
     Mesh mesh_;
+    std::optional<Range> range_;
+    std::uint64_t trianglesSeen_ = 0;
 };
 
 } // namespace
@@ -507,6 +537,23 @@ private:
 Mesh loadPlyBytes(std::string_view bytes, const std::string& name, LoadContext& context)
 {
     return PlyParser(bytes, name, context.budget()).parse();
+}
+
+std::optional<std::uint64_t> countPlyTriangles(std::string_view bytes, const std::string& name, LoadContext& context)
+{
+    if (!PlyParser(bytes, name, context.budget()).headerHasNormals()) return std::nullopt;
+    PlyParser parser(bytes, name, context.budget());
+    parser.setRange({0, 0, true});
+    parser.parse();
+    return parser.trianglesInFile();
+}
+
+Mesh loadPlyTriangleRange(std::string_view bytes, const std::string& name, LoadContext& context, std::uint64_t first,
+                          std::uint64_t count)
+{
+    PlyParser parser(bytes, name, context.budget());
+    parser.setRange({first, count, false});
+    return parser.parse();
 }
 
 } // namespace phongrast

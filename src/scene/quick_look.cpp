@@ -268,6 +268,62 @@ glm::vec4 boundingSphere(std::span<const PlacedPositions> meshes)
     return *sphereOf(meshes, false);
 }
 
+namespace {
+
+// sphereOf for positions made block by block (boundingSphereOfMade): the
+// same blocks of kBlock, each made into a buffer of the task's own.
+template <class Transform>
+std::optional<glm::vec4> sphereOfMade(std::uint64_t count, const MakePositions& make, const Transform& world,
+                                      bool identityShortcut)
+{
+    const std::size_t blocks = std::size_t((count + kBlock - 1) / kBlock);
+    const auto each = [&](const auto& f) {
+        const auto run = [&](std::size_t begin, std::size_t end) {
+            std::vector<glm::vec3> p(kBlock);
+            for (std::size_t b = begin; b < end; ++b) {
+                const std::uint64_t first = std::uint64_t(b) * kBlock;
+                const std::size_t n = std::size_t(std::min<std::uint64_t>(kBlock, count - first));
+                make(first, n, p.data());
+                f(b, p.data(), n);
+            }
+        };
+        if (blocks < kParallelBlocks) return run(0, blocks);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, kBlocksPerTask),
+                          [&](const tbb::blocked_range<std::size_t>& r) { run(r.begin(), r.end()); });
+    };
+    std::vector<Box> boxes(blocks);
+    each([&](std::size_t b, const glm::vec3* p, std::size_t n) { boxes[b] = blockBox(world, p, n); });
+    Box box;
+    for (const Box& b : boxes) box.add(b.lo, b.hi);
+    if (box.lo.x > box.hi.x) return glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    const glm::vec3 c = 0.5f * (box.lo + box.hi);
+    std::vector<float> farthest(blocks);
+    std::vector<std::uint8_t> blockFinite(blocks);
+    each([&](std::size_t b, const glm::vec3* p, std::size_t n) {
+        bool finite = true;
+        farthest[b] = blockFarthest(world, p, n, c, finite);
+        blockFinite[b] = finite;
+    });
+    float r2 = 0.0f;
+    bool finite = true;
+    for (std::size_t b = 0; b < blocks; ++b) {
+        r2 = higher(r2, farthest[b]);
+        finite = finite && blockFinite[b];
+    }
+    if (identityShortcut && !finite) return std::nullopt;
+    const float r = std::sqrt(r2);
+    return glm::vec4(c, r > 0.0f ? r : 1.0f);
+}
+
+} // namespace
+
+glm::vec4 boundingSphereOfMade(std::uint64_t count, const MakePositions& make)
+{
+    if (const auto sphere = sphereOfMade(count, make, Identity{}, true)) return *sphere;
+    const Affine identity{glm::mat4(1.0f)};
+    return *sphereOfMade(count, make, identity, false);
+}
+
 glm::vec4 boundingSphere(const Scene& scene)
 {
     if (scene.quickLookSphere) return *scene.quickLookSphere;
