@@ -27,6 +27,7 @@
 
 #include "phongrast/error.h"
 #include "phongrast/export.h"
+#include "phongrast/load_scene.h"
 #include "phongrast/prepared_scene.h"
 #include "phongrast/render.h"
 #include "phongrast/target.h"
@@ -57,6 +58,8 @@ PHONGRAST_API std::vector<MeshPiece> shareOf(std::span<const std::uint64_t> tria
 struct SceneShare {
     Scene scene;                    // one mesh per piece, in piece order
     std::vector<MeshPiece> pieces;  // scene.meshes[i] is pieces[i]
+    std::uint64_t sceneTriangles = 0; // the whole scene's
+    bool loadedWhole = true;          // false: only the share was made or read (loadShare)
 };
 
 // Builds a rank's scene from the whole scene: each piece's triangles of the
@@ -64,6 +67,17 @@ struct SceneShare {
 // first use; per-vertex work is the same arithmetic on the same values), and
 // the whole scene's camera, lights, background and bounding sphere.
 PHONGRAST_API SceneShare makeShare(const PreparedScene& whole, std::vector<MeshPiece> pieces);
+
+// Rank `rank` of `ranks`'s share of SCENE (as loadScene names it), holding as
+// little of the rest as the source allows (phongrast/scene_piece.h): of a
+// procedural scene or a PLY file whose vertices have normals, only the
+// share's triangles are made or kept (a PLY's every vertex is read, for the
+// bounding sphere); any other scene is loaded whole, prepared and cut by
+// makeShare. Either way the share is the one makeShare cuts from the whole
+// scene, and renders the same pixels. Not collective (wrap it in
+// collectively()); LoadOptions' budget counts what this rank holds.
+PHONGRAST_API SceneShare loadShare(const std::string& scene, int width, int height, const LoadOptions& options,
+                                   int rank, int ranks);
 
 // Which planes rank 0 wants. Only these travel in the final gather; depth and
 // ids travel during the swap regardless, as they are the compositing key.

@@ -2,6 +2,7 @@
 #include "phongrast/mpi_render.h"
 
 #include "phongrast/error.h"
+#include "phongrast/scene_piece.h"
 
 #include <limits>
 
@@ -87,7 +88,30 @@ SceneShare makeShare(const PreparedScene& whole, std::vector<MeshPiece> pieces)
     // sphere, which a share's own vertices would not give.
     if (!whole.camera() || !whole.lighting()) share.scene.quickLookSphere = whole.boundingSphere();
     share.pieces = std::move(pieces);
+    for (std::size_t i = 0; i < whole.meshCount(); ++i) share.sceneTriangles += whole.drawnMesh(whole.meshId(i)).triangles.size();
     return share;
+}
+
+SceneShare loadShare(const std::string& scene, int width, int height, const LoadOptions& options, int rank, int ranks)
+{
+    if (const std::optional<std::uint64_t> triangles = pieceableTriangles(scene, width, height, options)) {
+        const std::uint64_t counts[1] = {*triangles};
+        SceneShare share;
+        share.pieces = shareOf(counts, rank, ranks);
+        share.sceneTriangles = *triangles;
+        share.loadedWhole = false;
+        // A rank without triangles still needs the sphere: an empty piece
+        // of the one mesh gives it (and no geometry to draw).
+        const MeshPiece piece = share.pieces.empty() ? MeshPiece{0, 0, 0} : share.pieces[0];
+        Scene made = loadScenePiece(scene, width, height, options, piece.first, piece.count);
+        share.scene.quickLookSphere = made.quickLookSphere;
+        if (!share.pieces.empty()) share.scene.meshes.push_back(std::move(made.meshes[0]));
+        return share;
+    }
+    const PreparedScene whole(loadScene(scene, width, height, options));
+    std::vector<std::uint64_t> counts;
+    for (std::size_t i = 0; i < whole.meshCount(); ++i) counts.push_back(whole.mesh(whole.meshId(i)).triangles.size());
+    return makeShare(whole, shareOf(counts, rank, ranks));
 }
 
 } // namespace phongrast::mpi

@@ -1,8 +1,9 @@
 // phongrast-mpi: `phongrast render` on P MPI ranks (mpirun -np P), the same
 // images byte for byte.
 //
-// Pipeline, every rank: parse the arguments, load the scene, check that all
-// ranks loaded the same one, keep this rank's share of the triangles, render
+// Pipeline, every rank: parse the arguments, load this rank's share of the
+// triangles (only the share where the source allows it: mpi::loadShare),
+// check that all ranks loaded the same scene, render
 // and composite (phongrast/mpi_render.h); rank 0 writes the images. Each
 // phase ends in an agreement: an error on any rank (a bad argument, a file
 // missing on one node, memory) ends every rank with that message (printed by
@@ -18,6 +19,8 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <cstdio>
 #include <csignal>
 #include <optional>
@@ -51,30 +54,46 @@ FrameFigures reduceFigures(MPI_Comm comm, const mpi::CompositeStats& s, double m
     return f;
 }
 
-std::vector<std::uint64_t> trianglesPerMesh(const PreparedScene& scene)
+// Every rank must split the same scene: the whole scene's triangle count
+// and the sphere its quick-look camera is fitted to, equal on all (a file
+// that differs between nodes shows in one or the other).
+void checkSameScene(MPI_Comm comm, const mpi::SceneShare& share)
 {
-    std::vector<std::uint64_t> counts;
-    for (std::size_t i = 0; i < scene.meshCount(); ++i) counts.push_back(scene.mesh(scene.meshId(i)).triangles.size());
-    return counts;
-}
-
-// Every rank must split the same scene: the counts of meshes, triangles and
-// vertices, equal on all.
-void checkSameScene(MPI_Comm comm, const PreparedScene& scene)
-{
-    std::uint64_t local[3] = {scene.meshCount(), 0, 0};
-    for (std::size_t i = 0; i < scene.meshCount(); ++i) {
-        const Mesh& m = scene.mesh(scene.meshId(i));
-        local[1] += m.triangles.size();
-        local[2] += m.positions.size();
+    std::uint64_t local[3] = {share.sceneTriangles, 0, 0};
+    if (share.scene.quickLookSphere) {
+        std::memcpy(&local[1], &*share.scene.quickLookSphere, sizeof(glm::vec4));
     }
     std::uint64_t low[3], high[3];
     MPI_Allreduce(local, low, 3, MPI_UINT64_T, MPI_MIN, comm);
     MPI_Allreduce(local, high, 3, MPI_UINT64_T, MPI_MAX, comm);
     if (std::equal(low, low + 3, high)) return;
-    throw Error("the ranks loaded different scenes (this one: " + std::to_string(local[0]) + " meshes, " +
-                std::to_string(local[1]) + " triangles, " + std::to_string(local[2]) +
-                " vertices): every rank must see the same SCENE");
+    throw Error("the ranks loaded different scenes (this one: " + std::to_string(local[0]) +
+                " triangles): every rank must see the same SCENE");
+}
+
+// This process's peak resident set so far in KiB (Linux's VmHWM), 0 where
+// /proc does not tell.
+std::uint64_t peakResidentKiB()
+{
+    std::FILE* f = std::fopen("/proc/self/status", "r");
+    if (!f) return 0;
+    char line[256];
+    unsigned long long kib = 0;
+    while (std::fgets(line, sizeof line, f))
+        if (std::sscanf(line, "VmHWM: %llu kB", &kib) == 1) break;
+    std::fclose(f);
+    return kib;
+}
+
+// What this rank holds of the scene.
+std::array<std::uint64_t, 2> heldOf(const mpi::SceneShare& share)
+{
+    std::array<std::uint64_t, 2> held{0, 0};
+    for (const Mesh& m : share.scene.meshes) {
+        held[0] += m.triangles.size();
+        held[1] += m.positions.size();
+    }
+    return held;
 }
 
 int run(const std::vector<std::string>& args, MPI_Comm comm, int rank, int ranks)
@@ -91,12 +110,17 @@ int run(const std::vector<std::string>& args, MPI_Comm comm, int rank, int ranks
     mpi::collectively(comm, [&] {
         if (rank == 0) job.outputs.checkWritable();
     });
-    {
-        std::optional<PreparedScene> whole;
-        mpi::collectively(comm, [&] { whole.emplace(loadScene(job.scene, width, height, job.load)); });
-        mpi::collectively(comm, [&] { checkSameScene(comm, *whole); });
-        mpi::collectively(comm, [&] { share = mpi::makeShare(*whole, mpi::shareOf(trianglesPerMesh(*whole), rank, ranks)); });
-    }
+    mpi::collectively(comm, [&] { share = mpi::loadShare(job.scene, width, height, job.load, rank, ranks); });
+    mpi::collectively(comm, [&] { checkSameScene(comm, share); });
+    // The peak after loading, before the renderer's working set: what
+    // loading the share cost this rank.
+    const std::uint64_t loadPeakKiB = peakResidentKiB();
+    std::uint64_t loadPeakMaxKiB = 0;
+    MPI_Allreduce(&loadPeakKiB, &loadPeakMaxKiB, 1, MPI_UINT64_T, MPI_MAX, comm);
+    const std::array<std::uint64_t, 2> held = heldOf(share);
+    std::array<std::uint64_t, 2> heldMost{}, heldLeast{};
+    MPI_Allreduce(held.data(), heldMost.data(), 2, MPI_UINT64_T, MPI_MAX, comm);
+    MPI_Allreduce(held.data(), heldLeast.data(), 2, MPI_UINT64_T, MPI_MIN, comm);
     mpi::PlaneRequest wanted;
     wanted.colorFormat = colorFormatFor(job.outputs.color.name(0));
     wanted.depth = job.outputs.wantsDepth();
@@ -118,6 +142,9 @@ int run(const std::vector<std::string>& args, MPI_Comm comm, int rank, int ranks
     mpi::collectively(comm, [&] {
         if (rank == 0) cli::writeImages(*planes, job.outputs, 0, width, height);
     });
+    const std::uint64_t peakKiB = peakResidentKiB();
+    std::uint64_t peakMaxKiB = 0;
+    MPI_Allreduce(&peakKiB, &peakMaxKiB, 1, MPI_UINT64_T, MPI_MAX, comm);
     if (rank != 0) return 0;
     // The median frame by whole-frame time.
     std::sort(figures.begin(), figures.end(),
@@ -131,10 +158,16 @@ int run(const std::vector<std::string>& args, MPI_Comm comm, int rank, int ranks
     if (job.stats)
         std::printf("{\"ranks\": %d, \"width\": %d, \"height\": %d, \"frames\": %d, \"msFrame\": %.4f, "
                     "\"msRenderMax\": %.4f, \"msCompositeMax\": %.4f, \"msGatherMax\": %.4f, "
-                    "\"bytesSentMax\": %llu, \"bytesSentTotal\": %llu, \"activePixels\": %llu, \"steps\": %d}\n",
+                    "\"bytesSentMax\": %llu, \"bytesSentTotal\": %llu, \"activePixels\": %llu, \"steps\": %d, "
+                    "\"sceneTriangles\": %llu, \"loadedWhole\": %s, \"trianglesHeldMax\": %llu, "
+                    "\"trianglesHeldMin\": %llu, \"verticesHeldMax\": %llu, \"loadPeakKiBMax\": %llu, "
+                    "\"peakKiBMax\": %llu}\n",
                     ranks, width, height, job.frames, f.msFrame, f.msRenderMax, f.msCompositeMax, f.msGatherMax,
                     (unsigned long long)f.bytesSentMax, (unsigned long long)f.bytesSentTotal,
-                    (unsigned long long)f.activePixels, f.stepsMax);
+                    (unsigned long long)f.activePixels, f.stepsMax,
+                    (unsigned long long)share.sceneTriangles, share.loadedWhole ? "true" : "false",
+                    (unsigned long long)heldMost[0], (unsigned long long)heldLeast[0], (unsigned long long)heldMost[1],
+                    (unsigned long long)loadPeakMaxKiB, (unsigned long long)peakMaxKiB);
     return 0;
 }
 

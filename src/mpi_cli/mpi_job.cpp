@@ -17,7 +17,8 @@ const char* const kMpiUsage =
     "  --depth FILE           window depth image (.exr, .tif, .png ...)\n"
     "  --ids FILE             triangle and object ids (.tif or .exr)\n"
     "  --frames N             render N times and report the median times\n"
-    "  --stats                compositing figures as JSON on stdout (rank 0)\n"
+    "  --stats                compositing figures, triangles held and peak memory per\n"
+    "                         rank as JSON on stdout (rank 0)\n"
     "  --threads N, --tile WxH, --isa ISA, --cull none|back|front, --linear\n"
     "  --max-triangles N, --max-memory BYTES, --allow-any-path\n";
 

@@ -11,12 +11,17 @@
 #include "phongrast/error.h"
 #include "phongrast/load_scene.h"
 #include "phongrast/mpi_render.h"
+#include "phongrast/procedural.h"
 #include "phongrast/renderer.h"
+#include "phongrast/scene_piece.h"
+
+#include <unistd.h>
 
 #include <mpi.h>
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,6 +42,10 @@ struct Case {
     // Each mesh's triangles twice over (t and t + n draw the same pixels at
     // the same depth, and the first must win: the triangle id decides).
     bool duplicateTriangles = false;
+    // The share from mpi::loadShare, each rank loading its own: Piece
+    // expects only the share to have been made or read (procedural, PLY
+    // with normals), Whole the fallback (a PLY without normals).
+    enum class ByRange { No, Piece, Whole } byRange = ByRange::No;
 };
 
 // All four planes of a width x height frame in memory of their own.
@@ -67,7 +76,8 @@ std::string describe(const Case& c)
                           *c.shading == Shading::Gouraud ? "gouraud" : "phong";
     return c.scene + " " + std::to_string(c.width) + "x" + std::to_string(c.height) + " " + shading + " " +
            pixelFormatName(c.format) + (c.cull == Cull::Back ? " cull-back" : "") +
-           (c.dropNormals ? " averaged-normals" : "") + (c.duplicateTriangles ? " triangles-twice" : "");
+           (c.dropNormals ? " averaged-normals" : "") + (c.duplicateTriangles ? " triangles-twice" : "") +
+           (c.byRange == Case::ByRange::Piece ? " loaded-by-range" : c.byRange == Case::ByRange::Whole ? " loaded-whole" : "");
 }
 
 // "" when equal, else the first differing pixel of the first differing plane.
@@ -100,6 +110,35 @@ std::vector<std::uint64_t> trianglesPerMesh(const PreparedScene& scene)
     return counts;
 }
 
+template <class T> bool sameBytes(const std::vector<T>& a, const std::vector<T>& b)
+{
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// "" when the share a rank loaded by itself is the one makeShare cuts from
+// the whole scene (geometry and sphere bit for bit), and holds only its
+// range of the triangles; else what differs.
+std::string compareShares(const mpi::SceneShare& loaded, const mpi::SceneShare& cut, const Case& c)
+{
+    const bool piece = c.byRange == Case::ByRange::Piece;
+    if (loaded.loadedWhole == piece) return piece ? "the scene was loaded whole" : "the scene was not loaded whole";
+    if (loaded.sceneTriangles != cut.sceneTriangles) return "the whole scene's triangle count differs";
+    if (loaded.pieces.size() != cut.pieces.size() || loaded.scene.meshes.size() != cut.scene.meshes.size())
+        return "the pieces differ";
+    for (std::size_t i = 0; i < cut.pieces.size(); ++i) {
+        const auto &a = loaded.pieces[i], &b = cut.pieces[i];
+        if (a.mesh != b.mesh || a.first != b.first || a.count != b.count) return "piece " + std::to_string(i) + " differs";
+        const Mesh &x = loaded.scene.meshes[i], &y = cut.scene.meshes[i];
+        if (x.triangles.size() != a.count) return "mesh " + std::to_string(i) + " holds other than its piece's triangles";
+        if (!sameBytes(x.positions, y.positions) || !sameBytes(x.normals, y.normals) || !sameBytes(x.triangles, y.triangles))
+            return "mesh " + std::to_string(i) + "'s geometry differs from the cut";
+    }
+    const auto &s = loaded.scene.quickLookSphere, &t = cut.scene.quickLookSphere;
+    if (s.has_value() != t.has_value() || (s && std::memcmp(&*s, &*t, sizeof *s) != 0))
+        return "the quick-look sphere differs";
+    return "";
+}
+
 // One case: 0 when identical on rank 0 (all ranks learn the verdict).
 int runCase(const Case& c, int rank, int ranks)
 {
@@ -115,7 +154,17 @@ int runCase(const Case& c, int rank, int ranks)
         }
     PreparedScene whole(std::move(loaded));
     const auto counts = trianglesPerMesh(whole);
-    const mpi::SceneShare share = mpi::makeShare(whole, mpi::shareOf(counts, rank, ranks));
+    mpi::SceneShare share = mpi::makeShare(whole, mpi::shareOf(counts, rank, ranks));
+    std::string shareDifference;
+    if (c.byRange != Case::ByRange::No) {
+        mpi::SceneShare loadedShare = mpi::loadShare(c.scene, c.width, c.height, load, rank, ranks);
+        shareDifference = compareShares(loadedShare, share, c);
+        share = std::move(loadedShare);
+    }
+    // Any rank's difference, reported by rank 0.
+    int shareBad = !shareDifference.empty(), anyShareBad = 0;
+    MPI_Allreduce(&shareBad, &anyShareBad, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    if (shareBad) std::printf("FAIL %s, rank %d of %d: %s\n", describe(c).c_str(), rank, ranks, shareDifference.c_str());
     RenderOptions options;
     options.width = c.width;
     options.height = c.height;
@@ -142,7 +191,10 @@ int runCase(const Case& c, int rank, int ranks)
         const std::string difference = compare(single, distributed, c.width);
         std::uint64_t total = 0;
         for (auto n : counts) total += n;
-        if (!difference.empty()) {
+        if (anyShareBad) {
+            std::printf("FAIL %s, %d ranks: a rank's own share differs (above)\n", describe(c).c_str(), ranks);
+            verdict = 1;
+        } else if (!difference.empty()) {
             std::printf("FAIL %s, %d ranks: %s\n", describe(c).c_str(), ranks, difference.c_str());
             verdict = 1;
         } else if (total < std::uint64_t(ranks) && emptyRanks == 0) {
@@ -160,6 +212,102 @@ int runCase(const Case& c, int rank, int ranks)
 
 } // namespace
 
+// sphere:20000 as a PLY file with normals or without (binary little-endian or ASCII),
+// each pair of triangles that fans from one quad written as that quad: faces
+// of 3 and 4 vertices, which a reader by range must count, not seek.
+void writePly(const std::string& path, bool binary, bool normals = true)
+{
+    const Mesh m = makeSphere(20000);
+    std::vector<std::vector<std::uint32_t>> faces;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        const glm::uvec3 a = m.triangles[t];
+        if (t + 1 < m.triangles.size() && t % 3 != 2) {
+            const glm::uvec3 b = m.triangles[t + 1];
+            if (b.x == a.x && b.y == a.z) {
+                faces.push_back({a.x, a.y, a.z, b.z});
+                ++t;
+                continue;
+            }
+        }
+        faces.push_back({a.x, a.y, a.z});
+    }
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) throw Error(path + ": cannot write");
+    std::fprintf(f, "ply\nformat %s 1.0\nelement vertex %zu\nproperty float x\nproperty float y\nproperty float z\n%s"
+                    "element face %zu\nproperty list uchar int vertex_indices\nend_header\n",
+                 binary ? "binary_little_endian" : "ascii", m.positions.size(),
+                 normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "", faces.size());
+    const std::size_t valuesPerVertex = normals ? 6 : 3;
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+        const float values[6] = {m.positions[v].x, m.positions[v].y, m.positions[v].z,
+                                 m.normals[v].x,   m.normals[v].y,   m.normals[v].z};
+        if (binary) std::fwrite(values, sizeof(float), valuesPerVertex, f);
+        else
+            for (std::size_t k = 0; k < valuesPerVertex; ++k)
+                std::fprintf(f, k + 1 < valuesPerVertex ? "%.9g " : "%.9g\n", values[k]);
+    }
+    for (const auto& face : faces) {
+        if (binary) {
+            const std::uint8_t n = std::uint8_t(face.size());
+            std::fwrite(&n, 1, 1, f);
+            std::fwrite(face.data(), 4, face.size(), f);
+        } else {
+            std::fprintf(f, "%zu", face.size());
+            for (std::uint32_t i : face) std::fprintf(f, " %u", i);
+            std::fprintf(f, "\n");
+        }
+    }
+    std::fclose(f);
+}
+
+// Bad input read by range: an Error naming the file, never a crash. 0 when
+// every check holds.
+int checkBadRanges(const std::string& ply)
+{
+    int failures = 0;
+    const auto expectError = [&](const char* what, const std::string& needle, const auto& f) {
+        try {
+            f();
+            std::printf("FAIL %s: no error\n", what);
+            ++failures;
+        } catch (const Error& e) {
+            if (std::string(e.what()).find(needle) == std::string::npos) {
+                std::printf("FAIL %s: the error '%s' does not name '%s'\n", what, e.what(), needle.c_str());
+                ++failures;
+            } else std::printf("ok   %s: %s\n", what, e.what());
+        }
+    };
+    const std::uint64_t total = *pieceableTriangles(ply, 64, 64);
+    expectError("a range past a PLY's triangles", ply, [&] { loadScenePiece(ply, 64, 64, {}, total - 1, 2); });
+    expectError("a range past a procedural mesh's triangles", "sphere:20000",
+                [&] { loadScenePiece("sphere:20000", 64, 64, {}, 1, *proceduralTriangles("sphere:20000")); });
+    // Faces cut short: the count pass names the file and the byte.
+    std::string bytes;
+    {
+        std::FILE* f = std::fopen(ply.c_str(), "rb");
+        char buffer[65536];
+        for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) bytes.append(buffer, n);
+        std::fclose(f);
+    }
+    const std::string cut = ply + ".cut.ply";
+    {
+        std::FILE* f = std::fopen(cut.c_str(), "wb");
+        std::fwrite(bytes.data(), 1, bytes.size() - 7, f);
+        std::fclose(f);
+    }
+    expectError("a PLY whose faces run past its end", cut + ": byte", [&] { pieceableTriangles(cut, 64, 64); });
+    // A face count that claims more indices than there are: the same.
+    bytes[bytes.size() - 13] = char(200);
+    {
+        std::FILE* f = std::fopen(cut.c_str(), "wb");
+        std::fwrite(bytes.data(), 1, bytes.size(), f);
+        std::fclose(f);
+    }
+    expectError("a PLY face whose count is inconsistent", cut + ": byte", [&] { pieceableTriangles(cut, 64, 64); });
+    std::remove(cut.c_str());
+    return failures;
+}
+
 int main(int argc, char** argv)
 {
     MPI_Init(&argc, &argv);
@@ -170,7 +318,30 @@ int main(int argc, char** argv)
     const std::string wuson = "/usr/share/assimp/models/PLY/Wuson.ply";
     const std::string json = source + "/tests/data/mpi_several_meshes.json";
     const std::string few = source + "/tests/data/quad_and_triangle.obj"; // 3 triangles
+    // The PLY files read by range, written by rank 0 where every rank finds them.
+    long long id = (long long)getpid();
+    MPI_Bcast(&id, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+    const std::string tmp = std::filesystem::temp_directory_path().string() + "/phongrast-mpi-range-" + std::to_string(id);
+    const std::string plyBinary = tmp + ".binary.ply", plyAscii = tmp + ".ascii.ply", plyBare = tmp + ".bare.ply";
+    if (rank == 0) {
+        writePly(plyBinary, true);
+        writePly(plyAscii, false);
+        writePly(plyBare, true, false);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
     std::vector<Case> cases;
+    using R = Case::ByRange;
+    for (Shading s : {Shading::Flat, Shading::Phong}) {
+        cases.push_back({"sphere:200000", 317, 211, s, PixelFormat::Rgba8, Cull::None, false, false, R::Piece});
+        cases.push_back({"torus:50000", 317, 211, s, PixelFormat::Rgba8, Cull::None, false, false, R::Piece});
+        cases.push_back({"quads:16", 320, 240, s, PixelFormat::Rgba8, Cull::None, false, false, R::Piece});
+        cases.push_back({plyBinary, 317, 211, s, PixelFormat::Rgba8, Cull::None, false, false, R::Piece});
+    }
+    cases.push_back({plyAscii, 203, 151, Shading::Gouraud, PixelFormat::Rgba8, Cull::None, false, false, R::Piece});
+    cases.push_back({"quads:2", 64, 48, Shading::Phong, PixelFormat::Rgba8, Cull::None, false, false, R::Piece}); // 4 triangles
+    cases.push_back({wuson, 203, 151, Shading::Gouraud, PixelFormat::Rgba8, Cull::None, false, false, R::Piece}); // ASCII, nx ny nz s t
+    // Without normals: averaged over every face, so loaded whole and cut.
+    cases.push_back({plyBare, 203, 151, Shading::Gouraud, PixelFormat::Rgba8, Cull::None, false, false, R::Whole});
     for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
         cases.push_back({"sphere:200000", 317, 211, s});
         cases.push_back({"quads:16", 320, 240, s});
@@ -191,11 +362,18 @@ int main(int argc, char** argv)
     int failures = 0;
     try {
         for (const Case& c : cases) failures += runCase(c, rank, ranks);
+        if (rank == 0) failures += checkBadRanges(plyBinary);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "rank %d: %s\n", rank, e.what());
         MPI_Abort(MPI_COMM_WORLD, 2);
     }
-    if (rank == 0) std::printf("%d of %zu cases differ at %d ranks\n", failures, cases.size(), ranks);
+    MPI_Bcast(&failures, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (rank == 0) {
+        std::printf("%d of %zu cases (and the bad ranges) differ at %d ranks\n", failures, cases.size(), ranks);
+        std::remove(plyBinary.c_str());
+        std::remove(plyAscii.c_str());
+        std::remove(plyBare.c_str());
+    }
     MPI_Finalize();
     return failures ? 1 : 0;
 }

@@ -5,6 +5,7 @@
 #   bit (PNG colour, float EXR colour, EXR depth, TIFF ids) at 2, 3 and 4
 #   ranks; the PNG files are equal as bytes too (TIFF and EXR files hold the
 #   time they were written, so those are compared by their pixels);
+# - each rank holds only its share of a procedural scene (--stats);
 # - a file missing or corrupt on one rank only (MPMD: that rank is given
 #   another SCENE), ranks that load different scenes, a bad option and an
 #   output that cannot be written each end every rank with the message and a
@@ -40,6 +41,25 @@ same_files() { # ranks scene args...
 same_files 3 "$json" --allow-any-path --size 317x211
 same_files 2 sphere:200000 --size 320x240 --shading gouraud
 same_files 4 quads:16 --size 211x317 --shading flat --threads 1
+# Each rank makes only its share of a procedural scene: --stats reports the
+# triangles held by the busiest and the idlest rank, ceil(T/P) and floor(T/P).
+held_share() { # ranks scene
+    local ranks="$1" scene="$2"
+    timeout 120 "${mpiexec[@]}" -np "$ranks" "$mpi_cli" "$scene" --size 64x48 --threads 1 --stats \
+        -o "$work/held.png" >"$work/held.json" 2>"$work/held.err" || { fail "--stats $scene: $(cat "$work/held.err")"; return; }
+    python3 - "$ranks" "$scene" "$work/held.json" <<'PY' && echo "ok   -np $ranks $scene: each rank held only its share" || fail "-np $ranks $scene: a rank held more than its share"
+import json, sys
+ranks, scene, path = int(sys.argv[1]), sys.argv[2], sys.argv[3]
+s = json.load(open(path))
+t = s["sceneTriangles"]
+print(f"     {scene}: {t} triangles, held per rank {s['trianglesHeldMin']} .. {s['trianglesHeldMax']}, "
+      f"vertices at most {s['verticesHeldMax']}, loaded whole: {s['loadedWhole']}")
+sys.exit(0 if not s["loadedWhole"] and s["trianglesHeldMax"] == -(-t // ranks) and s["trianglesHeldMin"] == t // ranks
+         else 1)
+PY
+}
+held_share 4 sphere:200000
+held_share 3 torus:30000
 # Float colour (linear, unclamped) travels as 12 bytes a pixel.
 "$cli" render "$json" --allow-any-path --size 160x120 -o "$work/one_float.exr" 2>/dev/null
 timeout 120 "${mpiexec[@]}" -np 3 "$mpi_cli" "$json" --allow-any-path --size 160x120 -o "$work/mpi_float.exr" \
