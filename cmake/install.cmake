@@ -4,6 +4,7 @@
 #   cmake --install build --prefix P
 #   find_package(phongrast CONFIG REQUIRED)   # with CMAKE_PREFIX_PATH=P
 #   target_link_libraries(app PRIVATE phongrast::phongrast)   # + phongrast::io, phongrast::pick
+#   find_package(phongrast CONFIG REQUIRED COMPONENTS mpi)    # phongrast::mpi, where MPI was built
 #   pkg-config --cflags --libs phongrast       # phongrast-io, phongrast-pick likewise
 include(CMakePackageConfigHelpers)
 
@@ -18,7 +19,7 @@ install(TARGETS phongrast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET phongrast_oiio)
   install(TARGETS phongrast_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/phongrast_modules)
 endif()
-# mpi_render.h is phongrast::mpi's (cmake/mpi.cmake), which is not installed yet.
+# mpi_render.h is phongrast::mpi's, installed with it (cmake/mpi.cmake) where MPI is built.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/phongrast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         PATTERN "mpi_render.h" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/include/phongrast/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/phongrast)

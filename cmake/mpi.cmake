@@ -7,6 +7,8 @@
 # --oversubscribe for more ranks than cores, and OMPI_ALLOW_RUN_AS_ROOT* when
 # CI runs as root.
 option(PHONGRAST_MPI "Build phongrast::mpi and phongrast-mpi when MPI is found" ON)
+# Whether they were built, for tests/install/check_install.sh (which reads the cache).
+set(PHONGRAST_MPI_BUILT OFF CACHE INTERNAL "phongrast::mpi built")
 if(NOT PHONGRAST_MPI)
   return()
 endif()
@@ -15,6 +17,7 @@ if(NOT MPI_CXX_FOUND)
   message(STATUS "phongrast::mpi: MPI not found (Debian: libopenmpi-dev openmpi-bin), not built")
   return()
 endif()
+set(PHONGRAST_MPI_BUILT ON CACHE INTERNAL "phongrast::mpi built")
 execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE PHONGRAST_MPIEXEC_VERSION ERROR_QUIET)
 string(REGEX MATCH "[^\n]*" PHONGRAST_MPIEXEC_VERSION "${PHONGRAST_MPIEXEC_VERSION}")
 message(STATUS "phongrast::mpi: MPI ${MPI_CXX_VERSION}, ${MPIEXEC_EXECUTABLE}: ${PHONGRAST_MPIEXEC_VERSION}")
@@ -23,9 +26,13 @@ file(GLOB PHONGRAST_MPI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/mpi/
 add_library(phongrast_mpi ${PHONGRAST_MPI_SOURCES})
 add_library(phongrast::mpi ALIAS phongrast_mpi)
 target_include_directories(phongrast_mpi PUBLIC ${PHONGRAST_PUBLIC_INCLUDES} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(phongrast_mpi PUBLIC phongrast MPI::MPI_CXX PRIVATE phongrast_flags)
+# (phongrast_flags at build time only: a static phongrast_mpi is exported without it.)
+target_link_libraries(phongrast_mpi PUBLIC phongrast MPI::MPI_CXX PRIVATE $<BUILD_INTERFACE:phongrast_flags>)
 set_target_properties(phongrast_mpi PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                       EXPORT_NAME mpi VERSION ${PROJECT_VERSION}
+                      # libphongrast beside it: a program that calls only
+                      # phongrast::mpi may link libphongrast as-needed away.
+                      INSTALL_RPATH "$ORIGIN"
                       SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 # phongrast-mpi, an executable of its own rather than `phongrast render
@@ -37,6 +44,23 @@ add_executable(phongrast_mpi_cli ${PHONGRAST_MPI_CLI_SOURCES} ${PROJECT_SOURCE_D
 set_target_properties(phongrast_mpi_cli PROPERTIES OUTPUT_NAME phongrast-mpi)
 target_include_directories(phongrast_mpi_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(phongrast_mpi_cli PRIVATE phongrast_mpi phongrast_io phongrast_flags)
+set_target_properties(phongrast_mpi_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Installed beside the rest (cmake/install.cmake), in an export set of its
+# own: the package's mpi component (find_package(phongrast COMPONENTS mpi))
+# loads it after find_dependency(MPI), so an embedder without MPI can still
+# use the package. mpi_render.h is installed only here: it includes <mpi.h>.
+if(PHONGRAST_INSTALL)
+  install(TARGETS phongrast_mpi EXPORT phongrastMpiTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS phongrast_mpi_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${PROJECT_SOURCE_DIR}/include/phongrast/mpi_render.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/phongrast)
+  # (No build-tree export: there phongrast_flags, a build-only link, would
+  # have to be exported too.)
+  install(EXPORT phongrastMpiTargets NAMESPACE phongrast:: DESTINATION ${PHONGRAST_CMAKE_DIR})
+endif()
 
 # mpirun as CMake found it, with --oversubscribe for Open MPI (tests start
 # more ranks than a CI machine has cores).

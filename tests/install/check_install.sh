@@ -32,6 +32,13 @@ cxx=$(cache CMAKE_CXX_COMPILER)
 version=$(sed -n 's/^#define PHONGRAST_VERSION_STRING "\(.*\)"$/\1/p' "$build/include/phongrast/version.h")
 [[ -n $version ]] || { echo "check_install: no version in $build/include/phongrast/version.h" >&2; exit 2; }
 case "${shared^^}" in ON | 1 | TRUE | YES | Y) shared=1 ;; *) shared=0 ;; esac
+# phongrast::mpi, phongrast-mpi and mpi_render.h are installed where MPI was built.
+mpi=$(cache PHONGRAST_MPI_BUILT)
+case "${mpi^^}" in ON | 1 | TRUE | YES | Y) mpi=1 ;; *) mpi=0 ;; esac
+mpi_includes=()
+for dir in $(cache MPI_CXX_COMPILER_INCLUDE_DIRS | tr ';' ' ') $(cache MPI_CXX_ADDITIONAL_INCLUDE_DIRS | tr ';' ' '); do
+    mpi_includes+=(-I"$dir")
+done
 
 work=$(mktemp -d "$build/install-check.XXXXXX")
 prefix=$work/prefix
@@ -52,8 +59,9 @@ step="installing $build into $prefix"
 logged "$work/install.log" cmake --install "$build" --prefix "$prefix"
 
 step="checking the installed headers"
-# (phongrast/mpi_render.h belongs to phongrast::mpi, which is not installed.)
-expected=$( (cd "$source/include" && ls phongrast/*.h | grep -vx 'phongrast/mpi_render.h'; echo phongrast/version.h) | sort -u)
+# (phongrast/mpi_render.h belongs to phongrast::mpi: installed only with it.)
+expected=$( (cd "$source/include" && ls phongrast/*.h | { if [[ $mpi == 1 ]]; then cat; else grep -vx 'phongrast/mpi_render.h'; fi; }
+            echo phongrast/version.h) | sort -u)
 installed=$(cd "$prefix/include" && find . -type f | sed 's|^\./||' | sort)
 [[ $installed == "$expected" ]] ||
     fail "include/ is not the public headers (< missing, > not public): $(diff <(echo "$expected") <(echo "$installed") | grep '^[<>]' | tr '\n' ' ')"
@@ -61,7 +69,9 @@ installed=$(cd "$prefix/include" && find . -type f | sed 's|^\./||' | sort)
 # missing one) fails here. The C header through the C compiler as well.
 for h in $expected; do
     echo "#include <$h>" >"$work/header.cpp"
-    "$cxx" -std=c++20 -fsyntax-only -I"$prefix/include" "$work/header.cpp" 2>"$work/header.log" ||
+    extra=()
+    [[ $h != phongrast/mpi_render.h ]] || extra=("${mpi_includes[@]}") # it includes <mpi.h>
+    "$cxx" -std=c++20 -fsyntax-only -I"$prefix/include" "${extra[@]}" "$work/header.cpp" 2>"$work/header.log" ||
         { cat "$work/header.log" >&2; fail "$h does not compile on its own against the prefix"; }
 done
 echo "#include <phongrast/phongrast_c.h>" >"$work/header.c"
@@ -70,7 +80,9 @@ echo "#include <phongrast/phongrast_c.h>" >"$work/header.c"
 
 step="checking the installed libraries"
 lib=$prefix/$libdir
-for name in phongrast phongrast_io phongrast_pick; do
+libraries=(phongrast phongrast_io phongrast_pick)
+[[ $mpi == 0 ]] || libraries+=(phongrast_mpi)
+for name in "${libraries[@]}"; do
     if [[ $shared == 1 ]]; then
         [[ -f $lib/lib$name.so.$version ]] || fail "$lib/lib$name.so.$version is missing"
         soname=$(readelf -d "$lib/lib$name.so" | sed -n 's/.*Library soname: \[\(.*\)\]/\1/p')
@@ -86,6 +98,23 @@ for f in cmake/phongrast/phongrastConfig.cmake cmake/phongrast/phongrastConfigVe
          pkgconfig/phongrast-pick.pc; do
     [[ -f $lib/$f ]] || fail "$lib/$f is missing"
 done
+if [[ $mpi == 1 ]]; then
+    [[ -f $lib/cmake/phongrast/phongrastMpiTargets.cmake ]] || fail "$lib/cmake/phongrast/phongrastMpiTargets.cmake is missing"
+    [[ -x $prefix/bin/phongrast-mpi ]] || fail "$prefix/bin/phongrast-mpi is missing"
+    # A singleton (no mpirun) prints the usage: its libraries come from the prefix.
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "$prefix/bin/phongrast-mpi" --help >"$work/mpi_help.txt" 2>&1 ||
+        fail "$prefix/bin/phongrast-mpi --help failed: $(cat "$work/mpi_help.txt")"
+    grep -q "mpirun -np P phongrast-mpi" "$work/mpi_help.txt" || fail "phongrast-mpi --help printed no usage"
+    if [[ $shared == 1 ]]; then
+        loaded=$(ldd "$prefix/bin/phongrast-mpi")
+        found=$(sed -n "s|.*libphongrast_mpi.so.${version%.*} => \([^ ]*\) .*|\1|p" <<<"$loaded")
+        [[ -n $found && $(realpath "$found") == "$(realpath "$lib/libphongrast_mpi.so.${version%.*}")" ]] ||
+            fail "phongrast-mpi does not load the prefix's libphongrast_mpi: $(grep phongrast <<<"$loaded")"
+    fi
+else
+    [[ ! -e $prefix/bin/phongrast-mpi && ! -e $lib/cmake/phongrast/phongrastMpiTargets.cmake ]] ||
+        fail "a build without MPI installed phongrast-mpi or phongrastMpiTargets.cmake"
+fi
 # The command line finds its libraries from the prefix (its rpath).
 "$prefix/bin/phongrast" --version >"$work/version.txt" 2>&1 || fail "$prefix/bin/phongrast --version failed: $(cat "$work/version.txt")"
 grep -q "$version" "$work/version.txt" || fail "phongrast --version says '$(cat "$work/version.txt")', not $version"
@@ -112,6 +141,71 @@ for example in embed_cpp embed_c; do
     [[ $(head -c 15 "$work/$example.ppm" | tr '\n' ' ') == "P6 320 240 255 " ]] || fail "$example.ppm has no 320x240 PPM header"
     [[ $(stat -c %s "$work/$example.ppm") -eq $((15 + 320 * 240 * 3)) ]] || fail "$example.ppm has the wrong size"
 done
+
+# The package's mpi component: an embedder's MPI program against
+# phongrast::mpi, run as a singleton (one rank) and under mpirun on two.
+if [[ $mpi == 1 ]]; then
+    step="building an MPI program against the package's mpi component"
+    mkdir -p "$work/embed_mpi_src"
+    cat >"$work/embed_mpi_src/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.25)
+project(embed_mpi LANGUAGES CXX)
+find_package(phongrast CONFIG REQUIRED COMPONENTS mpi)
+if(NOT TARGET phongrast::mpi OR NOT phongrast_mpi_FOUND)
+  message(FATAL_ERROR "find_package(phongrast COMPONENTS mpi) gave no phongrast::mpi")
+endif()
+add_executable(embed_mpi main.cpp)
+target_compile_features(embed_mpi PRIVATE cxx_std_20)
+target_link_libraries(embed_mpi PRIVATE phongrast::mpi)
+CMAKE
+    cat >"$work/embed_mpi_src/main.cpp" <<'CPP'
+// Renders sphere:2000 on every rank's share and checks rank 0's frame has pixels.
+#include <phongrast/load_scene.h>
+#include <phongrast/mpi_render.h>
+#include <cstdio>
+#include <vector>
+int main(int argc, char** argv)
+{
+    MPI_Init(&argc, &argv);
+    int rank = 0, ranks = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    phongrast::RenderOptions options;
+    options.width = 64;
+    options.height = 48;
+    const phongrast::mpi::SceneShare share = phongrast::mpi::loadShare("sphere:2000", 64, 48, {}, rank, ranks);
+    std::vector<std::uint32_t> color(64 * 48, 0);
+    phongrast::RenderTarget target;
+    target.color = {color.data(), 4 * 64, 4 * color.size()};
+    phongrast::mpi::PlaneRequest wanted;
+    int status = 0;
+    {
+        phongrast::mpi::DistributedRenderer renderer(MPI_COMM_WORLD, options);
+        renderer.render(share, wanted, target);
+    }
+    if (rank == 0) {
+        std::size_t lit = 0;
+        for (std::uint32_t c : color) lit += (c & 0xffffffu) != 0;
+        std::printf("embed_mpi: %d ranks, %zu lit pixels\n", ranks, lit);
+        status = lit > 100 ? 0 : 1;
+    }
+    MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Finalize();
+    return status;
+}
+CPP
+    logged "$work/embed_mpi.configure.log" cmake -S "$work/embed_mpi_src" -B "$work/embed_mpi" -G "$generator" \
+        -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx"
+    logged "$work/embed_mpi.build.log" cmake --build "$work/embed_mpi"
+    step="running the MPI program built against the package"
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    logged "$work/embed_mpi.run1.log" "$work/embed_mpi/embed_mpi"
+    mpiexec=$(cache MPIEXEC_EXECUTABLE)
+    oversubscribe=()
+    "$mpiexec" --version 2>/dev/null | grep -q "Open MPI\|OpenRTE" && oversubscribe=(--oversubscribe) # more ranks than cores
+    logged "$work/embed_mpi.run2.log" timeout 120 "$mpiexec" "${oversubscribe[@]}" -np 2 "$work/embed_mpi/embed_mpi"
+    grep -q "embed_mpi: 2 ranks" "$work/embed_mpi.run2.log" || fail "embed_mpi under mpirun -np 2: $(cat "$work/embed_mpi.run2.log")"
+fi
 
 step="building examples/embed_c through pkg-config"
 export PKG_CONFIG_PATH=$lib/pkgconfig${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}
