@@ -27,7 +27,7 @@ add_library(phongrast_mpi ${PHONGRAST_MPI_SOURCES})
 add_library(phongrast::mpi ALIAS phongrast_mpi)
 target_include_directories(phongrast_mpi PUBLIC ${PHONGRAST_PUBLIC_INCLUDES} PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # (phongrast_flags at build time only: a static phongrast_mpi is exported without it.)
-target_link_libraries(phongrast_mpi PUBLIC phongrast MPI::MPI_CXX PRIVATE $<BUILD_INTERFACE:phongrast_flags>)
+target_link_libraries(phongrast_mpi PUBLIC phongrast MPI::MPI_CXX PRIVATE TBB::tbb $<BUILD_INTERFACE:phongrast_flags>)
 set_target_properties(phongrast_mpi PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                       EXPORT_NAME mpi VERSION ${PROJECT_VERSION}
                       # libphongrast beside it: a program that calls only
@@ -67,6 +67,9 @@ endif()
 set(PHONGRAST_MPIEXEC ${MPIEXEC_EXECUTABLE} ${MPIEXEC_PREFLAGS})
 if(PHONGRAST_MPIEXEC_VERSION MATCHES "Open MPI|OpenRTE")
   list(APPEND PHONGRAST_MPIEXEC --oversubscribe)
+  # The exactness cases that merge on several threads need the ranks unbound
+  # (Open MPI binds each to one core when there are few).
+  set(PHONGRAST_MPIEXEC_UNBOUND --bind-to none)
 endif()
 set(PHONGRAST_MPI_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
 
@@ -75,7 +78,8 @@ if(PHONGRAST_TESTS)
   target_link_libraries(phongrast_mpi_check PRIVATE phongrast_mpi phongrast_flags)
   foreach(ranks 1 2 3 4)
     add_test(NAME Mpi.SameBytesAsOneProcess.np${ranks}
-             COMMAND ${PHONGRAST_MPIEXEC} ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:phongrast_mpi_check>
+             COMMAND ${PHONGRAST_MPIEXEC} ${PHONGRAST_MPIEXEC_UNBOUND} ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+                     $<TARGET_FILE:phongrast_mpi_check>
                      ${PROJECT_SOURCE_DIR})
     set_tests_properties(Mpi.SameBytesAsOneProcess.np${ranks} PROPERTIES TIMEOUT 300
                          ENVIRONMENT "${PHONGRAST_MPI_TEST_ENV}")

@@ -29,7 +29,8 @@ PixelRange ownedRange(int rank, int ranks, std::size_t pixels)
     return range;
 }
 
-void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, MessageBuffers& buffers, CompositeStats& stats)
+void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, MessageBuffers& buffers, CompositeStats& stats,
+                         tbb::task_arena& workers)
 {
     int rank = 0, ranks = 1;
     MPI_Comm_rank(comm, &rank);
@@ -48,7 +49,7 @@ void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, MessageBuffers& buf
     }
     if (rank < ranks - p) {
         receiveWords(comm, rank + p, kFoldTag, in);
-        mergeComposited(frame, range, in);
+        mergeComposited(frame, range, in, workers);
         stats.bytesReceived += 4 * in.size();
         ++stats.steps;
     }
@@ -60,7 +61,7 @@ void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, MessageBuffers& buf
         const PixelRange keep = keepLow ? low : high, give = keepLow ? high : low;
         encodeForCompositing(frame, give, out);
         exchangeWords(comm, partner, kSwapTag, out, in);
-        mergeComposited(frame, keep, in);
+        mergeComposited(frame, keep, in, workers);
         stats.bytesSent += 4 * out.size();
         stats.bytesReceived += 4 * in.size();
         ++stats.steps;

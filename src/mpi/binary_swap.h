@@ -33,7 +33,10 @@ PixelRange ownedRange(int rank, int ranks, std::size_t pixels);
 
 // Fold and swap: on return, frame's pixels ownedRange(rank) are the whole
 // composite. Adds to stats' bytes and steps.
-void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, MessageBuffers& buffers, CompositeStats& stats);
+// Received pixels are merged on workers' threads (MPI is called from the
+// calling thread only).
+void compositeBinarySwap(MPI_Comm comm, PartialFrame& frame, MessageBuffers& buffers, CompositeStats& stats,
+                         tbb::task_arena& workers);
 // Ranks 1 .. p-1 send their range to rank 0, which writes every range into
 // target (the background where no rank covered a pixel).
 void gatherOnRoot(MPI_Comm comm, const PartialFrame& frame, const PlaneRequest& wanted, const glm::vec3& background,

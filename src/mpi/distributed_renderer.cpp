@@ -7,6 +7,9 @@
 #include "phongrast/error.h"
 #include "phongrast/renderer.h"
 
+#include <tbb/task_arena.h>
+
+#include <algorithm>
 #include <cstdio>
 
 namespace phongrast::mpi {
@@ -18,6 +21,8 @@ struct DistributedRenderer::Impl {
     std::unique_ptr<Renderer> renderer;
     PartialFrame frame;
     MessageBuffers buffers;
+    // The compositing's merges, on as many threads as the Renderer's.
+    std::unique_ptr<tbb::task_arena> workers;
 };
 
 DistributedRenderer::DistributedRenderer(MPI_Comm comm, const RenderOptions& options) : impl_(std::make_unique<Impl>())
@@ -26,7 +31,15 @@ DistributedRenderer::DistributedRenderer(MPI_Comm comm, const RenderOptions& opt
     MPI_Comm_rank(impl_->comm, &impl_->rank);
     MPI_Comm_size(impl_->comm, &impl_->ranks);
     impl_->options = options;
-    collectively(impl_->comm, [&] { impl_->renderer = std::make_unique<Renderer>(options); });
+    collectively(impl_->comm, [&] {
+        impl_->renderer = std::make_unique<Renderer>(options);
+        // At most the CPUs this process may use (mpirun binds a rank to its
+        // own): more would only draw oneTBB's warning. (A copy of automatic,
+        // which the library does not define as an object.)
+        const int threads = options.threads > 0 ? std::min(options.threads, tbb::this_task_arena::max_concurrency())
+                                                : int(tbb::task_arena::automatic);
+        impl_->workers = std::make_unique<tbb::task_arena>(threads);
+    });
 }
 
 DistributedRenderer::~DistributedRenderer()
@@ -75,7 +88,7 @@ void DistributedRenderer::render(const SceneShare& share, const PlaneRequest& wa
     // the whole run instead.
     try {
         double start = MPI_Wtime();
-        compositeBinarySwap(s.comm, s.frame, s.buffers, local);
+        compositeBinarySwap(s.comm, s.frame, s.buffers, local, *s.workers);
         local.msComposite = 1e3 * (MPI_Wtime() - start);
         start = MPI_Wtime();
         gatherOnRoot(s.comm, s.frame, wanted, share.scene.background, rootTarget, s.buffers, local);

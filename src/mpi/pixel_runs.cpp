@@ -2,6 +2,9 @@
 
 #include "phongrast/error.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cstring>
 
@@ -43,24 +46,6 @@ std::size_t appendRuns(const PartialFrame& frame, PixelRange range, std::vector<
     return active;
 }
 
-// Calls f(pixel index, record) for every record of a message over [range).
-template <class F>
-void forEachRecord(const std::vector<std::uint32_t>& message, PixelRange range, std::size_t recordWords, F&& f)
-{
-    if (message.empty()) throw Error("mpi: an empty compositing message");
-    const std::size_t runs = message[0];
-    if (message.size() < 1 + 2 * runs) throw Error("mpi: a compositing message shorter than its runs");
-    const std::uint32_t* record = message.data() + 1 + 2 * runs;
-    const std::uint32_t* const end = message.data() + message.size();
-    for (std::size_t r = 0; r < runs; ++r) {
-        const std::size_t start = message[1 + 2 * r], length = message[2 + 2 * r];
-        if (start + length > range.size() || std::size_t(end - record) < length * recordWords)
-            throw Error("mpi: a compositing message's run passes its range or its records");
-        for (std::size_t i = range.begin + start; i < range.begin + start + length; ++i, record += recordWords)
-            f(i, record);
-    }
-}
-
 std::size_t finalWords(const PartialFrame& frame, const PlaneRequest& wanted)
 {
     return frame.colorWords + (wanted.depth ? 1 : 0) + (wanted.ids ? 2 : 0);
@@ -87,22 +72,69 @@ std::size_t encodeForCompositing(const PartialFrame& frame, PixelRange range, st
     return active;
 }
 
-void mergeComposited(PartialFrame& frame, PixelRange range, const std::vector<std::uint32_t>& message)
+namespace {
+
+// Pixels merged per task: a 1080p frame's half is ~64 tasks, each long
+// enough (~40 us) that scheduling costs little.
+constexpr std::size_t kMergeGrain = 16384;
+
+// The single process's rule: smaller depth wins, a tie goes to the first
+// submitted triangle, (object id, triangle id) in order. The background is
+// (1, 0, 0): a triangle at depth 1 never wins over it, as it never passes
+// "less" against a cleared depth of 1.
+inline void mergeOne(PartialFrame& frame, std::size_t i, const std::uint32_t* rec, std::size_t cw)
 {
-    const std::size_t cw = frame.colorWords;
-    forEachRecord(message, range, 3 + cw, [&](std::size_t i, const std::uint32_t* rec) {
-        // The single process's rule: smaller depth wins, a tie goes to the
-        // first submitted triangle, (object id, triangle id) in order. The
-        // background is (1, 0, 0): a triangle at depth 1 never wins over it,
-        // as it never passes "less" against a cleared depth of 1.
-        const float d = floatOf(rec[0]), mine = frame.depth[i];
-        const bool wins = d < mine || (d == mine && (rec[1] < frame.objectIds[i] ||
-                                                     (rec[1] == frame.objectIds[i] && rec[2] < frame.triangleIds[i])));
-        if (!wins) return;
-        frame.depth[i] = d;
-        frame.objectIds[i] = rec[1];
-        frame.triangleIds[i] = rec[2];
-        for (std::size_t c = 0; c < cw; ++c) frame.color[i * cw + c] = rec[3 + c];
+    const float d = floatOf(rec[0]), mine = frame.depth[i];
+    const bool wins = d < mine || (d == mine && (rec[1] < frame.objectIds[i] ||
+                                                 (rec[1] == frame.objectIds[i] && rec[2] < frame.triangleIds[i])));
+    if (!wins) return;
+    frame.depth[i] = d;
+    frame.objectIds[i] = rec[1];
+    frame.triangleIds[i] = rec[2];
+    for (std::size_t c = 0; c < cw; ++c) frame.color[i * cw + c] = rec[3 + c];
+}
+
+} // namespace
+
+void mergeComposited(PartialFrame& frame, PixelRange range, const std::vector<std::uint32_t>& message,
+                     tbb::task_arena& workers)
+{
+    const std::size_t cw = frame.colorWords, words = 3 + cw;
+    // Check the whole message before any pixel is touched, and number the
+    // records: run r's first record is firstRecord[r]. Runs must be in order
+    // and apart (as encodeForCompositing makes them), so that no two
+    // workers write one pixel.
+    if (message.empty()) throw Error("mpi: an empty compositing message");
+    const std::size_t runs = message[0];
+    if (message.size() < 1 + 2 * runs) throw Error("mpi: a compositing message shorter than its runs");
+    std::vector<std::size_t> firstRecord(runs + 1, 0);
+    std::size_t previousEnd = 0;
+    for (std::size_t r = 0; r < runs; ++r) {
+        const std::size_t start = message[1 + 2 * r], length = message[2 + 2 * r];
+        if (start < previousEnd || start + length > range.size())
+            throw Error("mpi: a compositing message's runs overlap or pass its range");
+        previousEnd = start + length;
+        firstRecord[r + 1] = firstRecord[r] + length;
+    }
+    const std::size_t records = firstRecord[runs];
+    if ((message.size() - 1 - 2 * runs) / words < records)
+        throw Error("mpi: a compositing message's runs pass its records");
+    const std::uint32_t* const base = message.data() + 1 + 2 * runs;
+    // Records [begin, end): from the run holding record begin onwards.
+    const auto mergeRecords = [&](std::size_t begin, std::size_t end) {
+        std::size_t r = std::size_t(std::upper_bound(firstRecord.begin(), firstRecord.end(), begin) - firstRecord.begin()) - 1;
+        for (std::size_t k = begin; k < end; ++r) {
+            const std::size_t n = std::min(end, firstRecord[r + 1]) - k;
+            const std::size_t pixel = range.begin + message[1 + 2 * r] + (k - firstRecord[r]);
+            const std::uint32_t* rec = base + k * words;
+            for (std::size_t j = 0; j < n; ++j, rec += words) mergeOne(frame, pixel + j, rec, cw);
+            k += n;
+        }
+    };
+    if (records <= kMergeGrain) return mergeRecords(0, records);
+    workers.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, records, kMergeGrain),
+                          [&](const tbb::blocked_range<std::size_t>& b) { mergeRecords(b.begin(), b.end()); });
     });
 }
 

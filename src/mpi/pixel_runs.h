@@ -11,6 +11,8 @@
 
 #include "mpi/partial_frame.h"
 
+#include <tbb/task_arena.h>
+
 #include <cstdint>
 #include <vector>
 
@@ -25,8 +27,12 @@ struct PixelRange {
 // number of active pixels.
 std::size_t encodeForCompositing(const PartialFrame& frame, PixelRange range, std::vector<std::uint32_t>& out);
 // Merges a compositing message of pixels [range) into frame: each received
-// pixel replaces the frame's where its key is smaller.
-void mergeComposited(PartialFrame& frame, PixelRange range, const std::vector<std::uint32_t>& message);
+// pixel replaces the frame's where its key is smaller. The message is
+// checked first (runs in order, inside the range, records enough), then its
+// records are merged on workers' threads in blocks of pixels: each pixel is
+// written by one of them, so the frame is the same as merged in order.
+void mergeComposited(PartialFrame& frame, PixelRange range, const std::vector<std::uint32_t>& message,
+                     tbb::task_arena& workers);
 
 // Pixels [range) of the composited frame for the final image: the planes
 // wanted only.

@@ -15,7 +15,10 @@
 #include "phongrast/renderer.h"
 #include "phongrast/scene_piece.h"
 
+#include <sched.h>
 #include <unistd.h>
+
+#include <algorithm>
 
 #include <mpi.h>
 
@@ -46,6 +49,9 @@ struct Case {
     // expects only the share to have been made or read (procedural, PLY
     // with normals), Whole the fallback (a PLY without normals).
     enum class ByRange { No, Piece, Whole } byRange = ByRange::No;
+    // Threads a rank renders and merges received pixels on (more than one:
+    // the merge of a message runs on several workers).
+    int threads = 1;
 };
 
 // All four planes of a width x height frame in memory of their own.
@@ -74,10 +80,13 @@ std::string describe(const Case& c)
 {
     const char* shading = !c.shading ? "own" : *c.shading == Shading::Flat ? "flat" :
                           *c.shading == Shading::Gouraud ? "gouraud" : "phong";
-    return c.scene + " " + std::to_string(c.width) + "x" + std::to_string(c.height) + " " + shading + " " +
-           pixelFormatName(c.format) + (c.cull == Cull::Back ? " cull-back" : "") +
-           (c.dropNormals ? " averaged-normals" : "") + (c.duplicateTriangles ? " triangles-twice" : "") +
-           (c.byRange == Case::ByRange::Piece ? " loaded-by-range" : c.byRange == Case::ByRange::Whole ? " loaded-whole" : "");
+    std::string text = c.scene + " " + std::to_string(c.width) + "x" + std::to_string(c.height) + " " + shading +
+                       " " + pixelFormatName(c.format) + (c.cull == Cull::Back ? " cull-back" : "") +
+                       (c.dropNormals ? " averaged-normals" : "") + (c.duplicateTriangles ? " triangles-twice" : "");
+    if (c.byRange == Case::ByRange::Piece) text += " loaded-by-range";
+    if (c.byRange == Case::ByRange::Whole) text += " loaded-whole";
+    if (c.threads != 1) text += " threads:" + std::to_string(c.threads);
+    return text;
 }
 
 // "" when equal, else the first differing pixel of the first differing plane.
@@ -170,7 +179,11 @@ int runCase(const Case& c, int rank, int ranks)
     options.height = c.height;
     options.shading = c.shading;
     options.cull = c.cull;
-    options.threads = 1; // P ranks on two cores
+    // P ranks on two cores: mostly 1; never more than this rank may use
+    // (mpirun may bind it to one core), which would only draw oneTBB's warning.
+    cpu_set_t cpus;
+    const int allowed = sched_getaffinity(0, sizeof cpus, &cpus) == 0 ? CPU_COUNT(&cpus) : 1;
+    options.threads = std::min(c.threads, std::max(allowed, 1));
     mpi::PlaneRequest wanted;
     wanted.colorFormat = c.format;
     wanted.depth = wanted.ids = true;
@@ -340,6 +353,9 @@ int main(int argc, char** argv)
     cases.push_back({plyAscii, 203, 151, Shading::Gouraud, PixelFormat::Rgba8, Cull::None, false, false, R::Piece});
     cases.push_back({"quads:2", 64, 48, Shading::Phong, PixelFormat::Rgba8, Cull::None, false, false, R::Piece}); // 4 triangles
     cases.push_back({wuson, 203, 151, Shading::Gouraud, PixelFormat::Rgba8, Cull::None, false, false, R::Piece}); // ASCII, nx ny nz s t
+    // Messages of more pixels than a merge task takes (16384), merged on 3 threads.
+    cases.push_back({"quads:16", 640, 480, Shading::Phong, PixelFormat::Rgba8, Cull::None, false, false, R::No, 3});
+    cases.push_back({json, 640, 480, std::nullopt, PixelFormat::RgbFloat, Cull::None, false, false, R::No, 3});
     // Without normals: averaged over every face, so loaded whole and cut.
     cases.push_back({plyBare, 203, 151, Shading::Gouraud, PixelFormat::Rgba8, Cull::None, false, false, R::Whole});
     for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
