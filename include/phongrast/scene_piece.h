@@ -10,7 +10,9 @@
 // the range, whose lists may have any length, are counted, not kept). A mesh
 // without normals of its own does not: its averaged normals depend on every
 // face around a vertex, crease splits and welded positions included, so it is
-// loaded whole and cut (as are OBJ, glTF and JSON scenes).
+// loaded whole and cut (as are OBJ, glTF and JSON scenes), and so is a PLY
+// one of whose normals is zero or not finite (the loader repairs it from the
+// faces around its vertex).
 #pragma once
 
 #include "phongrast/export.h"

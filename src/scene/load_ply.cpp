@@ -2,7 +2,12 @@
 // binary_big_endian. Reads element "vertex" (x, y, z and optionally nx, ny,
 // nz, of any scalar type) and element "face" (list property "vertex_indices"
 // or "vertex_index", any count and index types); every other property and
-// element is read past. Polygons are fan-triangulated in file order.
+// element is read past. Polygons are triangulated in their plane, correctly
+// when concave (polygon_triangulation.h; a face that comes before its
+// vertices, which no writer we know does, is a fan and a warning). A normal of
+// zero length or not finite is repaired (normal_repair.h) with a warning
+// naming the vertex ("vertex 12": ASCII lines and binary offsets are not at
+// hand where values are stored).
 //
 // Errors: "file:LINE: ..." in the header and in ASCII data, "file: byte N:
 // ..." in binary data (N = offset of the element or value that is wrong).
@@ -11,10 +16,13 @@
 #include "phongrast/error.h"
 #include "phongrast/load_scene.h"
 #include "scene/load_context.h"
+#include "scene/normal_repair.h"
+#include "scene/polygon_triangulation.h"
 #include "scene/quick_look.h"
 #include "scene/text_reader.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -79,22 +87,25 @@ struct VertexLayout {
 
 class PlyParser {
 public:
-    PlyParser(std::string_view bytes, const std::string& path, LoadBudget& budget)
-        : path_(path), bytes_(bytes), budget_(budget)
+    PlyParser(std::string_view bytes, const std::string& path, LoadBudget& budget, LoadWarnings& warnings)
+        : path_(path), bytes_(bytes), budget_(budget), warnings_(warnings)
     {
     }
 
-    // Reading by range (a distributed rank's share): every element is read
-    // and checked as parse() does, but only triangles first .. first + count
-    // - 1 of the fan-triangulated faces are stored (with the file's vertex
-    // numbers), and with countOnly no vertex either.
+    // Reading by range (a distributed rank's share): every element is read,
+    // checked and triangulated as parse() does, but only triangles first ..
+    // first + count - 1 of the faces' triangles are kept (with the file's
+    // vertex numbers). Normals repaired from the faces around a vertex
+    // cannot be had from a range: then parse() throws, after the whole file
+    // was read, and needsEveryFace() says why.
     struct Range {
         std::uint64_t first = 0, count = 0;
-        bool countOnly = false;
     };
     void setRange(const Range& range) { range_ = range; }
     // After parse(): the triangles of the whole file.
     std::uint64_t trianglesInFile() const { return trianglesSeen_; }
+    // After parse() (or its Error) with a range: a normal needed repairing.
+    bool needsEveryFace() const { return repairNormals_; }
     // Reads the header only and tells whether the vertices have nx ny nz.
     bool headerHasNormals()
     {
@@ -110,10 +121,19 @@ public:
         if (format_ == Format::Ascii) readAscii();
         else readBinary();
         if (trianglesSeen_ == 0) throw Error(path_ + ": no faces (point clouds are not drawn)");
-        if (range_ && (range_->first > trianglesSeen_ || range_->count > trianglesSeen_ - range_->first))
-            throw Error(path_ + ": triangles " + std::to_string(range_->first) + " .. " +
-                        std::to_string(range_->first + range_->count) + " (exclusive) asked for, but the faces make " +
-                        std::to_string(trianglesSeen_));
+        if (range_) {
+            if (repairNormals_)
+                throw Error(path_ + ": zero or non-finite normals are repaired from every face around them, which a "
+                                    "range of the faces cannot give (load the file whole)");
+            if (range_->first > trianglesSeen_ || range_->count > trianglesSeen_ - range_->first)
+                throw Error(path_ + ": triangles " + std::to_string(range_->first) + " .. " +
+                            std::to_string(range_->first + range_->count) + " (exclusive) asked for, but the faces make " +
+                            std::to_string(trianglesSeen_));
+        }
+        if (repairNormals_) {
+            repairMarkedNormals(mesh_, path_);
+            budget_.require(path_ + " (vertices of repaired normals)", countOf(mesh_));
+        }
         return std::move(mesh_);
     }
 
@@ -288,7 +308,7 @@ private:
         std::size_t vertices = plausible(vertexElement_), faces = plausible(faceElement_);
         if (range_) {
             faces = std::size_t(std::min<std::uint64_t>(faces, range_->count));
-            if (range_->countOnly) vertices = faces = 0;
+
         }
         reserved_ = {vertices, layout_.hasNormals() ? vertices : 0, faces};
         budget_.require(path_ + ":" + std::to_string(elements_[std::size_t(vertexElement_)].headerLine) +
@@ -309,14 +329,17 @@ private:
         const auto value = [&](auto property) { return toFloatOrNaN(values[property]); };
         const glm::vec3 p(value(layout_.xyz[0]), value(layout_.xyz[1]), value(layout_.xyz[2]));
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return "position is not finite";
-        const bool store = !range_ || !range_->countOnly;
-        if (store) mesh_.positions.push_back(p);
+        mesh_.positions.push_back(p);
         if (layout_.hasNormals()) {
             // From the float values (what a float file means).
             const std::optional<glm::vec3> n =
                 unitInDouble({value(layout_.normal[0]), value(layout_.normal[1]), value(layout_.normal[2])});
-            if (!n) return "normal is zero or not finite";
-            if (store) mesh_.normals.push_back(*n);
+            if (!n) {
+                warnings_.add(path_, "vertex " + std::to_string(mesh_.positions.size() - 1), "zero-length or non-finite normal",
+                              "replaced by the averaged normal of its corners");
+                repairNormals_ = true;
+            }
+            mesh_.normals.push_back(n ? *n : glm::vec3(0.0f)); // the mark of normal_repair.h
         }
         return nullptr;
     }
@@ -339,10 +362,34 @@ private:
                 return e.what();
             }
         }
-        for (std::size_t k = 1; k + 1 < indices.size(); ++k, ++trianglesSeen_)
-            if (!range_ || (trianglesSeen_ - range_->first < range_->count && trianglesSeen_ >= range_->first))
-                mesh_.triangles.push_back({std::uint32_t(indices[0]), std::uint32_t(indices[k]), std::uint32_t(indices[k + 1])});
+        const std::uint64_t face = faceCount_++;
+        if (indices.size() == 3) {
+            keepTriangle({std::uint32_t(indices[0]), std::uint32_t(indices[1]), std::uint32_t(indices[2])});
+            return {};
+        }
+        const std::string where = "face " + std::to_string(face);
+        faceTriangles_.clear();
+        if (mesh_.positions.size() < vertexCount()) {
+            for (std::uint32_t k = 1; k + 1 < indices.size(); ++k) faceTriangles_.push_back({0u, k, k + 1});
+            warnings_.add(path_, where, "polygon before its vertices", "triangulated as a fan (not checked for concavity)");
+        } else {
+            facePositions_.clear();
+            for (long long i : indices) facePositions_.push_back(mesh_.positions[std::size_t(i)]);
+            const PolygonProblem problem = triangulatePolygon(facePositions_, faceTriangles_);
+            if (problem != PolygonProblem::None)
+                warnings_.add(path_, where, polygonProblemFeature(problem), polygonProblemMessage(problem));
+        }
+        for (const auto& t : faceTriangles_)
+            keepTriangle({std::uint32_t(indices[t[0]]), std::uint32_t(indices[t[1]]), std::uint32_t(indices[t[2]])});
         return {};
+    }
+
+    // The next triangle of the file: kept unless reading a range it is not in.
+    void keepTriangle(const glm::uvec3& t)
+    {
+        if (!range_ || (trianglesSeen_ >= range_->first && trianglesSeen_ - range_->first < range_->count))
+            mesh_.triangles.push_back(t);
+        ++trianglesSeen_;
     }
 
     std::string elementLabel(const Element& e, std::uint64_t index) const
@@ -528,6 +575,11 @@ private:
     int vertexElement_ = -1, faceElement_ = -1, faceList_ = -1;
     VertexLayout layout_;
     Mesh mesh_;
+    LoadWarnings& warnings_;
+    bool repairNormals_ = false; // a stored normal may be a mark (normal_repair.h)
+    std::uint64_t faceCount_ = 0; // faces seen, for the warnings' places
+    std::vector<glm::vec3> facePositions_;
+    std::vector<std::array<std::uint32_t, 3>> faceTriangles_;
     std::optional<Range> range_;
     std::uint64_t trianglesSeen_ = 0;
 };
@@ -536,23 +588,31 @@ private:
 
 Mesh loadPlyBytes(std::string_view bytes, const std::string& name, LoadContext& context)
 {
-    return PlyParser(bytes, name, context.budget()).parse();
+    return PlyParser(bytes, name, context.budget(), context.warnings()).parse();
 }
 
 std::optional<std::uint64_t> countPlyTriangles(std::string_view bytes, const std::string& name, LoadContext& context)
 {
-    if (!PlyParser(bytes, name, context.budget()).headerHasNormals()) return std::nullopt;
-    PlyParser parser(bytes, name, context.budget());
-    parser.setRange({0, 0, true});
-    parser.parse();
+    // The count pass's warnings are the range pass's again: counted apart
+    // (strict still fails here, as one process would).
+    LoadWarnings countPass(nullptr, context.options().strict);
+    if (!PlyParser(bytes, name, context.budget(), countPass).headerHasNormals()) return std::nullopt;
+    PlyParser parser(bytes, name, context.budget(), countPass);
+    parser.setRange({0, 0});
+    try {
+        parser.parse();
+    } catch (const Error&) {
+        if (parser.needsEveryFace()) return std::nullopt; // normals to repair: read whole
+        throw;
+    }
     return parser.trianglesInFile();
 }
 
 Mesh loadPlyTriangleRange(std::string_view bytes, const std::string& name, LoadContext& context, std::uint64_t first,
                           std::uint64_t count)
 {
-    PlyParser parser(bytes, name, context.budget());
-    parser.setRange({first, count, false});
+    PlyParser parser(bytes, name, context.budget(), context.warnings());
+    parser.setRange({first, count});
     return parser.parse();
 }
 

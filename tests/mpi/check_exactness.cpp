@@ -228,7 +228,9 @@ int runCase(const Case& c, int rank, int ranks)
 // sphere:20000 as a PLY file with normals or without (binary little-endian or ASCII),
 // each pair of triangles that fans from one quad written as that quad: faces
 // of 3 and 4 vertices, which a reader by range must count, not seek.
-void writePly(const std::string& path, bool binary, bool normals = true)
+// With zeroNormal, vertex 7's normal is (0, 0, 0), which the loader repairs
+// from the faces around it.
+void writePly(const std::string& path, bool binary, bool normals = true, bool zeroNormal = false)
 {
     const Mesh m = makeSphere(20000);
     std::vector<std::vector<std::uint32_t>> faces;
@@ -252,8 +254,9 @@ void writePly(const std::string& path, bool binary, bool normals = true)
                  normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "", faces.size());
     const std::size_t valuesPerVertex = normals ? 6 : 3;
     for (std::size_t v = 0; v < m.positions.size(); ++v) {
-        const float values[6] = {m.positions[v].x, m.positions[v].y, m.positions[v].z,
+        float values[6] = {m.positions[v].x, m.positions[v].y, m.positions[v].z,
                                  m.normals[v].x,   m.normals[v].y,   m.normals[v].z};
+        if (zeroNormal && v == 7) values[3] = values[4] = values[5] = 0.0f;
         if (binary) std::fwrite(values, sizeof(float), valuesPerVertex, f);
         else
             for (std::size_t k = 0; k < valuesPerVertex; ++k)
@@ -335,11 +338,13 @@ int main(int argc, char** argv)
     long long id = (long long)getpid();
     MPI_Bcast(&id, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
     const std::string tmp = std::filesystem::temp_directory_path().string() + "/phongrast-mpi-range-" + std::to_string(id);
-    const std::string plyBinary = tmp + ".binary.ply", plyAscii = tmp + ".ascii.ply", plyBare = tmp + ".bare.ply";
+    const std::string plyBinary = tmp + ".binary.ply", plyAscii = tmp + ".ascii.ply", plyBare = tmp + ".bare.ply",
+                      plyRepaired = tmp + ".repaired.ply";
     if (rank == 0) {
         writePly(plyBinary, true);
         writePly(plyAscii, false);
         writePly(plyBare, true, false);
+        writePly(plyRepaired, true, true, true);
     }
     MPI_Barrier(MPI_COMM_WORLD);
     std::vector<Case> cases;
@@ -358,6 +363,8 @@ int main(int argc, char** argv)
     cases.push_back({json, 640, 480, std::nullopt, PixelFormat::RgbFloat, Cull::None, false, false, R::No, 3});
     // Without normals: averaged over every face, so loaded whole and cut.
     cases.push_back({plyBare, 203, 151, Shading::Gouraud, PixelFormat::Rgba8, Cull::None, false, false, R::Whole});
+    // A zero normal, repaired from the faces around its vertex: the same.
+    cases.push_back({plyRepaired, 203, 151, Shading::Gouraud, PixelFormat::Rgba8, Cull::None, false, false, R::Whole});
     for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
         cases.push_back({"sphere:200000", 317, 211, s});
         cases.push_back({"quads:16", 320, 240, s});
@@ -389,6 +396,7 @@ int main(int argc, char** argv)
         std::remove(plyBinary.c_str());
         std::remove(plyAscii.c_str());
         std::remove(plyBare.c_str());
+        std::remove(plyRepaired.c_str());
     }
     MPI_Finalize();
     return failures ? 1 : 0;
