@@ -100,6 +100,27 @@ public:
     {
     }
 
+    // Reading by range (a distributed rank's share): every element is read,
+    // checked and triangulated as parse() does, but only triangles first ..
+    // first + count - 1 of the faces' triangles are kept (with the file's
+    // vertex numbers). Normals repaired from the faces around a vertex
+    // cannot be had from a range: then parse() throws, after the whole file
+    // was read, and needsEveryFace() says why.
+    struct Range {
+        std::uint64_t first = 0, count = 0;
+    };
+    void setRange(const Range& range) { range_ = range; }
+    // After parse(): the triangles of the whole file.
+    std::uint64_t trianglesInFile() const { return trianglesSeen_; }
+    // After parse() (or its Error) with a range: a normal needed repairing.
+    bool needsEveryFace() const { return repairNormals_; }
+    // Reads the header only and tells whether the vertices have nx ny nz.
+    bool headerHasNormals()
+    {
+        readHeader();
+        return layout_.hasNormals();
+    }
+
     Mesh parse()
     {
         readHeader();
@@ -107,7 +128,16 @@ public:
         mesh_.material = quickLookMaterial();
         if (format_ == Format::Ascii) readAscii();
         else readBinary();
-        if (mesh_.triangles.empty()) throw Error(path_ + ": no faces (point clouds are not drawn)");
+        if (trianglesSeen_ == 0) throw Error(path_ + ": no faces (point clouds are not drawn)");
+        if (range_) {
+            if (repairNormals_)
+                throw Error(path_ + ": zero or non-finite normals are repaired from every face around them, which a "
+                                    "range of the faces cannot give (load the file whole)");
+            if (range_->first > trianglesSeen_ || range_->count > trianglesSeen_ - range_->first)
+                throw Error(path_ + ": triangles " + std::to_string(range_->first) + " .. " +
+                            std::to_string(range_->first + range_->count) + " (exclusive) asked for, but the faces make " +
+                            std::to_string(trianglesSeen_));
+        }
         if (repairNormals_) {
             repairMarkedNormals(mesh_, path_);
             budget_.require(path_ + " (vertices of repaired normals)", countOf(mesh_));
@@ -307,7 +337,11 @@ private:
         // The scene's budget is asked before reserving: with the counts the
         // file's size allows (an honest file's own), and again for the
         // triangles a polygon adds beyond one per face (addFace).
-        const std::size_t vertices = plausible(vertexElement_), faces = plausible(faceElement_);
+        std::size_t vertices = plausible(vertexElement_), faces = plausible(faceElement_);
+        if (range_) {
+            faces = std::size_t(std::min<std::uint64_t>(faces, range_->count));
+
+        }
         reserved_ = {vertices, layout_.hasNormals() ? vertices : 0, faces};
         budget_.require(path_ + ":" + std::to_string(elements_[std::size_t(vertexElement_)].headerLine) +
                             " (the counts of the header)",
@@ -358,7 +392,7 @@ private:
             if (i < 0 || std::uint64_t(i) >= vertexCount())
                 return "vertex index " + std::to_string(i) + " is out of range (" + std::to_string(vertexCount()) +
                        " vertices)";
-        if (mesh_.triangles.size() + indices.size() - 2 > kMaxLoadedTriangles)
+        if (trianglesSeen_ + indices.size() - 2 > kMaxLoadedTriangles)
             return "more than " + std::to_string(kMaxLoadedTriangles) + " triangles";
         if (GeometryCount more{reserved_.vertices, reserved_.normals, mesh_.triangles.size() + indices.size() - 2};
             more.triangles > reserved_.triangles && !budget_.fits(more)) {
@@ -370,7 +404,7 @@ private:
         }
         const std::uint64_t face = faceCount_++;
         if (indices.size() == 3) {
-            mesh_.triangles.push_back({std::uint32_t(indices[0]), std::uint32_t(indices[1]), std::uint32_t(indices[2])});
+            keepTriangle({std::uint32_t(indices[0]), std::uint32_t(indices[1]), std::uint32_t(indices[2])});
             return {};
         }
         const std::string where = "face " + std::to_string(face);
@@ -386,9 +420,16 @@ private:
                 warnings_.add(path_, where, polygonProblemFeature(problem), polygonProblemMessage(problem));
         }
         for (const auto& t : faceTriangles_)
-            mesh_.triangles.push_back(
-                {std::uint32_t(indices[t[0]]), std::uint32_t(indices[t[1]]), std::uint32_t(indices[t[2]])});
+            keepTriangle({std::uint32_t(indices[t[0]]), std::uint32_t(indices[t[1]]), std::uint32_t(indices[t[2]])});
         return {};
+    }
+
+    // The next triangle of the file: kept unless reading a range it is not in.
+    void keepTriangle(const glm::uvec3& t)
+    {
+        if (!range_ || (trianglesSeen_ >= range_->first && trianglesSeen_ - range_->first < range_->count))
+            mesh_.triangles.push_back(t);
+        ++trianglesSeen_;
     }
 
     std::string elementLabel(const Element& e, std::uint64_t index) const
@@ -579,6 +620,8 @@ private:
     std::uint64_t faceCount_ = 0; // faces seen, for the warnings' places
     std::vector<glm::vec3> facePositions_;
     std::vector<std::array<std::uint32_t, 3>> faceTriangles_;
+    std::optional<Range> range_;
+    std::uint64_t trianglesSeen_ = 0;
 };
 
 } // namespace
@@ -586,6 +629,31 @@ private:
 Mesh loadPlyBytes(std::string_view bytes, const std::string& name, LoadContext& context)
 {
     return PlyParser(bytes, name, context.budget(), context.warnings()).parse();
+}
+
+std::optional<std::uint64_t> countPlyTriangles(std::string_view bytes, const std::string& name, LoadContext& context)
+{
+    // The count pass's warnings are the range pass's again: counted apart
+    // (strict still fails here, as one process would).
+    LoadWarnings countPass(nullptr, context.options().strict);
+    if (!PlyParser(bytes, name, context.budget(), countPass).headerHasNormals()) return std::nullopt;
+    PlyParser parser(bytes, name, context.budget(), countPass);
+    parser.setRange({0, 0});
+    try {
+        parser.parse();
+    } catch (const Error&) {
+        if (parser.needsEveryFace()) return std::nullopt; // normals to repair: read whole
+        throw;
+    }
+    return parser.trianglesInFile();
+}
+
+Mesh loadPlyTriangleRange(std::string_view bytes, const std::string& name, LoadContext& context, std::uint64_t first,
+                          std::uint64_t count)
+{
+    PlyParser parser(bytes, name, context.budget(), context.warnings());
+    parser.setRange({first, count});
+    return parser.parse();
 }
 
 } // namespace phongrast
