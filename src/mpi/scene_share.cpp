@@ -46,12 +46,13 @@ Mesh pieceOf(const Mesh& drawn, const MeshPiece& piece)
     constexpr std::uint32_t kUnused = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::uint32_t> renumbered(drawn.positions.size(), kUnused);
     m.triangles.reserve(std::size_t(piece.count));
-    const bool hasNormals = !drawn.normals.empty();
+    const bool hasNormals = !drawn.normals.empty(), hasColors = !drawn.colors.empty();
     const auto vertex = [&](std::uint32_t v) {
         if (renumbered[v] == kUnused) {
             renumbered[v] = std::uint32_t(m.positions.size());
             m.positions.push_back(drawn.positions[v]);
             if (hasNormals) m.normals.push_back(drawn.normals[v]);
+            if (hasColors) m.colors.push_back(drawn.colors[v]);
         }
         return renumbered[v];
     };

@@ -21,8 +21,8 @@ void keepUsedVertices(Mesh& mesh)
 {
     constexpr std::uint32_t kUnused = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::uint32_t> renumbered(mesh.positions.size(), kUnused);
-    std::vector<glm::vec3> positions, normals;
-    const bool hasNormals = !mesh.normals.empty();
+    std::vector<glm::vec3> positions, normals, colors;
+    const bool hasNormals = !mesh.normals.empty(), hasColors = !mesh.colors.empty();
     for (glm::uvec3& t : mesh.triangles)
         for (int k = 0; k < 3; ++k) {
             std::uint32_t& r = renumbered[t[k]];
@@ -30,11 +30,13 @@ void keepUsedVertices(Mesh& mesh)
                 r = std::uint32_t(positions.size());
                 positions.push_back(mesh.positions[t[k]]);
                 if (hasNormals) normals.push_back(mesh.normals[t[k]]);
+                if (hasColors) colors.push_back(mesh.colors[t[k]]);
             }
             t[k] = r;
         }
     mesh.positions = std::move(positions);
     mesh.normals = std::move(normals);
+    mesh.colors = std::move(colors);
 }
 
 } // namespace

@@ -52,7 +52,16 @@ struct Case {
     // Threads a rank renders and merges received pixels on (more than one:
     // the merge of a message runs on several workers).
     int threads = 1;
+    // A colour per vertex (each vertex's kd = ka): a share must carry them
+    // with its vertices.
+    bool colors = false;
 };
+
+// A colour for vertex v that differs from its neighbours'.
+glm::vec3 patternColor(std::size_t v)
+{
+    return {float(v % 7) / 6.0f, float(v % 5) / 4.0f, float(v % 3) / 2.0f};
+}
 
 // All four planes of a width x height frame in memory of their own.
 struct Planes {
@@ -86,6 +95,7 @@ std::string describe(const Case& c)
     if (c.byRange == Case::ByRange::Piece) text += " loaded-by-range";
     if (c.byRange == Case::ByRange::Whole) text += " loaded-whole";
     if (c.threads != 1) text += " threads:" + std::to_string(c.threads);
+    if (c.colors) text += " vertex-colours";
     return text;
 }
 
@@ -156,6 +166,11 @@ int runCase(const Case& c, int rank, int ranks)
     Scene loaded = loadScene(c.scene, c.width, c.height, load);
     if (c.dropNormals)
         for (Mesh& m : loaded.meshes) m.normals.clear();
+    if (c.colors)
+        for (Mesh& m : loaded.meshes) {
+            m.colors.resize(m.positions.size());
+            for (std::size_t v = 0; v < m.colors.size(); ++v) m.colors[v] = patternColor(v);
+        }
     if (c.duplicateTriangles)
         for (Mesh& m : loaded.meshes) {
             const std::size_t n = m.triangles.size();
@@ -230,7 +245,7 @@ int runCase(const Case& c, int rank, int ranks)
 // of 3 and 4 vertices, which a reader by range must count, not seek.
 // With zeroNormal, vertex 7's normal is (0, 0, 0), which the loader repairs
 // from the faces around it.
-void writePly(const std::string& path, bool binary, bool normals = true, bool zeroNormal = false)
+void writePly(const std::string& path, bool binary, bool normals = true, bool zeroNormal = false, bool colors = false)
 {
     const Mesh m = makeSphere(20000);
     std::vector<std::vector<std::uint32_t>> faces;
@@ -248,15 +263,24 @@ void writePly(const std::string& path, bool binary, bool normals = true, bool ze
     }
     std::FILE* f = std::fopen(path.c_str(), "wb");
     if (!f) throw Error(path + ": cannot write");
-    std::fprintf(f, "ply\nformat %s 1.0\nelement vertex %zu\nproperty float x\nproperty float y\nproperty float z\n%s"
+    std::fprintf(f, "ply\nformat %s 1.0\nelement vertex %zu\nproperty float x\nproperty float y\nproperty float z\n%s%s"
                     "element face %zu\nproperty list uchar int vertex_indices\nend_header\n",
                  binary ? "binary_little_endian" : "ascii", m.positions.size(),
-                 normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "", faces.size());
-    const std::size_t valuesPerVertex = normals ? 6 : 3;
+                 normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "",
+                 colors ? "property float red\nproperty float green\nproperty float blue\n" : "", faces.size());
+    const std::size_t valuesPerVertex = 3 + (normals ? 3 : 0) + (colors ? 3 : 0);
     for (std::size_t v = 0; v < m.positions.size(); ++v) {
-        float values[6] = {m.positions[v].x, m.positions[v].y, m.positions[v].z,
-                                 m.normals[v].x,   m.normals[v].y,   m.normals[v].z};
-        if (zeroNormal && v == 7) values[3] = values[4] = values[5] = 0.0f;
+        float values[9] = {m.positions[v].x, m.positions[v].y, m.positions[v].z};
+        std::size_t at = 3;
+        if (normals) {
+            values[at++] = zeroNormal && v == 7 ? 0.0f : m.normals[v].x;
+            values[at++] = zeroNormal && v == 7 ? 0.0f : m.normals[v].y;
+            values[at++] = zeroNormal && v == 7 ? 0.0f : m.normals[v].z;
+        }
+        if (colors) {
+            const glm::vec3 c = patternColor(v);
+            values[at++] = c.x, values[at++] = c.y, values[at++] = c.z;
+        }
         if (binary) std::fwrite(values, sizeof(float), valuesPerVertex, f);
         else
             for (std::size_t k = 0; k < valuesPerVertex; ++k)
@@ -339,12 +363,13 @@ int main(int argc, char** argv)
     MPI_Bcast(&id, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
     const std::string tmp = std::filesystem::temp_directory_path().string() + "/phongrast-mpi-range-" + std::to_string(id);
     const std::string plyBinary = tmp + ".binary.ply", plyAscii = tmp + ".ascii.ply", plyBare = tmp + ".bare.ply",
-                      plyRepaired = tmp + ".repaired.ply";
+                      plyRepaired = tmp + ".repaired.ply", plyColored = tmp + ".colored.ply";
     if (rank == 0) {
         writePly(plyBinary, true);
         writePly(plyAscii, false);
         writePly(plyBare, true, false);
         writePly(plyRepaired, true, true, true);
+        writePly(plyColored, true, true, false, true);
     }
     MPI_Barrier(MPI_COMM_WORLD);
     std::vector<Case> cases;
@@ -361,6 +386,17 @@ int main(int argc, char** argv)
     // Messages of more pixels than a merge task takes (16384), merged on 3 threads.
     cases.push_back({"quads:16", 640, 480, Shading::Phong, PixelFormat::Rgba8, Cull::None, false, false, R::No, 3});
     cases.push_back({json, 640, 480, std::nullopt, PixelFormat::RgbFloat, Cull::None, false, false, R::No, 3});
+    // Vertex colours: read by range with their vertices, and carried by
+    // the cut of a scene's meshes (shading and averaged normals alike).
+    for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        cases.push_back({plyColored, 317, 211, s, PixelFormat::Rgba8, Cull::None, false, false, R::Piece});
+        Case colored{json, 317, 211, s};
+        colored.colors = true;
+        cases.push_back(colored);
+        colored = {wuson, 203, 151, s, PixelFormat::Rgba8, Cull::None, true};
+        colored.colors = true;
+        cases.push_back(colored);
+    }
     // Without normals: averaged over every face, so loaded whole and cut.
     cases.push_back({plyBare, 203, 151, Shading::Gouraud, PixelFormat::Rgba8, Cull::None, false, false, R::Whole});
     // A zero normal, repaired from the faces around its vertex: the same.
@@ -397,6 +433,7 @@ int main(int argc, char** argv)
         std::remove(plyAscii.c_str());
         std::remove(plyBare.c_str());
         std::remove(plyRepaired.c_str());
+        std::remove(plyColored.c_str());
     }
     MPI_Finalize();
     return failures ? 1 : 0;
