@@ -536,6 +536,25 @@ TEST_F(AssetCli, WarningsGoToStderrOnceAndStrictMakesThemErrors)
     EXPECT_NE(missing.err.find("camera 5 asked for"), std::string::npos) << missing.err;
 }
 
+// An OBJ named without its directory (the command run beside it) reads its
+// .mtl files, several on one line, and a missing one is a warning: the path
+// rule compared a relative "a.mtl" with the absolute directory and refused
+// them all as leading outside it.
+TEST_F(AssetCli, MaterialLibrariesBesideAnObjNamedWithoutItsDirectory)
+{
+    const std::string face = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    std::ofstream(dir / "red.mtl") << "newmtl red\nKd 1 0 0\n";
+    std::ofstream(dir / "green.mtl") << "newmtl green\nKd 0 1 0\n";
+    std::ofstream(dir / "two.obj") << "mtllib red.mtl green.mtl\nmtllib red.mtl\nusemtl green\n" + face;
+    std::ofstream(dir / "missing.obj") << "mtllib nowhere.mtl\n" + face;
+    const phongrast::testing::CliRun two = run("render two.obj --size 16x16 -o two.png --strict");
+    EXPECT_EQ(two.exitCode, 0) << two.err;
+    const phongrast::testing::CliRun missing = run("render missing.obj --size 16x16 -o missing.png");
+    EXPECT_EQ(missing.exitCode, 0) << missing.err;
+    EXPECT_NE(missing.err.find("missing mtllib file"), std::string::npos) << missing.err;
+    EXPECT_EQ(missing.err.find("leads out"), std::string::npos) << missing.err;
+}
+
 TEST(AssetCApi, LoadWarningsAreReadableAndStrictFails)
 {
     const std::string path = assetPath("zero_normal.obj");

@@ -222,8 +222,23 @@ TEST(LoadLimits, GltfBuffersCountAsTheyAreRead)
                               ": a file of 100000 bytes would bring the scene's memory to " +
                               std::to_string(text.size() + 600'000) + " bytes, beyond its budget of " +
                               std::to_string(options.limits.maxBytes) + " bytes"}));
-    options.limits.maxBytes = text.size() + 2'000'000 + 36 * 2;
+    // The buffers, the geometry and what its one mesh costs a frame.
+    options.limits.maxBytes = text.size() + 2'000'000 + 36 * 2 + kFrameBytesPerMesh;
     EXPECT_EQ(loadGltf(path, options).size(), 1u);
+}
+
+// Many meshes of a face each (an OBJ of one group per face) cost a frame far
+// more than their geometry: they are counted at kFrameBytesPerMesh each.
+TEST(LoadLimits, ManySmallMeshesCountWhatAFrameGivesEachMesh)
+{
+    std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (int i = 0; i < 200; ++i) obj += "g part" + std::to_string(i) + "\nf 1 2 3\n";
+    LoadOptions options;
+    options.limits.maxBytes = 100 * kFrameBytesPerMesh; // the geometry alone is ~10 KB
+    EXPECT_TRUE(mentions(errorOf([&] { loadMeshFromMemory(obj, "parts.obj", nullptr, options); }),
+                         {"parts.obj (200 meshes, one per group and material)", "--max-memory"}));
+    options.limits.maxBytes = 300 * kFrameBytesPerMesh;
+    EXPECT_EQ(loadMeshFromMemory(obj, "parts.obj", nullptr, options).size(), 200u);
 }
 
 // ---- from memory --------------------------------------------------------------

@@ -392,6 +392,26 @@ TEST(VertexColorsLoaders, GltfColor0)
 
 // Loaded colours render: the OBJ file's vertex colours tint the image (and
 // the fast renderer agrees with the reference).
+// COLOR_0 on a metal (glTF's default metallicFactor is 1): the colours tint
+// only the diffuse part, which a metal lacks, and the loader says so.
+TEST(VertexColorsLoaders, GltfColoursOnAMetalAreAWarning)
+{
+    std::string metal = coloredGltf(false, true);
+    const std::string dielectric = R"("metallicFactor": 0)";
+    const std::size_t at = metal.find(dielectric);
+    ASSERT_NE(at, std::string::npos);
+    metal.replace(at, dielectric.size(), R"("metallicFactor": 0.5)");
+    std::vector<LoadWarning> warnings;
+    LoadOptions options;
+    options.warnings = &warnings;
+    loadMeshFromMemory(metal, "metal.gltf", nullptr, options);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].feature, "vertex colours on a metallic material");
+    warnings.clear();
+    loadMeshFromMemory(coloredGltf(false, true), "dielectric.gltf", nullptr, options);
+    EXPECT_TRUE(warnings.empty());
+}
+
 TEST(VertexColorsLoaders, LoadedColoursReachTheImage)
 {
     Scene s;

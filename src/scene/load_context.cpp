@@ -36,13 +36,16 @@ fs::path tidy(const fs::path& p)
 
 // Whether path lies in dir (or is dir), both taken through every symbolic
 // link that exists (weakly_canonical: the part of a path that does not exist
-// is only normalised).
+// is only normalised). Both made absolute first: weakly_canonical leaves a
+// relative path of which nothing exists relative ("a.mtl" beside a file
+// named without its directory), which would then never lie in the
+// (absolute) directory.
 bool insideOnDisk(const fs::path& path, const fs::path& dir)
 {
     std::error_code ec;
-    const fs::path base = tidy(fs::weakly_canonical(dir.empty() ? fs::path(".") : dir, ec));
+    const fs::path base = tidy(fs::weakly_canonical(fs::absolute(dir.empty() ? fs::path(".") : dir, ec), ec));
     if (ec) return false;
-    const fs::path target = tidy(fs::weakly_canonical(path.empty() ? fs::path(".") : path, ec));
+    const fs::path target = tidy(fs::weakly_canonical(fs::absolute(path.empty() ? fs::path(".") : path, ec), ec));
     if (ec) return false;
     auto b = base.begin(), t = target.begin();
     for (; b != base.end(); ++b, ++t)

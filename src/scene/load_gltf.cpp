@@ -605,15 +605,17 @@ private:
         std::vector<std::uint64_t> uses(model_.meshes.size(), 0);
         for (const Instance& i : instances) ++uses[std::size_t(i.mesh)];
         GeometryCount total;
+        std::uint64_t meshes = 0; // primitives times instances: the Meshes made
         for (std::size_t m = 0; m < uses.size(); ++m) {
             if (uses[m] == 0) continue;
             const GeometryCount one = instanceCount(int(m));
             // No overflow: counts are below 3e8 (accessorView) and uses below 2^32 (nodes of a 4 GiB file).
             total += GeometryCount{one.vertices * uses[m], one.normals * uses[m], one.triangles * uses[m]};
+            meshes += model_.meshes[m].primitives.size() * uses[m];
         }
         context_.budget().require(path_ + ": " + std::to_string(instances.size()) + " mesh instance" +
                                       (instances.size() == 1 ? "" : "s") + " (nodes with a mesh)",
-                                  total);
+                                  total, meshes * kFrameBytesPerMesh);
     }
 
     // One Mesh per triangle primitive and instance, in instance order. Each
@@ -626,7 +628,7 @@ private:
         std::vector<std::optional<std::vector<Mesh>>> read(model_.meshes.size());
         for (const Instance& instance : instances) {
             const std::size_t m = std::size_t(instance.mesh);
-            if (!read[m]) read[m] = readMesh(instance.mesh);
+            if (!read[m]) read[m] = readMesh(instance.mesh, usesLeft[m]); // all its uses are still left
             const bool last = --usesLeft[m] == 0;
             for (Mesh& prototype : *read[m]) {
                 meshes_.push_back(last ? std::move(prototype) : prototype);
@@ -636,8 +638,10 @@ private:
         }
     }
 
-    // The triangle primitives of mesh meshIndex, with an identity model.
-    std::vector<Mesh> readMesh(int meshIndex) const
+    // The triangle primitives of mesh meshIndex, with an identity model, for
+    // `instances` instances (what they add beyond the budget already counted
+    // is counted for each).
+    std::vector<Mesh> readMesh(int meshIndex, std::uint64_t instances) const
     {
         std::vector<Mesh> out;
         const tinygltf::Mesh& gm = model_.meshes[std::size_t(meshIndex)];
@@ -680,6 +684,13 @@ private:
                          std::to_string(mesh.positions.size()) + " positions");
                 const glm::vec3 factor = prim.material >= 0 ? mesh.material.kd : glm::vec3(1.0f);
                 for (glm::vec3& c : mesh.colors) c *= factor;
+                // A metal's colour is its specular (F0), which a per-vertex kd
+                // = ka cannot carry: said, not dropped in silence.
+                if (prim.material >= 0 && std::size_t(prim.material) < model_.materials.size() &&
+                    model_.materials[std::size_t(prim.material)].pbrMetallicRoughness.metallicFactor > 0.0)
+                    warn(where + " COLOR_0", "vertex colours on a metallic material",
+                         "they tint only the diffuse part (kd = ka = COLOR_0 base (1 - metallic)); the metallic "
+                         "part is drawn uncoloured (glTF's default metallicFactor is 1)");
             }
             std::vector<std::uint32_t> indices;
             if (prim.indices >= 0) indices = readIndices(prim.indices, where + " indices");
@@ -701,7 +712,10 @@ private:
                 const std::size_t before = mesh.positions.size();
                 repairMarkedNormals(mesh, path_ + ": " + where);
                 const std::uint64_t grown = mesh.positions.size() - before;
-                context_.budget().require(path_ + ": " + where + " (vertices of repaired normals)", {grown, grown, 0});
+                // Each instance is a copy: the new vertices are made once per instance.
+                context_.budget().require(path_ + ": " + where + " (vertices of repaired normals, " +
+                                              std::to_string(instances) + " instance" + (instances == 1 ? "" : "s") + ")",
+                                          {grown * instances, grown * instances, 0});
             }
             out.push_back(std::move(mesh));
         }

@@ -40,6 +40,7 @@
 #include <optional>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace phongrast {
@@ -190,23 +191,41 @@ private:
     void readGrouping(std::string_view keyword, std::string_view line)
     {
         const std::string_view rest = trimSpace(line.substr(std::size_t(keyword.data() + keyword.size() - line.data())));
-        if (keyword == "mtllib") readMaterialLibraries(rest, path_, line_, context_, materials_);
-        else if (keyword == "usemtl") material_ = std::string(rest); // "" is a name too (see obj_materials.cpp)
-        else if (keyword == "o") {
-            object_ = std::string(rest);
-            group_.clear();
-        } else group_ = std::string(rest);
+        if (keyword == "mtllib") {
+            readMaterialLibraries(rest, path_, line_, context_, materials_, &materialLibrariesRead_);
+            return;
+        }
+        if (keyword == "usemtl") {
+            material_ = std::string(rest); // "" is a name too (see obj_materials.cpp)
+            materialId_ = intern(materialIds_, *material_);
+        } else {
+            if (keyword == "o") {
+                object_ = std::string(rest);
+                group_.clear();
+            } else group_ = std::string(rest);
+            std::string label = object_.empty() || group_.empty() ? object_ + group_ : object_ + "/" + group_;
+            labelId_ = intern(labelIds_, label);
+            if (labelId_ == labels_.size()) labels_.push_back(std::move(label)); // a new one
+        }
         partKnown_ = false;
+    }
+
+    // The id of name in ids (a new one when it is new). Names are interned as
+    // their lines are read, so that a part's key is two numbers: a file that
+    // switches material often under a long group name costs the names'
+    // length once, not once per switch.
+    static std::uint32_t intern(std::unordered_map<std::string, std::uint32_t>& ids, const std::string& name)
+    {
+        return ids.try_emplace(name, std::uint32_t(ids.size())).first->second;
     }
 
     // The part (group and material) the next face belongs to.
     std::uint32_t currentPart()
     {
         if (partKnown_) return part_;
-        const std::string label = object_.empty() || group_.empty() ? object_ + group_ : object_ + "/" + group_;
-        const std::string key = label + (material_ ? '\1' + *material_ : std::string(1, '\0'));
+        const std::uint64_t key = (std::uint64_t(labelId_) << 32) | materialId_;
         const auto [it, inserted] = partIndex_.try_emplace(key, std::uint32_t(parts_.size()));
-        if (inserted) parts_.push_back({label, material_, line_});
+        if (inserted) parts_.push_back({labels_[labelId_], material_, line_});
         part_ = it->second;
         partKnown_ = true;
         return part_;
@@ -298,7 +317,10 @@ private:
         std::vector<Mesh> split = splitByPart(whole, partOfTriangle_, parts_.size());
         GeometryCount total;
         for (const Mesh& m : split) total += countOf(m);
-        budget_.require(path_ + " (one mesh per group and material)", total);
+        std::uint64_t meshes = 0;
+        for (const Mesh& m : split) meshes += !m.triangles.empty();
+        budget_.require(path_ + " (" + std::to_string(meshes) + " meshes, one per group and material)", total,
+                        meshes * kFrameBytesPerMesh);
         for (std::size_t p = 0; p < split.size(); ++p) {
             if (split[p].triangles.empty()) continue;
             Mesh& m = split[p];
@@ -388,7 +410,13 @@ private:
     std::string object_, group_;
     std::optional<std::string> material_; // of the last usemtl
     std::vector<Part> parts_;
-    std::unordered_map<std::string, std::uint32_t> partIndex_;
+    // Parts by (label id, material id): labels_[id] is the label ("object/group").
+    std::vector<std::string> labels_{std::string()};
+    std::unordered_map<std::string, std::uint32_t> labelIds_{{std::string(), 0u}}, materialIds_;
+    static constexpr std::uint32_t kNoMaterial = 0xffffffffu; // before the first usemtl
+    std::uint32_t labelId_ = 0, materialId_ = kNoMaterial;
+    std::unordered_map<std::uint64_t, std::uint32_t> partIndex_;
+    std::unordered_set<std::string> materialLibrariesRead_; // each .mtl is read once
     std::uint32_t part_ = 0;
     bool partKnown_ = false;
     std::vector<std::uint32_t> partOfTriangle_;

@@ -153,7 +153,7 @@ void parseMtl(std::string_view text, const std::string& path, LoadWarnings& warn
 }
 
 void readMaterialLibraries(std::string_view names, const std::string& objPath, std::size_t line, LoadContext& context,
-                           ObjMaterials& materials)
+                           ObjMaterials& materials, std::unordered_set<std::string>* alreadyRead)
 {
     const std::string what = "line " + std::to_string(line) + ": mtllib";
     // The whole argument as one name first (names with spaces), then each word.
@@ -171,6 +171,10 @@ void readMaterialLibraries(std::string_view names, const std::string& objPath, s
         if (i > 0 && wholeFound) break;
         // Refused paths and budgets are errors, as for any file a scene reads.
         const std::string path = context.resolvePath(objPath, candidates[i], what);
+        if (alreadyRead && alreadyRead->count(path)) {
+            if (i == 0) wholeFound = true;
+            continue;
+        }
         bool budgetRefused = false;
         std::string bytes;
         try {
@@ -187,6 +191,7 @@ void readMaterialLibraries(std::string_view names, const std::string& objPath, s
             continue;
         }
         if (i == 0) wholeFound = true;
+        if (alreadyRead) alreadyRead->insert(path);
         const HeldBytes held(context.budget(), bytes.size());
         parseMtl(bytes, path, context.warnings(), materials);
     }

@@ -26,6 +26,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace phongrast {
 
@@ -36,9 +37,11 @@ using ObjMaterials = std::unordered_map<std::string, Material>;
 // twice keeps its first definition, as the first-read file wins). names is
 // one file, or several separated by spaces; a name with spaces is tried whole
 // first. A file that does not exist is a warning; a refused path or a file
-// beyond the budget is an Error.
+// beyond the budget is an Error. With alreadyRead, a file whose resolved
+// path is in it is not read again (its names are defined already), and each
+// file read is added: an OBJ that repeats its mtllib lines reads each once.
 void readMaterialLibraries(std::string_view names, const std::string& objPath, std::size_t line, LoadContext& context,
-                           ObjMaterials& materials);
+                           ObjMaterials& materials, std::unordered_set<std::string>* alreadyRead = nullptr);
 
 // The statements of one .mtl file.
 void parseMtl(std::string_view text, const std::string& path, LoadWarnings& warnings, ObjMaterials& materials);
