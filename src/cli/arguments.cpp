@@ -106,6 +106,20 @@ Cull parseCull(const std::string& text)
     throw UsageError("--cull: '" + text + "' is not none, back or front");
 }
 
+Isa parseIsaOption(const std::string& text)
+{
+    const auto isa = parseIsa(text);
+    if (!isa) throw UsageError("--isa: '" + text + "' is not scalar, sse4, avx2, avx512 or auto");
+    return *isa;
+}
+
+std::pair<int, int> parseTile(const std::string& text)
+{
+    const auto size = parseSize("--tile", text, 8, kMaxTileSide);
+    if (size.first % 8 || size.second % 8) throw UsageError("--tile: both sides must be multiples of 8");
+    return size;
+}
+
 std::pair<int, int> parseSize(const std::string& option, const std::string& text, int lo, int hi)
 {
     const auto x = text.find('x');

@@ -45,6 +45,10 @@ std::uint64_t parseBytes(const std::string& option, const std::string& text);
 bool parseLoadOption(ArgumentCursor& cursor, const std::string& arg, LoadOptions& options);
 // --cull's value: none, back or front.
 Cull parseCull(const std::string& text);
+// --isa's value: scalar, sse4, avx2, avx512 or auto.
+Isa parseIsaOption(const std::string& text);
+// --tile's value: WxH, both sides multiples of 8 from 8 to kMaxTileSide.
+std::pair<int, int> parseTile(const std::string& text);
 // "1920x1080" -> {1920, 1080}
 std::pair<int, int> parseSize(const std::string& option, const std::string& text, int lo, int hi);
 // "12.5,40" -> {12.5, 40}; count numbers separated by commas.

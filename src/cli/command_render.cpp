@@ -80,16 +80,11 @@ RenderJob parseJob(const std::vector<std::string>& args, bool wantsScene, const 
             if (job.stats != "text" && job.stats != "json") throw UsageError("--stats: use --stats=text or --stats=json");
         } else if (arg == "--threads") job.options.threads = parseInt(arg, cursor.value(arg), 1, kMaxThreads);
         else if (arg == "--tile") {
-            const auto [w, h] = parseSize(arg, cursor.value(arg), 8, 1024);
-            if (w % 8 || h % 8) throw UsageError("--tile: both sides must be multiples of 8");
+            const auto [w, h] = parseTile(cursor.value(arg));
             job.options.tileWidth = w;
             job.options.tileHeight = h;
-        } else if (arg == "--isa") {
-            const std::string text = cursor.value(arg);
-            const auto isa = parseIsa(text);
-            if (!isa) throw UsageError("--isa: '" + text + "' is not scalar, sse4, avx2, avx512 or auto");
-            job.options.isa = *isa;
-        } else if (arg == "--reference") {
+        } else if (arg == "--isa") job.options.isa = parseIsaOption(cursor.value(arg));
+        else if (arg == "--reference") {
             requireNoValue(cursor, arg);
             job.reference = true;
         } else if (arg == "--cull") job.options.cull = parseCull(cursor.value(arg));

@@ -50,16 +50,11 @@ MpiJob parseMpiJob(const std::vector<std::string>& args)
             job.stats = true;
         } else if (arg == "--threads") job.options.threads = cli::parseInt(arg, cursor.value(arg), 1, kMaxThreads);
         else if (arg == "--tile") {
-            const auto [w, h] = cli::parseSize(arg, cursor.value(arg), 8, kMaxTileSide);
-            if (w % 8 || h % 8) throw UsageError("--tile: both sides must be multiples of 8");
+            const auto [w, h] = cli::parseTile(cursor.value(arg));
             job.options.tileWidth = w;
             job.options.tileHeight = h;
-        } else if (arg == "--isa") {
-            const std::string text = cursor.value(arg);
-            const auto isa = parseIsa(text);
-            if (!isa) throw UsageError("--isa: '" + text + "' is not scalar, sse4, avx2, avx512 or auto");
-            job.options.isa = *isa;
-        } else if (arg == "--cull") job.options.cull = cli::parseCull(cursor.value(arg));
+        } else if (arg == "--isa") job.options.isa = cli::parseIsaOption(cursor.value(arg));
+        else if (arg == "--cull") job.options.cull = cli::parseCull(cursor.value(arg));
         else if (arg == "--linear") {
             if (cursor.hasInlineValue()) throw UsageError("--linear takes no value");
             job.options.interpolation = Interpolation::Linear;

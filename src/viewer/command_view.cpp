@@ -56,11 +56,8 @@ int runView(const std::vector<std::string>& args)
             setup.height = h;
         } else if (arg == "--shading") setup.settings.shading = parseShading(cursor.value(arg));
         else if (arg == "--cull") setup.settings.cull = cli::parseCull(cursor.value(arg));
-        else if (arg == "--isa") {
-            const std::string text = cursor.value(arg);
-            isa = parseIsa(text);
-            if (!isa) throw UsageError("--isa: '" + text + "' is not scalar, sse4, avx2, avx512 or auto");
-        } else if (arg == "--threads") threads = cli::parseInt(arg, cursor.value(arg), 1, kMaxThreads);
+        else if (arg == "--isa") isa = cli::parseIsaOption(cursor.value(arg));
+        else if (arg == "--threads") threads = cli::parseInt(arg, cursor.value(arg), 1, kMaxThreads);
         else if (arg == "--reference") {
             if (cursor.hasInlineValue()) throw UsageError(arg + " takes no value");
             setup.settings.reference = true;
