@@ -78,14 +78,11 @@ public:
     // One mesh per group and material, or (wholeFile) the file as one mesh.
     std::vector<Mesh> parse(bool wholeFile)
     {
-        LineCursor lines(text_);
-        std::string_view line;
-        while (lines.next(line)) {
-            line_ = lines.lineNumber();
-            if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-            TokenCursor tokens(line);
-            std::string_view keyword;
-            if (!tokens.next(keyword)) continue;
+        StatementCursor statements(text_);
+        std::string_view keyword, line;
+        TokenCursor tokens(line);
+        while (statements.next(keyword, tokens, line)) {
+            line_ = statements.lineNumber();
             if (keyword == "v") readPosition(tokens);
             else if (keyword == "vn") readNormal(tokens);
             else if (keyword == "f") readFace(tokens);

@@ -31,14 +31,11 @@ public:
 
     void parse(std::string_view text)
     {
-        LineCursor lines(text);
-        std::string_view line;
-        while (lines.next(line)) {
-            line_ = lines.lineNumber();
-            if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-            TokenCursor tokens(line);
-            std::string_view keyword;
-            if (!tokens.next(keyword)) continue;
+        StatementCursor statements(text);
+        std::string_view keyword, line;
+        TokenCursor tokens(line);
+        while (statements.next(keyword, tokens, line)) {
+            line_ = statements.lineNumber();
             if (keyword == "newmtl") {
                 finish();
                 // An empty name is a name (Blender writes "newmtl " for a

@@ -74,6 +74,16 @@ void throwByteError(const std::string& path, std::uintmax_t offset, const std::s
     throw Error(path + ": byte " + std::to_string(offset) + ": " + what);
 }
 
+bool StatementCursor::next(std::string_view& keyword, TokenCursor& tokens, std::string_view& line)
+{
+    while (lines_.next(line)) {
+        if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+        tokens = TokenCursor(line);
+        if (tokens.next(keyword)) return true;
+    }
+    return false;
+}
+
 bool LineCursor::next(std::string_view& out)
 {
     if (pos_ >= text_.size()) return false;

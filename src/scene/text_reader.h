@@ -77,6 +77,21 @@ private:
 
 std::string_view trimSpace(std::string_view s);
 
+// The statements of an OBJ or MTL file: each line with its '#' comment cut
+// off, as its first token (the keyword) and a cursor over the tokens after
+// it; lines with no token are skipped.
+class StatementCursor {
+public:
+    explicit StatementCursor(std::string_view text) : lines_(text) {}
+    // The next statement into keyword and tokens, and its line (without the
+    // comment) into line; false at the end of the text.
+    bool next(std::string_view& keyword, TokenCursor& tokens, std::string_view& line);
+    std::size_t lineNumber() const { return lines_.lineNumber(); } // of the statement last returned
+
+private:
+    LineCursor lines_;
+};
+
 // text made safe for an error message: at most maxChars characters, bytes
 // outside printable ASCII as \xNN (binary garbage, UTF-16 files).
 std::string printable(std::string_view text, std::size_t maxChars = 40);
