@@ -80,8 +80,9 @@ void writePng(const std::string& path, const std::string& temp, const ImagePixel
     PngErrors errors;
     const bool encoded = encode(file, p, rows.data(), errors);
     const bool flushed = std::fflush(file) == 0 && !std::ferror(file);
-    const int writeErrno = errno;
+    int writeErrno = errno; // the flush's, when it failed
     const bool closed = std::fclose(file) == 0;
+    if (flushed) writeErrno = errno; // else the close's
     if (!encoded || !flushed || !closed) {
         std::remove(temp.c_str());
         throw Error(path + ": write failed: " + (encoded ? std::strerror(writeErrno) : errors.message));
