@@ -273,16 +273,20 @@ std::size_t covered(const std::vector<std::uint32_t>& pixels)
     return n;
 }
 
-TEST(CApi, RendersTheSameBytesAsTheCppApi)
+// scene drawn through the C functions and through C++: the same bytes, of
+// a frame that is not mostly background. Returns the C++ frame.
+std::vector<std::uint32_t> expectSameBytesThroughC(const Scene& scene)
 {
-    const Scene scene = richScene();
     const CScene c = toCScene(scene);
     const CRenderer renderer = cRenderer(cOptions());
     const std::vector<std::uint32_t> viaC = renderC(renderer.get(), c.get());
     const std::vector<std::uint32_t> viaCpp = renderCpp(PreparedScene(scene), cppOptions());
     EXPECT_GT(covered(viaCpp), std::size_t(kW * kH / 10));
     EXPECT_EQ(viaC, viaCpp);
+    return viaCpp;
 }
+
+TEST(CApi, RendersTheSameBytesAsTheCppApi) { expectSameBytesThroughC(richScene()); }
 
 // The quick-look camera through the C API (bounding sphere, camera, near and
 // far planes) is the C++ one, so a C program that starts from it and moves
@@ -360,13 +364,7 @@ TEST(CApi, VertexColorsRenderAsInTheCppApi)
         for (std::size_t i = 0; i < m.colors.size(); ++i)
             m.colors[i] = {float(i % 7) / 6.0f, float(i % 5) / 4.0f, float(i % 3) / 2.0f};
     }
-    const CScene c = toCScene(scene);
-    const CRenderer renderer = cRenderer(cOptions());
-    const std::vector<std::uint32_t> viaC = renderC(renderer.get(), c.get());
-    const std::vector<std::uint32_t> viaCpp = renderCpp(PreparedScene(scene), cppOptions());
-    EXPECT_GT(covered(viaCpp), std::size_t(kW * kH / 10));
-    EXPECT_EQ(viaC, viaCpp);
-    EXPECT_NE(viaCpp, renderCpp(PreparedScene(richScene()), cppOptions()));
+    EXPECT_NE(expectSameBytesThroughC(scene), renderCpp(PreparedScene(richScene()), cppOptions()));
 }
 
 TEST(CApi, EveryPlaneOfATargetAndTheStatsMatchTheCppApi)

@@ -46,6 +46,20 @@ protected:
     }
     const KernelTable& kernels() const { return kernelTable(GetParam()); }
 
+    // Each mesh in its own shading on both kernel paths against the
+    // reference, then compareAllShadings; square tiles of side tile (0 = one).
+    void compareOwnAndAllShadings(const Scene& scene, RenderOptions o, const std::string& what, int tile)
+    {
+        o.shading.reset();
+        Framebuffer ref, fast;
+        renderReference(scene, o, ref);
+        for (KernelPath path : {KernelPath::Forward, KernelPath::Deferred}) {
+            renderSingleTile(scene, o, kernels(), path, fast, tile, tile);
+            EXPECT_TRUE(sameImage(ref, fast, 1)) << what << (path == KernelPath::Forward ? ", forward" : ", deferred");
+        }
+        compareAllShadings(scene, o, what, tile, tile);
+    }
+
     // Reference vs both kernel paths in three visit orders, every shading;
     // tileW/H 0 = one tile.
     void compareAllShadings(const Scene& scene, RenderOptions options, const std::string& what, int tileW = 0,
@@ -216,17 +230,7 @@ TEST_P(KernelEquivalence, SeveralMaterialsAndShadingsShareTiles)
         }
         scene.meshes.push_back(m);
     }
-    for (int tile : {0, 16, 24}) {
-        const std::string what = "four meshes, tiles " + std::to_string(tile);
-        o.shading.reset(); // each mesh's own shading
-        Framebuffer ref, fast;
-        renderReference(scene, o, ref);
-        for (KernelPath path : {KernelPath::Forward, KernelPath::Deferred}) {
-            renderSingleTile(scene, o, kernels(), path, fast, tile, tile);
-            EXPECT_TRUE(sameImage(ref, fast, 1)) << what << (path == KernelPath::Forward ? ", forward" : ", deferred");
-        }
-        compareAllShadings(scene, o, what, tile, tile);
-    }
+    for (int tile : {0, 16, 24}) compareOwnAndAllShadings(scene, o, "four meshes, tiles " + std::to_string(tile), tile);
 }
 
 // Equal window depths: layers of quads facing the camera at one eye depth
@@ -433,17 +437,8 @@ TEST_P(KernelEquivalence, VertexColorsAndPlainMeshesShareTiles)
     l.directionals.push_back({glm::normalize(glm::vec3(1, 0.2f, 1)), {0.2f, 0.1f, 0.3f}, Space::World});
     l.points.push_back({{-0.3f, 0.8f, 0.2f}, {0.2f, 0.3f, 0.4f}, 1.0f, 0.3f, 0.0f, Space::World});
     l.points.push_back({{0.0f, 0.0f, 1.0f}, {0.3f, 0.3f, 0.3f}, 1.0f, 0.0f, 0.0f, Space::World});
-    for (int tile : {0, 16}) {
-        o.shading.reset(); // each mesh's own shading
-        const std::string what = "coloured and plain meshes, tiles " + std::to_string(tile);
-        Framebuffer ref, fast;
-        renderReference(scene, o, ref);
-        for (KernelPath path : {KernelPath::Forward, KernelPath::Deferred}) {
-            renderSingleTile(scene, o, kernels(), path, fast, tile, tile);
-            EXPECT_TRUE(sameImage(ref, fast, 1)) << what << (path == KernelPath::Forward ? ", forward" : ", deferred");
-        }
-        compareAllShadings(scene, o, what, tile, tile);
-    }
+    for (int tile : {0, 16})
+        compareOwnAndAllShadings(scene, o, "coloured and plain meshes, tiles " + std::to_string(tile), tile);
 }
 
 TEST_P(KernelEquivalence, VertexColorsThroughTheTiledRenderer)
