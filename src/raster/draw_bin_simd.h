@@ -41,17 +41,21 @@ template<int W, SlotOrder O, class Draw>
                                            Draw&& draw)
 {
     constexpr std::size_t recordAhead = 2 * kPrefetchAhead;
-    const auto likelyDrawn = [&](std::uint32_t i) {
+    // The helpers are always inlined: a prefetch has no effect GCC's
+    // interprocedural analysis sees, so an outlined helper counts as const
+    // and its calls are deleted (gcc 12 dropped every prefetch of the SIMD
+    // kernels once the translation unit outgrew its inlining budget).
+    const auto likelyDrawn = [&](std::uint32_t i) __attribute__((always_inline)) {
         return !behindBound<O>(bin.nearest[i], tile.maxDepth); // else likely skipped: not worth the bandwidth
     };
-    const auto prefetchRecord = [&](std::size_t n) {
+    const auto prefetchRecord = [&](std::size_t n) __attribute__((always_inline)) {
         const std::uint32_t i = bin.visit[n];
         if (!likelyDrawn(i)) return;
         const char* t = reinterpret_cast<const char*>(bin.triangles[i]);
         __builtin_prefetch(t);
         __builtin_prefetch(t + 64);
     };
-    const auto prefetchVertices = [&](std::size_t n) {
+    const auto prefetchVertices = [&](std::size_t n) __attribute__((always_inline)) {
         const std::uint32_t i = bin.visit[n];
         if (!likelyDrawn(i) || bin.params[i]->shading == Shading::Flat) return;
         for (const ClipVertex* v : bin.triangles[i]->vertex) {
