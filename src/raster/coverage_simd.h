@@ -200,4 +200,59 @@ inline bool fitsWindow(const TileSpan& s, const TileBuffers& tile)
            tile.height >= kWindowSide;
 }
 
+// The window of span s: its tile-local corner, and that corner's offset
+// from t's box origin.
+struct Window {
+    int wx, wy;
+    std::int64_t originX, originY;
+};
+
+inline Window windowOf(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s)
+{
+    const int wx = imin(s.x0, tile.width - kWindowSide), wy = imin(s.y0, tile.height - kWindowSide);
+    // The window's four rows of four lie inside the tile (fitsWindow).
+    PHONGRAST_DCHECK(wx >= 0 && wx + kWindowSide <= tile.stride);
+    PHONGRAST_DCHECK(wy >= 0 && wy + kWindowSide <= tile.height);
+    return {wx, wy, std::int64_t(tile.x0) + wx - t.minX, std::int64_t(tile.y0) + wy - t.minY};
+}
+
+// The lane's window column i and the window row j0 of its first vector.
+template<int W> inline vint<W> windowColumn() { return vint<W>::iota() & vint<W>(kWindowSide - 1); }
+template<int W> inline vint<W> windowRow() { return srl(vint<W>::iota(), 2); }
+
+// Calls visit(o, j, cov) for each of the window's W / 4-row vectors: o the
+// tile offset of its first row's window corner (for loadRows4 / storeRows4),
+// j each lane's window row, cov its lanes covered within the span; counts
+// the covered pixels.
+template<int W, class Visit>
+[[gnu::always_inline]] inline void walkWindow(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s,
+                                              const Window& w, TileCounters& counters, Visit&& visit)
+{
+    static_assert(W >= kWindowSide && W % kWindowSide == 0, "whole rows of the window per vector");
+    using I = vint<W>;
+    using B = vbool<W>;
+    constexpr int kRows = W / kWindowSide; // window rows per vector
+    const I i = windowColumn<W>(), j0 = windowRow<W>();
+    I laneS[3], threshold[3], vectorStep[3]; // vectorStep: the next kRows rows
+    for (int e = 0; e < 3; ++e) {
+        threshold[e] = I(laneThreshold(t, e, w.originX, w.originY));
+        laneS[e] = I(stepX(t, e)) * i + I(stepY(t, e)) * j0;
+        vectorStep[e] = I(stepY(t, e) * kRows);
+    }
+    const B inColumns = (i > I(s.x0 - w.wx - 1)) & (i < I(s.x1 - w.wx + 1));
+    const std::size_t stride = std::size_t(tile.stride);
+    std::uint64_t covered = 0;
+    for (int v = 0; v < kWindowSide / kRows; ++v) {
+        const I j = j0 + I(v * kRows);
+        B cov = inColumns & (j > I(s.y0 - w.wy - 1)) & (j < I(s.y1 - w.wy + 1));
+        for (int e = 0; e < 3; ++e) {
+            cov &= laneS[e] > threshold[e];
+            laneS[e] = laneS[e] + vectorStep[e];
+        }
+        covered += unsigned(popcount(cov));
+        visit(std::size_t(w.wy + v * kRows) * stride + std::size_t(w.wx), j, cov);
+    }
+    counters.pixelsCovered += covered;
+}
+
 } // namespace phongrast::PHONGRAST_ISA_NAMESPACE

@@ -17,6 +17,46 @@
 
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
+// A span that fits the tiny-triangle window (coverage_simd.h): its pixels
+// tested, depth-tested and lit in W / 4-row vectors of it, the same floats
+// reaching the depth test and the lighting as on the row walk.
+template<Shading S, int W, SlotOrder O, bool C>
+[[gnu::always_inline]] inline void windowShadeOf(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot,
+                                                 TileBuffers& tile, const TileSpan& s, ShadeInputs<W>& in,
+                                                 LightingCache<W>& lighting, TileCounters& counters)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    const Window w = windowOf(t, tile, s);
+    const I i = windowColumn<W>();
+    const F dx = toFloat(I(std::int32_t(w.originX)) + i);
+    const F b(t.depth.b);
+    const F row = F(t.depth.c) + F(t.depth.a) * dx;
+    const std::size_t stride = std::size_t(tile.stride);
+    const I slotLanes{std::int32_t(slot)};
+    std::uint64_t shaded = 0;
+    walkWindow<W>(t, tile, s, w, counters, [&](std::size_t o, I j, vbool<W> cov) __attribute__((always_inline)) {
+        const F dy = toFloat(I(std::int32_t(w.originY)) + j);
+        const F z = clampDepth(row + b * dy);
+        const F old = loadRows4(tile.depth + o, stride);
+        const I oldSlot = loadRows4(tile.slot + o, stride);
+        const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
+        if (none(pass)) return;
+        storeRows4(tile.depth + o, stride, select(pass, z, old));
+        storeRows4(tile.slot + o, stride, select(pass, slotLanes, oldSlot));
+        in.dx = dx;
+        in.dy = dy;
+        if constexpr (S == Shading::Phong) {
+            in.px = toFloat(I(tile.x0 + w.wx) + i) + F(0.5f);
+            in.py = toFloat(I(tile.y0 + w.wy) + j) + F(0.5f);
+            in.depth = z;
+        }
+        storeColorRows4<W>(tile, o, stride, pass, shadeInputs<S, W, C>(in, lighting.of(p)));
+        shaded += std::uint64_t(popcount(pass));
+    });
+    counters.pixelsShaded += shaded;
+}
+
 template<Shading S, int W, SlotOrder O, bool C>
 void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
                          TileCounters& counters)
@@ -31,6 +71,13 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     ShadeInputs<W> in;
     broadcastInputs<S, W, C>(t, in); // once per triangle, not per vector
     LightingCache<W> lighting;    // prepared at the first pixel lit
+    if constexpr (W >= kWindowSide) {
+        if (fitsWindow(s, tile)) {
+            windowShadeOf<S, W, O, C>(t, p, slot, tile, s, in, lighting, counters);
+            afterTriangle<W>(t, tile, s);
+            return;
+        }
+    }
     std::uint64_t shaded = 0;
     DepthColumn<W> column;
     walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {

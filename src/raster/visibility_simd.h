@@ -20,46 +20,21 @@ template<int W, SlotOrder O>
 [[gnu::always_inline]] inline void windowVisibilityOf(const RasterTriangle& t, std::uint32_t slot,
                                                       TileBuffers& tile, const TileSpan& s, TileCounters& counters)
 {
-    static_assert(W >= kWindowSide && W % kWindowSide == 0, "whole rows of the window per vector");
     using F = vfloat<W>;
     using I = vint<W>;
-    using B = vbool<W>;
-    constexpr int kRows = W / kWindowSide; // window rows per vector
-    const int wx = imin(s.x0, tile.width - kWindowSide), wy = imin(s.y0, tile.height - kWindowSide);
-    // The window's four rows of four lie inside the tile (fitsWindow).
-    PHONGRAST_DCHECK(wx >= 0 && wx + kWindowSide <= tile.stride);
-    PHONGRAST_DCHECK(wy >= 0 && wy + kWindowSide <= tile.height);
-    const std::int64_t originX = std::int64_t(tile.x0) + wx - t.minX, originY = std::int64_t(tile.y0) + wy - t.minY;
-    const I i = I::iota() & I(kWindowSide - 1), j0 = srl(I::iota(), 2); // the lane's window column, row
-    I laneS[3], threshold[3], vectorStep[3]; // vectorStep: the next kRows rows
-    for (int e = 0; e < 3; ++e) {
-        threshold[e] = I(laneThreshold(t, e, originX, originY));
-        laneS[e] = I(stepX(t, e)) * i + I(stepY(t, e)) * j0;
-        vectorStep[e] = I(stepY(t, e) * kRows);
-    }
-    const B inColumns = (i > I(s.x0 - wx - 1)) & (i < I(s.x1 - wx + 1));
+    const Window w = windowOf(t, tile, s);
     const F a(t.depth.a), b(t.depth.b), c(t.depth.c);
-    const F row = c + a * toFloat(I(std::int32_t(originX)) + i);
+    const F row = c + a * toFloat(I(std::int32_t(w.originX)) + windowColumn<W>());
     const std::size_t stride = std::size_t(tile.stride);
     const I slotLanes{std::int32_t(slot)};
-    std::uint64_t covered = 0;
-    for (int v = 0; v < kWindowSide / kRows; ++v) {
-        const I j = j0 + I(v * kRows);
-        B cov = inColumns & (j > I(s.y0 - wy - 1)) & (j < I(s.y1 - wy + 1));
-        for (int e = 0; e < 3; ++e) {
-            cov &= laneS[e] > threshold[e];
-            laneS[e] = laneS[e] + vectorStep[e];
-        }
-        covered += unsigned(popcount(cov));
-        const F z = clampDepth(row + b * toFloat(I(std::int32_t(originY)) + j));
-        const std::size_t o = std::size_t(wy + v * kRows) * stride + std::size_t(wx);
+    walkWindow<W>(t, tile, s, w, counters, [&](std::size_t o, I j, vbool<W> cov) __attribute__((always_inline)) {
+        const F z = clampDepth(row + b * toFloat(I(std::int32_t(w.originY)) + j));
         const F old = loadRows4(tile.depth + o, stride);
         const I oldSlot = loadRows4(tile.slot + o, stride);
-        const B pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
+        const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
         storeRows4(tile.depth + o, stride, select(pass, z, old));
         storeRows4(tile.slot + o, stride, select(pass, slotLanes, oldSlot));
-    }
-    counters.pixelsCovered += covered;
+    });
 }
 
 template<int W, SlotOrder O>

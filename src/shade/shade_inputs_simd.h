@@ -209,6 +209,15 @@ template<int W> inline void storeColor(const TileBuffers& tile, std::size_t o, v
     select(m, c.z, F::load(tile.blue + o)).store(tile.blue + o);
 }
 
+// The same for a window of rows of four (loadRows4 / storeRows4) at o.
+template<int W>
+inline void storeColorRows4(const TileBuffers& tile, std::size_t o, std::size_t stride, vbool<W> m, const vvec3<W>& c)
+{
+    storeRows4(tile.red + o, stride, select(m, c.x, loadRows4(tile.red + o, stride)));
+    storeRows4(tile.green + o, stride, select(m, c.y, loadRows4(tile.green + o, stride)));
+    storeRows4(tile.blue + o, stride, select(m, c.z, loadRows4(tile.blue + o, stride)));
+}
+
 // Calls body(shading, colored), std::integral_constant<Shading, s> and
 // std::bool_constant: one switch from p's run-time shading to the kernels
 // compiled for each, and whether it interpolates vertex colours per pixel
