@@ -57,8 +57,11 @@ template<int W> struct ShadeInputs {
 
 // Colour of W pixels from their inputs; `lighting` (Phong only) holds the
 // constants of their material and lights (prepared for vertex colours when C).
-template<Shading S, int W, bool C = false>
-inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const LightingLanes<W>& lighting)
+// Phong reads its vertices' eye positions only where an interpolated normal
+// has no length (their face normal stands in): eyePositions() returns them,
+// in.attribute[0] unless the caller fills them only then.
+template<Shading S, int W, bool C = false, class EyePositions>
+inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const LightingLanes<W>& lighting, EyePositions&& eyePositions)
 {
     using F = vfloat<W>;
     if constexpr (S == Shading::Flat) {
@@ -86,11 +89,17 @@ inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const LightingLanes<W>& li
             vvec3<W> N = n * inv;
             // geometricNormal() of each lane's triangle: its eye positions are in
             // set-up order, the orientation undoes set-up's swap.
-            if (!all(hasLength)) N = select(hasLength, N, unitFaceNormals<W>(in.attribute[0], in.orientation));
+            if (!all(hasLength)) N = select(hasLength, N, unitFaceNormals<W>(eyePositions(), in.orientation));
             if constexpr (C) return shadePointsColored(lighting, P, N, lerp3(in.color));
             else return shadePoints(lighting, P, N);
         }
     }
+}
+
+template<Shading S, int W, bool C = false>
+inline vvec3<W> shadeInputs(const ShadeInputs<W>& in, const LightingLanes<W>& lighting)
+{
+    return shadeInputs<S, W, C>(in, lighting, [&in] { return in.attribute[0]; });
 }
 
 template<int W> inline VPlane<W> broadcast(const Plane& q) { return {vfloat<W>(q.a), vfloat<W>(q.b), vfloat<W>(q.c)}; }
@@ -101,8 +110,9 @@ template<int W> inline VPlane<W> select(vbool<W> m, const VPlane<W>& t, const VP
 
 // Calls f(lanes, value) for each input of `in` that shading S (with vertex
 // colours when C) reads, with t's value of it (a float, glm::vec3 or Plane);
-// dx, dy are the caller's.
-template<Shading S, int W, bool C, class Field>
+// dx, dy are the caller's. Without EyePositions, Phong's eye positions are
+// left out (see shadeInputs).
+template<Shading S, int W, bool C, bool EyePositions = true, class Field>
 inline void forEachInput(const RasterTriangle& t, ShadeInputs<W>& in, Field&& f)
 {
     if constexpr (S == Shading::Flat) {
@@ -115,7 +125,7 @@ inline void forEachInput(const RasterTriangle& t, ShadeInputs<W>& in, Field&& f)
             if constexpr (S == Shading::Gouraud) {
                 f(in.attribute[0][v], t.vertex[v]->color);
             } else {
-                f(in.attribute[0][v], t.vertex[v]->eyePos);
+                if constexpr (EyePositions) f(in.attribute[0][v], t.vertex[v]->eyePos);
                 f(in.attribute[1][v], t.vertex[v]->eyeNormal);
                 f(in.vertexW[v], t.vertex[v]->clip.w);
                 if constexpr (C) f(in.color[v], t.vertex[v]->color);
@@ -127,16 +137,19 @@ inline void forEachInput(const RasterTriangle& t, ShadeInputs<W>& in, Field&& f)
 
 // t's lighting inputs broadcast to every lane of `in` (the fields shading S
 // does not read are left as they were).
-template<Shading S, int W, bool C = false> inline void broadcastInputs(const RasterTriangle& t, ShadeInputs<W>& in)
+template<Shading S, int W, bool C = false, bool EyePositions = true>
+inline void broadcastInputs(const RasterTriangle& t, ShadeInputs<W>& in)
 {
-    forEachInput<S, W, C>(t, in, [](auto& lanes, const auto& value) { lanes = broadcast<W>(value); });
+    const auto f = [](auto& lanes, const auto& value) { lanes = broadcast<W>(value); };
+    forEachInput<S, W, C, EyePositions>(t, in, f);
 }
 
 // The same into the lanes of m only.
-template<Shading S, int W, bool C = false>
+template<Shading S, int W, bool C = false, bool EyePositions = true>
 inline void blendInputs(const RasterTriangle& t, vbool<W> m, ShadeInputs<W>& in)
 {
-    forEachInput<S, W, C>(t, in, [m](auto& lanes, const auto& value) { lanes = select(m, broadcast<W>(value), lanes); });
+    const auto f = [m](auto& lanes, const auto& value) { lanes = select(m, broadcast<W>(value), lanes); };
+    forEachInput<S, W, C, EyePositions>(t, in, f);
 }
 
 // The lighting constants (LightingLanes) of the material last asked for,
@@ -176,29 +189,43 @@ template<int W> inline void setPixels(ShadeInputs<W>& in, vfloat<W> x, float y, 
 // on the one-triangle path, so a pixel's colour does not depend on its
 // neighbours.
 template<Shading S, int W, bool C = false>
-inline vvec3<W> shadeBlended(const RasterTriangle* const* bySlot, vint<W> slots, const std::uint32_t* slot,
+[[gnu::always_inline]] inline vvec3<W> shadeBlended(const RasterTriangle* const* bySlot, vint<W> slots, const std::uint32_t* slot,
                              unsigned group, const LightingLanes<W>& lighting, vint<W> px, int py, vfloat<W> depth)
 {
     using I = vint<W>;
     ShadeInputs<W> in;
     const std::uint32_t first = slot[__builtin_ctz(group)];
     const RasterTriangle& t0 = *bySlot[first - 1];
-    broadcastInputs<S, W, C>(t0, in);
+    // Each other triangle of the group, with the mask of its lanes.
+    const auto forOthers = [&](auto&& f) __attribute__((always_inline)) {
+        for (unsigned rest = group & ~bits(slots == I(std::int32_t(first))); rest != 0;) {
+            const std::uint32_t sk = slot[__builtin_ctz(rest)];
+            const vbool<W> m = slots == I(std::int32_t(sk));
+            f(*bySlot[sk - 1], m);
+            rest &= ~bits(m);
+        }
+    };
+    // Phong's eye positions are blended in only if a lane needs them
+    // (shadeInputs): nine of the most selects per triangle, rarely read.
+    broadcastInputs<S, W, C, false>(t0, in);
     I originX(t0.minX), originY(t0.minY);
-    for (unsigned rest = group & ~bits(slots == I(std::int32_t(first))); rest != 0;) {
-        const std::uint32_t sk = slot[__builtin_ctz(rest)];
-        const vbool<W> m = slots == I(std::int32_t(sk));
-        const RasterTriangle& t = *bySlot[sk - 1];
-        blendInputs<S, W, C>(t, m, in);
+    forOthers([&](const RasterTriangle& t, vbool<W> m) __attribute__((always_inline)) {
+        blendInputs<S, W, C, false>(t, m, in);
         originX = select(m, I(t.minX), originX);
         originY = select(m, I(t.minY), originY);
-        rest &= ~bits(m);
-    }
+    });
     // Exact integer offsets, converted like DepthLanes::dx: the same floats as shadeRun's.
     in.dx = toFloat(px - originX);
     in.dy = toFloat(I(py) - originY);
     if constexpr (S == Shading::Phong) setPixels(in, toFloat(px), float(py), depth);
-    return shadeInputs<S, W, C>(in, lighting);
+    return shadeInputs<S, W, C>(in, lighting, [&] {
+        vvec3<W>* P = in.attribute[0];
+        for (int v = 0; v < 3; ++v) P[v] = broadcast<W>(t0.vertex[v]->eyePos);
+        forOthers([&](const RasterTriangle& t, vbool<W> m) {
+            for (int v = 0; v < 3; ++v) P[v] = select(m, broadcast<W>(t.vertex[v]->eyePos), P[v]);
+        });
+        return static_cast<const vvec3<W>*>(P);
+    });
 }
 
 template<int W> inline void storeColor(const TileBuffers& tile, std::size_t o, vbool<W> m, const vvec3<W>& c)
