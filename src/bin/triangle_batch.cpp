@@ -107,15 +107,23 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         extendBox(runColumn, runRow, runColumn, runRow);
         runCount = 0, runArea = runFront = 0;
     };
-    for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
-        const TriangleSummary& summary = batch.summary[i];
+    // The loops' bounds and arrays in locals: the stores into singleTile and
+    // the counts (uint32) could otherwise alias batch.triangleCount and the
+    // vectors' insides, which would be reloaded after every triangle.
+    const std::uint32_t triangleCount = batch.triangleCount;
+    const TriangleSummary* summaries = batch.summary.data();
+    const RasterTriangle* records = batch.triangles;
+    std::uint32_t* single = singleTile.data();
+    const std::uint32_t columns = std::uint32_t(grid.columns);
+    for (std::uint32_t i = 0; i < triangleCount; ++i) {
+        const TriangleSummary& summary = summaries[i];
         const std::uint64_t front = summary.frontFacing;
         if (summary.column != TriangleSummary::kSeveralTiles) {
             // In one tile (most of a dense mesh), known from set-up: the record is not read.
             PHONGRAST_DCHECK_LT(summary.column, grid.columns);
             PHONGRAST_DCHECK_LT(summary.row, grid.rows);
-            const std::uint32_t tile = std::uint32_t(summary.row) * std::uint32_t(grid.columns) + summary.column;
-            singleTile[i] = tile;
+            const std::uint32_t tile = std::uint32_t(summary.row) * columns + summary.column;
+            single[i] = tile;
             if (tile != runTile) {
                 endRun();
                 runTile = tile, runColumn = summary.column, runRow = summary.row;
@@ -125,7 +133,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
             runFront += front * summary.area;
             continue;
         }
-        const RasterTriangle& r = batch.triangles[i];
+        const RasterTriangle& r = records[i];
         const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
         const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
         // Set-up clipped the box to the image, so its tiles are the grid's.
@@ -133,11 +141,11 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         PHONGRAST_DCHECK(0 <= ty0 && ty0 <= ty1 && ty1 < grid.rows);
         extendBox(tx0, ty0, tx1, ty1);
         if (tx0 == tx1 && ty0 == ty1) { // in one tile of a size set-up could not bin (not a power of two)
-            singleTile[i] = std::uint32_t(ty0 * grid.columns + tx0);
-            addToTile(singleTile[i], std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1), front);
+            single[i] = std::uint32_t(ty0 * grid.columns + tx0);
+            addToTile(single[i], std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1), front);
             continue;
         }
-        singleTile[i] = kSeveralTiles;
+        single[i] = kSeveralTiles;
         const bool testEdges = (tx1 - tx0 + 1) * (ty1 - ty0 + 1) > kEdgeTestTileCount;
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx) {
@@ -153,26 +161,46 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     }
     endRun();
     batch.tileX0 = boxX0, batch.tileY0 = boxY0, batch.tileX1 = boxX1, batch.tileY1 = boxY1;
-    for (std::size_t k = 0; k < tiles; ++k) batch.binStart[k + 1] += batch.binStart[k];
+    // The running sum in a register, not reloaded from the slot just stored.
+    {
+        std::uint32_t* start = batch.binStart.data();
+        std::uint32_t sum = 0;
+        for (std::size_t k = 1; k <= tiles; ++k) start[k] = sum += start[k];
+    }
     batch.binEntries.resize(batch.binStart[tiles]);
     thread_local std::vector<std::uint32_t> cursor;
     cursor.assign(batch.binStart.begin(), batch.binStart.end() - 1);
     BinEntry* entries = batch.binEntries.data();
     std::size_t pair = 0;
-    for (std::uint32_t i = 0; i < batch.triangleCount; ++i) {
-        const TriangleSummary& summary = batch.summary[i];
+    // The run's tile cursor in a register, as in the count above (a run of
+    // one-tile triangles would otherwise chain each entry's slot through the
+    // store of the one before); written back before another tile's cursor is
+    // read, and before the pairs, which may name the run's tile.
+    std::uint32_t fillTile = kSeveralTiles, fillCursor = 0;
+    const std::uint32_t* pairTriangles = pairTriangle.data();
+    const std::size_t pairs = pairTriangle.size();
+    std::uint32_t* cursors = cursor.data();
+    for (std::uint32_t i = 0; i < triangleCount; ++i) {
+        const TriangleSummary& summary = summaries[i];
         const BinEntry entry{i | (summary.frontFacing ? 0u : BinEntry::kBackFacing), summary.nearest, summary.triangleId};
-        if (singleTile[i] != kSeveralTiles) {
+        const std::uint32_t tile = single[i];
+        if (tile != fillTile) {
+            if (fillTile != kSeveralTiles) cursors[fillTile] = fillCursor;
+            fillTile = tile;
+            if (tile != kSeveralTiles) fillCursor = cursors[tile];
+        }
+        if (tile != kSeveralTiles) {
             // Each write stays inside its tile's slots, as counted.
-            PHONGRAST_DCHECK_LT(cursor[singleTile[i]], batch.binStart[singleTile[i] + 1]);
-            entries[cursor[singleTile[i]]++] = entry;
+            PHONGRAST_DCHECK_LT(fillCursor, batch.binStart[tile + 1]);
+            entries[fillCursor++] = entry;
             continue;
         }
-        for (; pair < pairTriangle.size() && pairTriangle[pair] == i; ++pair) {
-            PHONGRAST_DCHECK_LT(cursor[pairTile[pair]], batch.binStart[pairTile[pair] + 1]);
-            entries[cursor[pairTile[pair]]++] = entry;
+        for (; pair < pairs && pairTriangles[pair] == i; ++pair) {
+            PHONGRAST_DCHECK_LT(cursors[pairTile[pair]], batch.binStart[pairTile[pair] + 1]);
+            entries[cursors[pairTile[pair]]++] = entry;
         }
     }
+    if (fillTile != kSeveralTiles) cursors[fillTile] = fillCursor;
     // Every counted slot was filled: the fill saw what the count saw.
     PHONGRAST_DCHECK_EQ(pair, pairTriangle.size());
     if constexpr (dcheck::kOn)

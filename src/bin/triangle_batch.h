@@ -41,7 +41,7 @@ struct TriangleBatch {
     // binEntries[binStart[k] .. binStart[k + 1]). binStart is empty when the
     // batch has no triangles.
     std::vector<std::uint32_t> binStart;
-    std::vector<BinEntry> binEntries;
+    FrameVector<BinEntry> binEntries; // grown without zeroing: the fill writes every entry
     // summary[i] of triangles[i] (set up with them, room for `capacity`):
     // binning reads it instead of the records where it can.
     std::vector<TriangleSummary> summary;
