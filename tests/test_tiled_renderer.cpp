@@ -169,6 +169,47 @@ TEST(TiledRenderer, TrianglesOnTileBoundariesAndSpanningManyTiles)
     }
 }
 
+// Each batch bins over the tiles its own triangles touch (TriangleBatch's
+// box), not the grid: many small meshes, each a few tiles wide at most and
+// many across tile edges, some overlapping others of other meshes, draw the
+// reference's image at every tile size and thread count.
+TEST(TiledRenderer, ManySmallMeshesBinOverTheirOwnTiles)
+{
+    const int w = 200, h = 136;
+    Scene scene;
+    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
+    auto at = [&](float px, float py, float z) {
+        const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
+        return glm::vec3(ndcX * t * aspect * -z, ndcY * t * -z, z);
+    };
+    std::uint32_t seed = 7;
+    const auto next = [&](float lo, float hi) {
+        seed = seed * 1664525u + 1013904223u;
+        return lo + (hi - lo) * float(seed >> 8) / float(1u << 24);
+    };
+    for (int i = 0; i < 300; ++i) {
+        Mesh m;
+        const float x = next(-10, float(w) + 10), y = next(-10, float(h) + 10), z = next(-3.5f, -1.0f);
+        const float size = i % 10 == 0 ? next(20, 70) : next(1, 12);
+        m.positions = {at(x, y, z), at(x + size, y + next(-3, 3), z + 0.1f), at(x + next(-3, 3), y + size, z - 0.1f)};
+        m.triangles = {{0, 1, 2}, {0, 2, 1}}; // both faces: one is a back face
+        m.material.kd = glm::vec3(next(0, 1), next(0, 1), next(0, 1));
+        scene.meshes.push_back(m);
+    }
+    scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, 0.5f, 4.0f};
+    for (Shading s : kShadings)
+        for (int tile : {8, 16, 64}) {
+            RenderOptions o = options(w, h, s, 3);
+            o.tileWidth = tile, o.tileHeight = tile == 16 ? 24 : tile;
+            const Framebuffer fast = renderFast(scene, o);
+            EXPECT_TRUE(sameImage(renderRef(scene, o), fast, 1)) << int(s) << ", tile " << tile;
+            // The frame is not empty: over half the meshes show (178 of 300).
+            std::vector<std::uint32_t> ids(fast.objectId.begin(), fast.objectId.end());
+            std::sort(ids.begin(), ids.end());
+            EXPECT_GT(std::unique(ids.begin(), ids.end()) - ids.begin(), 150) << int(s) << ", tile " << tile;
+        }
+}
+
 TEST(TiledRenderer, EmptyAndFullyCulledScenes)
 {
     const RenderOptions o = options(96, 64, Shading::Phong, 2);

@@ -74,10 +74,25 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     singleTile.resize(batch.triangleCount);
     pairTile.clear();
     pairTriangle.clear();
-    batch.binArea.assign(tiles, {0, 0});
-    batch.binStart.assign(tiles + 1, 0);
-    TriangleBatch::BinArea* binArea = batch.binArea.data();
-    std::uint32_t* count = batch.binStart.data() + 1;
+    // Counts and areas per grid tile, all zero between batches: the count
+    // pass adds into them, and the copy into the batch's box-sized bins
+    // zeroes the tiles it read (those in the box, the only ones counted).
+    thread_local std::vector<std::uint32_t> gridCount;
+    thread_local std::vector<TriangleBatch::BinArea> gridArea;
+    if (gridCount.size() < tiles) gridCount.assign(tiles, 0), gridArea.assign(tiles, {0, 0});
+    TriangleBatch::BinArea* binArea = gridArea.data();
+    std::uint32_t* count = gridCount.data();
+    struct ZeroOnThrow { // the count pass allocates (the pairs): keep the invariant if it throws
+        std::vector<std::uint32_t>& count;
+        std::vector<TriangleBatch::BinArea>& area;
+        bool done = false;
+        ~ZeroOnThrow()
+        {
+            if (done) return;
+            std::fill(count.begin(), count.end(), 0u);
+            std::fill(area.begin(), area.end(), TriangleBatch::BinArea{0, 0});
+        }
+    } zeroOnThrow{gridCount, gridArea};
     const auto tileX = [&](int x) { return shiftX >= 0 ? x >> shiftX : x / grid.tileWidth; };
     const auto tileY = [&](int y) { return shiftY >= 0 ? y >> shiftY : y / grid.tileHeight; };
     int boxX0 = grid.columns, boxY0 = grid.rows, boxX1 = -1, boxY1 = -1; // the triangles' tiles
@@ -160,16 +175,34 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
             }
     }
     endRun();
+    // Every triangle's box lies in the image, so the box is not empty.
+    PHONGRAST_DCHECK(boxX0 <= boxX1 && boxY0 <= boxY1);
+    const int boxColumns = boxX1 - boxX0 + 1;
+    const std::size_t boxTiles = std::size_t(boxColumns) * std::size_t(boxY1 - boxY0 + 1);
+    batch.binStart.assign(boxTiles + 1, 0);
+    batch.binArea.resize(boxTiles);
+    zeroOnThrow.done = true; // nothing below allocates but the entries, after the grid counts are zero again
     batch.tileX0 = boxX0, batch.tileY0 = boxY0, batch.tileX1 = boxX1, batch.tileY1 = boxY1;
-    // The running sum in a register, not reloaded from the slot just stored.
+    // The grid's counts into the box's bins, as running sums (the sum in a
+    // register, not reloaded from the slot just stored); each tile's cursor
+    // where its bin starts.
+    thread_local std::vector<std::uint32_t> cursor;
+    if (cursor.size() < tiles) cursor.resize(tiles);
     {
         std::uint32_t* start = batch.binStart.data();
         std::uint32_t sum = 0;
-        for (std::size_t k = 1; k <= tiles; ++k) start[k] = sum += start[k];
+        std::size_t k = 0;
+        for (int ty = boxY0; ty <= boxY1; ++ty)
+            for (int tx = boxX0; tx <= boxX1; ++tx, ++k) {
+                const std::size_t tile = std::size_t(ty) * std::size_t(grid.columns) + std::size_t(tx);
+                cursor[tile] = sum;
+                start[k + 1] = sum += count[tile];
+                batch.binArea[k] = binArea[tile];
+                count[tile] = 0;
+                binArea[tile] = {0, 0};
+            }
     }
-    batch.binEntries.resize(batch.binStart[tiles]);
-    thread_local std::vector<std::uint32_t> cursor;
-    cursor.assign(batch.binStart.begin(), batch.binStart.end() - 1);
+    batch.binEntries.resize(batch.binStart[boxTiles]);
     BinEntry* entries = batch.binEntries.data();
     std::size_t pair = 0;
     // The run's tile cursor in a register, as in the count above (a run of
@@ -191,12 +224,13 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         }
         if (tile != kSeveralTiles) {
             // Each write stays inside its tile's slots, as counted.
-            PHONGRAST_DCHECK_LT(fillCursor, batch.binStart[tile + 1]);
+            PHONGRAST_DCHECK_LT(fillCursor, batch.binStart[batch.binIndex(int(tile % columns), int(tile / columns)) + 1]);
             entries[fillCursor++] = entry;
             continue;
         }
         for (; pair < pairs && pairTriangles[pair] == i; ++pair) {
-            PHONGRAST_DCHECK_LT(cursors[pairTile[pair]], batch.binStart[pairTile[pair] + 1]);
+            PHONGRAST_DCHECK_LT(cursors[pairTile[pair]],
+                                batch.binStart[batch.binIndex(int(pairTile[pair] % columns), int(pairTile[pair] / columns)) + 1]);
             entries[cursors[pairTile[pair]]++] = entry;
         }
     }
@@ -204,7 +238,10 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     // Every counted slot was filled: the fill saw what the count saw.
     PHONGRAST_DCHECK_EQ(pair, pairTriangle.size());
     if constexpr (dcheck::kOn)
-        for (std::size_t k = 0; k < tiles; ++k) PHONGRAST_DCHECK_EQ(cursor[k], batch.binStart[k + 1]);
+        for (int ty = boxY0; ty <= boxY1; ++ty)
+            for (int tx = boxX0; tx <= boxX1; ++tx)
+                PHONGRAST_DCHECK_EQ(cursor[std::size_t(ty) * std::size_t(grid.columns) + std::size_t(tx)],
+                                    batch.binStart[batch.binIndex(tx, ty) + 1]);
 }
 
 } // namespace phongrast

@@ -37,9 +37,13 @@ struct TriangleBatch {
     std::uint32_t triangleCount = 0;
     FrameVector<RasterTriangle> spill;
     std::deque<ClipVertex> clippedVertices; // new vertices made by the clipper
-    // Bins in compressed-row form: the triangles overlapping tile k are
-    // binEntries[binStart[k] .. binStart[k + 1]). binStart is empty when the
-    // batch has no triangles.
+    // Bins of the tiles in the batch's box (tileX0 .. below), row-major over
+    // the box, in compressed-row form: the triangles overlapping tile
+    // (column, row) are binEntries[binStart[k] .. binStart[k + 1]),
+    // k = binIndex(column, row). Sized by the box, not by the grid: a small
+    // mesh costs a few entries whatever the image, and a frame of many
+    // meshes no batch-times-tile arrays. binStart is empty when the batch
+    // has no triangles.
     std::vector<std::uint32_t> binStart;
     FrameVector<BinEntry> binEntries; // grown without zeroing: the fill writes every entry
     // summary[i] of triangles[i] (set up with them, room for `capacity`):
@@ -52,7 +56,7 @@ struct TriangleBatch {
     struct BinArea {
         std::uint64_t all, front;
     };
-    std::vector<BinArea> binArea;
+    std::vector<BinArea> binArea; // by binIndex
     AssemblyCounters counters;
 
     // The tiles the bins may touch: columns [tileX0, tileX1] of rows
@@ -65,10 +69,19 @@ struct TriangleBatch {
         return column >= tileX0 && column <= tileX1 && row >= tileY0 && row <= tileY1;
     }
 
-    std::uint32_t binSize(int tile) const
+    // A tile of the box's place in binStart and binArea.
+    std::uint32_t binIndex(int column, int row) const
     {
-        PHONGRAST_DCHECK(binStart.empty() || (tile >= 0 && std::size_t(tile) + 1 < binStart.size()));
-        return binStart.empty() ? 0 : binStart[tile + 1] - binStart[tile];
+        PHONGRAST_DCHECK(mayTouch(column, row));
+        const std::uint32_t k = std::uint32_t((row - tileY0) * (tileX1 - tileX0 + 1) + (column - tileX0));
+        PHONGRAST_DCHECK_LT(std::size_t(k) + 1, binStart.size());
+        return k;
+    }
+    std::uint32_t binSize(int column, int row) const
+    {
+        if (!mayTouch(column, row)) return 0;
+        const std::uint32_t k = binIndex(column, row);
+        return binStart[k + 1] - binStart[k];
     }
 };
 

@@ -179,14 +179,15 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
         const TriangleBatch& batch = job.batches[bi];
         if (!batch.mayTouch(column, row)) continue;
-        const std::uint32_t count = batch.binSize(tile);
+        const std::uint32_t count = batch.binSize(column, row);
         total += count;
         // Each batch's bin of this tile and its area were written by the front
         // end long ago: cache misses, a few per batch, that the copy below
         // would take one after another (a fifth of this function's time).
         if (count == 0) continue;
-        __builtin_prefetch(&batch.binArea[std::size_t(tile)]);
-        __builtin_prefetch(batch.binEntries.data() + batch.binStart[std::size_t(tile)]);
+        const std::uint32_t bin = batch.binIndex(column, row);
+        __builtin_prefetch(&batch.binArea[bin]);
+        __builtin_prefetch(batch.binEntries.data() + batch.binStart[bin]);
     }
     s.triangles.resize(total);
     s.params.resize(total);
@@ -204,11 +205,12 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
         const TriangleBatch& batch = job.batches[bi];
         if (!batch.mayTouch(column, row)) continue;
-        const std::uint32_t count = batch.binSize(tile);
+        const std::uint32_t count = batch.binSize(column, row);
         if (count == 0) continue;
+        const std::uint32_t bin = batch.binIndex(column, row);
         PHONGRAST_DCHECK_LT(batch.mesh->objectId, job.paramsPerMesh->size());
         const ShadeParams* params = &(*job.paramsPerMesh)[batch.mesh->objectId];
-        const BinEntry* entry = batch.binEntries.data() + batch.binStart[tile];
+        const BinEntry* entry = batch.binEntries.data() + batch.binStart[bin];
         const RasterTriangle* triangles = batch.triangles;
         const std::uint32_t objectId = batch.mesh->objectId + 1;
         for (std::uint32_t e = 0; e < count; ++e, ++k) {
@@ -227,8 +229,8 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
             frontOut += !backFacing;
             backOut -= backFacing;
         }
-        g.perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[tile].all);
-        g.frontArea += batch.binArea[tile].front;
+        g.perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[bin].all);
+        g.frontArea += batch.binArea[bin].front;
         g.vertexColors = g.vertexColors || params->vertexColors;
     }
     PHONGRAST_DCHECK_EQ(k, total);
