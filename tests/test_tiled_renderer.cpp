@@ -170,9 +170,10 @@ TEST(TiledRenderer, TrianglesOnTileBoundariesAndSpanningManyTiles)
 }
 
 // Each batch bins over the tiles its own triangles touch (TriangleBatch's
-// box), not the grid: many small meshes, each a few tiles wide at most and
-// many across tile edges, some overlapping others of other meshes, draw the
-// reference's image at every tile size and thread count.
+// box), not the grid, and a small mesh's batch is lent little room past its
+// triangles: many small meshes, each a few tiles wide at most and many across
+// tile edges, some overlapping others and some clipped by the near plane,
+// draw the reference's image at every tile size.
 TEST(TiledRenderer, ManySmallMeshesBinOverTheirOwnTiles)
 {
     const int w = 200, h = 136;
@@ -193,10 +194,23 @@ TEST(TiledRenderer, ManySmallMeshesBinOverTheirOwnTiles)
         const float size = i % 10 == 0 ? next(20, 70) : next(1, 12);
         m.positions = {at(x, y, z), at(x + size, y + next(-3, 3), z + 0.1f), at(x + next(-3, 3), y + size, z - 0.1f)};
         m.triangles = {{0, 1, 2}, {0, 2, 1}}; // both faces: one is a back face
+        if (i % 25 == 0) {
+            // Across the near plane (0.5): clipped into more records than the
+            // two a small mesh's batch has room for past its triangles.
+            m.positions[1] = glm::vec3(m.positions[0].x + 0.3f, m.positions[0].y, -0.2f);
+            m.positions[2] = glm::vec3(m.positions[0].x, m.positions[0].y + 0.3f, -0.3f);
+        }
         m.material.kd = glm::vec3(next(0, 1), next(0, 1), next(0, 1));
         scene.meshes.push_back(m);
     }
     scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, 0.5f, 4.0f};
+    {
+        Renderer r(options(w, h, Shading::Phong, 1));
+        Framebuffer fb;
+        FrameStats stats;
+        r.render(scene, fb, &stats);
+        EXPECT_GE(stats.trianglesClipped, 20u); // the near plane cuts the 12 meshes' 24 triangles
+    }
     for (Shading s : kShadings)
         for (int tile : {8, 16, 64}) {
             RenderOptions o = options(w, h, s, 3);

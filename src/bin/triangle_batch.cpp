@@ -32,8 +32,9 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     batch.counters = {};
     batch.tileX0 = batch.tileY0 = 0;
     batch.tileX1 = batch.tileY1 = -1;
-    // Set up in place, into the lent storage while it has room for a full
-    // step of lanes, then into the spill vector.
+    // Set up in place, into the lent storage until set-up stops for room,
+    // then into the spill vector, grown to room for at least a full step of
+    // lanes (with which set-up always moves on).
     const std::size_t step = std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
     // Tile of a pixel coordinate: a shift for power-of-two tiles (the
     // default), else a division.
@@ -43,22 +44,22 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
                        shiftX, shiftY};
     if (batch.summary.size() < batch.capacity) batch.summary.resize(batch.capacity);
     for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle;) {
-        if (batch.capacity - batch.triangleCount < step) {
-            const bool lent = batch.triangles != batch.spill.data(); // else resize moves them
-            batch.spill.resize(2 * batch.capacity + step);
-            if (lent) std::copy_n(batch.triangles, batch.triangleCount, batch.spill.data());
-            batch.triangles = batch.spill.data();
-            batch.capacity = batch.spill.size();
-            batch.summary.resize(batch.capacity); // keeps the first triangleCount
-        }
+        const std::size_t room = batch.capacity - batch.triangleCount;
         const SetupProgress p = kernels.setupTriangles(job, t, batch.endTriangle, batch.triangles + batch.triangleCount,
-                                                       batch.summary.data() + batch.triangleCount,
-                                                       batch.capacity - batch.triangleCount);
-        // Set-up wrote within the room it was given, and moved on.
-        PHONGRAST_DCHECK_LE(p.written, batch.capacity - batch.triangleCount);
-        PHONGRAST_DCHECK_GT(p.next, t);
+                                                       batch.summary.data() + batch.triangleCount, room);
+        // Set-up wrote within the room it was given, and moved on unless the
+        // room was short of a step.
+        PHONGRAST_DCHECK_LE(p.written, room);
+        PHONGRAST_DCHECK(p.next > t || room < step);
         t = p.next;
         batch.triangleCount += p.written;
+        if (t == batch.endTriangle || batch.capacity - batch.triangleCount >= step) continue;
+        const bool lent = batch.triangles != batch.spill.data(); // else resize moves them
+        batch.spill.resize(2 * batch.capacity + step);
+        if (lent) std::copy_n(batch.triangles, batch.triangleCount, batch.spill.data());
+        batch.triangles = batch.spill.data();
+        batch.capacity = batch.spill.size();
+        batch.summary.resize(batch.capacity); // keeps the first triangleCount
     }
     // A bin entry keeps the record's index in 31 bits (BinEntry::kIndex).
     PHONGRAST_DCHECK_LE(batch.triangleCount, BinEntry::kIndex);

@@ -85,11 +85,16 @@ struct TriangleBatch {
     }
 };
 
-// Storage a batch of n triangles is lent: enough unless clipping splits some
-// of them (set-up writes up to `lanes` triangles' worth at a time).
+// Storage a batch of n triangles is lent: enough unless clipping splits
+// many of them. Room for a full step of lanes (what set-up needs to be sure
+// of moving on) past a big batch's triangles; a small batch (a mesh of a few
+// triangles, of which a scene may have thousands) gets room for one clipped
+// triangle and one more record for each of its triangles, and spills beyond.
 inline std::size_t recordCapacity(std::uint32_t n, int lanes)
 {
-    return std::size_t(n) + std::size_t(lanes) * kMaxRasterTrianglesPerTriangle;
+    const std::size_t step = std::size_t(lanes) * kMaxRasterTrianglesPerTriangle;
+    const std::size_t small = std::size_t(kMaxRasterTrianglesPerTriangle) + n;
+    return std::size_t(n) + (small < step ? small : step);
 }
 
 // Sets up the batch's triangles from the mesh's transformed and projected

@@ -116,14 +116,19 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
         for (int m = 0; m < made; ++m, ++written) summary[written] = summarize(out[written], job);
     };
     std::uint32_t t = first;
+    constexpr std::size_t kMost = kMaxRasterTrianglesPerTriangle; // records of one clipped triangle
     for (; t < end; t += W) {
-        if (capacity - written < std::size_t(W) * kMaxRasterTrianglesPerTriangle) break;
         const int n = int(end - t < std::uint32_t(W) ? end - t : std::uint32_t(W));
         if (W == 1 || !gatherable) {
             // No lanes to gain from at W = 1 (where plain int32 arithmetic on
             // a triangle the lane path would reject could overflow); vertex
             // indices too large for 32-bit gather offsets.
-            for (int k = 0; k < n; ++k) assemble(t + std::uint32_t(k));
+            int k = 0;
+            for (; k < n && capacity - written >= kMost; ++k) assemble(t + std::uint32_t(k));
+            if (k < n) {
+                t += std::uint32_t(k);
+                break;
+            }
             continue;
         }
         // The lanes' vertices: a full group's index triangles are W packed
@@ -310,6 +315,14 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
             }
         }
 
+        // The group's records, at most: one per drawn lane, kMost per lane
+        // the scalar path takes. Without that room, set-up stops before it.
+        {
+            const unsigned lanesOfGroup = n == 32 ? ~0u : (1u << n) - 1u;
+            const std::size_t need = std::size_t(__builtin_popcount(drawnBits & simpleBits & lanesOfGroup)) +
+                                     kMost * std::size_t(__builtin_popcount(~simpleBits & lanesOfGroup));
+            if (capacity - written < need) break;
+        }
         // Write the drawn lanes out; hand the others to the scalar path, in order.
         for (int k = 0; k < n; ++k) {
             const std::uint32_t bit = 1u << k;

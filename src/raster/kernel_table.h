@@ -167,8 +167,10 @@ struct KernelTable {
     // assembleTriangle for mesh triangles [first, end), in order, into out:
     // the same records, byte for byte, but for flat colours (lit by the SIMD
     // lighting: within its tolerance), and summary[k] of out[k] (its
-    // nearestDepth bit for bit). Stops early (next < end) when fewer than
-    // lanes * kMaxRasterTrianglesPerTriangle records of room are left.
+    // nearestDepth bit for bit). Stops early (next < end, possibly next ==
+    // first) before a group of lanes whose records might not fit the room
+    // left; with lanes * kMaxRasterTrianglesPerTriangle records of room it
+    // always moves on.
     SetupProgress (*setupTriangles)(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
                                     TriangleSummary* summary, std::size_t capacity);
     // Vertex stage for vertices [begin, end) of a mesh: the same results as
