@@ -20,8 +20,9 @@
 // Per block and edge: T > max s over the block -> the block is outside
 // (rejected); T <= min s -> wholly inside that edge (no lane test); else T - 1
 // lies within [min s, max s) and the lanes test s > T - 1 in int32. A block
-// inside all three edges skips the edge tests. A small triangle's box is one
-// block: no hierarchical descent.
+// inside all three edges skips the edge tests. A span of up to kDirectSide
+// pixels a side is one block for most visits (its s still in int32): no
+// classification.
 #pragma once
 
 #ifndef PHONGRAST_ISA_NAMESPACE
@@ -46,6 +47,15 @@ inline std::int64_t lmin(std::int64_t a, std::int64_t b) { return a < b ? a : b;
 inline std::int64_t lmax(std::int64_t a, std::int64_t b) { return a > b ? a : b; }
 
 inline constexpr int kBlockRows = 8;
+
+// A span of at most kDirectSide x kDirectSide pixels (counted from its
+// first vector's x; the whole of a default 64 x 64 tile) is walked as one
+// block, every edge tested on every vector: the block classification's
+// branches, mispredicted on every mesh, cost more than the edge tests they
+// save, even on a tile a huge triangle covers. Lane values then stay within
+// |step| (63 + 64) < 2^31 (the row walk steps once past the last row): int32.
+inline constexpr int kDirectSide = 64;
+static_assert(((std::int64_t(1) << 24) - 1) * (2 * kDirectSide - 1) < (std::int64_t(1) << 31), "lanes in int32");
 
 // The triangle's pixel box clipped to the tile, tile-local, inclusive.
 struct TileSpan {
@@ -88,9 +98,12 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
     const int xStart = s.x0 & ~(W - 1);
     const std::int64_t originX = std::int64_t(tile.x0) + xStart - t.minX;
     const std::int64_t originY = std::int64_t(tile.y0) + s.y0 - t.minY;
-    if (s.x1 - xStart < BW && s.y1 - s.y0 < BH) {
-        // The span lies in one block: no block classification, the lane
-        // test s > T - 1 (laneThreshold) holds for every case.
+    // EveryRow's visit is too cheap to carry the edge tests that blocks
+    // inside the triangle skip: it walks one block at most directly.
+    constexpr int directWidth = EveryRow ? BW : kDirectSide, directRows = EveryRow ? BH : kDirectSide;
+    if (s.x1 - xStart < directWidth && s.y1 - s.y0 < directRows) {
+        // No block classification: the lane test s > T - 1 (laneThreshold)
+        // holds for every case.
         I laneS[3], rowStep[3], threshold[3];
         for (int i = 0; i < 3; ++i) {
             threshold[i] = I(laneThreshold(t, i, originX, originY));
@@ -98,7 +111,7 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
             rowStep[i] = I(stepY(t, i));
         }
         std::uint64_t covered = 0;
-        for (int c = 0; c < BW && xStart + c <= s.x1; c += W) {
+        for (int c = 0; c < directWidth && xStart + c <= s.x1; c += W) {
             const int x = xStart + c;
             const I px = I(x) + I::iota();
             const B inSpan = (px > I(s.x0 - 1)) & (px < I(s.x1 + 1));
