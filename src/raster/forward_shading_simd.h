@@ -51,7 +51,7 @@ template<Shading S, int W, SlotOrder O, bool C>
             in.py = toFloat(I(tile.y0 + w.wy) + j) + F(0.5f);
             in.depth = z;
         }
-        storeColorRows4<W>(tile, o, stride, pass, shadeInputs<S, W, C>(in, lighting.of(p)));
+        storeColorRows4<W>(tile, o, stride, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
@@ -96,7 +96,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         in.dy = F(dy);
         if constexpr (S == Shading::Phong)
             setPixels(in, toFloat(I(tile.x0 + x) + I::iota()), float(tile.y0 + y), z);
-        storeColor<W>(tile, o, pass, shadeInputs<S, W, C>(in, lighting.of(p)));
+        storeColor<W>(tile, o, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;

@@ -159,6 +159,13 @@ inline void blendInputs(const RasterTriangle& t, vbool<W> m, ShadeInputs<W>& in)
 template<int W> struct LightingCache {
     LightingLanes<W> lanes;
     bool ready = false;
+    // The constants for shading S, which only Phong reads: the other
+    // shadings skip the check on every vector.
+    template<Shading S> const LightingLanes<W>& forShading(const ShadeParams& p)
+    {
+        if constexpr (S == Shading::Phong) return of(p);
+        else return lanes;
+    }
     const LightingLanes<W>& of(const ShadeParams& p)
     {
         if (p.shading == Shading::Phong && (!ready || lanes.material != p.material || lanes.lights != p.lights ||
