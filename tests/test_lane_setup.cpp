@@ -205,6 +205,52 @@ TEST_P(LaneSetup, DegenerateAndOffScreenTriangles)
     compare(scene, test::smallOptions(200, 150, Shading::Phong), "degenerate and off-screen");
 }
 
+// Set-up asks for room by what a group can make: one record for a triangle
+// too big for the lanes but not clipped, up to 7 for one the clipper may
+// cut. Given the room the Renderer lends a batch of n triangles (2n + 7 for
+// a small one), big on-screen triangles are all set up in one call; a
+// triangle across the near plane makes set-up stop before its group.
+TEST_P(LaneSetup, RoomAskedForIsWhatTheGroupCanMake)
+{
+    const KernelTable& kernels = kernelTable(GetParam());
+    for (const bool acrossNearPlane : {false, true}) {
+        Scene scene;
+        Mesh m;
+        // Two triangles hundreds of pixels across (beyond the lanes' spread).
+        m.positions = {{-0.5f, -0.4f, -1.0f}, {0.5f, -0.4f, -1.0f}, {0.0f, 0.4f, acrossNearPlane ? 0.5f : -1.0f},
+                       {-0.5f, 0.4f, -1.2f}, {0.5f, 0.4f, -1.2f}, {0.0f, -0.4f, -1.2f}};
+        m.normals.assign(m.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));
+        m.triangles = {{0, 1, 2}, {3, 5, 4}};
+        scene.meshes.push_back(m);
+        scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60.0f, 0.5f, 10.0f};
+        FrameContext frame;
+        makeFrameContext(scene, test::smallOptions(400, 300, Shading::Phong), frame);
+        const MeshFrame& mesh = frame.meshes[0];
+        std::vector<ClipVertex> vertices(6);
+        std::vector<ScreenVertex> screen(6);
+        std::vector<std::uint8_t> outcodes(6 + kOutcodePadding);
+        kernels.transformVertices(frame, mesh, 0, 6, vertices.data(), screen.data(), outcodes.data());
+        SetUpTriangles out;
+        const SetupJob job{&frame, &mesh, vertices.data(), screen.data(), outcodes.data(), &out.clipped, &out.counters,
+                           4, 4};
+        const std::size_t room = 2 * 2 + kMaxRasterTrianglesPerTriangle; // recordCapacity(2, lanes)
+        std::vector<RasterTriangle> records(room);
+        std::vector<TriangleSummary> summary(room);
+        const SetupProgress p = kernels.setupTriangles(job, 0, 2, records.data(), summary.data(), room);
+        if (!acrossNearPlane) {
+            EXPECT_EQ(p.next, 2u) << isaName(GetParam());
+            EXPECT_EQ(p.written, 2u) << isaName(GetParam());
+        } else if (kernels.lanes > 1) {
+            // One group, which might make 7 + 1 records: it fits the 11 lent,
+            // not a room of 7.
+            EXPECT_EQ(p.next, 2u) << isaName(GetParam());
+            const SetupProgress q = kernels.setupTriangles(job, 0, 2, records.data(), summary.data(), 7);
+            EXPECT_EQ(q.next, 0u) << isaName(GetParam()) << ": the group might not fit in 7 records";
+            EXPECT_EQ(q.written, 0u) << isaName(GetParam());
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllIsas, LaneSetup, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& i) { return std::string(isaName(i.param)); });
 

@@ -195,8 +195,9 @@ TEST(TiledRenderer, ManySmallMeshesBinOverTheirOwnTiles)
         m.positions = {at(x, y, z), at(x + size, y + next(-3, 3), z + 0.1f), at(x + next(-3, 3), y + size, z - 0.1f)};
         m.triangles = {{0, 1, 2}, {0, 2, 1}}; // both faces: one is a back face
         if (i % 25 == 0) {
-            // Across the near plane (0.5): clipped into more records than the
-            // two a small mesh's batch has room for past its triangles.
+            // Across the near plane (0.5): the clipper may cut each triangle
+            // into up to 7 records, more room than the 11 records a batch of
+            // two triangles is lent, so its batch spills.
             m.positions[1] = glm::vec3(m.positions[0].x + 0.3f, m.positions[0].y, -0.2f);
             m.positions[2] = glm::vec3(m.positions[0].x, m.positions[0].y + 0.3f, -0.3f);
         }

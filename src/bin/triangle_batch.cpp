@@ -33,8 +33,9 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     batch.tileX0 = batch.tileY0 = 0;
     batch.tileX1 = batch.tileY1 = -1;
     // Set up in place, into the lent storage until set-up stops for room,
-    // then into the spill vector, grown to room for at least a full step of
-    // lanes (with which set-up always moves on).
+    // then into the spill vector, grown by at least the room the next group
+    // may need (a big batch's at least doubles, so that heavy clipping costs
+    // few copies).
     const std::size_t step = std::size_t(kernels.lanes) * kMaxRasterTrianglesPerTriangle;
     // Tile of a pixel coordinate: a shift for power-of-two tiles (the
     // default), else a division.
@@ -53,9 +54,12 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         PHONGRAST_DCHECK(p.next > t || room < step);
         t = p.next;
         batch.triangleCount += p.written;
-        if (t == batch.endTriangle || batch.capacity - batch.triangleCount >= step) continue;
+        if (t == batch.endTriangle) continue;
+        // Set-up stopped: the next group's records might not fit.
+        const std::size_t group = std::min<std::size_t>(std::size_t(kernels.lanes), batch.endTriangle - t);
+        const std::size_t grow = std::max(group * kMaxRasterTrianglesPerTriangle, batch.capacity);
         const bool lent = batch.triangles != batch.spill.data(); // else resize moves them
-        batch.spill.resize(2 * batch.capacity + step);
+        batch.spill.resize(batch.triangleCount + grow);
         if (lent) std::copy_n(batch.triangles, batch.triangleCount, batch.spill.data());
         batch.triangles = batch.spill.data();
         batch.capacity = batch.spill.size();
@@ -80,7 +84,9 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     // zeroes the tiles it read (those in the box, the only ones counted).
     thread_local std::vector<std::uint32_t> gridCount;
     thread_local std::vector<TriangleBatch::BinArea> gridArea;
-    if (gridCount.size() < tiles) gridCount.assign(tiles, 0), gridArea.assign(tiles, {0, 0});
+    thread_local std::vector<std::uint32_t> cursor; // each tile's next entry, for the fill
+    if (gridCount.size() < tiles || gridArea.size() < tiles) gridCount.assign(tiles, 0), gridArea.assign(tiles, {0, 0});
+    if (cursor.size() < tiles) cursor.resize(tiles);
     TriangleBatch::BinArea* binArea = gridArea.data();
     std::uint32_t* count = gridCount.data();
     struct ZeroOnThrow { // the count pass allocates (the pairs): keep the invariant if it throws
@@ -187,8 +193,6 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     // The grid's counts into the box's bins, as running sums (the sum in a
     // register, not reloaded from the slot just stored); each tile's cursor
     // where its bin starts.
-    thread_local std::vector<std::uint32_t> cursor;
-    if (cursor.size() < tiles) cursor.resize(tiles);
     {
         std::uint32_t* start = batch.binStart.data();
         std::uint32_t sum = 0;

@@ -40,10 +40,11 @@ struct TriangleBatch {
     // Bins of the tiles in the batch's box (tileX0 .. below), row-major over
     // the box, in compressed-row form: the triangles overlapping tile
     // (column, row) are binEntries[binStart[k] .. binStart[k + 1]),
-    // k = binIndex(column, row). Sized by the box, not by the grid: a small
-    // mesh costs a few entries whatever the image, and a frame of many
-    // meshes no batch-times-tile arrays. binStart is empty when the batch
-    // has no triangles.
+    // k = binIndex(column, row). Sized by the box, not by the grid: a mesh
+    // costs entries for the tiles its triangles' boxes span (a few, for a
+    // small one, whatever the image), and a frame of many meshes no
+    // batch-times-grid arrays. binStart is empty when the batch has no
+    // triangles.
     std::vector<std::uint32_t> binStart;
     FrameVector<BinEntry> binEntries; // grown without zeroing: the fill writes every entry
     // summary[i] of triangles[i] (set up with them, room for `capacity`):

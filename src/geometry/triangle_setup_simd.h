@@ -186,6 +186,7 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
         const I maxY = min(I(vp.height - 1), (hiY - I(kHalfPixel)) >> kSubpixelBits);
         drawn = drawn & !(minX > maxX) & !(minY > maxY);
         const unsigned simpleBits = bits(simple), frontBits = bits(front);
+        const unsigned unclippedBits = bits(code == I(0)); // at most one record each, lane path or not
         unsigned drawnBits = bits(drawn);
 
         // Set-up results per lane; all but box, vi and area are filled only
@@ -315,12 +316,17 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
             }
         }
 
-        // The group's records, at most: one per drawn lane, kMost per lane
-        // the scalar path takes. Without that room, set-up stops before it.
+        // The group's records, at most: one per drawn lane and per lane the
+        // scalar path takes without clipping (an outcode of 0: a triangle too
+        // big for the lanes), kMost per lane the clipper may cut. Without that
+        // room, set-up stops before the group.
         {
-            const unsigned lanesOfGroup = n == 32 ? ~0u : (1u << n) - 1u;
-            const std::size_t need = std::size_t(__builtin_popcount(drawnBits & simpleBits & lanesOfGroup)) +
-                                     kMost * std::size_t(__builtin_popcount(~simpleBits & lanesOfGroup));
+            static_assert(W < 32);
+            const unsigned lanesOfGroup = (1u << n) - 1u;
+            const unsigned bigBits = ~simpleBits & unclippedBits;
+            const std::size_t need =
+                std::size_t(__builtin_popcount(((drawnBits & simpleBits) | bigBits) & lanesOfGroup)) +
+                kMost * std::size_t(__builtin_popcount(~unclippedBits & lanesOfGroup));
             if (capacity - written < need) break;
         }
         // Write the drawn lanes out; hand the others to the scalar path, in order.

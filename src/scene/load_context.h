@@ -37,13 +37,15 @@ struct GeometryCount {
 inline GeometryCount countOf(const Mesh& m) { return {m.positions.size(), m.normals.size(), m.triangles.size()}; }
 
 // What one mesh costs a frame beyond its geometry: its batch (the struct,
-// its clipper's deque, bins over its own tiles) and the records' room past
-// a small mesh's triangles (one clipped triangle's 7, of 128 bytes, and
-// their 16-byte summaries: bin/triangle_batch.h recordCapacity). A loader
-// that makes many meshes of a few triangles each (an OBJ of one group per
-// face, a glTF of many instances) is held to the memory budget with this
-// counted for each, as bytes held while they load.
-inline constexpr std::uint64_t kFrameBytesPerMesh = 2 * 1024;
+// its clipper's deque, bins over its own tiles), the records' room past a
+// small mesh's triangles (one clipped triangle's 7, of 128 bytes, and their
+// 16-byte summaries: bin/triangle_batch.h recordCapacity) and the
+// allocations' overhead: ~4.4 KB measured for meshes of two small triangles,
+// with room to spare for a few clipped ones. A loader that makes many meshes
+// of a few triangles each (an OBJ of one group per face, a glTF of many
+// instances) is held to the memory budget with this counted for each, as
+// bytes held while they load.
+inline constexpr std::uint64_t kFrameBytesPerMesh = 6 * 1024;
 
 // The scene-wide budget: the geometry made so far plus the bytes of files
 // held while they load, against LoadLimits.

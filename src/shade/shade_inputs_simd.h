@@ -228,7 +228,7 @@ template<Shading S, int W, bool C = false>
     return shadeInputs<S, W, C>(in, lighting, [&] {
         vvec3<W>* P = in.attribute[0];
         for (int v = 0; v < 3; ++v) P[v] = broadcast<W>(t0.vertex[v]->eyePos);
-        forOthers([&](const RasterTriangle& t, vbool<W> m) {
+        forOthers([&](const RasterTriangle& t, vbool<W> m) __attribute__((always_inline)) {
             for (int v = 0; v < 3; ++v) P[v] = select(m, broadcast<W>(t.vertex[v]->eyePos), P[v]);
         });
         return static_cast<const vvec3<W>*>(P);
