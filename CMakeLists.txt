@@ -282,6 +282,11 @@ if(PHONGRAST_TESTS)
                      ${PROJECT_SOURCE_DIR})
     set_tests_properties(Install.ExamplesBuildAgainstThePackage PROPERTIES TIMEOUT 900)
   endif()
+  # The kernels keep their prefetches (tests/codegen/check_prefetches.sh).
+  add_test(NAME Codegen.KernelsKeepTheirPrefetches
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/codegen/check_prefetches.sh
+                   $<TARGET_OBJECTS:phongrast_core_objects>)
+  set_tests_properties(Codegen.KernelsKeepTheirPrefetches PROPERTIES SKIP_RETURN_CODE 77)
   # scripts/plot_bench.py on checked-in benchmark output; skipped (77)
   # without Debian's matplotlib.
   add_test(NAME Plots.ChartsFromBenchmarkJson COMMAND bash ${PROJECT_SOURCE_DIR}/tests/plots/check_plots.sh)
