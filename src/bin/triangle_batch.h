@@ -78,12 +78,8 @@ struct TriangleBatch {
         PHONGRAST_DCHECK_LT(std::size_t(k) + 1, binStart.size());
         return k;
     }
-    std::uint32_t binSize(int column, int row) const
-    {
-        if (!mayTouch(column, row)) return 0;
-        const std::uint32_t k = binIndex(column, row);
-        return binStart[k + 1] - binStart[k];
-    }
+    // The entries of bin k (a binIndex).
+    std::uint32_t binSize(std::uint32_t k) const { return binStart[k + 1] - binStart[k]; }
 };
 
 // Storage a batch of n triangles is lent: enough unless clipping splits

@@ -179,13 +179,13 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
         const TriangleBatch& batch = job.batches[bi];
         if (!batch.mayTouch(column, row)) continue;
-        const std::uint32_t count = batch.binSize(column, row);
+        const std::uint32_t bin = batch.binIndex(column, row);
+        const std::uint32_t count = batch.binSize(bin);
         total += count;
         // Each batch's bin of this tile and its area were written by the front
         // end long ago: cache misses, a few per batch, that the copy below
         // would take one after another (a fifth of this function's time).
         if (count == 0) continue;
-        const std::uint32_t bin = batch.binIndex(column, row);
         __builtin_prefetch(&batch.binArea[bin]);
         __builtin_prefetch(batch.binEntries.data() + batch.binStart[bin]);
     }
@@ -205,9 +205,9 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
         const TriangleBatch& batch = job.batches[bi];
         if (!batch.mayTouch(column, row)) continue;
-        const std::uint32_t count = batch.binSize(column, row);
-        if (count == 0) continue;
         const std::uint32_t bin = batch.binIndex(column, row);
+        const std::uint32_t count = batch.binSize(bin);
+        if (count == 0) continue;
         PHONGRAST_DCHECK_LT(batch.mesh->objectId, job.paramsPerMesh->size());
         const ShadeParams* params = &(*job.paramsPerMesh)[batch.mesh->objectId];
         const BinEntry* entry = batch.binEntries.data() + batch.binStart[bin];
