@@ -50,6 +50,8 @@ struct VectorProbe {
     // lanes + 1 into the same window of the planes.
     void (*rows4)(float* plane, std::uint32_t* planeInt, std::size_t at, std::size_t stride, float* out,
                   std::uint32_t* outInt);
+    // transposeRows16 of words[j n + i] (j < 16, i < n) into out[16 i + j].
+    void (*rows16)(const std::uint32_t* words, std::uint32_t* out, std::size_t n);
 };
 
 // The probe of a supported instruction set, nullptr otherwise (Auto: the

@@ -171,10 +171,22 @@ template<int W> struct ProbeImpl {
         storeRows4(planeInt + at, stride, vi + I(1));
     }
 
+    static void rows16(const std::uint32_t* words, std::uint32_t* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            I v[16];
+            for (int j = 0; j < 16; ++j) v[j] = I::load(words + std::size_t(j) * n + i);
+            alignas(64) std::uint32_t rows[W][16];
+            transposeRows16(v, rows);
+            for (int k = 0; k < W; ++k)
+                for (int j = 0; j < 16; ++j) out[16 * (i + std::size_t(k)) + std::size_t(j)] = rows[k][j];
+        }
+    }
+
     static constexpr VectorProbe table()
     {
         return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce,
-                &masked, &triples, &quads, &interleave, &rows4};
+                &masked, &triples, &quads, &interleave, &rows4, &rows16};
     }
 };
 

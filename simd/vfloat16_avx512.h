@@ -230,6 +230,35 @@ inline void storeTriples(float* p, vfloat<16> a, vfloat<16> b, vfloat<16> c)
     for (int k = 0; k < 3; ++k) _mm512_storeu_ps(p + 16 * k, permuteThree(a.m, b.m, c.m, kTripleInterleave, k));
 }
 
+// transposeRows16: rows[k][j] = lane k of v[j], for the 16 vectors v[0 .. 16)
+// and every lane k < W: W records of 16 words (a 64-byte line each) built
+// from their fields' lanes, by shuffles instead of 16 W scalar moves.
+// rows: 64-byte aligned.
+inline void transposeRows16(const vint<16> v[16], std::uint32_t (*rows)[16])
+{
+    // 4 x 4 transposes within each 128-bit part: u[4 g + m]'s part p holds
+    // words 4 g .. 4 g + 3 of record 4 p + m.
+    __m512i u[16];
+    for (int g = 0; g < 4; ++g) {
+        const __m512i t0 = _mm512_unpacklo_epi32(v[4 * g].m, v[4 * g + 1].m);
+        const __m512i t1 = _mm512_unpackhi_epi32(v[4 * g].m, v[4 * g + 1].m);
+        const __m512i t2 = _mm512_unpacklo_epi32(v[4 * g + 2].m, v[4 * g + 3].m);
+        const __m512i t3 = _mm512_unpackhi_epi32(v[4 * g + 2].m, v[4 * g + 3].m);
+        u[4 * g + 0] = _mm512_unpacklo_epi64(t0, t2), u[4 * g + 1] = _mm512_unpackhi_epi64(t0, t2);
+        u[4 * g + 2] = _mm512_unpacklo_epi64(t1, t3), u[4 * g + 3] = _mm512_unpackhi_epi64(t1, t3);
+    }
+    // Then a 4 x 4 transpose of 128-bit parts: record 4 p + m is part p of
+    // u[m], u[4 + m], u[8 + m], u[12 + m].
+    for (int m = 0; m < 4; ++m) {
+        const __m512i a = _mm512_shuffle_i32x4(u[m], u[4 + m], 0x44), b = _mm512_shuffle_i32x4(u[m], u[4 + m], 0xee);
+        const __m512i c = _mm512_shuffle_i32x4(u[8 + m], u[12 + m], 0x44), d = _mm512_shuffle_i32x4(u[8 + m], u[12 + m], 0xee);
+        _mm512_store_si512(rows[m], _mm512_shuffle_i32x4(a, c, 0x88));
+        _mm512_store_si512(rows[4 + m], _mm512_shuffle_i32x4(a, c, 0xdd));
+        _mm512_store_si512(rows[8 + m], _mm512_shuffle_i32x4(b, d, 0x88));
+        _mm512_store_si512(rows[12 + m], _mm512_shuffle_i32x4(b, d, 0xdd));
+    }
+}
+
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
 // a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
 // lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one

@@ -134,6 +134,13 @@ inline void storeTriples(float* p, vfloat<1> a, vfloat<1> b, vfloat<1> c)
     a.store(p), b.store(p + 1), c.store(p + 2);
 }
 
+// transposeRows16: rows[k][j] = lane k of v[j] (the SIMD headers transpose
+// W lanes).
+inline void transposeRows16(const vint<1> v[16], std::uint32_t (*rows)[16])
+{
+    for (int j = 0; j < 16; ++j) rows[0][j] = std::uint32_t(v[j].m);
+}
+
 // loadRows4 / storeRows4 (see the SIMD headers): lane k is
 // p[(k / 4) stride + k % 4], here just p[0] (the kernels use them at W >= 4).
 inline vfloat<1> loadRows4(const float* p, std::size_t) { return vfloat<1>(*p); }

@@ -215,6 +215,23 @@ inline void storeTriples(float* p, vfloat<4> a, vfloat<4> b, vfloat<4> c)
     _mm_storeu_ps(p + 8, _mm_shuffle_ps(caHigh, bcHigh, _MM_SHUFFLE(3, 2, 3, 0)));
 }
 
+// transposeRows16: rows[k][j] = lane k of v[j], for the 16 vectors v[0 .. 16)
+// and every lane k < W: W records of 16 words (a 64-byte line each) built
+// from their fields' lanes, by shuffles instead of 16 W scalar moves.
+// rows: 64-byte aligned.
+inline void transposeRows16(const vint<4> v[16], std::uint32_t (*rows)[16])
+{
+    for (int g = 0; g < 4; ++g) { // words 4 g .. 4 g + 3 of every record
+        const vint<4>* r = v + 4 * g;
+        const __m128i t0 = _mm_unpacklo_epi32(r[0].m, r[1].m), t1 = _mm_unpackhi_epi32(r[0].m, r[1].m);
+        const __m128i t2 = _mm_unpacklo_epi32(r[2].m, r[3].m), t3 = _mm_unpackhi_epi32(r[2].m, r[3].m);
+        _mm_store_si128(reinterpret_cast<__m128i*>(rows[0] + 4 * g), _mm_unpacklo_epi64(t0, t2));
+        _mm_store_si128(reinterpret_cast<__m128i*>(rows[1] + 4 * g), _mm_unpackhi_epi64(t0, t2));
+        _mm_store_si128(reinterpret_cast<__m128i*>(rows[2] + 4 * g), _mm_unpacklo_epi64(t1, t3));
+        _mm_store_si128(reinterpret_cast<__m128i*>(rows[3] + 4 * g), _mm_unpackhi_epi64(t1, t3));
+    }
+}
+
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
 // a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
 // lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one

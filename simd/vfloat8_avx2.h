@@ -216,6 +216,30 @@ inline void storeTriples(float* p, vfloat<8> a, vfloat<8> b, vfloat<8> c)
     }
 }
 
+// transposeRows16: rows[k][j] = lane k of v[j], for the 16 vectors v[0 .. 16)
+// and every lane k < W: W records of 16 words (a 64-byte line each) built
+// from their fields' lanes, by shuffles instead of 16 W scalar moves.
+// rows: 64-byte aligned.
+inline void transposeRows16(const vint<8> v[16], std::uint32_t (*rows)[16])
+{
+    for (int half = 0; half < 2; ++half) { // words 8 half .. 8 half + 7 of every record
+        // 4 x 4 transposes within each 128-bit part: u[4 g + m]'s part p
+        // holds words 8 half + 4 g .. + 3 of record 4 p + m.
+        __m256i u[8];
+        for (int g = 0; g < 2; ++g) {
+            const vint<8>* r = v + 8 * half + 4 * g;
+            const __m256i t0 = _mm256_unpacklo_epi32(r[0].m, r[1].m), t1 = _mm256_unpackhi_epi32(r[0].m, r[1].m);
+            const __m256i t2 = _mm256_unpacklo_epi32(r[2].m, r[3].m), t3 = _mm256_unpackhi_epi32(r[2].m, r[3].m);
+            u[4 * g + 0] = _mm256_unpacklo_epi64(t0, t2), u[4 * g + 1] = _mm256_unpackhi_epi64(t0, t2);
+            u[4 * g + 2] = _mm256_unpacklo_epi64(t1, t3), u[4 * g + 3] = _mm256_unpackhi_epi64(t1, t3);
+        }
+        for (int m = 0; m < 4; ++m) {
+            _mm256_store_si256(reinterpret_cast<__m256i*>(rows[m] + 8 * half), _mm256_permute2x128_si256(u[m], u[4 + m], 0x20));
+            _mm256_store_si256(reinterpret_cast<__m256i*>(rows[4 + m] + 8 * half), _mm256_permute2x128_si256(u[m], u[4 + m], 0x31));
+        }
+    }
+}
+
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of
 // a row-major plane (row pitch `stride` elements), W / 4 rows per vector:
 // lane k is p[(k / 4) stride + k % 4]. A tiny triangle's few pixels in one

@@ -383,6 +383,16 @@ TEST_P(SimdOps, LoadTriplesSplitsPackedTriangles)
         for (std::size_t j = 0; j < 3; ++j) ASSERT_EQ(out[j * kN + i], words[3 * i + j]) << "triple " << i << ", word " << j;
 }
 
+TEST_P(SimdOps, TransposeRows16BuildsOneRecordPerLane)
+{
+    const VectorProbe* probe = vectorProbe(GetParam());
+    std::vector<std::uint32_t> words(16 * kN), out(16 * kN, 0u);
+    for (std::size_t w = 0; w < words.size(); ++w) words[w] = std::uint32_t(w) * 2654435761u + 1u; // all distinct
+    probe->rows16(words.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i)
+        for (std::size_t j = 0; j < 16; ++j) ASSERT_EQ(out[16 * i + j], words[j * kN + i]) << "lane " << i << ", word " << j;
+}
+
 INSTANTIATE_TEST_SUITE_P(AllIsas, SimdOps, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& i) { return std::string(isaName(i.param)); });
 
