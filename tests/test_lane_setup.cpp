@@ -13,6 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/mman.h>
+
+#include <cstdint>
 #include <cstring>
 #include <deque>
 #include <string>
@@ -249,6 +252,57 @@ TEST_P(LaneSetup, RoomAskedForIsWhatTheGroupCanMake)
             EXPECT_EQ(q.written, 0u) << isaName(GetParam());
         }
     }
+}
+
+// The lanes compute each record's vertex pointers as 64-bit sums of two
+// 32-bit words with a carry: vertices laid across a 4 GiB boundary of the
+// address space make the low word wrap inside the mesh.
+TEST_P(LaneSetup, VertexPointersAcrossAFourGibibyteBoundary)
+{
+    const KernelTable& kernels = kernelTable(GetParam());
+    const Scene scene = *makeProceduralScene("sphere:4000", 320, 240);
+    FrameContext frame;
+    makeFrameContext(scene, test::smallOptions(320, 240, Shading::Phong), frame);
+    const MeshFrame& mesh = frame.meshes[0];
+    const std::size_t count = mesh.mesh->positions.size();
+    const std::size_t bytes = (count * sizeof(ClipVertex) + 2 * 65536) & ~std::size_t(65535);
+    // A free region around some 4 GiB multiple; the vertex array starts
+    // before the boundary, a third of it lies beyond.
+    void* region = MAP_FAILED;
+    for (std::uintptr_t boundary = std::uintptr_t(0x3000) << 32; region == MAP_FAILED && boundary < (std::uintptr_t(0x7000) << 32);
+         boundary += std::uintptr_t(0x100) << 32) {
+        void* want = reinterpret_cast<void*>(boundary - bytes / 2);
+        region = mmap(want, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED_NOREPLACE, -1, 0);
+        if (region != MAP_FAILED && region != want) munmap(region, bytes), region = MAP_FAILED; // old kernel: a hint only
+    }
+    if (region == MAP_FAILED) GTEST_SKIP() << "no free region around a 4 GiB boundary could be mapped here";
+    const std::uintptr_t boundary = (reinterpret_cast<std::uintptr_t>(region) + bytes / 2);
+    auto* vertices = reinterpret_cast<ClipVertex*>(boundary - (2 * count / 3) * sizeof(ClipVertex));
+    std::vector<ScreenVertex> screen(count);
+    std::vector<std::uint8_t> outcodes(count + kOutcodePadding);
+    kernels.transformVertices(frame, mesh, 0, count, vertices, screen.data(), outcodes.data());
+
+    SetUpTriangles lanes;
+    const SetupJob job{&frame, &mesh, vertices, screen.data(), outcodes.data(), &lanes.clipped, &lanes.counters, 4, 4};
+    const std::uint32_t triangles = std::uint32_t(mesh.mesh->triangles.size());
+    std::vector<RasterTriangle> records(triangles * kMaxRasterTrianglesPerTriangle);
+    std::vector<TriangleSummary> summary(records.size());
+    const SetupProgress p = kernels.setupTriangles(job, 0, triangles, records.data(), summary.data(), records.size());
+    ASSERT_EQ(p.next, triangles);
+    std::size_t beyond = 0;
+    for (std::uint32_t k = 0; k < p.written; ++k) {
+        const RasterTriangle& r = records[k];
+        const glm::uvec3 corners = mesh.mesh->triangles[r.triangleId];
+        const ClipVertex* v1 = vertices + (r.frontFacing ? corners.z : corners.y);
+        const ClipVertex* v2 = vertices + (r.frontFacing ? corners.y : corners.z);
+        ASSERT_EQ(r.vertex[0], vertices + corners.x) << "record " << k;
+        ASSERT_EQ(r.vertex[1], v1) << "record " << k;
+        ASSERT_EQ(r.vertex[2], v2) << "record " << k;
+        for (const ClipVertex* v : r.vertex) beyond += reinterpret_cast<std::uintptr_t>(v) >= boundary;
+    }
+    munmap(region, bytes);
+    EXPECT_GT(p.written, 1000u);
+    EXPECT_GT(beyond, 300u) << "vertices on both sides of the boundary";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllIsas, LaneSetup, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),

@@ -185,24 +185,26 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
         const I maxX = min(I(vp.width - 1), (hiX - I(kHalfPixel)) >> kSubpixelBits);
         const I maxY = min(I(vp.height - 1), (hiY - I(kHalfPixel)) >> kSubpixelBits);
         drawn = drawn & !(minX > maxX) & !(minY > maxY);
-        const unsigned simpleBits = bits(simple), frontBits = bits(front);
+        const unsigned simpleBits = bits(simple);
         const unsigned unclippedBits = bits(code == I(0)); // at most one record each, lane path or not
         unsigned drawnBits = bits(drawn);
 
-        // Set-up results per lane; all but box, vi and area are filled only
+        // Set-up results per lane; all but area are filled only
         // when some lane is drawn, and read for drawn lanes only.
-        alignas(64) std::int32_t box[4][W], stepX[3][W], stepY[3][W], edge[3][W], bias[3][W], areaLanes[W];
+        alignas(64) std::int32_t stepX[3][W], stepY[3][W], edge[3][W], areaLanes[W];
         alignas(64) SetupPlanes<W> planes;
-        alignas(64) float flat[3][W], nearestLanes[W];
+        alignas(64) float nearestLanes[W];
         alignas(64) std::int32_t tileLanes[2][W]; // see summarize()
-        alignas(64) std::uint32_t vi[3][W];
-        index[0].store(vi[0]), index[1].store(vi[1]), index[2].store(vi[2]);
-        minX.store(box[0]), minY.store(box[1]), maxX.store(box[2]), maxY.store(box[3]);
+        // The drawn lanes' records, a row of 16 words per line: built in
+        // lanes and transposed, each row then one copy (RasterTriangle's
+        // lines are 16 words each).
+        alignas(64) std::uint32_t coverageLine[W][16], lightingLine[W][16];
         area.store(areaLanes);
         if (drawnBits) {
             const I originX = (minX << kSubpixelBits) + I(kHalfPixel), originY = (minY << kSubpixelBits) + I(kHalfPixel);
             const I xs[3] = {x0, x1, x2}, ys[3] = {y0, y1, y2};
             B inside[4] = {B(true), B(true), B(true), B(true)};
+            I edgeLanes[3], stepXLanes[3], stepYLanes[3], biasLanes[3];
             for (int i = 0; i < 3; ++i) {
                 const int a = (i + 1) % 3, b = (i + 2) % 3;
                 const I dx = xs[b] - xs[a], dy = ys[b] - ys[a];
@@ -212,7 +214,7 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
                 e.store(edge[i]);
                 const B topLeft = ((dy == I(0)) & (dx > I(0))) | (dy < I(0));
                 const I edgeBias = select(topLeft, I(0), I(-1));
-                edgeBias.store(bias[i]);
+                edgeLanes[i] = e, stepXLanes[i] = sx, stepYLanes[i] = sy, biasLanes[i] = edgeBias;
                 // coversABoxCentre's edge values at the centres (0, 0), (1, 0),
                 // (0, 1), (1, 1) of the box (int32: a lane triangle spans
                 // less than kLaneSetupSpread subpixels).
@@ -287,6 +289,7 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
                 const F lo = ((c + min(ax, F(0.0f))) + min(by, F(0.0f))) - (size * F(0x1p-19f) + F(0x1p-100f));
                 select(lo <= F(0.0f), F(0.0f), select(lo >= F(1.0f), F(1.0f), lo)).store(nearestLanes);
             }
+            vvec3<W> flatColor = {F(0.0f), F(0.0f), F(0.0f)};
             if (!interpolates) {
                 // flatColor(): lit at the centroid ((a + b) + c) / 3 with the unit
                 // normal of (b - a) x (c - a), submitted vertex order.
@@ -312,7 +315,50 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
                 } else {
                     c = shadePoints(lighting, centroid, N);
                 }
-                c.x.store(flat[0]), c.y.store(flat[1]), c.z.store(flat[2]);
+                flatColor = c;
+            }
+            {
+                // RasterTriangle's words, lane by lane (little-endian: an
+                // int64's low word first, int16 pairs and bytes packed low
+                // first).
+                I word[16];
+                for (int i = 0; i < 3; ++i) { // edgeAtOrigin: the biased value, sign-extended
+                    word[2 * i] = edgeLanes[i] + biasLanes[i];
+                    word[2 * i + 1] = word[2 * i] >> 31;
+                }
+                word[6] = stepXLanes[0], word[7] = stepXLanes[1], word[8] = stepYLanes[0], word[9] = stepYLanes[1];
+                word[10] = minX | (minY << 16), word[11] = maxX | (maxY << 16);
+                word[12] = asInt(F::load(planes.depth.a)), word[13] = asInt(F::load(planes.depth.b));
+                word[14] = asInt(F::load(planes.depth.c));
+                word[15] = I(std::int32_t(t)) + I::iota(); // triangleId
+                transposeRows16(word, coverageLine);
+                if (interpolates) {
+                    for (int i = 0; i < 3; ++i) {
+                        word[3 * i] = asInt(F::load(planes.bary[i].a)), word[3 * i + 1] = asInt(F::load(planes.bary[i].b));
+                        word[3 * i + 2] = asInt(F::load(planes.bary[i].c));
+                    }
+                } else {
+                    for (int j = 0; j < 6; ++j) word[j] = I(0);
+                    word[6] = asInt(flatColor.x), word[7] = asInt(flatColor.y), word[8] = asInt(flatColor.z);
+                }
+                word[9] = (biasLanes[0] & I(0xff)) | ((biasLanes[1] & I(0xff)) << 8) | ((biasLanes[2] & I(0xff)) << 16) |
+                          (select(front, I(1), I(0)) << 24); // bias[3], frontFacing
+                // The vertex pointers in interior-positive order, as 64-bit
+                // words: vertices + index is the byte offset 13 index words
+                // (< 2^31: gatherable) times 4, in a low and a high word, plus
+                // the base with the low word's carry.
+                const std::uint64_t base = reinterpret_cast<std::uintptr_t>(vertices);
+                const I baseLow{std::int32_t(std::uint32_t(base))}, baseHigh{std::int32_t(std::uint32_t(base >> 32))};
+                const I signBit{std::int32_t(0x80000000u)}; // flips unsigned order into signed
+                const I order[3] = {index[0], select(front, index[2], index[1]), select(front, index[1], index[2])};
+                for (int v = 0; v < 3; ++v) {
+                    const I words = order[v] * I(kClipVertexFloats);
+                    const I offsetLow = words << 2, low = baseLow + offsetLow;
+                    const B carry = (low ^ signBit) < (offsetLow ^ signBit);
+                    word[10 + 2 * v] = low;
+                    word[11 + 2 * v] = baseHigh + srl(words, 30) + select(carry, I(1), I(0));
+                }
+                transposeRows16(word, lightingLine);
             }
         }
 
@@ -322,14 +368,35 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
         // room, set-up stops before the group.
         {
             static_assert(W < 32);
-            const unsigned lanesOfGroup = (1u << n) - 1u;
+            const unsigned lanes = (1u << n) - 1u;
             const unsigned bigBits = ~simpleBits & unclippedBits;
             const std::size_t need =
-                std::size_t(__builtin_popcount(((drawnBits & simpleBits) | bigBits) & lanesOfGroup)) +
-                kMost * std::size_t(__builtin_popcount(~unclippedBits & lanesOfGroup));
+                std::size_t(__builtin_popcount(((drawnBits & simpleBits) | bigBits) & lanes)) +
+                kMost * std::size_t(__builtin_popcount(~unclippedBits & lanes));
             if (capacity - written < need) break;
         }
         // Write the drawn lanes out; hand the others to the scalar path, in order.
+        const auto writeLane = [&](int k) {
+            {
+                std::uint32_t words[4];
+                std::memcpy(&words[0], &nearestLanes[k], 4);
+                words[1] = t + std::uint32_t(k);
+                words[2] = std::uint32_t(tileLanes[0][k]), words[3] = std::uint32_t(tileLanes[1][k]);
+                std::memcpy(&summary[written], words, sizeof words);
+            }
+            auto* bytes = reinterpret_cast<unsigned char*>(out + written++);
+            std::memcpy(bytes, coverageLine[k], 64);
+            std::memcpy(bytes + 64, lightingLine[k], 64);
+        };
+        const unsigned lanesOfGroup = (1u << n) - 1u;
+        if ((simpleBits & lanesOfGroup) == lanesOfGroup) {
+            const unsigned drawnOfGroup = drawnBits & lanesOfGroup;
+            const int drawnCount = __builtin_popcount(drawnOfGroup);
+            counters.rasterized += std::size_t(drawnCount);
+            counters.culled += std::size_t(n - drawnCount);
+            for (unsigned d = drawnOfGroup; d; d &= d - 1u) writeLane(__builtin_ctz(d));
+            continue;
+        }
         for (int k = 0; k < n; ++k) {
             const std::uint32_t bit = 1u << k;
             if (!(simpleBits & bit)) {
@@ -340,40 +407,8 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
                 ++counters.culled;
                 continue;
             }
-            {
-                std::uint32_t words[4];
-                std::memcpy(&words[0], &nearestLanes[k], 4);
-                words[1] = t + std::uint32_t(k);
-                words[2] = std::uint32_t(tileLanes[0][k]), words[3] = std::uint32_t(tileLanes[1][k]);
-                std::memcpy(&summary[written], words, sizeof words);
-            }
-            RasterTriangle& r = out[written++];
             ++counters.rasterized;
-            for (int i = 0; i < 3; ++i) {
-                r.edgeAtOrigin[i] = std::int64_t(edge[i][k]) + bias[i][k];
-                r.bias[i] = std::int8_t(bias[i][k]);
-            }
-            r.stepX01[0] = stepX[0][k], r.stepX01[1] = stepX[1][k]; // edge 2's are derived
-            r.stepY01[0] = stepY[0][k], r.stepY01[1] = stepY[1][k];
-            r.minX = std::int16_t(box[0][k]), r.minY = std::int16_t(box[1][k]);
-            r.maxX = std::int16_t(box[2][k]), r.maxY = std::int16_t(box[3][k]);
-            r.depth = planes.depth.at(k);
-            r.triangleId = t + std::uint32_t(k);
-            if (interpolates) {
-                r.bary0 = planes.bary[0].at(k);
-                r.bary1 = planes.bary[1].at(k);
-                r.bary2 = planes.bary[2].at(k);
-            } else {
-                r.flatColor.x = flat[0][k], r.flatColor.y = flat[1][k], r.flatColor.z = flat[2][k];
-            }
-            const bool swap = (frontBits >> k) & 1u;
-            r.frontFacing = swap;
-            const ClipVertex* v0 = vertices + vi[0][k];
-            const ClipVertex* v1 = vertices + vi[1][k];
-            const ClipVertex* v2 = vertices + vi[2][k];
-            r.vertex[0] = v0;
-            r.vertex[1] = swap ? v2 : v1;
-            r.vertex[2] = swap ? v1 : v2;
+            writeLane(k);
         }
     }
     PHONGRAST_DCHECK_LE(written, capacity);
