@@ -113,22 +113,6 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         binArea[tile].all += area;
         binArea[tile].front += front * area;
     };
-    // Consecutive one-tile triangles of a dense mesh mostly share their tile
-    // (a few dozen in a row): their counts and areas are summed in registers
-    // and added to the tile when the run ends, not read back from memory
-    // after every triangle (a store-to-load chain through the tile's count
-    // and areas: the hottest instructions of binning).
-    std::uint32_t runTile = kSeveralTiles, runCount = 0; // no run yet
-    std::uint64_t runArea = 0, runFront = 0;
-    int runColumn = 0, runRow = 0;
-    const auto endRun = [&] {
-        if (runCount == 0) return;
-        count[runTile] += runCount;
-        binArea[runTile].all += runArea;
-        binArea[runTile].front += runFront;
-        extendBox(runColumn, runRow, runColumn, runRow);
-        runCount = 0, runArea = runFront = 0;
-    };
     // The loops' bounds and arrays in locals: the stores into singleTile and
     // the counts (uint32) could otherwise alias batch.triangleCount and the
     // vectors' insides, which would be reloaded after every triangle.
@@ -137,24 +121,40 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     const RasterTriangle* records = batch.triangles;
     std::uint32_t* single = singleTile.data();
     const std::uint32_t columns = std::uint32_t(grid.columns);
-    for (std::uint32_t i = 0; i < triangleCount; ++i) {
+    // The tile word of a summary (column | row << 16): equal for two
+    // triangles in the same one tile.
+    const auto tileWord = [summaries](std::uint32_t i) {
+        return std::uint32_t(summaries[i].column) | std::uint32_t(summaries[i].row) << 16;
+    };
+    for (std::uint32_t i = 0; i < triangleCount;) {
         const TriangleSummary& summary = summaries[i];
-        const std::uint64_t front = summary.frontFacing;
         if (summary.column != TriangleSummary::kSeveralTiles) {
-            // In one tile (most of a dense mesh), known from set-up: the record is not read.
+            // In one tile (most of a dense mesh), known from set-up: the record
+            // is not read. Consecutive one-tile triangles of a dense mesh mostly
+            // share their tile (a few dozen in a row): the run is counted in a
+            // loop of its own, its sums in registers, and added to the tile
+            // once (a store-to-load chain through the tile's count and areas
+            // per triangle was the hottest part of binning).
             PHONGRAST_DCHECK_LT(summary.column, grid.columns);
             PHONGRAST_DCHECK_LT(summary.row, grid.rows);
             const std::uint32_t tile = std::uint32_t(summary.row) * columns + summary.column;
-            single[i] = tile;
-            if (tile != runTile) {
-                endRun();
-                runTile = tile, runColumn = summary.column, runRow = summary.row;
-            }
-            ++runCount;
-            runArea += summary.area;
-            runFront += front * summary.area;
+            const std::uint32_t word = tileWord(i);
+            std::uint64_t area = 0, front = 0;
+            std::uint32_t j = i;
+            do {
+                single[j] = tile;
+                area += summaries[j].area;
+                front += std::uint64_t(summaries[j].frontFacing) * summaries[j].area;
+                ++j;
+            } while (j < triangleCount && tileWord(j) == word);
+            count[tile] += j - i;
+            binArea[tile].all += area;
+            binArea[tile].front += front;
+            extendBox(summary.column, summary.row, summary.column, summary.row);
+            i = j;
             continue;
         }
+        const std::uint64_t front = summary.frontFacing;
         const RasterTriangle& r = records[i];
         const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
         const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
@@ -165,6 +165,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         if (tx0 == tx1 && ty0 == ty1) { // in one tile of a size set-up could not bin (not a power of two)
             single[i] = std::uint32_t(ty0 * grid.columns + tx0);
             addToTile(single[i], std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1), front);
+            ++i;
             continue;
         }
         single[i] = kSeveralTiles;
@@ -180,8 +181,8 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
                 pairTriangle.push_back(i);
                 addToTile(tile, std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1), front);
             }
+        ++i;
     }
-    endRun();
     // Every triangle's box lies in the image, so the box is not empty.
     PHONGRAST_DCHECK(boxX0 <= boxX1 && boxY0 <= boxY1);
     const int boxColumns = boxX1 - boxX0 + 1;
@@ -210,36 +211,36 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     batch.binEntries.resize(batch.binStart[boxTiles]);
     BinEntry* entries = batch.binEntries.data();
     std::size_t pair = 0;
-    // The run's tile cursor in a register, as in the count above (a run of
-    // one-tile triangles would otherwise chain each entry's slot through the
-    // store of the one before); written back before another tile's cursor is
-    // read, and before the pairs, which may name the run's tile.
-    std::uint32_t fillTile = kSeveralTiles, fillCursor = 0;
+    // A run of one-tile triangles in the same tile is filled by a loop of its
+    // own, the tile's cursor in a register (else each entry's slot would
+    // chain through the store of the one before).
     const std::uint32_t* pairTriangles = pairTriangle.data();
     const std::size_t pairs = pairTriangle.size();
     std::uint32_t* cursors = cursor.data();
-    for (std::uint32_t i = 0; i < triangleCount; ++i) {
+    const auto entryOf = [summaries](std::uint32_t i) {
         const TriangleSummary& summary = summaries[i];
-        const BinEntry entry{i | (summary.frontFacing ? 0u : BinEntry::kBackFacing), summary.nearest, summary.triangleId};
+        return BinEntry{i | (summary.frontFacing ? 0u : BinEntry::kBackFacing), summary.nearest, summary.triangleId};
+    };
+    for (std::uint32_t i = 0; i < triangleCount;) {
         const std::uint32_t tile = single[i];
-        if (tile != fillTile) {
-            if (fillTile != kSeveralTiles) cursors[fillTile] = fillCursor;
-            fillTile = tile;
-            if (tile != kSeveralTiles) fillCursor = cursors[tile];
-        }
         if (tile != kSeveralTiles) {
-            // Each write stays inside its tile's slots, as counted.
-            PHONGRAST_DCHECK_LT(fillCursor, batch.binStart[batch.binIndex(int(tile % columns), int(tile / columns)) + 1]);
-            entries[fillCursor++] = entry;
+            std::uint32_t slot = cursors[tile], j = i;
+            do entries[slot++] = entryOf(j++);
+            while (j < triangleCount && single[j] == tile);
+            // The run's writes stayed inside its tile's slots, as counted.
+            PHONGRAST_DCHECK_LE(slot, batch.binStart[batch.binIndex(int(tile % columns), int(tile / columns)) + 1]);
+            cursors[tile] = slot;
+            i = j;
             continue;
         }
+        const BinEntry entry = entryOf(i);
         for (; pair < pairs && pairTriangles[pair] == i; ++pair) {
             PHONGRAST_DCHECK_LT(cursors[pairTile[pair]],
                                 batch.binStart[batch.binIndex(int(pairTile[pair] % columns), int(pairTile[pair] / columns)) + 1]);
             entries[cursors[pairTile[pair]]++] = entry;
         }
+        ++i;
     }
-    if (fillTile != kSeveralTiles) cursors[fillTile] = fillCursor;
     // Every counted slot was filled: the fill saw what the count saw.
     PHONGRAST_DCHECK_EQ(pair, pairTriangle.size());
     if constexpr (dcheck::kOn)
