@@ -223,6 +223,46 @@ TEST(PreparedScene, IdsAreStableAndNeverReused)
     EXPECT_GT(s.geometryRevision(c), before);
 }
 
+// Ids are found by a search over meshes kept in id order: after adds,
+// removals at the front, middle and back, and replacements, every id still
+// names its mesh, and removed or never-given ids name none.
+TEST(PreparedScene, IdsNameTheirMeshesAfterManyEdits)
+{
+    PreparedScene s;
+    std::vector<MeshId> live, gone;
+    std::vector<std::size_t> positions; // of each live mesh, to tell them apart
+    const auto add = [&](int n) {
+        live.push_back(s.addMesh(makeSphere(n)));
+        positions.push_back(makeSphere(n).positions.size());
+    };
+    for (int k = 0; k < 300; ++k) add(12 + k % 5);
+    for (std::size_t k : {std::size_t(0), std::size_t(150), std::size_t(297)}) { // front, middle, back
+        gone.push_back(live[k]);
+        s.removeMesh(live[k]);
+        live.erase(live.begin() + std::ptrdiff_t(k));
+        positions.erase(positions.begin() + std::ptrdiff_t(k));
+    }
+    for (std::size_t k = 0; k < live.size(); k += 7) {
+        s.replaceMesh(live[k], makeSphere(20));
+        positions[k] = makeSphere(20).positions.size();
+    }
+    for (int k = 0; k < 40; ++k) add(10);
+    ASSERT_EQ(s.meshCount(), live.size());
+    for (std::size_t k = 0; k < live.size(); ++k) {
+        EXPECT_TRUE(s.contains(live[k]));
+        EXPECT_EQ(s.meshIndex(live[k]), k);
+        EXPECT_EQ(s.meshId(k), live[k]);
+        EXPECT_EQ(s.mesh(live[k]).positions.size(), positions[k]) << "mesh " << k;
+    }
+    for (MeshId id : gone) {
+        EXPECT_FALSE(s.contains(id));
+        EXPECT_THROW(s.meshIndex(id), Error);
+    }
+    EXPECT_FALSE(s.contains(0));
+    EXPECT_FALSE(s.contains(live.back() + 1));
+    EXPECT_THROW(s.meshIndex(live.back() + 1), Error);
+}
+
 // The drawn mesh of a mesh without normals has averaged ones, the given mesh
 // stays as given.
 TEST(PreparedScene, DrawnMeshHasAveragedNormals)

@@ -8,6 +8,7 @@
 #include "scene/mesh_label.h"
 #include "scene/quick_look.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace phongrast {
@@ -53,13 +54,24 @@ void changeSettings(PreparedScene::Impl& scene, MeshId id, Check&& check, Apply&
     if (m.averaged) apply(*m.averaged);
 }
 
+// The first mesh whose id is at least `id`. Ids are handed out rising and
+// meshes are appended (or replaced in place, or removed), so they stay
+// sorted by id: a binary search (a pick or edit per mesh of a 200 000-mesh
+// scene was quadratic with a linear one).
+std::vector<std::unique_ptr<PreparedMesh>>::const_iterator
+firstAtLeast(const std::vector<std::unique_ptr<PreparedMesh>>& meshes, MeshId id)
+{
+    return std::lower_bound(meshes.begin(), meshes.end(), id,
+                            [](const std::unique_ptr<PreparedMesh>& m, MeshId key) { return m->id < key; });
+}
+
 } // namespace
 
 std::size_t PreparedScene::Impl::indexOf(MeshId id) const
 {
-    for (std::size_t i = 0; i < meshes.size(); ++i)
-        if (meshes[i]->id == id) return i;
-    throw Error("prepared scene: no mesh has id " + std::to_string(id));
+    const auto at = firstAtLeast(meshes, id);
+    if (at == meshes.end() || (*at)->id != id) throw Error("prepared scene: no mesh has id " + std::to_string(id));
+    return std::size_t(at - meshes.begin());
 }
 
 glm::vec4 PreparedScene::Impl::sphere() const
@@ -116,9 +128,9 @@ std::size_t PreparedScene::meshIndex(MeshId id) const { return impl_->indexOf(id
 
 bool PreparedScene::contains(MeshId id) const
 {
-    for (const auto& m : impl_->meshes)
-        if (m->id == id) return true;
-    return false;
+    const auto& meshes = impl_->meshes;
+    const auto at = firstAtLeast(meshes, id);
+    return at != meshes.end() && (*at)->id == id;
 }
 
 const Mesh& PreparedScene::mesh(MeshId id) const { return impl_->find(id).source; }
