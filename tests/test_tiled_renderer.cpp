@@ -471,8 +471,9 @@ TEST_P(TiledRendererIsa, TinyTrianglesAroundTileEdgesMatchTheReference)
         tiny.positions.insert(tiny.positions.end(), {a, b, c});
         tiny.triangles.push_back({first, first + 1, first + 2});
     };
-    // Two far full-screen layers first: enough lit area for every tile to
-    // take the deferred path (the visibility pass is where the window is).
+    // Two far full-screen layers first: enough lit area for Phong's tiles to
+    // take the deferred path, so that the visibility pass's window is drawn
+    // (Flat and Gouraud tiles stay forward, and draw the forward window).
     for (const float z : {3.0f, 2.5f}) {
         add(at(-1, -1, z), at(float(w) + 1, -1, z), at(-1, float(h) + 1, z));
         add(at(float(w) + 1, -1, z), at(float(w) + 1, float(h) + 1, z), at(-1, float(h) + 1, z));

@@ -16,12 +16,11 @@ namespace {
 // would otherwise light hidden pixels.
 constexpr float kDeferredOverdraw = 1.5f;
 // Box area counts by how much its lighting costs next to the visibility
-// pass: Gouraud a quarter, a flat colour an eighth. Measured when chosen
-// (callgrind, avx2): Gouraud on quads:16 (16 layers) is cheaper deferred
-// (344 M vs 506 M instr/frame), on sphere:10000 (box area about 4x the tile's)
-// forward (122 M vs 161 M). Still so after the lighting got cheaper (kernel
-// benchmarks, avx512, ms, forward / deferred): Gouraud quads:16 21.0 / 14.0,
-// sphere:10000 11.7 / 12.3; Phong sphere:10000 17.7 / 14.5.
+// pass: a Gouraud or flat colour a twentieth, so that their tiles are drawn
+// in one forward pass unless the boxes cover them some 30 times over. Once
+// chosen as a quarter and an eighth; since the forward pass draws tiny spans
+// in one window (coverage_simd.h), forward is as fast or faster on every
+// frame of the benchmark set (README, Performance).
 
 // Front faces are drawn before back faces (skipping those behind them)
 // when their boxes' areas sum to at least this many times the tile's: they
@@ -31,7 +30,7 @@ constexpr float kDeferredOverdraw = 1.5f;
 // cost for nothing: 10% of a Wuson frame's visibility pass.
 constexpr std::uint64_t kFrontCoverage = 2;
 
-float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : s == Shading::Gouraud ? 0.25f : 0.125f; }
+float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : 0.05f; }
 
 // Whether a tile's later triangles lie mostly in front of its earlier ones
 // (a scene drawn back to front, say): drawn last to first then, the nearer
