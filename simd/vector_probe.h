@@ -41,8 +41,9 @@ struct VectorProbe {
                    const std::uint32_t* srcInt, std::uint32_t* loadedInt, std::uint32_t* storedInt, std::size_t n);
     // loadTriples over 3 n packed words: out[j n + i] = word j of triple i.
     void (*triples)(const std::uint32_t* words, std::uint32_t* out, std::size_t n);
-    // gatherQuads of records[4 index[i] .. + 4) for i < n: out[j n + i] = word j.
-    void (*quads)(const float* records, const std::int32_t* index, float* out, std::size_t n);
+    // gatherQuads of records[4 index[i] .. + 4) for i < n: out[j n + i] = word j;
+    // gatherQuadsStrided at stride 13 of records + 2 into strided[j n + i].
+    void (*quads)(const float* records, const std::int32_t* index, float* out, float* strided, std::size_t n);
     // storeTriples of planes[j n + i] (j < 3, i < n) into out[3 i + j].
     void (*interleave)(const float* planes, float* out, std::size_t n);
     // The window of loadRows4 at plane + at, stride elements a row: loaded

@@ -145,12 +145,14 @@ template<int W> struct ProbeImpl {
         }
     }
 
-    static void quads(const float* records, const std::int32_t* index, float* out, std::size_t n)
+    static void quads(const float* records, const std::int32_t* index, float* out, float* strided, std::size_t n)
     {
         for (std::size_t i = 0; i < n; i += W) {
             F v[4];
             gatherQuads(records, I::load(index + i), v);
             for (int j = 0; j < 4; ++j) v[j].store(out + std::size_t(j) * n + i);
+            gatherQuadsStrided(records + 2, I::load(index + i), 13, v);
+            for (int j = 0; j < 4; ++j) v[j].store(strided + std::size_t(j) * n + i);
         }
     }
 

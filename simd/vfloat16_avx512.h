@@ -180,20 +180,21 @@ inline void loadTriples(const std::uint32_t* p, vint<16> v[3])
     for (int j = 0; j < 3; ++j) v[j] = vint<16>(permuteThree(a, b, c, kTripleShuffle, j));
 }
 
-// gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
-// records (ScreenVertex, say) by one 16-byte load each and a transpose,
-// instead of four gathers.
-inline void gatherQuads(const float* p, vint<16> index, vfloat<16> v[4])
+// gatherQuadsStrided: lane i of v[j] reads p[stride index_i + j], j < 4:
+// W runs of 16 bytes (a ScreenVertex at stride 4, a ClipVertex's eye
+// position at 13) by one 16-byte load each and a transpose, instead of four
+// gathers.
+inline void gatherQuadsStrided(const float* p, vint<16> index, std::size_t stride, vfloat<16> v[4])
 {
     alignas(64) std::int32_t i[16];
     index.store(i);
     // Row r holds the records of lanes r, r + 4, r + 8, r + 12, one per 128-bit part.
     __m512 row[4];
     for (int r = 0; r < 4; ++r) {
-        __m512 q = _mm512_castps128_ps512(_mm_loadu_ps(p + 4 * std::size_t(i[r])));
-        q = _mm512_insertf32x4(q, _mm_loadu_ps(p + 4 * std::size_t(i[r + 4])), 1);
-        q = _mm512_insertf32x4(q, _mm_loadu_ps(p + 4 * std::size_t(i[r + 8])), 2);
-        row[r] = _mm512_insertf32x4(q, _mm_loadu_ps(p + 4 * std::size_t(i[r + 12])), 3);
+        __m512 q = _mm512_castps128_ps512(_mm_loadu_ps(p + stride * std::size_t(i[r])));
+        q = _mm512_insertf32x4(q, _mm_loadu_ps(p + stride * std::size_t(i[r + 4])), 1);
+        q = _mm512_insertf32x4(q, _mm_loadu_ps(p + stride * std::size_t(i[r + 8])), 2);
+        row[r] = _mm512_insertf32x4(q, _mm_loadu_ps(p + stride * std::size_t(i[r + 12])), 3);
     }
     // A 4 x 4 transpose in each 128-bit part: part k then holds field j of
     // lanes 4 k .. 4 k + 3.
@@ -210,6 +211,8 @@ inline void gatherQuads(const float* p, vint<16> index, vfloat<16> v[4])
     v[2] = vfloat<16>(lo(t1, t3));
     v[3] = vfloat<16>(hi(t1, t3));
 }
+// gatherQuads: the records packed, stride 4.
+inline void gatherQuads(const float* p, vint<16> index, vfloat<16> v[4]) { gatherQuadsStrided(p, index, 4, v); }
 
 // storeTriples: p[3 i + j] = v[j] lane i, i < W: three planes of W values
 // interleaved (RGB pixels, say) by permutes instead of 3 W scalar stores.

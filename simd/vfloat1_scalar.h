@@ -148,17 +148,20 @@ inline vint<1> loadRows4(const std::uint32_t* p, std::size_t) { return vint<1>(s
 inline void storeRows4(float* p, std::size_t, vfloat<1> v) { v.store(p); }
 inline void storeRows4(std::uint32_t* p, std::size_t, vint<1> v) { v.store(p); }
 
-// gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
-// records (ScreenVertex, say) by one 16-byte load each and a transpose,
-// instead of four gathers.
-inline void gatherQuads(const float* p, vint<1> index, vfloat<1> v[4])
+// gatherQuadsStrided: lane i of v[j] reads p[stride index_i + j], j < 4:
+// W runs of 16 bytes (a ScreenVertex at stride 4, a ClipVertex's eye
+// position at 13) by one 16-byte load each and a transpose, instead of four
+// gathers.
+inline void gatherQuadsStrided(const float* p, vint<1> index, std::size_t stride, vfloat<1> v[4])
 {
     for (int j = 0; j < 4; ++j) { // by memcpy: the words may hold integers
         float f;
-        __builtin_memcpy(&f, p + 4 * std::size_t(index.m) + std::size_t(j), 4);
+        __builtin_memcpy(&f, p + stride * std::size_t(index.m) + std::size_t(j), 4);
         v[j] = f;
     }
 }
+// gatherQuads: the records packed, stride 4.
+inline void gatherQuads(const float* p, vint<1> index, vfloat<1> v[4]) { gatherQuadsStrided(p, index, 4, v); }
 
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded

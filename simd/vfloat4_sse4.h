@@ -189,18 +189,21 @@ inline void loadTriples(const std::uint32_t* p, vint<4> v[3])
     v[2] = vint<4>(_mm_shuffle_epi32(m2, _MM_SHUFFLE(3, 0, 1, 2)));
 }
 
-// gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
-// records (ScreenVertex, say) by one 16-byte load each and a transpose,
-// instead of four gathers.
-inline void gatherQuads(const float* p, vint<4> index, vfloat<4> v[4])
+// gatherQuadsStrided: lane i of v[j] reads p[stride index_i + j], j < 4:
+// W runs of 16 bytes (a ScreenVertex at stride 4, a ClipVertex's eye
+// position at 13) by one 16-byte load each and a transpose, instead of four
+// gathers.
+inline void gatherQuadsStrided(const float* p, vint<4> index, std::size_t stride, vfloat<4> v[4])
 {
     alignas(16) std::int32_t i[4];
     index.store(i);
-    __m128 r0 = _mm_loadu_ps(p + 4 * std::size_t(i[0])), r1 = _mm_loadu_ps(p + 4 * std::size_t(i[1]));
-    __m128 r2 = _mm_loadu_ps(p + 4 * std::size_t(i[2])), r3 = _mm_loadu_ps(p + 4 * std::size_t(i[3]));
+    __m128 r0 = _mm_loadu_ps(p + stride * std::size_t(i[0])), r1 = _mm_loadu_ps(p + stride * std::size_t(i[1]));
+    __m128 r2 = _mm_loadu_ps(p + stride * std::size_t(i[2])), r3 = _mm_loadu_ps(p + stride * std::size_t(i[3]));
     _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
     v[0] = vfloat<4>(r0), v[1] = vfloat<4>(r1), v[2] = vfloat<4>(r2), v[3] = vfloat<4>(r3);
 }
+// gatherQuads: the records packed, stride 4.
+inline void gatherQuads(const float* p, vint<4> index, vfloat<4> v[4]) { gatherQuadsStrided(p, index, 4, v); }
 
 // storeTriples: p[3 i + j] = v[j] lane i, i < W: three planes of W values
 // interleaved (RGB pixels, say) by permutes instead of 3 W scalar stores.

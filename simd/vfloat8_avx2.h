@@ -165,18 +165,19 @@ inline void loadTriples(const std::uint32_t* p, vint<8> v[3])
     v[2] = vint<8>(_mm256_permutevar8x32_epi32(m2, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)));
 }
 
-// gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
-// records (ScreenVertex, say) by one 16-byte load each and a transpose,
-// instead of four gathers.
-inline void gatherQuads(const float* p, vint<8> index, vfloat<8> v[4])
+// gatherQuadsStrided: lane i of v[j] reads p[stride index_i + j], j < 4:
+// W runs of 16 bytes (a ScreenVertex at stride 4, a ClipVertex's eye
+// position at 13) by one 16-byte load each and a transpose, instead of four
+// gathers.
+inline void gatherQuadsStrided(const float* p, vint<8> index, std::size_t stride, vfloat<8> v[4])
 {
     alignas(32) std::int32_t i[8];
     index.store(i);
     // Row r holds the records of lanes r and r + 4, one per 128-bit half.
     __m256 row[4];
     for (int r = 0; r < 4; ++r)
-        row[r] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + 4 * std::size_t(i[r]))),
-                                      _mm_loadu_ps(p + 4 * std::size_t(i[r + 4])), 1);
+        row[r] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + stride * std::size_t(i[r]))),
+                                      _mm_loadu_ps(p + stride * std::size_t(i[r + 4])), 1);
     const __m256 t0 = _mm256_unpacklo_ps(row[0], row[1]), t1 = _mm256_unpackhi_ps(row[0], row[1]);
     const __m256 t2 = _mm256_unpacklo_ps(row[2], row[3]), t3 = _mm256_unpackhi_ps(row[2], row[3]);
     v[0] = vfloat<8>(_mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0)));
@@ -184,6 +185,8 @@ inline void gatherQuads(const float* p, vint<8> index, vfloat<8> v[4])
     v[2] = vfloat<8>(_mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0)));
     v[3] = vfloat<8>(_mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2)));
 }
+// gatherQuads: the records packed, stride 4.
+inline void gatherQuads(const float* p, vint<8> index, vfloat<8> v[4]) { gatherQuadsStrided(p, index, 4, v); }
 
 // storeTriples: p[3 i + j] = v[j] lane i, i < W: three planes of W values
 // interleaved (RGB pixels, say) by permutes instead of 3 W scalar stores.

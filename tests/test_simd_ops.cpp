@@ -323,16 +323,21 @@ TEST_P(SimdOps, GatherQuadsTransposesRecords)
 {
     const VectorProbe* probe = vectorProbe(GetParam());
     constexpr std::size_t kRecords = 1000;
-    std::vector<float> records(4 * kRecords);
+    // Enough words for the strided reads too: stride 13 from word 2, the
+    // last record's run ending at word 13 (kRecords - 1) + 5.
+    std::vector<float> records(13 * kRecords);
     for (std::size_t w = 0; w < records.size(); ++w) records[w] = float(w) + 0.25f;
     std::vector<std::int32_t> index(kN);
     for (std::size_t i = 0; i < kN; ++i) index[i] = std::int32_t((i * 7919 + i / 3) % kRecords); // scattered, some repeated
-    index[0] = std::int32_t(kRecords - 1); // the last record, read to its end
-    std::vector<float> out(4 * kN, -1.0f);
-    probe->quads(records.data(), index.data(), out.data(), kN);
+    index[0] = std::int32_t(kRecords - 1); // the last record
+    std::vector<float> out(4 * kN, -1.0f), strided(4 * kN, -1.0f);
+    probe->quads(records.data(), index.data(), out.data(), strided.data(), kN);
     for (std::size_t i = 0; i < kN; ++i)
-        for (std::size_t j = 0; j < 4; ++j)
+        for (std::size_t j = 0; j < 4; ++j) {
             ASSERT_EQ(out[j * kN + i], records[4 * std::size_t(index[i]) + j]) << "lane " << i << ", word " << j;
+            ASSERT_EQ(strided[j * kN + i], records[13 * std::size_t(index[i]) + 2 + j])
+                << "strided: lane " << i << ", word " << j;
+        }
 }
 
 TEST_P(SimdOps, StoreTriplesInterleavesThreePlanes)

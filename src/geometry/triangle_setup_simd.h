@@ -44,6 +44,9 @@ inline constexpr int kEyePositionFloat = int(offsetof(ClipVertex, eyePos) / size
 inline constexpr int kColorFloat = int(offsetof(ClipVertex, color) / sizeof(float));
 static_assert(sizeof(ClipVertex) % sizeof(float) == 0 && offsetof(ClipVertex, eyePos) % sizeof(float) == 0 &&
               offsetof(ClipVertex, color) % sizeof(float) == 0);
+// The 16-byte loads of the flat colour's gathers stay inside their vertex:
+// the eye position and the normal's x; the normal's z and the colour, its last field.
+static_assert(kEyePositionFloat + 4 <= kClipVertexFloats && kColorFloat + 3 == kClipVertexFloats);
 
 // One Plane (a, b, c) of W lanes, and the planes a set-up computes for
 // each lane's RasterTriangle.
@@ -293,10 +296,13 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
             if (!interpolates) {
                 // flatColor(): lit at the centroid ((a + b) + c) / 3 with the unit
                 // normal of (b - a) x (c - a), submitted vertex order.
+                // Each vertex's eye position by one 16-byte load (it and the
+                // normal's x) rather than three gathers.
                 vvec3<W> P[3];
                 for (int v = 0; v < 3; ++v) {
-                    const I word = index[v] * I(kClipVertexFloats) + I(kEyePositionFloat);
-                    P[v] = {gather(vertexFloats, word), gather(vertexFloats, word + I(1)), gather(vertexFloats, word + I(2))};
+                    F q[4];
+                    gatherQuadsStrided(vertexFloats + kEyePositionFloat, index[v], std::size_t(kClipVertexFloats), q);
+                    P[v] = {q[0], q[1], q[2]};
                 }
                 const vvec3<W> N = unitFaceNormals<W>(P, F(1.0f));
                 const vvec3<W> sum = (P[0] + P[1]) + P[2];
@@ -304,10 +310,10 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
                 vvec3<W> c;
                 if constexpr (Colored) {
                     vvec3<W> C[3];
-                    for (int v = 0; v < 3; ++v) {
-                        const I word = index[v] * I(kClipVertexFloats) + I(kColorFloat);
-                        C[v] = {gather(vertexFloats, word), gather(vertexFloats, word + I(1)),
-                                gather(vertexFloats, word + I(2))};
+                    for (int v = 0; v < 3; ++v) { // the 16 bytes ending with the colour (the vertex's last)
+                        F q[4];
+                        gatherQuadsStrided(vertexFloats + kColorFloat - 1, index[v], std::size_t(kClipVertexFloats), q);
+                        C[v] = {q[1], q[2], q[3]};
                     }
                     const vvec3<W> colorSum = (C[0] + C[1]) + C[2];
                     const vvec3<W> color = {colorSum.x / F(3.0f), colorSum.y / F(3.0f), colorSum.z / F(3.0f)};
