@@ -89,7 +89,11 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         const F old = F::load(tile.depth + o);
         const I oldSlot = I::load(tile.slot + o);
         const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
-        if (none(pass)) return;
+        // A flat colour costs less to store unchanged than a mispredicted
+        // branch on the depth test (an edge's rows, a hidden layer's).
+        if constexpr (S != Shading::Flat) {
+            if (none(pass)) return;
+        }
         select(pass, z, old).store(tile.depth + o);
         select(pass, slotLanes, oldSlot).store(tile.slot + o);
         in.dx = dx;
