@@ -256,11 +256,11 @@ int planVisits(TileScratch& s, const Gathered& g, std::uint64_t tileArea, TileBi
         // The back faces' slots are interleaved with the front faces'.
         bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, fronts, 1, direction, g.vertexColors};
         bins[1] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit + fronts, count - fronts, 1,
-                   SlotOrder::Any, g.vertexColors};
+                   SlotOrder::Any, g.vertexColors, false};
         return 2;
     }
     for (std::uint32_t n = 0; n < std::uint32_t(count); ++n) visit[n] = reversed ? std::uint32_t(count) - 1 - n : n;
-    bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, count, 1, direction, g.vertexColors};
+    bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, count, 1, direction, g.vertexColors, false};
     return 1;
 }
 

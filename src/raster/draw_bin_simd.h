@@ -26,9 +26,9 @@ inline constexpr std::size_t kPrefetchAhead = 8;
 // draw(i) for each i = bin.visit[n] in turn but those that bin.nearest
 // shows to be hidden behind the tile's depth bound (counted, never read),
 // prefetching a few triangles ahead, and bounds the tile's depth every
-// kBoundEvery triangles and after the last (so a second call, say the back
-// faces after the front ones, starts with a tight bound; a scan stops at the
-// first empty pixel).
+// kBoundEvery triangles and, when bin.drawnAfter, after the last (so a
+// second call, say the back faces after the front ones, starts with a tight
+// bound; a scan stops at the first empty pixel).
 //
 // What is prefetched: both lines of each record 2 kPrefetchAhead triangles
 // ahead, and kPrefetchAhead ahead, through the by then cached second line,
@@ -75,7 +75,7 @@ template<int W, SlotOrder O, class Draw>
         else ++counters.hiddenByTileDepth;
         if ((n + 1) % kBoundEvery == 0) boundTileDepth<W>(tile);
     }
-    if (count % kBoundEvery != 0) boundTileDepth<W>(tile);
+    if (bin.drawnAfter && count % kBoundEvery != 0) boundTileDepth<W>(tile);
 }
 
 // Calls body(std::integral_constant<SlotOrder, o>{}): one switch from the

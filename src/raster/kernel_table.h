@@ -87,6 +87,9 @@ struct TileBin {
     // Some of params may have vertexColors set; false: none has, and
     // rasterizeAndShade runs without the code for them.
     bool vertexColors = true;
+    // Another call draws into the tile after this one: bound its depth after
+    // the last triangle too (drawBin), for that call to skip with.
+    bool drawnAfter = true;
 };
 
 
