@@ -45,6 +45,14 @@ struct VectorProbe {
     void (*quads)(const float* records, const std::int32_t* index, float* out, std::size_t n);
     // storeTriples of planes[j n + i] (j < 3, i < n) into out[3 i + j].
     void (*interleave)(const float* planes, float* out, std::size_t n);
+    // loadTriples on floats over 3 n packed floats: out[j n + i] = float j of triple i.
+    void (*floatTriples)(const float* words, float* out, std::size_t n);
+    // storeQuads of planes[j n + i] (j < 4, i < n) into out[4 i + j].
+    void (*quadInterleave)(const float* planes, float* out, std::size_t n);
+    // storeRecords13 of planes[j n + i] (j < 13, i < n) into out[13 i + j].
+    void (*records13)(const float* planes, float* out, std::size_t n);
+    // storeBytes of a[i] into out[i].
+    void (*bytes)(const std::int32_t* a, std::uint8_t* out, std::size_t n);
     // The window of loadRows4 at plane + at, stride elements a row: loaded
     // into out[0 .. W), float and uint32; then storeRows4 of the loaded
     // lanes + 1 into the same window of the planes.

@@ -160,6 +160,36 @@ template<int W> struct ProbeImpl {
             storeTriples(out + 3 * i, F::load(planes + i), F::load(planes + n + i), F::load(planes + 2 * n + i));
     }
 
+    static void floatTriples(const float* words, float* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            F v[3];
+            loadTriples(words + 3 * i, v);
+            for (int j = 0; j < 3; ++j) v[j].store(out + std::size_t(j) * n + i);
+        }
+    }
+
+    static void quadInterleave(const float* planes, float* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W)
+            storeQuads(out + 4 * i, F::load(planes + i), F::load(planes + n + i), F::load(planes + 2 * n + i),
+                       F::load(planes + 3 * n + i));
+    }
+
+    static void records13(const float* planes, float* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            F v[13];
+            for (int j = 0; j < 13; ++j) v[j] = F::load(planes + std::size_t(j) * n + i);
+            storeRecords13(out + 13 * i, v);
+        }
+    }
+
+    static void bytes(const std::int32_t* a, std::uint8_t* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) storeBytes(out + i, I::load(a + i));
+    }
+
     static void rows4(float* plane, std::uint32_t* planeInt, std::size_t at, std::size_t stride, float* out,
                       std::uint32_t* outInt)
     {
@@ -174,7 +204,7 @@ template<int W> struct ProbeImpl {
     static constexpr VectorProbe table()
     {
         return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce,
-                &masked, &triples, &quads, &interleave, &rows4};
+                &masked, &triples, &quads, &interleave, &floatTriples, &quadInterleave, &records13, &bytes, &rows4};
     }
 };
 

@@ -180,6 +180,13 @@ inline void loadTriples(const std::uint32_t* p, vint<16> v[3])
     for (int j = 0; j < 3; ++j) v[j] = vint<16>(permuteThree(a, b, c, kTripleShuffle, j));
 }
 
+// The same on floats (packed glm::vec3 positions, say), in the float domain.
+inline void loadTriples(const float* p, vfloat<16> v[3])
+{
+    const __m512 a = _mm512_loadu_ps(p), b = _mm512_loadu_ps(p + 16), c = _mm512_loadu_ps(p + 32);
+    for (int j = 0; j < 3; ++j) v[j] = vfloat<16>(permuteThree(a, b, c, kTripleShuffle, j));
+}
+
 // gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
 // records (ScreenVertex, say) by one 16-byte load each and a transpose,
 // instead of four gathers.
@@ -228,6 +235,90 @@ inline constexpr ThreeVectorPermute kTripleInterleave = [] {
 inline void storeTriples(float* p, vfloat<16> a, vfloat<16> b, vfloat<16> c)
 {
     for (int k = 0; k < 3; ++k) _mm512_storeu_ps(p + 16 * k, permuteThree(a.m, b.m, c.m, kTripleInterleave, k));
+}
+
+// storeQuads: p[4 i + j] = lane i of plane j (a, b, c, d), j < 4: four
+// planes as W contiguous 16-byte records (ScreenVertex, say; integer words
+// bit-cast to float), the inverse of gatherQuads' transpose. Output vector k
+// holds lanes 4 k .. 4 k + 3, its word w lane 4 k + w / 4 of plane w % 4: one
+// permute takes a and b (at even and odd w), the same permute c and d, and a
+// blend takes w % 4 >= 2 from the second.
+struct QuadInterleave {
+    alignas(64) std::int32_t lane[4][16]; // the source of output word 16 k + w, b's (d's) lanes numbered 16 ..
+};
+inline constexpr QuadInterleave kQuadInterleave = [] {
+    QuadInterleave t{};
+    for (int k = 0; k < 4; ++k)
+        for (int w = 0; w < 16; ++w) t.lane[k][w] = 4 * k + w / 4 + (w % 2 ? 16 : 0);
+    return t;
+}();
+
+inline void storeQuads(float* p, vfloat<16> a, vfloat<16> b, vfloat<16> c, vfloat<16> d)
+{
+    for (int k = 0; k < 4; ++k) {
+        const __m512i lane = _mm512_load_si512(kQuadInterleave.lane[k]);
+        const __m512 ab = _mm512_permutex2var_ps(a.m, lane, b.m), cd = _mm512_permutex2var_ps(c.m, lane, d.m);
+        _mm512_storeu_ps(p + 16 * k, _mm512_mask_blend_ps(__mmask16(0xcccc), ab, cd));
+    }
+}
+
+// A 4 x 4 transpose in each 128-bit part: word j of part k of s[m] is
+// plane j (a, b, c, d) of lane 4 k + m.
+inline void transpose4InParts(__m512 a, __m512 b, __m512 c, __m512 d, __m512 s[4])
+{
+    const auto lo = [](__m512 x, __m512 y) {
+        return _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(x), _mm512_castps_pd(y)));
+    };
+    const auto hi = [](__m512 x, __m512 y) {
+        return _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(x), _mm512_castps_pd(y)));
+    };
+    const __m512 t0 = _mm512_unpacklo_ps(a, b), t1 = _mm512_unpackhi_ps(a, b);
+    const __m512 t2 = _mm512_unpacklo_ps(c, d), t3 = _mm512_unpackhi_ps(c, d);
+    s[0] = lo(t0, t2), s[1] = hi(t0, t2), s[2] = lo(t1, t3), s[3] = hi(t1, t3);
+}
+
+// storeRecords13: p[13 i + j] = v[j] lane i, j < 13: thirteen planes as W
+// contiguous 52-byte records (ClipVertex, say). A 16 x 16 transpose with
+// planes 13 .. 15 left out puts lane i's record in words 0 .. 12 of one
+// vector (words 13 .. 15 junk); the vectors are stored at p + 13 i in lane
+// order, so that each record's store overwrites the junk of the one before,
+// and the last as 8 + 4 + 1 words: nothing outside p[0 .. 13 W) is written.
+// (Plain stores: a masked store of the last costs more than the three.)
+inline void storeRecords13(float* p, const vfloat<16> v[13])
+{
+    // Planes 4 g .. 4 g + 3 of lane 4 k + m in part k of u[4 g + m].
+    __m512 u[16];
+    for (int g = 0; g < 3; ++g) transpose4InParts(v[4 * g].m, v[4 * g + 1].m, v[4 * g + 2].m, v[4 * g + 3].m, u + 4 * g);
+    // Plane 12 alone: word 0 of part k of u[12 + m] is lane 4 k + m.
+    u[12] = v[12].m;
+    u[13] = _mm512_permute_ps(v[12].m, 1);
+    u[14] = _mm512_permute_ps(v[12].m, 2);
+    u[15] = _mm512_permute_ps(v[12].m, 3);
+    // A 4 x 4 transpose of the 128-bit parts of u[m], u[4 + m], u[8 + m],
+    // u[12 + m]: record[4 k + m] is part k of each.
+    __m512 record[16];
+    for (int m = 0; m < 4; ++m) {
+        const __m512 ab01 = _mm512_shuffle_f32x4(u[m], u[4 + m], _MM_SHUFFLE(1, 0, 1, 0));
+        const __m512 ab23 = _mm512_shuffle_f32x4(u[m], u[4 + m], _MM_SHUFFLE(3, 2, 3, 2));
+        const __m512 cd01 = _mm512_shuffle_f32x4(u[8 + m], u[12 + m], _MM_SHUFFLE(1, 0, 1, 0));
+        const __m512 cd23 = _mm512_shuffle_f32x4(u[8 + m], u[12 + m], _MM_SHUFFLE(3, 2, 3, 2));
+        record[m] = _mm512_shuffle_f32x4(ab01, cd01, _MM_SHUFFLE(2, 0, 2, 0));
+        record[4 + m] = _mm512_shuffle_f32x4(ab01, cd01, _MM_SHUFFLE(3, 1, 3, 1));
+        record[8 + m] = _mm512_shuffle_f32x4(ab23, cd23, _MM_SHUFFLE(2, 0, 2, 0));
+        record[12 + m] = _mm512_shuffle_f32x4(ab23, cd23, _MM_SHUFFLE(3, 1, 3, 1));
+    }
+    for (int i = 0; i < 15; ++i) _mm512_storeu_ps(p + 13 * i, record[i]);
+    float* last = p + 13 * 15;
+    _mm256_storeu_ps(last, _mm512_castps512_ps256(record[15]));
+    _mm_storeu_ps(last + 8, _mm512_extractf32x4_ps(record[15], 2));
+    _mm_store_ss(last + 12, _mm512_extractf32x4_ps(record[15], 3));
+}
+
+// storeBytes: p[i] = the low byte of lane i (std::uint8_t(lane), truncating),
+// i < W: outcodes, say.
+inline void storeBytes(std::uint8_t* p, vint<16> v)
+{
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm512_cvtepi32_epi8(v.m));
 }
 
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of

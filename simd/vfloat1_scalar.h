@@ -127,12 +127,34 @@ inline void loadTriples(const std::uint32_t* p, vint<1> v[3])
 {
     for (int j = 0; j < 3; ++j) v[j] = std::int32_t(p[j]);
 }
+inline void loadTriples(const float* p, vfloat<1> v[3])
+{
+    for (int j = 0; j < 3; ++j) v[j] = p[j];
+}
 
 // storeTriples: p[3 i + j] = v[j] lane i (the SIMD headers interleave W).
 inline void storeTriples(float* p, vfloat<1> a, vfloat<1> b, vfloat<1> c)
 {
     a.store(p), b.store(p + 1), c.store(p + 2);
 }
+
+// storeQuads: p[4 i + j] = lane i of plane j (a, b, c, d), j < 4 (the SIMD
+// headers transpose W); by memcpy: the words may hold integers.
+inline void storeQuads(float* p, vfloat<1> a, vfloat<1> b, vfloat<1> c, vfloat<1> d)
+{
+    __builtin_memcpy(p, &a.m, 4), __builtin_memcpy(p + 1, &b.m, 4);
+    __builtin_memcpy(p + 2, &c.m, 4), __builtin_memcpy(p + 3, &d.m, 4);
+}
+
+// storeRecords13: p[13 i + j] = v[j] lane i, j < 13 (the SIMD headers
+// transpose W).
+inline void storeRecords13(float* p, const vfloat<1> v[13])
+{
+    for (int j = 0; j < 13; ++j) v[j].store(p + j);
+}
+
+// storeBytes: p[i] = the low byte of lane i (std::uint8_t(lane), truncating).
+inline void storeBytes(std::uint8_t* p, vint<1> v) { *p = std::uint8_t(v.m); }
 
 // loadRows4 / storeRows4 (see the SIMD headers): lane k is
 // p[(k / 4) stride + k % 4], here just p[0] (the kernels use them at W >= 4).

@@ -189,6 +189,18 @@ inline void loadTriples(const std::uint32_t* p, vint<4> v[3])
     v[2] = vint<4>(_mm_shuffle_epi32(m2, _MM_SHUFFLE(3, 0, 1, 2)));
 }
 
+// The same on floats (packed glm::vec3 positions, say), in the float domain.
+inline void loadTriples(const float* p, vfloat<4> v[3])
+{
+    const __m128 a = _mm_loadu_ps(p), b = _mm_loadu_ps(p + 4), c = _mm_loadu_ps(p + 8);
+    const __m128 m0 = _mm_blend_ps(_mm_blend_ps(a, b, 0b0100), c, 0b0010); // a0 c1 b2 a3
+    const __m128 m1 = _mm_blend_ps(_mm_blend_ps(a, b, 0b1001), c, 0b0100); // b0 a1 c2 b3
+    const __m128 m2 = _mm_blend_ps(_mm_blend_ps(a, b, 0b0010), c, 0b1001); // c0 b1 a2 c3
+    v[0] = vfloat<4>(_mm_shuffle_ps(m0, m0, _MM_SHUFFLE(1, 2, 3, 0)));
+    v[1] = vfloat<4>(_mm_shuffle_ps(m1, m1, _MM_SHUFFLE(2, 3, 0, 1)));
+    v[2] = vfloat<4>(_mm_shuffle_ps(m2, m2, _MM_SHUFFLE(3, 0, 1, 2)));
+}
+
 // gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
 // records (ScreenVertex, say) by one 16-byte load each and a transpose,
 // instead of four gathers.
@@ -213,6 +225,40 @@ inline void storeTriples(float* p, vfloat<4> a, vfloat<4> b, vfloat<4> c)
     _mm_storeu_ps(p, _mm_shuffle_ps(abLow, caLow, _MM_SHUFFLE(3, 0, 1, 0)));
     _mm_storeu_ps(p + 4, _mm_shuffle_ps(bcLow, abHigh, _MM_SHUFFLE(1, 0, 3, 2)));
     _mm_storeu_ps(p + 8, _mm_shuffle_ps(caHigh, bcHigh, _MM_SHUFFLE(3, 2, 3, 0)));
+}
+
+// storeQuads: p[4 i + j] = lane i of plane j (a, b, c, d), j < 4: four
+// planes as W contiguous 16-byte records (ScreenVertex, say; integer words
+// bit-cast to float), the inverse of gatherQuads' transpose.
+inline void storeQuads(float* p, vfloat<4> a, vfloat<4> b, vfloat<4> c, vfloat<4> d)
+{
+    _MM_TRANSPOSE4_PS(a.m, b.m, c.m, d.m);
+    _mm_storeu_ps(p, a.m), _mm_storeu_ps(p + 4, b.m), _mm_storeu_ps(p + 8, c.m), _mm_storeu_ps(p + 12, d.m);
+}
+
+// storeRecords13: p[13 i + j] = v[j] lane i, j < 13: thirteen planes as W
+// contiguous 52-byte records (ClipVertex, say). Planes 0 .. 11 by three
+// 4 x 4 transposes, stored 4 words at a time; plane 12 word by word.
+inline void storeRecords13(float* p, const vfloat<4> v[13])
+{
+    for (int g = 0; g < 3; ++g) {
+        __m128 r0 = v[4 * g].m, r1 = v[4 * g + 1].m, r2 = v[4 * g + 2].m, r3 = v[4 * g + 3].m;
+        _MM_TRANSPOSE4_PS(r0, r1, r2, r3); // r[i]: planes 4 g .. 4 g + 3 of lane i
+        _mm_storeu_ps(p + 4 * g, r0), _mm_storeu_ps(p + 13 + 4 * g, r1);
+        _mm_storeu_ps(p + 26 + 4 * g, r2), _mm_storeu_ps(p + 39 + 4 * g, r3);
+    }
+    _mm_store_ss(p + 12, v[12].m);
+    const int w1 = _mm_extract_ps(v[12].m, 1), w2 = _mm_extract_ps(v[12].m, 2), w3 = _mm_extract_ps(v[12].m, 3);
+    __builtin_memcpy(p + 25, &w1, 4), __builtin_memcpy(p + 38, &w2, 4), __builtin_memcpy(p + 51, &w3, 4);
+}
+
+// storeBytes: p[i] = the low byte of lane i (std::uint8_t(lane), truncating),
+// i < W: outcodes, say. A byte shuffle gathers the four low bytes.
+inline void storeBytes(std::uint8_t* p, vint<4> v)
+{
+    const __m128i lowBytes = _mm_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1);
+    const int bytes = _mm_cvtsi128_si32(_mm_shuffle_epi8(v.m, lowBytes));
+    __builtin_memcpy(p, &bytes, 4);
 }
 
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of

@@ -165,6 +165,18 @@ inline void loadTriples(const std::uint32_t* p, vint<8> v[3])
     v[2] = vint<8>(_mm256_permutevar8x32_epi32(m2, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)));
 }
 
+// The same on floats (packed glm::vec3 positions, say), in the float domain.
+inline void loadTriples(const float* p, vfloat<8> v[3])
+{
+    const __m256 a = _mm256_loadu_ps(p), b = _mm256_loadu_ps(p + 8), c = _mm256_loadu_ps(p + 16);
+    const __m256 m0 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0b10010010), c, 0b00100100);
+    const __m256 m1 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0b00100100), c, 0b01001001);
+    const __m256 m2 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0b01001001), c, 0b10010010);
+    v[0] = vfloat<8>(_mm256_permutevar8x32_ps(m0, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5)));
+    v[1] = vfloat<8>(_mm256_permutevar8x32_ps(m1, _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6)));
+    v[2] = vfloat<8>(_mm256_permutevar8x32_ps(m2, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)));
+}
+
 // gatherQuads: lane i of v[j] reads p[4 index_i + j], j < 4: W 16-byte
 // records (ScreenVertex, say) by one 16-byte load each and a transpose,
 // instead of four gathers.
@@ -214,6 +226,72 @@ inline void storeTriples(float* p, vfloat<8> a, vfloat<8> b, vfloat<8> c)
         v = _mm256_blendv_ps(v, _mm256_permutevar8x32_ps(c.m, lane), fromC);
         _mm256_storeu_ps(p + 8 * k, v);
     }
+}
+
+// A 4 x 4 transpose in each 128-bit half: word j of half h of s[m] is
+// plane j (a, b, c, d) of lane 4 h + m.
+inline void transpose4InHalves(__m256 a, __m256 b, __m256 c, __m256 d, __m256 s[4])
+{
+    const __m256 t0 = _mm256_unpacklo_ps(a, b), t1 = _mm256_unpackhi_ps(a, b);
+    const __m256 t2 = _mm256_unpacklo_ps(c, d), t3 = _mm256_unpackhi_ps(c, d);
+    s[0] = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+    s[1] = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+    s[2] = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+    s[3] = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+}
+
+// storeQuads: p[4 i + j] = lane i of plane j (a, b, c, d), j < 4: four
+// planes as W contiguous 16-byte records (ScreenVertex, say; integer words
+// bit-cast to float), the inverse of gatherQuads' transpose. After the
+// transpose in halves, output vector k holds the records of lanes 2 k and 2 k + 1.
+inline void storeQuads(float* p, vfloat<8> a, vfloat<8> b, vfloat<8> c, vfloat<8> d)
+{
+    __m256 s[4];
+    transpose4InHalves(a.m, b.m, c.m, d.m, s);
+    _mm256_storeu_ps(p, _mm256_permute2f128_ps(s[0], s[1], 0x20));
+    _mm256_storeu_ps(p + 8, _mm256_permute2f128_ps(s[2], s[3], 0x20));
+    _mm256_storeu_ps(p + 16, _mm256_permute2f128_ps(s[0], s[1], 0x31));
+    _mm256_storeu_ps(p + 24, _mm256_permute2f128_ps(s[2], s[3], 0x31));
+}
+
+// storeRecords13: p[13 i + j] = v[j] lane i, j < 13: thirteen planes as W
+// contiguous 52-byte records (ClipVertex, say). An 8 x 8 transpose of planes
+// 0 .. 7 gives lane i's words 0 .. 7, another of planes 8 .. 12 (13 .. 15
+// left out) its words 8 .. 12 and 3 junk words; these are stored at
+// p + 13 i + 8 before the next record, which overwrites the junk. The last
+// record's words 8 .. 12 are stored as 4 + 1, so nothing outside
+// p[0 .. 13 W) is written.
+inline void storeRecords13(float* p, const vfloat<8> v[13])
+{
+    __m256 s[16];
+    for (int g = 0; g < 3; ++g) // planes 4 g .. 4 g + 3 of lane 4 h + m in half h of s[4 g + m]
+        transpose4InHalves(v[4 * g].m, v[4 * g + 1].m, v[4 * g + 2].m, v[4 * g + 3].m, s + 4 * g);
+    // Plane 12 alone: word 0 of half h of s[12 + m] is lane 4 h + m.
+    s[12] = v[12].m;
+    s[13] = _mm256_permute_ps(v[12].m, 1);
+    s[14] = _mm256_permute_ps(v[12].m, 2);
+    s[15] = _mm256_permute_ps(v[12].m, 3);
+    for (int i = 0; i < 8; ++i) {
+        const int m = i % 4, half = i < 4 ? 0x20 : 0x31; // lane i is half i / 4 of s[.. + m]
+        _mm256_storeu_ps(p + 13 * i, _mm256_permute2f128_ps(s[m], s[4 + m], half));
+        if (i < 7) {
+            _mm256_storeu_ps(p + 13 * i + 8, _mm256_permute2f128_ps(s[8 + m], s[12 + m], half));
+        } else {
+            _mm_storeu_ps(p + 13 * i + 8, _mm256_extractf128_ps(s[8 + m], 1));
+            _mm_store_ss(p + 13 * i + 12, _mm256_extractf128_ps(s[12 + m], 1));
+        }
+    }
+}
+
+// storeBytes: p[i] = the low byte of lane i (std::uint8_t(lane), truncating),
+// i < W: outcodes, say. A byte shuffle gathers each half's four low bytes.
+inline void storeBytes(std::uint8_t* p, vint<8> v)
+{
+    const __m256i lowBytes = _mm256_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+                                              0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1);
+    const __m256i low = _mm256_shuffle_epi8(v.m, lowBytes);
+    const __m128i bytes = _mm_unpacklo_epi32(_mm256_castsi256_si128(low), _mm256_extracti128_si256(low, 1));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(p), bytes);
 }
 
 // loadRows4 / storeRows4: a window of pixels 4 wide in consecutive rows of

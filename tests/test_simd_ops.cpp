@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
@@ -381,6 +383,74 @@ TEST_P(SimdOps, LoadTriplesSplitsPackedTriangles)
     probe->triples(words.data(), out.data(), kN);
     for (std::size_t i = 0; i < kN; ++i)
         for (std::size_t j = 0; j < 3; ++j) ASSERT_EQ(out[j * kN + i], words[3 * i + j]) << "triple " << i << ", word " << j;
+}
+
+// Words of every bit pattern (NaNs with payloads, signalling ones, denormals,
+// integers seen as floats: the vertex stage moves ScreenVertex's int32 x, y
+// as floats), all distinct: the data movers must carry bits, not values.
+std::vector<float> distinctWords(std::size_t n, std::uint32_t seed)
+{
+    std::vector<float> w(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t bits = (std::uint32_t(k) * 2654435761u) ^ seed; // odd multiplier: a bijection of k
+        std::memcpy(&w[k], &bits, 4);
+    }
+    return w;
+}
+
+std::uint32_t bitsOf(float f)
+{
+    std::uint32_t b;
+    std::memcpy(&b, &f, 4);
+    return b;
+}
+
+TEST_P(SimdOps, LoadTriplesOnFloatsSplitsPackedVectors)
+{
+    const std::vector<float> words = distinctWords(3 * kN, 0x7fc00001u);
+    std::vector<float> out(3 * kN, 0.0f);
+    probe->floatTriples(words.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i)
+        for (std::size_t j = 0; j < 3; ++j)
+            ASSERT_EQ(bitsOf(out[j * kN + i]), bitsOf(words[3 * i + j])) << "triple " << i << ", float " << j;
+}
+
+// The record stores write p[0 .. R n) exactly: guard words on either side
+// stay as they were (the AVX-512 and AVX2 forms store overlapping vectors and
+// mask the last). n = 16 is one vector at W = 16.
+TEST_P(SimdOps, StoreQuadsAndRecords13InterleavePlanesIntoRecords)
+{
+    constexpr std::size_t kGuard = 32;
+    const float sentinel = std::bit_cast<float>(0xdeadbeefu);
+    for (std::size_t n : {std::size_t(16), kN}) {
+        for (std::size_t R : {std::size_t(4), std::size_t(13)}) {
+            const std::vector<float> planes = distinctWords(R * n, 0xff800003u ^ std::uint32_t(R));
+            std::vector<float> out(kGuard + R * n + kGuard, sentinel);
+            (R == 4 ? probe->quadInterleave : probe->records13)(planes.data(), out.data() + kGuard, n);
+            for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t j = 0; j < R; ++j)
+                    ASSERT_EQ(bitsOf(out[kGuard + R * i + j]), bitsOf(planes[j * n + i]))
+                        << R << "-word record " << i << " of " << n << ", word " << j;
+            for (std::size_t k = 0; k < kGuard; ++k) {
+                ASSERT_EQ(bitsOf(out[k]), 0xdeadbeefu) << R << "-word records: guard word " << k << " before";
+                ASSERT_EQ(bitsOf(out[kGuard + R * n + k]), 0xdeadbeefu) << R << "-word records: guard word " << k << " after";
+            }
+        }
+    }
+}
+
+TEST_P(SimdOps, StoreBytesKeepsEachLanesLowByte)
+{
+    std::vector<std::int32_t> a(kN);
+    std::mt19937 rng(11);
+    for (std::int32_t& x : a) x = std::int32_t(rng());
+    const std::int32_t edges[] = {0, 1, 127, 128, 255, 256, -1, -128, -129, 0x7fffffff, std::numeric_limits<std::int32_t>::min(), 0x1234abcd};
+    std::copy(std::begin(edges), std::end(edges), a.begin() + 3);
+    for (std::size_t i = 0; i < 64; ++i) a[100 + i] = std::int32_t(i); // small values, each lane position
+    std::vector<std::uint8_t> out(kN + 16, 0x5a);
+    probe->bytes(a.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) ASSERT_EQ(int(out[i]), int(std::uint8_t(a[i]))) << "lane " << i << " = " << a[i];
+    for (std::size_t k = kN; k < out.size(); ++k) ASSERT_EQ(int(out[k]), 0x5a) << "byte " << k << " past the end";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllIsas, SimdOps, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
