@@ -27,6 +27,8 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace phongrast;
 using phongrast::testing::randomSoup;
@@ -384,6 +386,55 @@ TEST_P(KernelEquivalence, VertexStageMatchesTheScalarOne)
             ASSERT_EQ(0, std::memcmp(&expected[i].eyeNormal, &actual[i].eyeNormal, sizeof(glm::vec3))) << "normal of " << i;
             if (i < torusVertices) { // the wild ones are lit at overflowing distances
                 for (int k = 0; k < 3; ++k) ASSERT_NEAR(expected[i].color[k], actual[i].color[k], 1e-5f) << "colour of " << i;
+            }
+        }
+    }
+}
+
+// The vertex stage writes the records of [begin, end) and nothing else:
+// a full group stores whole vectors of records (overlapping ones, the last
+// masked, for ClipVertex) and a tail group copies only its vertices, so the
+// records either side of the range, another thread's in the renderer, are
+// left as they were. Ranges start and end at and between multiples of W,
+// with and without vertex colours.
+TEST_P(KernelEquivalence, VertexStageWritesOnlyItsRange)
+{
+    const RenderOptions o = smallImage(64, 64);
+    Scene plain = *makeProceduralScene("torus:500", o.width, o.height), colored = plain;
+    phongrast::testing::addRandomColors(colored, 4);
+    const std::uint8_t kFill = 0xa5;
+    for (const Scene* scene : {&plain, &colored}) {
+        FrameContext frame;
+        makeFrameContext(*scene, o, frame);
+        const MeshFrame& mesh = frame.meshes[0];
+        const std::size_t n = mesh.mesh->positions.size();
+        ASSERT_GE(n, 64u);
+        std::vector<ClipVertex> all(n);
+        std::vector<ScreenVertex> allScreen(n);
+        std::vector<std::uint8_t> allCodes(n);
+        kernels().transformVertices(frame, mesh, 0, n, all.data(), allScreen.data(), allCodes.data());
+        for (const auto& [begin, end] : {std::pair<std::size_t, std::size_t>{0, 16}, {16, 48}, {0, 1}, {5, 6}, {3, 20},
+                                        {17, 47}, {32, 33}, {48, 63}, {n - 17, n}, {n - 1, n}, {0, n}}) {
+            std::vector<ClipVertex> out(n);
+            std::vector<ScreenVertex> screen(n);
+            std::vector<std::uint8_t> codes(n);
+            std::memset(out.data(), kFill, n * sizeof(ClipVertex));
+            std::memset(screen.data(), kFill, n * sizeof(ScreenVertex));
+            std::memset(codes.data(), kFill, n);
+            kernels().transformVertices(frame, mesh, begin, end, out.data(), screen.data(), codes.data());
+            for (std::size_t i = 0; i < n; ++i) {
+                const bool inside = i >= begin && i < end;
+                const auto bytesAre = [&](const void* p, std::size_t size, const void* want) {
+                    if (want) return std::memcmp(p, want, size) == 0;
+                    const auto* b = static_cast<const std::uint8_t*>(p);
+                    return std::all_of(b, b + size, [&](std::uint8_t x) { return x == kFill; });
+                };
+                ASSERT_TRUE(bytesAre(&out[i], sizeof(ClipVertex), inside ? &all[i] : nullptr))
+                    << "ClipVertex " << i << " after [" << begin << ", " << end << ")";
+                ASSERT_TRUE(bytesAre(&screen[i], sizeof(ScreenVertex), inside ? &allScreen[i] : nullptr))
+                    << "ScreenVertex " << i << " after [" << begin << ", " << end << ")";
+                ASSERT_TRUE(bytesAre(&codes[i], 1, inside ? &allCodes[i] : nullptr))
+                    << "outcode " << i << " after [" << begin << ", " << end << ")";
             }
         }
     }

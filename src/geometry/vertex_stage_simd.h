@@ -18,6 +18,16 @@
 
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
+// The vertex stage moves whole records as float words: positions, normals
+// and colours as packed float triples, ClipVertex as 13 floats in field
+// order, ScreenVertex as 4 words.
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+static_assert(sizeof(ClipVertex) == 13 * sizeof(float) && offsetof(ClipVertex, clip) == 0 &&
+              offsetof(ClipVertex, eyePos) == 4 * sizeof(float) && offsetof(ClipVertex, eyeNormal) == 7 * sizeof(float) &&
+              offsetof(ClipVertex, color) == 10 * sizeof(float));
+static_assert(sizeof(ScreenVertex) == 4 * sizeof(float) && offsetof(ScreenVertex, y) == 4 &&
+              offsetof(ScreenVertex, z) == 8 && offsetof(ScreenVertex, invW) == 12);
+
 // geometry/vertex_stage.h for W vertices at once. Clip and eye positions and
 // normals follow glm's operation order exactly (mat4 * vec4 is
 // (m0 x + m1 y) + (m2 z + m3 w), mat3 * vec3 is (m0 x + m1 y) + m2 z, no
@@ -52,35 +62,31 @@ void transformVerticesOf(const FrameContext& frame, const MeshFrame& mesh, std::
     PHONGRAST_DCHECK_LE(end, mesh.mesh->normals.size());
     for (std::size_t i = begin; i < end; i += W) {
         const int n = int(end - i < std::size_t(W) ? end - i : std::size_t(W));
-        struct {
-            alignas(64) float position[3][W];
-            alignas(64) float normal[3][W];
-        } in;
-        for (int k = 0; k < W; ++k) {
-            const std::size_t v = i + std::size_t(k < n ? k : 0); // tail lanes repeat a real vertex
-            // Members, not glm's operator[]: a template instantiated here
-            // would be compiled with this instruction set's flags.
-            in.position[0][k] = positions[v].x, in.position[1][k] = positions[v].y, in.position[2][k] = positions[v].z;
-            in.normal[0][k] = normals[v].x, in.normal[1][k] = normals[v].y, in.normal[2][k] = normals[v].z;
-        }
-        const F x = F::load(in.position[0]), y = F::load(in.position[1]), z = F::load(in.position[2]);
-        const F nx = F::load(in.normal[0]), ny = F::load(in.normal[1]), nz = F::load(in.normal[2]);
+        // Lane k's position, normal (and colour) from vertex i + k: a full
+        // group's 3 W packed floats by loadTriples; a tail group's vertices are
+        // first copied to a full group on the stack, the lanes past the end
+        // repeating vertex i.
+        const auto loadVec3s = [&](const glm::vec3* a) {
+            const float* from = reinterpret_cast<const float*>(a + i);
+            alignas(64) float tail[3 * W];
+            if (n < W) {
+                __builtin_memcpy(tail, from, std::size_t(n) * sizeof(glm::vec3));
+                for (int k = n; k < W; ++k) __builtin_memcpy(tail + 3 * k, from, sizeof(glm::vec3));
+                from = tail;
+            }
+            F v[3];
+            loadTriples(from, v);
+            return vvec3<W>{v[0], v[1], v[2]};
+        };
+        const vvec3<W> position = loadVec3s(positions), normal = loadVec3s(normals);
+        const F x = position.x, y = position.y, z = position.z;
+        const F nx = normal.x, ny = normal.y, nz = normal.z;
         const auto row4 = [&](const glm::mat4& M, int r) {
             return (F(M[0][r]) * x + F(M[1][r]) * y) + (F(M[2][r]) * z + F(M[3][r])); // w = 1
         };
-        // ClipVertex's fields, W lanes each, written out lane by lane below.
-        struct {
-            alignas(64) float clip[4][W];
-            alignas(64) float eyePos[3][W];
-            alignas(64) float eyeNormal[3][W];
-            alignas(64) float color[3][W];
-        } res;
         const F cx = row4(C, 0), cy = row4(C, 1), cz = row4(C, 2), cw = row4(C, 3);
-        cx.store(res.clip[0]), cy.store(res.clip[1]), cz.store(res.clip[2]), cw.store(res.clip[3]);
         const vvec3<W> P = {row4(E, 0), row4(E, 1), row4(E, 2)};
         // projectVertex, operation by operation.
-        alignas(64) float screenZ[2][W];
-        alignas(64) std::int32_t screenXY[2][W];
         const F invW = F(1.0f) / cw;
         const auto snap = [&](F pixels) {
             F s = pixels * F(float(kSubpixelScale));
@@ -88,10 +94,9 @@ void transformVerticesOf(const FrameContext& frame, const MeshFrame& mesh, std::
             s = select(s > maxFixed, maxFixed, s);
             return toInt(round(s)); // lrint: ties to even
         };
-        snap((cx * invW * F(0.5f) + F(0.5f)) * width).store(screenXY[0]);
-        snap((F(0.5f) - cy * invW * F(0.5f)) * height).store(screenXY[1]);
-        (cz * invW).store(screenZ[0]);
-        invW.store(screenZ[1]);
+        const I sx = snap((cx * invW * F(0.5f) + F(0.5f)) * width);
+        const I sy = snap((F(0.5f) - cy * invW * F(0.5f)) * height);
+        const F sz = cz * invW;
         // computeOutcodes: outcode() plane by plane (NaN counts as outside),
         // kNonFinite when a clip or eye coordinate is inf or NaN (x - x != 0).
         const auto outside = [](F distance, int plane) { return select(distance >= F(0.0f), I(0), I(1 << plane)); };
@@ -100,8 +105,7 @@ void transformVerticesOf(const FrameContext& frame, const MeshFrame& mesh, std::
         const auto finite = [](F v) { return (v - v) == F(0.0f); };
         const vbool<W> allFinite = finite(cx) & finite(cy) & finite(cz) & finite(cw) & finite(P.x) & finite(P.y) &
                                    finite(P.z);
-        alignas(64) std::int32_t codes[W];
-        select(allFinite, code, I(kNonFinite)).store(codes);
+        const I codes = select(allFinite, code, I(kNonFinite));
         const vvec3<W> n3 = {(F(Nm[0][0]) * nx + F(Nm[1][0]) * ny) + F(Nm[2][0]) * nz,
                              (F(Nm[0][1]) * nx + F(Nm[1][1]) * ny) + F(Nm[2][1]) * nz,
                              (F(Nm[0][2]) * nx + F(Nm[1][2]) * ny) + F(Nm[2][2]) * nz};
@@ -110,30 +114,32 @@ void transformVerticesOf(const FrameContext& frame, const MeshFrame& mesh, std::
         const F safeLen = select(hasLength, len, F(1.0f));
         const vvec3<W> N = select(hasLength, vvec3<W>{n3.x / safeLen, n3.y / safeLen, n3.z / safeLen},
                                   vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
-        P.x.store(res.eyePos[0]), P.y.store(res.eyePos[1]), P.z.store(res.eyePos[2]);
-        N.x.store(res.eyeNormal[0]), N.y.store(res.eyeNormal[1]), N.z.store(res.eyeNormal[2]);
         vvec3<W> color = {F(0.0f), F(0.0f), F(0.0f)};
         if constexpr (Colored) {
-            const glm::vec3* colors = mesh.mesh->colors.data(); // one per position (validated)
-            alignas(64) float rgb[3][W];
-            for (int k = 0; k < W; ++k) {
-                const std::size_t v = i + std::size_t(k < n ? k : 0);
-                rgb[0][k] = colors[v].x, rgb[1][k] = colors[v].y, rgb[2][k] = colors[v].z;
-            }
-            const vvec3<W> albedo = {F::load(rgb[0]), F::load(rgb[1]), F::load(rgb[2])};
+            const vvec3<W> albedo = loadVec3s(mesh.mesh->colors.data()); // one per position (validated)
             color = gouraud ? shadePointsColored(lighting, P, N, albedo) : albedo;
         } else if (gouraud) {
             color = shadePoints(lighting, P, N);
         }
-        color.x.store(res.color[0]), color.y.store(res.color[1]), color.z.store(res.color[2]);
-        for (int k = 0; k < n; ++k) {
-            ClipVertex& v = out[i + std::size_t(k)];
-            v.clip = {res.clip[0][k], res.clip[1][k], res.clip[2][k], res.clip[3][k]};
-            v.eyePos = {res.eyePos[0][k], res.eyePos[1][k], res.eyePos[2][k]};
-            v.eyeNormal = {res.eyeNormal[0][k], res.eyeNormal[1][k], res.eyeNormal[2][k]};
-            v.color = {res.color[0][k], res.color[1][k], res.color[2][k]};
-            screen[i + std::size_t(k)] = {screenXY[0][k], screenXY[1][k], screenZ[0][k], screenZ[1][k]};
-            outcodes[i + std::size_t(k)] = std::uint8_t(codes[k]);
+        // The records: a full group's straight into out, screen and outcodes
+        // by transposing stores (ScreenVertex's int32 x, y moved as float
+        // words), a tail group's first into a full group on the stack, of
+        // which the first n vertices are copied.
+        const F record[13] = {cx, cy, cz, cw, P.x, P.y, P.z, N.x, N.y, N.z, color.x, color.y, color.z};
+        const auto store = [&](float* records, float* screenWords, std::uint8_t* codeBytes) {
+            storeRecords13(records, record);
+            storeQuads(screenWords, asFloat(sx), asFloat(sy), sz, invW);
+            storeBytes(codeBytes, codes);
+        };
+        if (n == W) {
+            store(reinterpret_cast<float*>(out + i), reinterpret_cast<float*>(screen + i), outcodes + i);
+        } else {
+            alignas(64) float tailOut[13 * W], tailScreen[4 * W];
+            alignas(64) std::uint8_t tailCodes[W];
+            store(tailOut, tailScreen, tailCodes);
+            __builtin_memcpy(out + i, tailOut, std::size_t(n) * sizeof(ClipVertex));
+            __builtin_memcpy(screen + i, tailScreen, std::size_t(n) * sizeof(ScreenVertex));
+            __builtin_memcpy(outcodes + i, tailCodes, std::size_t(n));
         }
     }
 }
