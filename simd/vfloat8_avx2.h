@@ -298,11 +298,16 @@ inline void storeRecords13(float* p, const vfloat<8> v[13])
     s[13] = _mm256_permute_ps(v[12].m, 1);
     s[14] = _mm256_permute_ps(v[12].m, 2);
     s[15] = _mm256_permute_ps(v[12].m, 3);
+    // Lane i is half i / 4 of s[.. + m] (the permute's selector must be a
+    // literal: a variable one compiles only when the loop is unrolled).
+    const auto halves = [](int i, __m256 a, __m256 b) {
+        return i < 4 ? _mm256_permute2f128_ps(a, b, 0x20) : _mm256_permute2f128_ps(a, b, 0x31);
+    };
     for (int i = 0; i < 8; ++i) {
-        const int m = i % 4, half = i < 4 ? 0x20 : 0x31; // lane i is half i / 4 of s[.. + m]
-        _mm256_storeu_ps(p + 13 * i, _mm256_permute2f128_ps(s[m], s[4 + m], half));
+        const int m = i % 4;
+        _mm256_storeu_ps(p + 13 * i, halves(i, s[m], s[4 + m]));
         if (i < 7) {
-            _mm256_storeu_ps(p + 13 * i + 8, _mm256_permute2f128_ps(s[8 + m], s[12 + m], half));
+            _mm256_storeu_ps(p + 13 * i + 8, halves(i, s[8 + m], s[12 + m]));
         } else {
             _mm_storeu_ps(p + 13 * i + 8, _mm256_extractf128_ps(s[8 + m], 1));
             _mm_store_ss(p + 13 * i + 12, _mm256_extractf128_ps(s[12 + m], 1));

@@ -393,7 +393,7 @@ TEST_P(KernelEquivalence, VertexStageMatchesTheScalarOne)
 
 // The vertex stage writes the records of [begin, end) and nothing else:
 // a full group stores whole vectors of records (overlapping ones, the last
-// masked, for ClipVertex) and a tail group copies only its vertices, so the
+// in shorter pieces, for ClipVertex) and a tail group copies only its vertices, so the
 // records either side of the range, another thread's in the renderer, are
 // left as they were. Ranges start and end at and between multiples of W,
 // with and without vertex colours.

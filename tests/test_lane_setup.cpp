@@ -276,6 +276,11 @@ TEST_P(LaneSetup, VertexPointersAcrossAFourGibibyteBoundary)
         if (region != MAP_FAILED && region != want) munmap(region, bytes), region = MAP_FAILED; // old kernel: a hint only
     }
     if (region == MAP_FAILED) GTEST_SKIP() << "no free region around a 4 GiB boundary could be mapped here";
+    struct Unmap { // also when an assertion below returns early
+        void* region;
+        std::size_t bytes;
+        ~Unmap() { munmap(region, bytes); }
+    } unmap{region, bytes};
     const std::uintptr_t boundary = (reinterpret_cast<std::uintptr_t>(region) + bytes / 2);
     auto* vertices = reinterpret_cast<ClipVertex*>(boundary - (2 * count / 3) * sizeof(ClipVertex));
     std::vector<ScreenVertex> screen(count);
@@ -300,7 +305,6 @@ TEST_P(LaneSetup, VertexPointersAcrossAFourGibibyteBoundary)
         ASSERT_EQ(r.vertex[2], v2) << "record " << k;
         for (const ClipVertex* v : r.vertex) beyond += reinterpret_cast<std::uintptr_t>(v) >= boundary;
     }
-    munmap(region, bytes);
     EXPECT_GT(p.written, 1000u);
     EXPECT_GT(beyond, 300u) << "vertices on both sides of the boundary";
 }

@@ -325,9 +325,10 @@ TEST_P(SimdOps, GatherQuadsTransposesRecords)
 {
     const VectorProbe* probe = vectorProbe(GetParam());
     constexpr std::size_t kRecords = 1000;
-    // Enough words for the strided reads too: stride 13 from word 2, the
-    // last record's run ending at word 13 (kRecords - 1) + 5.
-    std::vector<float> records(13 * kRecords);
+    // Exactly the words of the strided reads (stride 13 from word 2): the
+    // last record's run ends the buffer, so a read past it would show under
+    // AddressSanitizer. The stride-4 reads (gatherQuads) lie inside it.
+    std::vector<float> records(13 * (kRecords - 1) + 2 + 4);
     for (std::size_t w = 0; w < records.size(); ++w) records[w] = float(w) + 0.25f;
     std::vector<std::int32_t> index(kN);
     for (std::size_t i = 0; i < kN; ++i) index[i] = std::int32_t((i * 7919 + i / 3) % kRecords); // scattered, some repeated
@@ -432,7 +433,7 @@ TEST_P(SimdOps, LoadTriplesOnFloatsSplitsPackedVectors)
 
 // The record stores write p[0 .. R n) exactly: guard words on either side
 // stay as they were (the AVX-512 and AVX2 forms store overlapping vectors and
-// mask the last). n = 16 is one vector at W = 16.
+// the last record in shorter pieces). n = 16 is one vector at W = 16.
 TEST_P(SimdOps, StoreQuadsAndRecords13InterleavePlanesIntoRecords)
 {
     constexpr std::size_t kGuard = 32;

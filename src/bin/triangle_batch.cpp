@@ -225,10 +225,12 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         const std::uint32_t tile = single[i];
         if (tile != kSeveralTiles) {
             std::uint32_t slot = cursors[tile], j = i;
-            do entries[slot++] = entryOf(j++);
-            while (j < triangleCount && single[j] == tile);
-            // The run's writes stayed inside its tile's slots, as counted.
-            PHONGRAST_DCHECK_LE(slot, batch.binStart[batch.binIndex(int(tile % columns), int(tile / columns)) + 1]);
+            [[maybe_unused]] const std::uint32_t binEnd =
+                dcheck::kOn ? batch.binStart[batch.binIndex(int(tile % columns), int(tile / columns)) + 1] : 0;
+            do {
+                PHONGRAST_DCHECK_LT(slot, binEnd); // each write inside its tile's slots, as counted
+                entries[slot++] = entryOf(j++);
+            } while (j < triangleCount && single[j] == tile);
             cursors[tile] = slot;
             i = j;
             continue;

@@ -20,7 +20,7 @@ constexpr float kDeferredOverdraw = 1.5f;
 // in one forward pass unless the boxes cover them some 30 times over. Once
 // chosen as a quarter and an eighth; since the forward pass draws tiny spans
 // in one window (coverage_simd.h), forward is as fast or faster on every
-// frame of the benchmark set (README, Performance).
+// frame of the benchmark set (README, Performance: session 13).
 
 // Front faces are drawn before back faces (skipping those behind them)
 // when their boxes' areas sum to at least this many times the tile's: they
