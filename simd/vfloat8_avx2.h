@@ -148,33 +148,26 @@ inline vint<8> gatherBytes(const std::uint8_t* p, vint<8> index)
 }
 
 // loadTriples: 3 W packed words p[0 .. 3W) as three vectors, lane i of
-// v[j] holding p[3 i + j] (W index triangles, say): three loads and a
-// shuffle instead of three gathers.
-inline void loadTriples(const std::uint32_t* p, vint<8> v[3])
-{
-    const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
-    const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 8));
-    const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 16));
-    // Word 3 i + j sits at position (3 i + j) mod 8 of a, b or c: blend the
-    // three by position, then put lane i's word in place.
-    const __m256i m0 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0b10010010), c, 0b00100100);
-    const __m256i m1 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0b00100100), c, 0b01001001);
-    const __m256i m2 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0b01001001), c, 0b10010010);
-    v[0] = vint<8>(_mm256_permutevar8x32_epi32(m0, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5)));
-    v[1] = vint<8>(_mm256_permutevar8x32_epi32(m1, _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6)));
-    v[2] = vint<8>(_mm256_permutevar8x32_epi32(m2, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)));
-}
-
-// The same on floats (packed glm::vec3 positions, say), in the float domain.
+// v[j] holding p[3 i + j] (W vec3 positions or index triangles, say): three
+// loads and a shuffle instead of three gathers.
 inline void loadTriples(const float* p, vfloat<8> v[3])
 {
     const __m256 a = _mm256_loadu_ps(p), b = _mm256_loadu_ps(p + 8), c = _mm256_loadu_ps(p + 16);
+    // Word 3 i + j sits at position (3 i + j) mod 8 of a, b or c: blend the
+    // three by position, then put lane i's word in place.
     const __m256 m0 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0b10010010), c, 0b00100100);
     const __m256 m1 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0b00100100), c, 0b01001001);
     const __m256 m2 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0b01001001), c, 0b10010010);
     v[0] = vfloat<8>(_mm256_permutevar8x32_ps(m0, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5)));
     v[1] = vfloat<8>(_mm256_permutevar8x32_ps(m1, _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6)));
     v[2] = vfloat<8>(_mm256_permutevar8x32_ps(m2, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)));
+}
+
+inline void loadTriples(const std::uint32_t* p, vint<8> v[3])
+{
+    vfloat<8> f[3];
+    loadTriples(reinterpret_cast<const float*>(p), f); // blends and permutes move bits: no float arithmetic
+    for (int j = 0; j < 3; ++j) v[j] = vint<8>(_mm256_castps_si256(f[j].m));
 }
 
 // gatherQuadsStrided: lane i of v[j] reads p[stride index_i + j], j < 4:
