@@ -52,7 +52,6 @@ static_assert(kEyePositionFloat + 4 <= kClipVertexFloats && kColorFloat + 3 == k
 // each lane's RasterTriangle.
 template<int W> struct PlaneLanes {
     float a[W], b[W], c[W];
-    Plane at(int k) const { return {a[k], b[k], c[k]}; }
 };
 template<int W> struct SetupPlanes {
     PlaneLanes<W> depth;
@@ -108,6 +107,10 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
     const auto* vertexFloats = reinterpret_cast<const float*>(vertices);
     // Gather offsets are int32: 13 floats per vertex.
     const bool gatherable = mesh.mesh->positions.size() < (std::size_t(1) << 27);
+    // The vertex array's address as two 32-bit words, for the records' vertex pointers.
+    const std::uint64_t base = reinterpret_cast<std::uintptr_t>(vertices);
+    const I baseLow{std::int32_t(std::uint32_t(base))}, baseHigh{std::int32_t(std::uint32_t(base >> 32))};
+    const I signBit{std::int32_t(0x80000000u)}; // flips unsigned order into signed
     PHONGRAST_DCHECK_LE(first, end);
     PHONGRAST_DCHECK_LE(end, mesh.mesh->triangles.size());
 
@@ -353,9 +356,6 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
                 // words: vertices + index is the byte offset 13 index words
                 // (< 2^31: gatherable) times 4, in a low and a high word, plus
                 // the base with the low word's carry.
-                const std::uint64_t base = reinterpret_cast<std::uintptr_t>(vertices);
-                const I baseLow{std::int32_t(std::uint32_t(base))}, baseHigh{std::int32_t(std::uint32_t(base >> 32))};
-                const I signBit{std::int32_t(0x80000000u)}; // flips unsigned order into signed
                 const I order[3] = {index[0], select(front, index[2], index[1]), select(front, index[1], index[2])};
                 for (int v = 0; v < 3; ++v) {
                     const I words = order[v] * I(kClipVertexFloats);
@@ -372,13 +372,13 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
         // scalar path takes without clipping (an outcode of 0: a triangle too
         // big for the lanes), kMost per lane the clipper may cut. Without that
         // room, set-up stops before the group.
+        static_assert(W < 32);
+        const unsigned lanesOfGroup = (1u << n) - 1u;
         {
-            static_assert(W < 32);
-            const unsigned lanes = (1u << n) - 1u;
             const unsigned bigBits = ~simpleBits & unclippedBits;
             const std::size_t need =
-                std::size_t(__builtin_popcount(((drawnBits & simpleBits) | bigBits) & lanes)) +
-                kMost * std::size_t(__builtin_popcount(~unclippedBits & lanes));
+                std::size_t(__builtin_popcount(((drawnBits & simpleBits) | bigBits) & lanesOfGroup)) +
+                kMost * std::size_t(__builtin_popcount(~unclippedBits & lanesOfGroup));
             if (capacity - written < need) break;
         }
         // Write the drawn lanes out; hand the others to the scalar path, in order.
@@ -394,7 +394,6 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
             std::memcpy(bytes, coverageLine[k], 64);
             std::memcpy(bytes + 64, lightingLine[k], 64);
         };
-        const unsigned lanesOfGroup = (1u << n) - 1u;
         if ((simpleBits & lanesOfGroup) == lanesOfGroup) {
             const unsigned drawnOfGroup = drawnBits & lanesOfGroup;
             const int drawnCount = __builtin_popcount(drawnOfGroup);
