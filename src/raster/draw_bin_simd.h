@@ -73,9 +73,9 @@ template<int W, SlotOrder O, class Draw>
         const std::uint32_t i = bin.visit[n];
         if (likelyDrawn(i)) draw(i);
         else ++counters.hiddenByTileDepth;
-        if ((n + 1) % kBoundEvery == 0 && (bin.drawnAfter || n + 1 < count)) boundTileDepth<W>(tile);
+        if ((n + 1) % kBoundEvery == 0 && n + 1 < count) boundTileDepth<W>(tile);
     }
-    if (bin.drawnAfter && count % kBoundEvery != 0) boundTileDepth<W>(tile);
+    if (bin.drawnAfter) boundTileDepth<W>(tile);
 }
 
 // Calls body(std::integral_constant<SlotOrder, o>{}): one switch from the
