@@ -583,6 +583,61 @@ TEST_P(TiledRendererIsa, BackFacesTieOnTheNearPlane)
     }
 }
 
+// Where no tile is covered whole (a dense sphere's silhouette leaves empty
+// pixels in every tile it touches), the tiles get no depth bound; their 8 x 8
+// blocks inside the outline do, once the front faces are drawn, and the far
+// side's triangles behind them are skipped. A copy a hair nearer (window
+// depth about 1.3e-6 less), drawn after, must still win: a block bound even
+// slightly below the stored depths would skip it.
+TEST_P(TiledRendererIsa, BlockBoundsSkipTheFarSideInsideASilhouette)
+{
+    const Isa isa = GetParam();
+    if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
+    Scene scene = *makeProceduralScene("sphere:40000", 256, 192);
+    // Seen from 9 radii: about 50 pixels across in the middle of the image, so
+    // that each 64 x 64 tile it touches holds part of its outline.
+    scene.camera = Camera{{0, 0, 9}, {0, 0, 0}, {0, 1, 0}, 45.0f, 1.0f, 20.0f};
+    scene.meshes.push_back(scene.meshes[0]);
+    scene.meshes[1].model = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 1e-4f)) * scene.meshes[0].model;
+    // A back face behind the sphere, across its outline: visible where it
+    // sticks out, hidden inside. A block bound that left out a block's empty
+    // pixels would skip it in the blocks the outline crosses.
+    Mesh behind;
+    addQuad(behind, {0.9f, -0.3f, -2.0f}, {1.5f, -0.3f, -2.0f}, {1.5f, 0.3f, -2.0f}, {0.9f, 0.3f, -2.0f}, true);
+    behind.normals.assign(4, glm::vec3(0.0f, 0.0f, 1.0f));
+    scene.meshes.push_back(behind);
+    for (Shading s : kShadings) {
+        RenderOptions o = options(256, 192, s, 2);
+        o.isa = isa;
+        const Framebuffer ref = renderRef(scene, o);
+        std::size_t covered = 0;
+        for (const std::uint32_t object : ref.objectId) covered += object == 1 || object == 2;
+        ASSERT_GT(covered, 1500u) << "the sphere is drawn";
+        ASSERT_GT(std::count(ref.objectId.begin(), ref.objectId.end(), 3u), 20) << "the back face is seen";
+        for (int ty = 0; ty < 3; ++ty)
+            for (int tx = 0; tx < 4; ++tx) {
+                bool empty = false;
+                for (int y = 64 * ty; y < 64 * ty + 64; ++y)
+                    for (int x = 64 * tx; x < 64 * tx + 64; ++x)
+                        empty = empty || ref.objectId[std::size_t(y) * 256 + std::size_t(x)] == 0;
+                ASSERT_TRUE(empty) << "tile " << tx << ", " << ty << " is covered whole";
+            }
+        Renderer renderer(o);
+        Framebuffer fb;
+        FrameStats stats;
+        renderer.render(scene, fb, &stats);
+        EXPECT_TRUE(sameImage(ref, fb, 1)) << isaName(isa) << ", shading " << int(s);
+        o.threads = 1;
+        EXPECT_TRUE(identicalImage(fb, renderFast(scene, o))) << isaName(isa) << ", shading " << int(s);
+        // Each copy's far side is about half its triangles, most of them inside the outline.
+        EXPECT_GT(stats.hiddenByTileDepth, stats.trianglesBinned / 4)
+            << isaName(isa) << ", shading " << int(s) << ": " << stats.hiddenByTileDepth << " of " << stats.trianglesBinned;
+        std::size_t nearer = 0;
+        for (const std::uint32_t object : fb.objectId) nearer += object == 2;
+        EXPECT_GT(nearer, covered * 3 / 4) << "the nearer copy wins most of the sphere's pixels";
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllIsas, TiledRendererIsa, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& info) { return std::string(isaName(info.param)); });
 

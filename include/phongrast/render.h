@@ -112,7 +112,7 @@ struct FrameStats {
     std::uint64_t pixelsCovered = 0;    // pixel-triangle pairs that passed the edge tests (fast path: of
                                         // triangles not hidden by a tile's depth bound)
     std::uint64_t hiddenByTileDepth = 0; // triangle-tile pairs skipped whole: behind every pixel of the
-                                         // tile (fast path)
+                                         // tile, or of the tile's blocks they touch (fast path)
     std::uint64_t pixelsShaded = 0;     // pixels on which the lighting equation ran
     double msSetup = 0, msRaster = 0, msTotal = 0;
     std::string isa;                    // kernels used

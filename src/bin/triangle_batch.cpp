@@ -83,21 +83,21 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     // pass adds into them, and the copy into the batch's box-sized bins
     // zeroes the tiles it read (those in the box, the only ones counted).
     thread_local std::vector<std::uint32_t> gridCount;
-    thread_local std::vector<TriangleBatch::BinArea> gridArea;
+    thread_local std::vector<std::uint64_t> gridArea;
     thread_local std::vector<std::uint32_t> cursor; // each tile's next entry, for the fill
-    if (gridCount.size() < tiles || gridArea.size() < tiles) gridCount.assign(tiles, 0), gridArea.assign(tiles, {0, 0});
+    if (gridCount.size() < tiles || gridArea.size() < tiles) gridCount.assign(tiles, 0), gridArea.assign(tiles, 0);
     if (cursor.size() < tiles) cursor.resize(tiles);
-    TriangleBatch::BinArea* binArea = gridArea.data();
+    std::uint64_t* binArea = gridArea.data();
     std::uint32_t* count = gridCount.data();
     struct ZeroOnThrow { // the count pass allocates (the pairs): keep the invariant if it throws
         std::vector<std::uint32_t>& count;
-        std::vector<TriangleBatch::BinArea>& area;
+        std::vector<std::uint64_t>& area;
         bool done = false;
         ~ZeroOnThrow()
         {
             if (done) return;
             std::fill(count.begin(), count.end(), 0u);
-            std::fill(area.begin(), area.end(), TriangleBatch::BinArea{0, 0});
+            std::fill(area.begin(), area.end(), std::uint64_t(0));
         }
     } zeroOnThrow{gridCount, gridArea};
     const auto tileX = [&](int x) { return shiftX >= 0 ? x >> shiftX : x / grid.tileWidth; };
@@ -108,10 +108,9 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         boxY0 = std::min(boxY0, ty0), boxY1 = std::max(boxY1, ty1);
     };
     // One more triangle in tile's bin, `area` of its box in the tile.
-    const auto addToTile = [&](std::uint32_t tile, std::uint64_t area, std::uint64_t front) {
+    const auto addToTile = [&](std::uint32_t tile, std::uint64_t area) {
         ++count[tile];
-        binArea[tile].all += area;
-        binArea[tile].front += front * area;
+        binArea[tile] += area;
     };
     // The loops' bounds and arrays in locals: the stores into singleTile and
     // the counts (uint32) could otherwise alias batch.triangleCount and the
@@ -139,22 +138,19 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
             PHONGRAST_DCHECK_LT(summary.row, grid.rows);
             const std::uint32_t tile = std::uint32_t(summary.row) * columns + summary.column;
             const std::uint32_t word = tileWord(i);
-            std::uint64_t area = 0, front = 0;
+            std::uint64_t area = 0;
             std::uint32_t j = i;
             do {
                 single[j] = tile;
                 area += summaries[j].area;
-                front += std::uint64_t(summaries[j].frontFacing) * summaries[j].area;
                 ++j;
             } while (j < triangleCount && tileWord(j) == word);
             count[tile] += j - i;
-            binArea[tile].all += area;
-            binArea[tile].front += front;
+            binArea[tile] += area;
             extendBox(summary.column, summary.row, summary.column, summary.row);
             i = j;
             continue;
         }
-        const std::uint64_t front = summary.frontFacing;
         const RasterTriangle& r = records[i];
         const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
         const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
@@ -164,7 +160,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         extendBox(tx0, ty0, tx1, ty1);
         if (tx0 == tx1 && ty0 == ty1) { // in one tile of a size set-up could not bin (not a power of two)
             single[i] = std::uint32_t(ty0 * grid.columns + tx0);
-            addToTile(single[i], std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1), front);
+            addToTile(single[i], std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1));
             ++i;
             continue;
         }
@@ -179,7 +175,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
                 const std::uint32_t tile = std::uint32_t(ty * grid.columns + tx);
                 pairTile.push_back(tile);
                 pairTriangle.push_back(i);
-                addToTile(tile, std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1), front);
+                addToTile(tile, std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1));
             }
         ++i;
     }
@@ -205,7 +201,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
                 start[k + 1] = sum += count[tile];
                 batch.binArea[k] = binArea[tile];
                 count[tile] = 0;
-                binArea[tile] = {0, 0};
+                binArea[tile] = 0;
             }
     }
     batch.binEntries.resize(batch.binStart[boxTiles]);

@@ -50,14 +50,10 @@ struct TriangleBatch {
     // summary[i] of triangles[i] (set up with them, room for `capacity`):
     // binning reads it instead of the records where it can.
     std::vector<TriangleSummary> summary;
-    // Per tile: the summed areas of its triangles' boxes clipped to the tile,
-    // of all and of the front faces (how much per-pixel work the tile's bin
-    // holds, for the back end's forward/deferred choice, and whether its
-    // front faces may cover it, without touching the triangles again).
-    struct BinArea {
-        std::uint64_t all, front;
-    };
-    std::vector<BinArea> binArea; // by binIndex
+    // Per tile: the summed areas of its triangles' boxes clipped to the tile
+    // (how much per-pixel work the tile's bin holds, for the back end's
+    // forward/deferred choice, without touching the triangles again).
+    std::vector<std::uint64_t> binArea; // by binIndex
     AssemblyCounters counters;
 
     // The tiles the bins may touch: columns [tileX0, tileX1] of rows

@@ -17,7 +17,7 @@ std::string formatStatsText(const FrameStats& s)
                   "  rasterized   %llu\n"
                   "  binned       %llu triangle-tile pairs\n"
                   "tiles touched  %llu\n"
-                  "  hidden       %llu triangle-tile pairs behind the tile's depth bound\n"
+                  "  hidden       %llu triangle-tile pairs behind the depth bounds of tiles or blocks\n"
                   "pixels covered %llu\n"
                   "pixels shaded  %llu\n"
                   "time           setup %.3f ms, raster+shade %.3f ms, total %.3f ms\n",

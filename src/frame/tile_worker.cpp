@@ -22,14 +22,6 @@ constexpr float kDeferredOverdraw = 1.5f;
 // in one window (coverage_simd.h), forward is as fast or faster on every
 // frame of the benchmark set (README, Performance: session 13).
 
-// Front faces are drawn before back faces (skipping those behind them)
-// when their boxes' areas sum to at least this many times the tile's: they
-// probably cover it then (a dense closed mesh's fronts, a few times over as
-// boxes are larger than triangles). Otherwise the tile would get no depth
-// bound to skip with, and the back faces' tie test (SlotOrder::Any) would
-// cost for nothing: 10% of a Wuson frame's visibility pass.
-constexpr std::uint64_t kFrontCoverage = 2;
-
 float lightingWeight(Shading s) { return s == Shading::Phong ? 1.0f : 0.05f; }
 
 // Whether a tile's later triangles lie mostly in front of its earlier ones
@@ -161,7 +153,6 @@ void writeEmptyTile(const TileBuffers& b, const TileJob& job)
 // What gatherTriangles found besides the triangles.
 struct Gathered {
     double perPixelArea;    // box area weighted by lighting cost (kDeferredOverdraw)
-    std::uint64_t frontArea; // box area of the front faces (kFrontCoverage)
     std::size_t fronts;      // front faces, listed first in scratch.visit; back faces after them, in reverse
     bool vertexColors;       // some triangle's ShadeParams has vertexColors (KernelTable::shadeTile)
 };
@@ -195,7 +186,7 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     s.triangleIdOfSlot.resize(total + 1);
     s.objectIdOfSlot.resize(total + 1);
     s.triangleIdOfSlot[0] = s.objectIdOfSlot[0] = 0; // the background's
-    Gathered g{0.0, 0, 0, false};
+    Gathered g{0.0, 0, false};
     if (total == 0) return g;
     // Front faces are listed from the start of visit, back faces from its end.
     std::uint32_t* frontOut = s.visit.data();
@@ -228,8 +219,7 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
             frontOut += !backFacing;
             backOut -= backFacing;
         }
-        g.perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[bin].all);
-        g.frontArea += batch.binArea[bin].front;
+        g.perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[bin]);
         g.vertexColors = g.vertexColors || params->vertexColors;
     }
     PHONGRAST_DCHECK_EQ(k, total);
@@ -238,18 +228,22 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
 }
 
 // The visit order, as one or two kernel calls (any order gives the same
-// image, TileBin). Front faces first where they may cover the tile, as they
-// hide a closed mesh's back faces, which the tile's depth bound then skips
-// without reading them; else, or with no back faces, submission order, where
-// ties need no slot test. Either way, last to first when later triangles lie
-// in front (a scene drawn back to front).
-int planVisits(TileScratch& s, const Gathered& g, std::uint64_t tileArea, TileBin bins[2])
+// image, TileBin). Front faces first, when the tile has both kinds: they
+// hide a closed mesh's back faces, which the depth bounds of the tile or,
+// where the mesh's silhouette leaves pixels empty, of its blocks then skip
+// (depth_simd.h). Else submission order, where ties need no slot test.
+// Either way, last to first when later triangles lie in front (a scene
+// drawn back to front). Measured against fronts first only where their boxes
+// summed to twice the tile, for the back faces' tie test (SlotOrder::Any):
+// as fast or faster on every frame of the benchmark set (README,
+// Performance: session 14).
+int planVisits(TileScratch& s, const Gathered& g, TileBin bins[2])
 {
     const std::size_t count = s.triangles.size(), fronts = g.fronts;
     const bool reversed = laterInFront(s.nearest.data(), count);
     const SlotOrder direction = reversed ? SlotOrder::Descending : SlotOrder::Ascending;
     std::uint32_t* const visit = s.visit.data();
-    if (fronts > 0 && fronts < count && g.frontArea >= kFrontCoverage * tileArea) {
+    if (fronts > 0 && fronts < count) {
         // The back faces were listed from the end, so they are in reverse already.
         if (reversed) std::reverse(visit, visit + fronts);
         else std::reverse(visit + fronts, visit + count);
@@ -319,6 +313,8 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     b.red = s.red.data();
     b.green = s.green.data();
     b.blue = s.blue.data();
+    s.blockDepth.resize(boundBlockCount(grid.tileWidth, grid.tileHeight));
+    b.blockDepth = s.blockDepth.data();
 
     const Gathered g = gatherTriangles(job, tile, s);
     // Slots are int32 in the kernels' lanes.
@@ -331,7 +327,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     const KernelTable& kernels = *job.kernels;
     const std::uint64_t tileArea = std::uint64_t(b.width) * std::uint64_t(b.height);
     TileBin bins[2];
-    const int calls = planVisits(s, g, tileArea, bins);
+    const int calls = planVisits(s, g, bins);
     // Without a colour plane the tile resolves visibility alone: depth and
     // slots are exactly those of either shading path.
     const bool shade = job.output->shade;

@@ -25,6 +25,7 @@ struct TileScratch {
     // vectors then never straddle two cache lines.
     ImagePlane<float> depth, red, green, blue;
     ImagePlane<std::uint32_t> slot;
+    std::vector<float> blockDepth; // TileBuffers::blockDepth
     std::vector<const RasterTriangle*> triangles; // slot k + 1 <-> triangles[k]
     std::vector<const ShadeParams*> params; // into TileJob::paramsPerMesh: its index is the object id
     std::vector<float> nearest;             // nearestDepth(*triangles[k])

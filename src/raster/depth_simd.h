@@ -93,13 +93,33 @@ template<SlotOrder O> inline bool behindBound(float lo, float bound)
     else return lo > bound;
 }
 
-// True when t cannot win a pixel of the tile (counted), by its depths there.
+// The largest of the block bounds (TileBuffers::blockDepth) over span s.
+inline float blockBoundOver(const TileBuffers& tile, const TileSpan& s)
+{
+    const int columns = boundBlockColumns(tile.width);
+    const int bx0 = s.x0 / kBoundBlockSide, bx1 = s.x1 / kBoundBlockSide;
+    float bound = 0.0f;
+    for (int by = s.y0 / kBoundBlockSide; by <= s.y1 / kBoundBlockSide; ++by) {
+        const float* row = tile.blockDepth + std::size_t(by) * std::size_t(columns);
+        for (int bx = bx0; bx <= bx1; ++bx) bound = row[bx] > bound ? row[bx] : bound;
+    }
+    return bound;
+}
+
+// True when t cannot win a pixel of the tile (counted), by its depths there:
+// behind the tile's bound, or behind the bounds of the blocks its span
+// touches.
 template<SlotOrder O>
 inline bool hiddenByTileDepth(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s,
                               TileCounters& counters)
 {
-    if (!(tile.maxDepth < 1.0f)) return false;
-    if (!behindBound<O>(depthLowerBound(t, tile, s), tile.maxDepth)) return false;
+    float bound = tile.maxDepth;
+    if (!(bound < 1.0f)) {
+        if (!tile.blocksBounded) return false;
+        bound = blockBoundOver(tile, s);
+        if (!(bound < 1.0f)) return false;
+    }
+    if (!behindBound<O>(depthLowerBound(t, tile, s), bound)) return false;
     ++counters.hiddenByTileDepth;
     return true;
 }
@@ -135,6 +155,40 @@ template<int W> inline void boundTileDepth(TileBuffers& tile)
     float bound = 0.0f;
     for (int k = 0; k < W; ++k) bound = lane[k] > bound ? lane[k] : bound;
     if (bound < tile.maxDepth) tile.maxDepth = bound;
+}
+
+// The block bounds (TileBuffers::blockDepth), for a tile that boundTileDepth
+// could not bound as a whole: a full pass over its planes, taken once, when
+// triangles that such bounds may skip are still to come (the back faces
+// after a closed mesh's front faces, drawBin). Each is the largest depth in
+// its block, 1 if a pixel of it is empty; like the tile's bound it stays
+// valid as depths only decrease.
+template<int W> inline void boundTileBlocks(TileBuffers& tile)
+{
+    if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
+    using F = vfloat<W>;
+    using I = vint<W>;
+    const int columns = boundBlockColumns(tile.width);
+    for (int by = 0; by * kBoundBlockSide < tile.height; ++by) {
+        float* bound = tile.blockDepth + std::size_t(by) * std::size_t(columns);
+        for (int bx = 0; bx < columns; ++bx) bound[bx] = 0.0f;
+        const int y0 = by * kBoundBlockSide, y1 = imin(y0 + kBoundBlockSide, tile.height);
+        for (int x = 0; x < tile.width; x += W) {
+            F deepest(0.0f);
+            for (int y = y0; y < y1; ++y) {
+                const std::size_t o = std::size_t(y) * std::size_t(tile.stride) + std::size_t(x);
+                const F depth = select(I::load(tile.slot + o) == I(0), F(1.0f), F::load(tile.depth + o));
+                deepest = max(deepest, depth);
+            }
+            alignas(64) float lane[W];
+            deepest.store(lane);
+            for (int k = 0; k < W && x + k < tile.width; ++k) {
+                float& b = bound[(x + k) / kBoundBlockSide];
+                b = lane[k] > b ? lane[k] : b;
+            }
+        }
+    }
+    tile.blocksBounded = true;
 }
 
 // After t is drawn (its span in the tile s): the first triangle that covers

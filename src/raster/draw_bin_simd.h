@@ -28,7 +28,9 @@ inline constexpr std::size_t kPrefetchAhead = 8;
 // prefetching a few triangles ahead, and bounds the tile's depth every
 // kBoundEvery triangles and, when bin.drawnAfter, after the last (so a
 // second call, say the back faces after the front ones, starts with a tight
-// bound; a scan stops at the first empty pixel).
+// bound; a scan stops at the first empty pixel). A tile that then still has
+// no bound, having empty pixels, gets its blocks bounded instead, for that
+// second call's triangles to be skipped by (hiddenByTileDepth).
 //
 // What is prefetched: both lines of each record 2 kPrefetchAhead triangles
 // ahead, and kPrefetchAhead ahead, through the by then cached second line,
@@ -75,7 +77,10 @@ template<int W, SlotOrder O, class Draw>
         else ++counters.hiddenByTileDepth;
         if ((n + 1) % kBoundEvery == 0 && n + 1 < count) boundTileDepth<W>(tile);
     }
-    if (bin.drawnAfter) boundTileDepth<W>(tile);
+    if (bin.drawnAfter) {
+        boundTileDepth<W>(tile);
+        if (!(tile.maxDepth < 1.0f) && tile.blockDepth && !tile.blocksBounded) boundTileBlocks<W>(tile);
+    }
 }
 
 // Calls body(std::integral_constant<SlotOrder, o>{}): one switch from the

@@ -43,7 +43,23 @@ struct TileBuffers {
     // whose depths in the tile all lie beyond it (or at it, in ascending slot
     // order): no pixel of it could win.
     float maxDepth = 1.0f;
+    // Depth bounds per block of kBoundBlockSide x kBoundBlockSide pixels,
+    // for a tile that holds empty pixels (maxDepth stays 1 there: the edge
+    // of a mesh's silhouette): blockDepth[by * boundBlockColumns(width) + bx]
+    // bounds every depth stored in block (bx, by), 1 where a pixel of it is
+    // empty. Room for boundBlockCount(width, height) floats given by the
+    // caller, or null (the kernels then bound the tile as a whole only);
+    // blocksBounded once the kernels filled it.
+    float* blockDepth = nullptr;
+    bool blocksBounded = false;
 };
+
+inline constexpr int kBoundBlockSide = 8;
+inline constexpr int boundBlockColumns(int width) { return (width + kBoundBlockSide - 1) / kBoundBlockSide; }
+inline constexpr std::size_t boundBlockCount(int width, int height)
+{
+    return std::size_t(boundBlockColumns(width)) * std::size_t(boundBlockColumns(height));
+}
 
 // What lighting a triangle needs besides its RasterTriangle.
 struct ShadeParams {
@@ -96,7 +112,7 @@ struct TileBin {
 struct TileCounters {
     std::uint64_t pixelsCovered = 0; // pixel-triangle pairs inside the edges
     std::uint64_t pixelsShaded = 0;  // pixels the lighting equation (or Gouraud interpolation) ran for
-    std::uint64_t hiddenByTileDepth = 0; // triangle-tile pairs skipped by TileBuffers::maxDepth (their
+    std::uint64_t hiddenByTileDepth = 0; // triangle-tile pairs skipped by TileBuffers::maxDepth or blockDepth (their
                                          // covered pixels are then not counted in pixelsCovered)
 };
 
