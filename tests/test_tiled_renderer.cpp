@@ -587,8 +587,9 @@ TEST_P(TiledRendererIsa, BackFacesTieOnTheNearPlane)
 // pixels in every tile it touches), the tiles get no depth bound; their 8 x 8
 // blocks inside the outline do, once the front faces are drawn, and the far
 // side's triangles behind them are skipped. A copy a hair nearer (window
-// depth about 1.3e-6 less), drawn after, must still win: a block bound even
-// slightly below the stored depths would skip it.
+// depth about 1.3e-6 less) and inside out, so that its near side is back
+// faces, drawn after the block bounds are taken, must still win: a block
+// bound even slightly below the stored depths would skip it.
 TEST_P(TiledRendererIsa, BlockBoundsSkipTheFarSideInsideASilhouette)
 {
     const Isa isa = GetParam();
@@ -599,6 +600,7 @@ TEST_P(TiledRendererIsa, BlockBoundsSkipTheFarSideInsideASilhouette)
     scene.camera = Camera{{0, 0, 9}, {0, 0, 0}, {0, 1, 0}, 45.0f, 1.0f, 20.0f};
     scene.meshes.push_back(scene.meshes[0]);
     scene.meshes[1].model = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 1e-4f)) * scene.meshes[0].model;
+    for (glm::uvec3& t : scene.meshes[1].triangles) std::swap(t.y, t.z);
     // A back face behind the sphere, across its outline: visible where it
     // sticks out, hidden inside. A block bound that left out a block's empty
     // pixels would skip it in the blocks the outline crosses.
@@ -629,8 +631,8 @@ TEST_P(TiledRendererIsa, BlockBoundsSkipTheFarSideInsideASilhouette)
         EXPECT_TRUE(sameImage(ref, fb, 1)) << isaName(isa) << ", shading " << int(s);
         o.threads = 1;
         EXPECT_TRUE(identicalImage(fb, renderFast(scene, o))) << isaName(isa) << ", shading " << int(s);
-        // Each copy's far side is about half its triangles, most of them inside the outline.
-        EXPECT_GT(stats.hiddenByTileDepth, stats.trianglesBinned / 4)
+        // The first copy's far side is about a quarter of the pairs, most of them inside the outline.
+        EXPECT_GT(stats.hiddenByTileDepth, stats.trianglesBinned / 8)
             << isaName(isa) << ", shading " << int(s) << ": " << stats.hiddenByTileDepth << " of " << stats.trianglesBinned;
         std::size_t nearer = 0;
         for (const std::uint32_t object : fb.objectId) nearer += object == 2;

@@ -152,9 +152,9 @@ void writeEmptyTile(const TileBuffers& b, const TileJob& job)
 
 // What gatherTriangles found besides the triangles.
 struct Gathered {
-    double perPixelArea;    // box area weighted by lighting cost (kDeferredOverdraw)
-    std::size_t fronts;      // front faces, listed first in scratch.visit; back faces after them, in reverse
-    bool vertexColors;       // some triangle's ShadeParams has vertexColors (KernelTable::shadeTile)
+    double perPixelArea; // box area weighted by lighting cost (kDeferredOverdraw)
+    std::size_t fronts;  // front faces, listed first in scratch.visit; back faces after them, in reverse
+    bool vertexColors;   // some triangle's ShadeParams has vertexColors (KernelTable::shadeTile)
 };
 
 // The tile's triangles in submission order (slot k + 1 is triangles[k]),

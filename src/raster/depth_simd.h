@@ -2,8 +2,9 @@
 // z = (c + a dx) + b dy with separate multiplies and adds (never madd),
 // dx = x - minX, dy = y - minY exactly converted to float, clamped with the
 // reference's comparisons; the depth test is winsDepth's, exact in the visit
-// order the caller states; and the tile's depth bound, which lets a tile skip
-// triangles hidden behind everything it holds.
+// order the caller states; and the depth bounds of the tile and of its
+// blocks, which let a tile skip triangles hidden behind everything it holds
+// where they lie.
 #pragma once
 
 #ifndef PHONGRAST_ISA_NAMESPACE
@@ -114,11 +115,11 @@ inline bool hiddenByTileDepth(const RasterTriangle& t, const TileBuffers& tile, 
                               TileCounters& counters)
 {
     float bound = tile.maxDepth;
-    if (!(bound < 1.0f)) {
-        if (!tile.blocksBounded) return false;
-        bound = blockBoundOver(tile, s);
-        if (!(bound < 1.0f)) return false;
+    if (tile.blocksBounded) {
+        const float blocks = blockBoundOver(tile, s);
+        bound = blocks < bound ? blocks : bound;
     }
+    if (!(bound < 1.0f)) return false;
     if (!behindBound<O>(depthLowerBound(t, tile, s), bound)) return false;
     ++counters.hiddenByTileDepth;
     return true;
@@ -162,7 +163,8 @@ template<int W> inline void boundTileDepth(TileBuffers& tile)
 // triangles that such bounds may skip are still to come (the back faces
 // after a closed mesh's front faces, drawBin). Each is the largest depth in
 // its block, 1 if a pixel of it is empty; like the tile's bound it stays
-// valid as depths only decrease.
+// valid as stored depths never increase (a tie may change a pixel's slot,
+// never raise its depth).
 template<int W> inline void boundTileBlocks(TileBuffers& tile)
 {
     if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);

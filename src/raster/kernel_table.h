@@ -49,7 +49,8 @@ struct TileBuffers {
     // bounds every depth stored in block (bx, by), 1 where a pixel of it is
     // empty. Room for boundBlockCount(width, height) floats given by the
     // caller, or null (the kernels then bound the tile as a whole only);
-    // blocksBounded once the kernels filled it.
+    // blocksBounded once the kernels filled it (false for a new tile, like
+    // maxDepth's 1).
     float* blockDepth = nullptr;
     bool blocksBounded = false;
 };
