@@ -80,9 +80,19 @@ if(PHONGRAST_SANITIZE OR PHONGRAST_DCHECK)
   target_compile_definitions(phongrast_flags INTERFACE PHONGRAST_DCHECKS=1)
 endif()
 
-set(PHONGRAST_ISA_FLAGS_sse4 -msse4.1)
-set(PHONGRAST_ISA_FLAGS_avx2 -mavx2 -mfma -mbmi -mbmi2 -mlzcnt -mf16c)
-set(PHONGRAST_ISA_FLAGS_avx512 -mavx512f -mavx512bw -mavx512dq -mavx512vl -mavx2 -mfma -mbmi -mbmi2 -mlzcnt -mf16c)
+# Each ISA's kernels are one translation unit that inlines a few thousand
+# lines of templates into every pass. At GCC's default unit growth (40%) its
+# inliner leaves some small vector helpers out of line, which ones shifting
+# as the unit grows (a vvec3 then goes through memory): an unrelated edit
+# once made set-up 15% slower. A larger budget inlines them: Gouraud frames
+# 2-7% faster, the others unchanged (README, Performance: session 14).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(PHONGRAST_KERNEL_INLINING --param=inline-unit-growth=100)
+endif()
+set(PHONGRAST_ISA_FLAGS_sse4 ${PHONGRAST_KERNEL_INLINING} -msse4.1)
+set(PHONGRAST_ISA_FLAGS_avx2 ${PHONGRAST_KERNEL_INLINING} -mavx2 -mfma -mbmi -mbmi2 -mlzcnt -mf16c)
+set(PHONGRAST_ISA_FLAGS_avx512 ${PHONGRAST_KERNEL_INLINING} -mavx512f -mavx512bw -mavx512dq -mavx512vl -mavx2 -mfma -mbmi -mbmi2
+    -mlzcnt -mf16c)
 
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/phongrast/version.h @ONLY)
 
