@@ -164,12 +164,13 @@ template<int W> inline void boundTileDepth(TileBuffers& tile)
 // after a closed mesh's front faces, drawBin). Each is the largest depth in
 // its block, 1 if a pixel of it is empty; like the tile's bound it stays
 // valid as stored depths never increase (a tie may change a pixel's slot,
-// never raise its depth).
+// never raise its depth). The depth plane alone tells: an empty pixel holds
+// the cleared 1, and no depth test stores 1 (winsDepth: each form needs a
+// depth below the stored one, or below 1).
 template<int W> inline void boundTileBlocks(TileBuffers& tile)
 {
     if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
     using F = vfloat<W>;
-    using I = vint<W>;
     const int columns = boundBlockColumns(tile.width);
     for (int by = 0; by * kBoundBlockSide < tile.height; ++by) {
         float* bound = tile.blockDepth + std::size_t(by) * std::size_t(columns);
@@ -179,8 +180,10 @@ template<int W> inline void boundTileBlocks(TileBuffers& tile)
             F deepest(0.0f);
             for (int y = y0; y < y1; ++y) {
                 const std::size_t o = std::size_t(y) * std::size_t(tile.stride) + std::size_t(x);
-                const F depth = select(I::load(tile.slot + o) == I(0), F(1.0f), F::load(tile.depth + o));
-                deepest = max(deepest, depth);
+                deepest = max(deepest, F::load(tile.depth + o));
+                if constexpr (dcheck::kOn)
+                    for (int k = 0; k < W && x + k < tile.width; ++k)
+                        PHONGRAST_DCHECK_EQ(tile.slot[o + std::size_t(k)] == 0, tile.depth[o + std::size_t(k)] == 1.0f);
             }
             alignas(64) float lane[W];
             deepest.store(lane);

@@ -113,8 +113,8 @@ struct TileBin {
 struct TileCounters {
     std::uint64_t pixelsCovered = 0; // pixel-triangle pairs inside the edges
     std::uint64_t pixelsShaded = 0;  // pixels the lighting equation (or Gouraud interpolation) ran for
-    std::uint64_t hiddenByTileDepth = 0; // triangle-tile pairs skipped by TileBuffers::maxDepth or blockDepth (their
-                                         // covered pixels are then not counted in pixelsCovered)
+    std::uint64_t hiddenByTileDepth = 0; // triangle-tile pairs skipped by TileBuffers::maxDepth or blockDepth
+                                         // (their covered pixels are then not counted in pixelsCovered)
 };
 
 // A run of one mesh's triangles to set up (setupTriangles): the mesh's
