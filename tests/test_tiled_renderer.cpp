@@ -631,13 +631,79 @@ TEST_P(TiledRendererIsa, BlockBoundsSkipTheFarSideInsideASilhouette)
         EXPECT_TRUE(sameImage(ref, fb, 1)) << isaName(isa) << ", shading " << int(s);
         o.threads = 1;
         EXPECT_TRUE(identicalImage(fb, renderFast(scene, o))) << isaName(isa) << ", shading " << int(s);
-        // The first copy's far side is about a quarter of the pairs, most of them inside the outline.
-        EXPECT_GT(stats.hiddenByTileDepth, stats.trianglesBinned / 8)
+        // The first copy's far side is about a quarter of the pairs, most of
+        // them inside the outline (a group of back faces, BackFaceGroup,
+        // counts once in both counts).
+        EXPECT_GT(stats.hiddenByTileDepth, stats.trianglesBinned / 16)
             << isaName(isa) << ", shading " << int(s) << ": " << stats.hiddenByTileDepth << " of " << stats.trianglesBinned;
         std::size_t nearer = 0;
         for (const std::uint32_t object : fb.objectId) nearer += object == 2;
         EXPECT_GT(nearer, covered * 3 / 4) << "the nearer copy wins most of the sphere's pixels";
     }
+}
+
+// Back faces that set-up leaves to the tiles in groups (BackFaceGroup, one
+// per step of the kernels' lanes): a dense grid of back-facing quads first,
+// then the same grid front-facing (the same vertices, so the same depths:
+// every pixel a tie, which the earlier back face must win), then the grid
+// again facing away and a little farther (hidden: skipped by the depth
+// bounds), and a back-facing grid beside the others that nothing hides. At
+// tiles of 16 (groups within a tile or two), 24 (not a power of two: binning
+// reads the groups' boxes) and 64, at one and three threads. The lone grid
+// has vertex colours.
+TEST_P(TiledRendererIsa, GroupedBackFacesKeepTheirTiesAndShowWhereNothingHidesThem)
+{
+    const Isa isa = GetParam();
+    if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
+    const int w = 160, h = 96;
+    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
+    const auto at = [&](float px, float py, float z) {
+        const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
+        return glm::vec3(ndcX * t * aspect * z, ndcY * t * z, -z);
+    };
+    // A grid of quads 2.3 pixels a side from pixel (x0, y0), columns x rows,
+    // back faces unless `front` (at() is y-down: these corners run clockwise
+    // on screen, so a quad wound as given faces away).
+    const auto grid = [&](float x0, float y0, int columns, int rows, float z, bool front) {
+        Mesh m;
+        for (int j = 0; j < rows; ++j)
+            for (int i = 0; i < columns; ++i) {
+                const float x = x0 + 2.3f * float(i), y = y0 + 2.3f * float(j);
+                addQuad(m, at(x, y, z), at(x + 2.3f, y, z), at(x + 2.3f, y + 2.3f, z), at(x, y + 2.3f, z), front);
+            }
+        m.normals.assign(m.positions.size(), glm::vec3(0.2f, 0.1f, 0.97f));
+        return m;
+    };
+    Scene scene;
+    scene.meshes.push_back(grid(5.1f, 4.3f, 40, 30, 1.5f, false));
+    scene.meshes.push_back(grid(5.1f, 4.3f, 40, 30, 1.5f, true));
+    scene.meshes.push_back(grid(5.1f, 4.3f, 40, 30, 1.6f, false));
+    scene.meshes.push_back(grid(101.7f, 30.2f, 24, 24, 1.2f, false));
+    // Vertex colours on the lone grid: flat shading lights its groups' triangles with them.
+    for (const glm::vec3& p : scene.meshes[3].positions)
+        scene.meshes[3].colors.push_back({0.5f + 0.5f * std::sin(9.0f * p.x), 0.6f, 0.5f + 0.5f * std::cos(7.0f * p.y)});
+    scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, 0.5f, 4.0f};
+    for (Shading s : kShadings)
+        for (int tile : {16, 24, 64}) {
+            RenderOptions o = options(w, h, s, 3);
+            o.isa = isa;
+            o.tileWidth = o.tileHeight = tile;
+            const Framebuffer ref = renderRef(scene, o);
+            ASSERT_GT(std::count(ref.objectId.begin(), ref.objectId.end(), 1u), 5000) << "the ties' back faces win";
+            ASSERT_EQ(std::count(ref.objectId.begin(), ref.objectId.end(), 2u), 0) << "the front faces lose every tie";
+            ASSERT_EQ(std::count(ref.objectId.begin(), ref.objectId.end(), 3u), 0) << "the farther grid is hidden";
+            ASSERT_GT(std::count(ref.objectId.begin(), ref.objectId.end(), 4u), 2000) << "the lone grid is seen";
+            Renderer renderer(o);
+            Framebuffer fb;
+            FrameStats stats;
+            renderer.render(scene, fb, &stats);
+            EXPECT_TRUE(sameImage(ref, fb, 1)) << isaName(isa) << ", shading " << int(s) << ", tiles " << tile;
+            o.threads = 1;
+            EXPECT_TRUE(identicalImage(fb, renderFast(scene, o)))
+                << isaName(isa) << ", shading " << int(s) << ", tiles " << tile;
+            // The farther grid is skipped, whether as groups or one by one.
+            EXPECT_GT(stats.hiddenByTileDepth, 0u) << isaName(isa) << ", shading " << int(s) << ", tiles " << tile;
+        }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllIsas, TiledRendererIsa, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),

@@ -4,6 +4,8 @@
 #include "geometry/fixed_point.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 
 namespace phongrast {
 namespace {
@@ -15,6 +17,19 @@ bool tileOutside(const RasterTriangle& t, int x0, int y0, int x1, int y1)
     return false;
 }
 
+// A record's pixel box, or a BackFaceGroup's in its place (at the same
+// offsets, frame_data.h): read as bytes, whichever it is.
+struct PixelBox {
+    std::int16_t minX, minY, maxX, maxY;
+};
+static_assert(offsetof(RasterTriangle, maxY) == offsetof(RasterTriangle, minX) + 3 * sizeof(std::int16_t));
+PixelBox boxOf(const RasterTriangle& record)
+{
+    PixelBox box;
+    std::memcpy(&box, reinterpret_cast<const unsigned char*>(&record) + offsetof(RasterTriangle, minX), sizeof box);
+    return box;
+}
+
 // Tiles per triangle above which each tile is tested against the edges: a
 // long thin diagonal triangle's box holds many tiles it never touches.
 constexpr int kEdgeTestTileCount = 4;
@@ -22,13 +37,18 @@ constexpr int kEdgeTestTileCount = 4;
 } // namespace
 
 void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const ClipVertex* vertices,
-                 const ScreenVertex* screen, const std::uint8_t* outcodes, const TileGrid& grid, TriangleBatch& batch)
+                 const ScreenVertex* screen, const std::uint8_t* outcodes, const TileGrid& grid, TriangleBatch& batch,
+                 int groupSide)
 {
+    batch.vertices = vertices;
+    batch.screen = screen;
+    batch.outcodes = outcodes;
     batch.triangleCount = 0;
     batch.clippedVertices.clear();
     batch.binStart.clear();
     batch.binEntries.clear();
     batch.binArea.clear();
+    batch.binGroups.clear();
     batch.counters = {};
     batch.tileX0 = batch.tileY0 = 0;
     batch.tileX1 = batch.tileY1 = -1;
@@ -42,7 +62,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     const auto shiftOf = [](int size) { return (size & (size - 1)) == 0 ? __builtin_ctz(unsigned(size)) : -1; };
     const int shiftX = shiftOf(grid.tileWidth), shiftY = shiftOf(grid.tileHeight);
     const SetupJob job{&frame, batch.mesh, vertices, screen, outcodes, &batch.clippedVertices, &batch.counters,
-                       shiftX, shiftY};
+                       shiftX, shiftY, groupSide};
     if (batch.summary.size() < batch.capacity) batch.summary.resize(batch.capacity);
     for (std::uint32_t t = batch.firstTriangle; t < batch.endTriangle;) {
         const std::size_t room = batch.capacity - batch.triangleCount;
@@ -65,7 +85,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         batch.capacity = batch.spill.size();
         batch.summary.resize(batch.capacity); // keeps the first triangleCount
     }
-    // A bin entry keeps the record's index in 31 bits (BinEntry::kIndex).
+    // A bin entry keeps the record's index in 30 bits (BinEntry::kIndex).
     PHONGRAST_DCHECK_LE(batch.triangleCount, BinEntry::kIndex);
     if (batch.triangleCount == 0) return;
 
@@ -84,22 +104,27 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     // zeroes the tiles it read (those in the box, the only ones counted).
     thread_local std::vector<std::uint32_t> gridCount;
     thread_local std::vector<std::uint64_t> gridArea;
+    thread_local std::vector<std::uint32_t> gridGroups;
     thread_local std::vector<std::uint32_t> cursor; // each tile's next entry, for the fill
-    if (gridCount.size() < tiles || gridArea.size() < tiles) gridCount.assign(tiles, 0), gridArea.assign(tiles, 0);
+    if (gridCount.size() < tiles || gridArea.size() < tiles || gridGroups.size() < tiles)
+        gridCount.assign(tiles, 0), gridArea.assign(tiles, 0), gridGroups.assign(tiles, 0);
     if (cursor.size() < tiles) cursor.resize(tiles);
     std::uint64_t* binArea = gridArea.data();
     std::uint32_t* count = gridCount.data();
+    std::uint32_t* groups = gridGroups.data();
     struct ZeroOnThrow { // the count pass allocates (the pairs): keep the invariant if it throws
         std::vector<std::uint32_t>& count;
         std::vector<std::uint64_t>& area;
+        std::vector<std::uint32_t>& groups;
         bool done = false;
         ~ZeroOnThrow()
         {
             if (done) return;
             std::fill(count.begin(), count.end(), 0u);
             std::fill(area.begin(), area.end(), std::uint64_t(0));
+            std::fill(groups.begin(), groups.end(), 0u);
         }
-    } zeroOnThrow{gridCount, gridArea};
+    } zeroOnThrow{gridCount, gridArea, gridGroups};
     const auto tileX = [&](int x) { return shiftX >= 0 ? x >> shiftX : x / grid.tileWidth; };
     const auto tileY = [&](int y) { return shiftY >= 0 ? y >> shiftY : y / grid.tileHeight; };
     int boxX0 = grid.columns, boxY0 = grid.rows, boxX1 = -1, boxY1 = -1; // the triangles' tiles
@@ -107,10 +132,11 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         boxX0 = std::min(boxX0, tx0), boxX1 = std::max(boxX1, tx1);
         boxY0 = std::min(boxY0, ty0), boxY1 = std::max(boxY1, ty1);
     };
-    // One more triangle in tile's bin, `area` of its box in the tile.
-    const auto addToTile = [&](std::uint32_t tile, std::uint64_t area) {
+    // One more triangle (or group) in tile's bin, `area` of its box in the tile.
+    const auto addToTile = [&](std::uint32_t tile, std::uint64_t area, bool group) {
         ++count[tile];
         binArea[tile] += area;
+        groups[tile] += group;
     };
     // The loops' bounds and arrays in locals: the stores into singleTile and
     // the counts (uint32) could otherwise alias batch.triangleCount and the
@@ -139,19 +165,22 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
             const std::uint32_t tile = std::uint32_t(summary.row) * columns + summary.column;
             const std::uint32_t word = tileWord(i);
             std::uint64_t area = 0;
+            std::uint32_t runGroups = 0;
             std::uint32_t j = i;
             do {
                 single[j] = tile;
                 area += summaries[j].area;
+                runGroups += summaries[j].group;
                 ++j;
             } while (j < triangleCount && tileWord(j) == word);
             count[tile] += j - i;
             binArea[tile] += area;
+            groups[tile] += runGroups;
             extendBox(summary.column, summary.row, summary.column, summary.row);
             i = j;
             continue;
         }
-        const RasterTriangle& r = records[i];
+        const PixelBox r = boxOf(records[i]);
         const int tx0 = tileX(r.minX), tx1 = tileX(r.maxX);
         const int ty0 = tileY(r.minY), ty1 = tileY(r.maxY);
         // Set-up clipped the box to the image, so its tiles are the grid's.
@@ -160,22 +189,23 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
         extendBox(tx0, ty0, tx1, ty1);
         if (tx0 == tx1 && ty0 == ty1) { // in one tile of a size set-up could not bin (not a power of two)
             single[i] = std::uint32_t(ty0 * grid.columns + tx0);
-            addToTile(single[i], std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1));
+            addToTile(single[i], std::uint64_t(r.maxX - r.minX + 1) * std::uint64_t(r.maxY - r.minY + 1), summary.group);
             ++i;
             continue;
         }
         single[i] = kSeveralTiles;
-        const bool testEdges = (tx1 - tx0 + 1) * (ty1 - ty0 + 1) > kEdgeTestTileCount;
+        // A group has no edges to test (its box is a few tiles at most).
+        const bool testEdges = !summary.group && (tx1 - tx0 + 1) * (ty1 - ty0 + 1) > kEdgeTestTileCount;
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx) {
                 const int x0 = std::max(tx * grid.tileWidth, int(r.minX)), y0 = std::max(ty * grid.tileHeight, int(r.minY));
                 const int x1 = std::min((tx + 1) * grid.tileWidth - 1, int(r.maxX));
                 const int y1 = std::min((ty + 1) * grid.tileHeight - 1, int(r.maxY));
-                if (testEdges && tileOutside(r, x0, y0, x1, y1)) continue;
+                if (testEdges && tileOutside(records[i], x0, y0, x1, y1)) continue;
                 const std::uint32_t tile = std::uint32_t(ty * grid.columns + tx);
                 pairTile.push_back(tile);
                 pairTriangle.push_back(i);
-                addToTile(tile, std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1));
+                addToTile(tile, std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1), summary.group);
             }
         ++i;
     }
@@ -185,6 +215,7 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     const std::size_t boxTiles = std::size_t(boxColumns) * std::size_t(boxY1 - boxY0 + 1);
     batch.binStart.assign(boxTiles + 1, 0);
     batch.binArea.resize(boxTiles);
+    batch.binGroups.resize(boxTiles);
     zeroOnThrow.done = true; // nothing below allocates but the entries, after the grid counts are zero again
     batch.tileX0 = boxX0, batch.tileY0 = boxY0, batch.tileX1 = boxX1, batch.tileY1 = boxY1;
     // The grid's counts into the box's bins, as running sums (the sum in a
@@ -200,8 +231,10 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
                 cursor[tile] = sum;
                 start[k + 1] = sum += count[tile];
                 batch.binArea[k] = binArea[tile];
+                batch.binGroups[k] = groups[tile];
                 count[tile] = 0;
                 binArea[tile] = 0;
+                groups[tile] = 0;
             }
     }
     batch.binEntries.resize(batch.binStart[boxTiles]);
@@ -215,7 +248,10 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     std::uint32_t* cursors = cursor.data();
     const auto entryOf = [summaries](std::uint32_t i) {
         const TriangleSummary& summary = summaries[i];
-        return BinEntry{i | (summary.frontFacing ? 0u : BinEntry::kBackFacing), summary.nearest, summary.triangleId};
+        const std::uint32_t kind = summary.group ? BinEntry::kBackFacing | BinEntry::kGroup
+                                   : summary.frontFacing ? 0u
+                                                         : BinEntry::kBackFacing;
+        return BinEntry{i | kind, summary.nearest, summary.triangleId};
     };
     for (std::uint32_t i = 0; i < triangleCount;) {
         const std::uint32_t tile = single[i];

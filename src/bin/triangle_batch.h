@@ -54,7 +54,15 @@ struct TriangleBatch {
     // (how much per-pixel work the tile's bin holds, for the back end's
     // forward/deferred choice, without touching the triangles again).
     std::vector<std::uint64_t> binArea; // by binIndex
+    // Per tile: how many of its bin's entries are BackFaceGroups (each of
+    // which holds a slot for every triangle of its own in the tile).
+    std::vector<std::uint32_t> binGroups; // by binIndex
     AssemblyCounters counters;
+    // The mesh's vertices after the vertex stage, which set-up read: a tile
+    // sets up a BackFaceGroup's triangles from them.
+    const ClipVertex* vertices = nullptr;
+    const ScreenVertex* screen = nullptr;
+    const std::uint8_t* outcodes = nullptr;
 
     // The tiles the bins may touch: columns [tileX0, tileX1] of rows
     // [tileY0, tileY1], empty when the batch has no triangles. A batch of a
@@ -91,8 +99,10 @@ inline std::size_t recordCapacity(std::uint32_t n, int lanes)
 }
 
 // Sets up the batch's triangles from the mesh's transformed and projected
-// vertices and bins them into grid. Reuses the batch's storage.
+// vertices and bins them into grid. Reuses the batch's storage. groupSide:
+// SetupJob's (0: no BackFaceGroup).
 void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const ClipVertex* vertices,
-                 const ScreenVertex* screen, const std::uint8_t* outcodes, const TileGrid& grid, TriangleBatch& batch);
+                 const ScreenVertex* screen, const std::uint8_t* outcodes, const TileGrid& grid, TriangleBatch& batch,
+                 int groupSide = 0);
 
 } // namespace phongrast

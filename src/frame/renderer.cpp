@@ -135,7 +135,7 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
         params[i] = {&frame.meshes[i].mesh->material, &frame.lights, frame.meshes[i].shading,
                      !frame.meshes[i].mesh->colors.empty()};
     const TileOutput output(target, frame.background, options.width, options.height);
-    const TileJob job{&grid, batches.data(), batchCount, &params, &kernels, &output};
+    const TileJob job{&frame, &grid, batches.data(), batchCount, &params, &kernels, &output};
     tbb::combinable<TileCounters> tileCounters;
     tbb::combinable<std::uint64_t> tilesTouched;
     arena->execute([&] { drawTiles(job, tileCounters, tilesTouched); });
@@ -218,11 +218,18 @@ void Renderer::Impl::transformVertices(const KernelTable& kernels)
 
 void Renderer::Impl::setUpAndBin(const KernelTable& kernels, const TileGrid& grid, std::size_t batchCount)
 {
+    // Back faces wait for the tiles in groups (BackFaceGroup) only where
+    // front faces may hide them (no culling), and a group's box reaches at
+    // most two tiles a side (so at most four set it up, should it show).
+    const int groupSide = frame.viewport.cull == Cull::None && kernels.lanes > 1
+                              ? std::min(grid.tileWidth, grid.tileHeight)
+                              : 0;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batchCount, 1), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t b = r.begin(); b < r.end(); ++b) {
             TriangleBatch& batch = batches[b];
             const std::uint32_t m = batch.mesh->objectId;
-            setupAndBin(frame, kernels, vertices[m].data(), screen[m].data(), outcodes[m].data(), grid, batch);
+            setupAndBin(frame, kernels, vertices[m].data(), screen[m].data(), outcodes[m].data(), grid, batch,
+                        groupSide);
         }
     });
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 namespace phongrast {
 namespace {
@@ -153,7 +154,9 @@ void writeEmptyTile(const TileBuffers& b, const TileJob& job)
 // What gatherTriangles found besides the triangles.
 struct Gathered {
     double perPixelArea; // box area weighted by lighting cost (kDeferredOverdraw)
-    std::size_t fronts;  // front faces, listed first in scratch.visit; back faces after them, in reverse
+    // Records in scratch.visit: front faces first, slots rising, then back
+    // faces, slots falling (BackFaceGroups are in scratch.groups instead).
+    std::size_t fronts, backs;
     bool vertexColors;   // some triangle's ShadeParams has vertexColors (KernelTable::shadeTile)
 };
 
@@ -165,13 +168,16 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
 {
     const TileGrid& grid = *job.grid;
     const int column = tile % grid.columns, row = tile / grid.columns;
-    std::size_t total = 0;
+    // A group holds a slot for each of its triangles (BackFaceGroup).
+    const std::uint32_t groupLanes = std::uint32_t(job.kernels->lanes);
+    std::size_t total = 0, slots = 0;
     for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
         const TriangleBatch& batch = job.batches[bi];
         if (!batch.mayTouch(column, row)) continue;
         const std::uint32_t bin = batch.binIndex(column, row);
         const std::uint32_t count = batch.binSize(bin);
         total += count;
+        slots += count + std::size_t(batch.binGroups[bin]) * (groupLanes - 1);
         // Each batch's bin of this tile and its area were written by the front
         // end long ago: cache misses, a few per batch, that the copy below
         // would take one after another (a fifth of this function's time).
@@ -179,14 +185,15 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
         __builtin_prefetch(&batch.binArea[bin]);
         __builtin_prefetch(batch.binEntries.data() + batch.binStart[bin]);
     }
-    s.triangles.resize(total);
-    s.params.resize(total);
-    s.nearest.resize(total);
+    s.triangles.resize(slots);
+    s.params.resize(slots);
+    s.nearest.resize(slots);
     s.visit.resize(total);
-    s.triangleIdOfSlot.resize(total + 1);
-    s.objectIdOfSlot.resize(total + 1);
+    s.triangleIdOfSlot.resize(slots + 1);
+    s.objectIdOfSlot.resize(slots + 1);
     s.triangleIdOfSlot[0] = s.objectIdOfSlot[0] = 0; // the background's
-    Gathered g{0.0, 0, false};
+    s.groups.clear();
+    Gathered g{0.0, 0, 0, false};
     if (total == 0) return g;
     // Front faces are listed from the start of visit, back faces from its end.
     std::uint32_t* frontOut = s.visit.data();
@@ -206,7 +213,20 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
         for (std::uint32_t e = 0; e < count; ++e, ++k) {
             // The entry names one of its batch's records; the slots hold what the first pass counted.
             PHONGRAST_DCHECK_LT(entry[e].triangle & BinEntry::kIndex, batch.triangleCount);
-            PHONGRAST_DCHECK_LT(k, total);
+            PHONGRAST_DCHECK_LT(k, s.triangles.size());
+            if (entry[e].triangle & BinEntry::kGroup) {
+                // A group: a slot for each of its triangles, in submission order
+                // like any other, filled in for those set up (setUpGroups; the
+                // others are never read).
+                const std::uint32_t record = entry[e].triangle & BinEntry::kIndex;
+                __builtin_prefetch(triangles + record);
+                s.groups.push_back({&batch, params, record, k, objectId, 0});
+                // planVisits samples the slots' nearest depths.
+                std::fill_n(s.nearest.begin() + k, groupLanes, entry[e].nearest);
+                if constexpr (dcheck::kOn) std::fill_n(s.triangles.begin() + k, groupLanes, nullptr);
+                k += groupLanes - 1;
+                continue;
+            }
             s.triangles[k] = triangles + (entry[e].triangle & BinEntry::kIndex);
             s.params[k] = params;
             s.nearest[k] = entry[e].nearest;
@@ -222,13 +242,80 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
         g.perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[bin]);
         g.vertexColors = g.vertexColors || params->vertexColors;
     }
-    PHONGRAST_DCHECK_EQ(k, total);
+    PHONGRAST_DCHECK_EQ(k, s.triangles.size());
     g.fronts = std::size_t(frontOut - s.visit.data());
+    g.backs = std::size_t(s.visit.data() + total - backOut);
+    // Groups took no visits: the back faces move down to follow the fronts.
+    if (g.fronts + g.backs < total) std::copy(backOut, backOut + g.backs, frontOut);
     return g;
 }
 
-// The visit order, as one or two kernel calls (any order gives the same
-// image, TileBin). Front faces first, when the tile has both kinds: they
+// Sets up the triangles of the tile's BackFaceGroups that its depth bounds,
+// as the calls so far left them, cannot show hidden (the rest are counted
+// as hidden, their triangles never set up), and lists their records in
+// scratch.groupVisit, each in the slot its group reserved. Returns how many.
+std::size_t setUpGroups(const TileJob& job, const TileBuffers& b, TileScratch& s, TileCounters& counters)
+{
+    const KernelTable& kernels = *job.kernels;
+    const std::size_t lanes = std::size_t(kernels.lanes);
+    // First the groups the bounds cannot skip, kept at the front of s.groups:
+    // only theirs need room for records.
+    std::size_t kept = 0;
+    for (const TileScratch::PendingGroup& pending : s.groups) {
+        BackFaceGroup group;
+        std::memcpy(&group, static_cast<const void*>(pending.batch->triangles + pending.record), sizeof group);
+        PHONGRAST_DCHECK_EQ(group.lanes, lanes);
+        // Binning put the group here: its box meets the tile.
+        const int x0 = std::max(int(group.minX), b.x0) - b.x0, y0 = std::max(int(group.minY), b.y0) - b.y0;
+        const int x1 = std::min(int(group.maxX), b.x0 + b.width - 1) - b.x0;
+        const int y1 = std::min(int(group.maxY), b.y0 + b.height - 1) - b.y0;
+        PHONGRAST_DCHECK(x0 <= x1 && y0 <= y1);
+        float bound = b.maxDepth;
+        if (b.blocksBounded) bound = std::min(bound, blockBoundOver(b, x0, y0, x1, y1));
+        // The back faces' call is in any order: a tie may win (behindBound).
+        if (bound < 1.0f && group.nearest > bound) {
+            ++counters.hiddenByTileDepth;
+            continue;
+        }
+        TileScratch::PendingGroup& keep = s.groups[kept++];
+        keep = pending;
+        keep.firstTriangle = group.firstTriangle;
+    }
+    s.groups.resize(kept);
+    s.groupVisit.clear();
+    s.groupRecords.resize(kept * lanes); // before any pointer into it is taken
+    s.groupSummaries.resize(kept * lanes);
+    RasterTriangle* records = s.groupRecords.data();
+    TriangleSummary* summaries = s.groupSummaries.data();
+    for (const TileScratch::PendingGroup& pending : s.groups) {
+        const TriangleBatch& batch = *pending.batch;
+        const SetupJob setup{job.frame,     batch.mesh,       batch.vertices, batch.screen, batch.outcodes,
+                             &s.groupClipped, &s.groupCounters, -1,             -1};
+        const std::uint32_t first = pending.firstTriangle, end = first + std::uint32_t(lanes);
+        const SetupProgress made = kernels.setupTriangles(setup, first, end, records, summaries, lanes);
+        // The group's lanes need no clipping: one record each at most, and room for all.
+        PHONGRAST_DCHECK_EQ(made.next, end);
+        PHONGRAST_DCHECK_LE(made.written, lanes);
+        for (std::uint32_t r = 0; r < made.written; ++r) {
+            const RasterTriangle& t = records[r];
+            if (t.maxX < b.x0 || t.minX >= b.x0 + b.width || t.maxY < b.y0 || t.minY >= b.y0 + b.height) continue;
+            PHONGRAST_DCHECK(!t.frontFacing && t.triangleId >= first && t.triangleId < end);
+            const std::uint32_t slot = pending.firstSlot + (t.triangleId - first);
+            s.triangles[slot] = &t;
+            s.params[slot] = pending.params;
+            s.nearest[slot] = summaries[r].nearest;
+            s.triangleIdOfSlot[slot + 1] = t.triangleId + 1;
+            s.objectIdOfSlot[slot + 1] = pending.objectId;
+            s.groupVisit.push_back(slot);
+        }
+        records += made.written;
+        summaries += made.written;
+    }
+    return s.groupVisit.size();
+}
+
+// The records' visit order, as up to two kernel calls (any order gives the
+// same image, TileBin); the groups' triangles come in a call after them. Front faces first, when the tile has both kinds: they
 // hide a closed mesh's back faces, which the depth bounds of the tile or,
 // where the mesh's silhouette leaves pixels empty, of its blocks then skip
 // (depth_simd.h). Else submission order, where ties need no slot test.
@@ -236,11 +323,12 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
 // drawn back to front). Measured against fronts first only where their boxes
 // summed to twice the tile, for the back faces' tie test (SlotOrder::Any):
 // as fast or faster on every frame of the benchmark set (README,
-// Performance: session 14).
-int planVisits(TileScratch& s, const Gathered& g, TileBin bins[2])
+// Performance: session 14). moreAfter: another call follows (the groups'
+// triangles), for which the last call here bounds the tile's depth.
+int planVisits(TileScratch& s, const Gathered& g, TileBin bins[2], bool moreAfter)
 {
-    const std::size_t count = s.triangles.size(), fronts = g.fronts;
-    const bool reversed = laterInFront(s.nearest.data(), count);
+    const std::size_t fronts = g.fronts, count = g.fronts + g.backs;
+    const bool reversed = laterInFront(s.nearest.data(), s.nearest.size());
     const SlotOrder direction = reversed ? SlotOrder::Descending : SlotOrder::Ascending;
     std::uint32_t* const visit = s.visit.data();
     if (fronts > 0 && fronts < count) {
@@ -250,11 +338,14 @@ int planVisits(TileScratch& s, const Gathered& g, TileBin bins[2])
         // The back faces' slots are interleaved with the front faces'.
         bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, fronts, 1, direction, g.vertexColors};
         bins[1] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit + fronts, count - fronts, 1,
-                   SlotOrder::Any, g.vertexColors, false};
+                   SlotOrder::Any, g.vertexColors, moreAfter};
         return 2;
     }
-    for (std::uint32_t n = 0; n < std::uint32_t(count); ++n) visit[n] = reversed ? std::uint32_t(count) - 1 - n : n;
-    bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, count, 1, direction, g.vertexColors, false};
+    if (count == 0) return 0;
+    // One kind: front faces are listed with slots rising, back faces falling.
+    if ((fronts == 0) != reversed) std::reverse(visit, visit + count);
+    bins[0] = {s.triangles.data(), s.params.data(), s.nearest.data(), visit, count, 1, direction, g.vertexColors,
+               moreAfter};
     return 1;
 }
 
@@ -327,14 +418,23 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     const KernelTable& kernels = *job.kernels;
     const std::uint64_t tileArea = std::uint64_t(b.width) * std::uint64_t(b.height);
     TileBin bins[2];
-    const int calls = planVisits(s, g, bins);
+    const bool groups = !s.groups.empty();
+    const int calls = planVisits(s, g, bins, groups);
     // Without a colour plane the tile resolves visibility alone: depth and
     // slots are exactly those of either shading path.
     const bool shade = job.output->shade;
     const bool deferred = !shade || g.perPixelArea > kDeferredOverdraw * double(tileArea);
-    for (int c = 0; c < calls; ++c) {
-        if (deferred) kernels.rasterizeVisibility(bins[c], b, counters);
-        else kernels.rasterizeAndShade(bins[c], b, counters);
+    const auto draw = [&](const TileBin& bin) {
+        if (deferred) kernels.rasterizeVisibility(bin, b, counters);
+        else kernels.rasterizeAndShade(bin, b, counters);
+    };
+    for (int c = 0; c < calls; ++c) draw(bins[c]);
+    // Then the groups' triangles that the bounds the records left cannot
+    // skip, after every other triangle: in any order.
+    if (groups) {
+        if (const std::size_t n = setUpGroups(job, b, s, counters))
+            draw({s.triangles.data(), s.params.data(), s.nearest.data(), s.groupVisit.data(), n, 1, SlotOrder::Any,
+                  g.vertexColors, false});
     }
     if constexpr (dcheck::kOn) dcheckSlots(b, s.triangles.size());
     if (deferred && shade) kernels.shadeTile(s.triangles.data(), s.params.data(), b, counters, g.vertexColors);

@@ -15,6 +15,7 @@
 #include "raster/kernel_table.h"
 
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 namespace phongrast {
@@ -31,6 +32,26 @@ struct TileScratch {
     std::vector<float> nearest;             // nearestDepth(*triangles[k])
     std::vector<std::uint32_t> visit;       // the draw order (planVisits in tile_worker.cpp)
     std::vector<std::uint32_t> triangleIdOfSlot, objectIdOfSlot; // id + 1 of slot k, entry 0 the background's 0
+
+    // The tile's BackFaceGroups (frame_data.h), each holding the slots of
+    // its triangles from firstSlot on (triangles[firstSlot + lane], null
+    // until a group's triangle is set up), and what setting up those that
+    // its depth bounds could not skip made: their records (the targets of
+    // those slots' pointers), summaries and visit order.
+    struct PendingGroup {
+        const TriangleBatch* batch;
+        const ShadeParams* params;
+        std::uint32_t record; // index of the group in batch->triangles
+        std::uint32_t firstSlot;
+        std::uint32_t objectId;      // + 1, as objectIdOfSlot holds it
+        std::uint32_t firstTriangle; // the group's, once read
+    };
+    std::vector<PendingGroup> groups;
+    FrameVector<RasterTriangle> groupRecords;
+    std::vector<TriangleSummary> groupSummaries;
+    std::vector<std::uint32_t> groupVisit;
+    std::deque<ClipVertex> groupClipped; // set-up's: a group's triangles need no clipping
+    AssemblyCounters groupCounters;      // counted when the group was made
 };
 
 // Where and how the tiles write the frame: the caller's planes (validated),
@@ -47,6 +68,7 @@ struct TileOutput {
 };
 
 struct TileJob {
+    const FrameContext* frame;
     const TileGrid* grid;
     const TriangleBatch* batches; // this frame's batches, in submission order
     std::size_t batchCount;

@@ -74,6 +74,84 @@ template<int W> inline vvec3<W> unitFaceNormals(const vvec3<W> P[3], vfloat<W> o
     return select(hasLength, vvec3<W>{n.x / safe, n.y / safe, n.z / safe}, vvec3<W>{F(0.0f), F(0.0f), F(1.0f)});
 }
 
+// A step of W back faces as one BackFaceGroup (frame_data.h) in `record`'s
+// place, its summary in `summary`: the union of the drawn lanes' boxes, and
+// a bound of their depths taken from the vertices' depths alone (no plane
+// is computed). Inside a triangle the exact plane is a convex combination of
+// its vertices' depths, so no less than their least, zLo. depthAt evaluates
+// float planes rounded from it, (c + a dx) + b dy: a few roundings, each
+// within 2^-24 of a term's size, and the terms' sizes are bounded here from
+// integers and the depths' magnitude zAbs: |a| <= 256 zAbs (|stepX_0| +
+// |stepX_1| + |stepX_2|) / area per pixel (b alike), dx <= the box width,
+// and |c| (the plane at the box origin) <= zAbs + |a| (the vertices'
+// spread + 2 pixels) + |b| (likewise), the box origin lying within that of
+// every vertex. zLo minus 2^-18 of that size (64 roundings' worth) is below
+// every depth depthAt gives at a pixel the triangle covers. Returns false,
+// writing nothing, when the union exceeds job.groupSide pixels a side.
+template<int W>
+inline bool writeBackFaceGroup(const SetupJob& job, std::uint32_t first, vbool<W> drawn, const vfloat<W> zs[3],
+                               vint<W> area, const vint<W> steps[2][3], vint<W> spreadX, vint<W> spreadY,
+                               const vint<W> (&box)[4], RasterTriangle& record, TriangleSummary& summary)
+{
+    using F = vfloat<W>;
+    using I = vint<W>;
+    const F zLo = min(min(zs[0], zs[1]), zs[2]);
+    const F zAbs = max(max(abs(zs[0]), abs(zs[1])), abs(zs[2]));
+    I sum[2];
+    for (int axis = 0; axis < 2; ++axis) {
+        const I* s = steps[axis];
+        sum[axis] = (max(s[0], I(0) - s[0]) + max(s[1], I(0) - s[1])) + max(s[2], I(0) - s[2]);
+    }
+    // Undrawn lanes may have no area: their quotients are never read.
+    const F perStep = zAbs * F(float(kSubpixelScale)) / toFloat(max(area, I(1)));
+    const F a = toFloat(sum[0]) * perStep, b = toFloat(sum[1]) * perStep;
+    const F toPixels(1.0f / float(kSubpixelScale));
+    const F reachX = (toFloat(box[2] - box[0]) + toFloat(spreadX) * toPixels) + F(2.0f);
+    const F reachY = (toFloat(box[3] - box[1]) + toFloat(spreadY) * toPixels) + F(2.0f);
+    const F size = (zAbs + a * reachX) + b * reachY;
+    const F lo = zLo - (size * F(0x1p-18f) + F(0x1p-100f));
+    // The drawn lanes' extremes: the others hold values that change none.
+    alignas(64) std::int32_t lanes[5][W];
+    alignas(64) float bound[W];
+    select(drawn, box[0], I(INT32_MAX)).store(lanes[0]);
+    select(drawn, box[1], I(INT32_MAX)).store(lanes[1]);
+    select(drawn, box[2], I(INT32_MIN)).store(lanes[2]);
+    select(drawn, box[3], I(INT32_MIN)).store(lanes[3]);
+    select(drawn, (box[2] - box[0] + I(1)) * (box[3] - box[1] + I(1)), I(0)).store(lanes[4]);
+    select(drawn, select(lo <= F(0.0f), F(0.0f), select(lo >= F(1.0f), F(1.0f), lo)), F(1.0f)).store(bound);
+    int x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
+    float nearest = 1.0f;
+    std::uint32_t areaSum = 0; // at most W boxes of one tile each, when in one tile
+    for (int k = 0; k < W; ++k) {
+        x0 = lanes[0][k] < x0 ? lanes[0][k] : x0, y0 = lanes[1][k] < y0 ? lanes[1][k] : y0;
+        x1 = lanes[2][k] > x1 ? lanes[2][k] : x1, y1 = lanes[3][k] > y1 ? lanes[3][k] : y1;
+        nearest = bound[k] < nearest ? bound[k] : nearest;
+        areaSum += std::uint32_t(lanes[4][k]);
+    }
+    if (x1 - x0 >= job.groupSide || y1 - y0 >= job.groupSide) return false;
+
+    BackFaceGroup group{};
+    group.firstTriangle = first;
+    group.lanes = std::uint32_t(W);
+    group.minX = std::int16_t(x0), group.minY = std::int16_t(y0);
+    group.maxX = std::int16_t(x1), group.maxY = std::int16_t(y1);
+    group.nearest = nearest;
+    std::memcpy(static_cast<void*>(&record), &group, sizeof group);
+    TriangleSummary s{};
+    s.nearest = nearest;
+    s.triangleId = first;
+    s.column = TriangleSummary::kSeveralTiles;
+    if (job.tileShiftX >= 0 && job.tileShiftY >= 0 && (x0 >> job.tileShiftX) == (x1 >> job.tileShiftX) &&
+        (y0 >> job.tileShiftY) == (y1 >> job.tileShiftY)) {
+        s.column = std::uint16_t(x0 >> job.tileShiftX), s.row = std::uint16_t(y0 >> job.tileShiftY);
+        s.area = areaSum;
+    }
+    s.group = 1;
+    s.frontFacing = 0;
+    summary = s;
+    return true;
+}
+
 // Colored: the mesh has vertex colours, which flat shading averages (a
 // separate instantiation, so that a mesh without them runs the code it
 // always ran).
@@ -191,6 +269,8 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
         const I maxX = min(I(vp.width - 1), (hiX - I(kHalfPixel)) >> kSubpixelBits);
         const I maxY = min(I(vp.height - 1), (hiY - I(kHalfPixel)) >> kSubpixelBits);
         drawn = drawn & !(minX > maxX) & !(minY > maxY);
+        static_assert(W < 32);
+        const unsigned lanesOfGroup = (1u << n) - 1u;
         const unsigned simpleBits = bits(simple);
         const unsigned unclippedBits = bits(code == I(0)); // at most one record each, lane path or not
         unsigned drawnBits = bits(drawn);
@@ -237,6 +317,19 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
                                  (inside[3] & (w > I(0)) & (h > I(0)));
                 drawn = drawn & (covers | !tiny);
                 drawnBits = bits(drawn);
+            }
+            if (job.groupSide > 0 && n == W && simpleBits == lanesOfGroup && drawnBits != 0 &&
+                (drawnBits & bits(front)) == 0 && capacity > written) {
+                const I steps[2][3] = {{stepXLanes[0], stepXLanes[1], stepXLanes[2]},
+                                       {stepYLanes[0], stepYLanes[1], stepYLanes[2]}};
+                if (writeBackFaceGroup<W>(job, t, drawn, zs, area, steps, hiX - loX, hiY - loY,
+                                          {minX, minY, maxX, maxY}, out[written], summary[written])) {
+                    ++written;
+                    const int drawnCount = __builtin_popcount(drawnBits);
+                    counters.rasterized += std::size_t(drawnCount);
+                    counters.culled += std::size_t(n - drawnCount);
+                    continue;
+                }
             }
 
             // Planes, the scalar code's double arithmetic on D::size lanes at a time.
@@ -372,8 +465,6 @@ SetupProgress setupTrianglesOf(const SetupJob& job, std::uint32_t first, std::ui
         // scalar path takes without clipping (an outcode of 0: a triangle too
         // big for the lanes), kMost per lane the clipper may cut. Without that
         // room, set-up stops before the group.
-        static_assert(W < 32);
-        const unsigned lanesOfGroup = (1u << n) - 1u;
         {
             const unsigned bigBits = ~simpleBits & unclippedBits;
             const std::size_t need =

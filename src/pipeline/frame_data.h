@@ -105,10 +105,37 @@ struct TriangleSummary {
     // box spans tiles, or the job's tiles are not powers of two (binning then
     // reads the record's box).
     std::uint16_t column, row;
-    std::uint32_t area : 31;  // the box's pixels, when in one tile (at most kMaxTileSide^2)
+    std::uint32_t area : 30;  // the box's pixels, when in one tile (at most kMaxTileSide^2)
+    // The record is a BackFaceGroup: nearest is its bound, triangleId its
+    // first triangle's, area the sum of its triangles' boxes.
+    std::uint32_t group : 1;
     std::uint32_t frontFacing : 1; // record.frontFacing
 };
 static_assert(sizeof(TriangleSummary) == 16);
+
+// Back faces whose set-up waits for the tiles: a closed mesh's front faces
+// hide nearly all of them, and a tile that its front faces have drawn can
+// tell from its depth bounds that the group's triangles lie behind
+// everything it holds there, unread and never set up. Made by set-up in
+// place of the records of `lanes` consecutive mesh triangles (one step of
+// its lanes) when all that survived its culls face away and their boxes
+// stay within a few tiles; a tile that cannot skip the group sets those
+// triangles up itself (the same kernel, so the same records). It fills the
+// first line of a record's place in its batch (the second is left as it
+// was: nothing reads it); its box lies where a record's does, so that
+// binning reads either alike.
+struct alignas(64) BackFaceGroup {
+    std::uint32_t firstTriangle; // mesh index of the first of the group's triangles
+    std::uint32_t lanes;         // the group's triangles, firstTriangle onwards
+    std::uint32_t padding[8];    // zero, up to the box
+    // The union of the boxes of the triangles that survived set-up's culls.
+    std::int16_t minX, minY, maxX, maxY;
+    // At most every depth any of them has at a pixel it covers.
+    float nearest;
+};
+static_assert(sizeof(BackFaceGroup) == 64 && sizeof(BackFaceGroup) <= sizeof(RasterTriangle));
+static_assert(offsetof(BackFaceGroup, minX) == offsetof(RasterTriangle, minX) &&
+              offsetof(BackFaceGroup, maxY) == offsetof(RasterTriangle, maxY));
 
 // ---- Binning (bin/triangle_batch.h) ------------------------------------------
 
@@ -118,8 +145,11 @@ static_assert(sizeof(TriangleSummary) == 16);
 // write-out. Read in order, so the tile's only scattered reads are the
 // records of the triangles it draws.
 struct BinEntry {
-    static constexpr std::uint32_t kBackFacing = 0x80000000u, kIndex = 0x7fffffffu;
-    std::uint32_t triangle; // index into TriangleBatch::triangles, | kBackFacing for a back face
+    static constexpr std::uint32_t kBackFacing = 0x80000000u, kGroup = 0x40000000u, kIndex = 0x3fffffffu;
+    // Index into TriangleBatch::triangles, | kBackFacing for a back face,
+    // | kGroup (with kBackFacing) for a BackFaceGroup (nearest its bound,
+    // triangleId its first triangle's).
+    std::uint32_t triangle;
     float nearest;          // TriangleSummary's
     std::uint32_t triangleId;
 };

@@ -94,19 +94,6 @@ template<SlotOrder O> inline bool behindBound(float lo, float bound)
     else return lo > bound;
 }
 
-// The largest of the block bounds (TileBuffers::blockDepth) over span s.
-inline float blockBoundOver(const TileBuffers& tile, const TileSpan& s)
-{
-    const int columns = boundBlockColumns(tile.width);
-    const int bx0 = s.x0 / kBoundBlockSide, bx1 = s.x1 / kBoundBlockSide;
-    float bound = 0.0f;
-    for (int by = s.y0 / kBoundBlockSide; by <= s.y1 / kBoundBlockSide; ++by) {
-        const float* row = tile.blockDepth + std::size_t(by) * std::size_t(columns);
-        for (int bx = bx0; bx <= bx1; ++bx) bound = row[bx] > bound ? row[bx] : bound;
-    }
-    return bound;
-}
-
 // True when t cannot win a pixel of the tile (counted), by its depths there:
 // behind the tile's bound, or behind the bounds of the blocks its span
 // touches.
@@ -116,7 +103,7 @@ inline bool hiddenByTileDepth(const RasterTriangle& t, const TileBuffers& tile, 
 {
     float bound = tile.maxDepth;
     if (tile.blocksBounded) {
-        const float blocks = blockBoundOver(tile, s);
+        const float blocks = blockBoundOver(tile, s.x0, s.y0, s.x1, s.y1);
         bound = blocks < bound ? blocks : bound;
     }
     if (!(bound < 1.0f)) return false;

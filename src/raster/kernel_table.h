@@ -62,6 +62,21 @@ inline constexpr std::size_t boundBlockCount(int width, int height)
     return std::size_t(boundBlockColumns(width)) * std::size_t(boundBlockColumns(height));
 }
 
+// The largest of the block bounds (TileBuffers::blockDepth, once
+// blocksBounded) over the tile-local pixels [x0, x1] x [y0, y1]. Static for
+// the kernels, like stepX.
+static inline float blockBoundOver(const TileBuffers& tile, int x0, int y0, int x1, int y1)
+{
+    const int columns = boundBlockColumns(tile.width);
+    const int bx0 = x0 / kBoundBlockSide, bx1 = x1 / kBoundBlockSide;
+    float bound = 0.0f;
+    for (int by = y0 / kBoundBlockSide; by <= y1 / kBoundBlockSide; ++by) {
+        const float* row = tile.blockDepth + std::size_t(by) * std::size_t(columns);
+        for (int bx = bx0; bx <= bx1; ++bx) bound = row[bx] > bound ? row[bx] : bound;
+    }
+    return bound;
+}
+
 // What lighting a triangle needs besides its RasterTriangle.
 struct ShadeParams {
     const Material* material;
@@ -129,13 +144,17 @@ struct SetupJob {
     std::deque<ClipVertex>* clipped;
     AssemblyCounters* counters;
     int tileShiftX, tileShiftY; // log2 of the bins' tile size, -1 when it is not a power of two
+    // Greater than 0: a step of lanes whose surviving triangles all face
+    // away, none clipped, and whose boxes' union is at most this many pixels
+    // a side, is written as one BackFaceGroup instead of their records.
+    int groupSide = 0;
 };
 
 // The summary of a set-up record (the scalar definition; setupTriangles'
 // lanes compute the same integers).
 static inline TriangleSummary summarize(const RasterTriangle& r, const SetupJob& job)
 {
-    TriangleSummary s{nearestDepth(r), r.triangleId, TriangleSummary::kSeveralTiles, 0, 0, r.frontFacing};
+    TriangleSummary s{nearestDepth(r), r.triangleId, TriangleSummary::kSeveralTiles, 0, 0, 0, r.frontFacing};
     if (job.tileShiftX < 0 || job.tileShiftY < 0) return s;
     const int tx0 = r.minX >> job.tileShiftX, tx1 = r.maxX >> job.tileShiftX;
     const int ty0 = r.minY >> job.tileShiftY, ty1 = r.maxY >> job.tileShiftY;
@@ -187,7 +206,9 @@ struct KernelTable {
     // assembleTriangle for mesh triangles [first, end), in order, into out:
     // the same records, byte for byte, but for flat colours (lit by the SIMD
     // lighting: within its tolerance), and summary[k] of out[k] (its
-    // nearestDepth bit for bit). Stops early (next < end, possibly next ==
+    // nearestDepth bit for bit); with job.groupSide, some steps of lanes
+    // become a BackFaceGroup each instead (summary[k].group), whose
+    // triangles the same call without groupSide sets up. Stops early (next < end, possibly next ==
     // first) before a group of lanes whose records might not fit the room
     // left; with lanes * kMaxRasterTrianglesPerTriangle records of room it
     // always moves on.
