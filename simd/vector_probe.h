@@ -61,6 +61,9 @@ struct VectorProbe {
                   std::uint32_t* outInt);
     // transposeRows16 of words[j n + i] (j < 16, i < n) into out[16 i + j].
     void (*rows16)(const std::uint32_t* words, std::uint32_t* out, std::size_t n);
+    // Per vector of W lanes: reduceMin, reduceMax and reduceAdd of a, and
+    // reduceMin of f, into out[4 v + 0 .. 3] (the float's bits last).
+    void (*lanesReduce)(const std::int32_t* a, const float* f, std::int32_t* out, std::size_t n);
 };
 
 // The probe of a supported instruction set, nullptr otherwise (Auto: the

@@ -9,6 +9,8 @@
 #include "simd/vector_probe.h"
 #include "simd/vmath.h"
 
+#include <cstring>
+
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
 template<int W> struct ProbeImpl {
@@ -215,11 +217,24 @@ template<int W> struct ProbeImpl {
         }
     }
 
+    static void lanesReduce(const std::int32_t* a, const float* f, std::int32_t* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W) {
+            const I v = I::load(a + i);
+            std::int32_t* o = out + 4 * (i / W);
+            o[0] = reduceMin(v);
+            o[1] = reduceMax(v);
+            o[2] = reduceAdd(v);
+            const float least = reduceMin(F::load(f + i));
+            std::memcpy(&o[3], &least, sizeof least);
+        }
+    }
+
     static constexpr VectorProbe table()
     {
         return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce,
                 &masked, &triples, &quads, &interleave, &floatTriples, &quadInterleave, &records13, &bytes, &rows4,
-                &rows16};
+                &rows16, &lanesReduce};
     }
 };
 

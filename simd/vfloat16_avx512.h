@@ -99,6 +99,11 @@ inline vbool<16> operator!=(vfloat<16> a, vfloat<16> b) { return vbool<16>(_mm51
 inline vfloat<16> select(vbool<16> m, vfloat<16> t, vfloat<16> f) { return vfloat<16>(_mm512_mask_blend_ps(m.m, f.m, t.m)); }
 // VMINPS/VMAXPS semantics (second operand on NaN), like SSE and AVX2.
 inline vfloat<16> min(vfloat<16> a, vfloat<16> b) { return vfloat<16>(_mm512_min_ps(a.m, b.m)); }
+// Across the lanes: the least, the greatest, the (wrapping) sum.
+inline std::int32_t reduceMin(vint<16> a) { return _mm512_reduce_min_epi32(a.m); }
+inline std::int32_t reduceMax(vint<16> a) { return _mm512_reduce_max_epi32(a.m); }
+inline std::int32_t reduceAdd(vint<16> a) { return _mm512_reduce_add_epi32(a.m); }
+inline float reduceMin(vfloat<16> a) { return _mm512_reduce_min_ps(a.m); }
 inline vfloat<16> max(vfloat<16> a, vfloat<16> b) { return vfloat<16>(_mm512_max_ps(a.m, b.m)); }
 inline vfloat<16> madd(vfloat<16> a, vfloat<16> b, vfloat<16> c) { return vfloat<16>(_mm512_fmadd_ps(a.m, b.m, c.m)); }
 inline vfloat<16> nmadd(vfloat<16> a, vfloat<16> b, vfloat<16> c) { return vfloat<16>(_mm512_fnmadd_ps(a.m, b.m, c.m)); } // c - a b

@@ -90,6 +90,11 @@ inline vbool<1> operator==(vfloat<1> a, vfloat<1> b) { return a.m == b.m; }
 inline vbool<1> operator!=(vfloat<1> a, vfloat<1> b) { return a.m != b.m; }
 inline vfloat<1> select(vbool<1> m, vfloat<1> t, vfloat<1> f) { return m.m ? t : f; }
 inline vfloat<1> min(vfloat<1> a, vfloat<1> b) { return a.m < b.m ? a : b; }
+// Across the lanes (the one lane).
+inline std::int32_t reduceMin(vint<1> a) { return a.m; }
+inline std::int32_t reduceMax(vint<1> a) { return a.m; }
+inline std::int32_t reduceAdd(vint<1> a) { return a.m; }
+inline float reduceMin(vfloat<1> a) { return a.m; }
 inline vfloat<1> max(vfloat<1> a, vfloat<1> b) { return a.m > b.m ? a : b; }
 // No FMA at baseline: a b + c with two roundings.
 inline vfloat<1> madd(vfloat<1> a, vfloat<1> b, vfloat<1> c) { return a.m * b.m + c.m; }

@@ -98,6 +98,28 @@ inline vbool<4> operator==(vfloat<4> a, vfloat<4> b) { return vbool<4>(_mm_cmpeq
 inline vbool<4> operator!=(vfloat<4> a, vfloat<4> b) { return vbool<4>(_mm_cmpneq_ps(a.m, b.m)); }
 inline vfloat<4> select(vbool<4> m, vfloat<4> t, vfloat<4> f) { return vfloat<4>(_mm_blendv_ps(f.m, t.m, m.m)); }
 inline vfloat<4> min(vfloat<4> a, vfloat<4> b) { return vfloat<4>(_mm_min_ps(a.m, b.m)); }
+// Across the lanes: the least, the greatest, the (wrapping) sum; pairs,
+// then the last two.
+inline std::int32_t reduceMin(vint<4> a)
+{
+    const __m128i v = _mm_min_epi32(a.m, _mm_shuffle_epi32(a.m, _MM_SHUFFLE(1, 0, 3, 2)));
+    return _mm_cvtsi128_si32(_mm_min_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(2, 3, 0, 1))));
+}
+inline std::int32_t reduceMax(vint<4> a)
+{
+    const __m128i v = _mm_max_epi32(a.m, _mm_shuffle_epi32(a.m, _MM_SHUFFLE(1, 0, 3, 2)));
+    return _mm_cvtsi128_si32(_mm_max_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(2, 3, 0, 1))));
+}
+inline std::int32_t reduceAdd(vint<4> a)
+{
+    const __m128i v = _mm_add_epi32(a.m, _mm_shuffle_epi32(a.m, _MM_SHUFFLE(1, 0, 3, 2)));
+    return _mm_cvtsi128_si32(_mm_add_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(2, 3, 0, 1))));
+}
+inline float reduceMin(vfloat<4> a)
+{
+    const __m128 v = _mm_min_ps(a.m, _mm_shuffle_ps(a.m, a.m, _MM_SHUFFLE(1, 0, 3, 2)));
+    return _mm_cvtss_f32(_mm_min_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 3, 0, 1))));
+}
 inline vfloat<4> max(vfloat<4> a, vfloat<4> b) { return vfloat<4>(_mm_max_ps(a.m, b.m)); }
 // SSE4.1 has no FMA: a b + c with two roundings.
 inline vfloat<4> madd(vfloat<4> a, vfloat<4> b, vfloat<4> c) { return a * b + c; }

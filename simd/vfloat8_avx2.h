@@ -98,6 +98,32 @@ inline vbool<8> operator==(vfloat<8> a, vfloat<8> b) { return vbool<8>(_mm256_cm
 inline vbool<8> operator!=(vfloat<8> a, vfloat<8> b) { return vbool<8>(_mm256_cmp_ps(a.m, b.m, _CMP_NEQ_UQ)); }
 inline vfloat<8> select(vbool<8> m, vfloat<8> t, vfloat<8> f) { return vfloat<8>(_mm256_blendv_ps(f.m, t.m, m.m)); }
 inline vfloat<8> min(vfloat<8> a, vfloat<8> b) { return vfloat<8>(_mm256_min_ps(a.m, b.m)); }
+// Across the lanes: the least, the greatest, the (wrapping) sum; halves,
+// then pairs, then the last two.
+inline std::int32_t reduceMin(vint<8> a)
+{
+    __m128i v = _mm_min_epi32(_mm256_castsi256_si128(a.m), _mm256_extracti128_si256(a.m, 1));
+    v = _mm_min_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(1, 0, 3, 2)));
+    return _mm_cvtsi128_si32(_mm_min_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(2, 3, 0, 1))));
+}
+inline std::int32_t reduceMax(vint<8> a)
+{
+    __m128i v = _mm_max_epi32(_mm256_castsi256_si128(a.m), _mm256_extracti128_si256(a.m, 1));
+    v = _mm_max_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(1, 0, 3, 2)));
+    return _mm_cvtsi128_si32(_mm_max_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(2, 3, 0, 1))));
+}
+inline std::int32_t reduceAdd(vint<8> a)
+{
+    __m128i v = _mm_add_epi32(_mm256_castsi256_si128(a.m), _mm256_extracti128_si256(a.m, 1));
+    v = _mm_add_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(1, 0, 3, 2)));
+    return _mm_cvtsi128_si32(_mm_add_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(2, 3, 0, 1))));
+}
+inline float reduceMin(vfloat<8> a)
+{
+    __m128 v = _mm_min_ps(_mm256_castps256_ps128(a.m), _mm256_extractf128_ps(a.m, 1));
+    v = _mm_min_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 0, 3, 2)));
+    return _mm_cvtss_f32(_mm_min_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 3, 0, 1))));
+}
 inline vfloat<8> max(vfloat<8> a, vfloat<8> b) { return vfloat<8>(_mm256_max_ps(a.m, b.m)); }
 inline vfloat<8> madd(vfloat<8> a, vfloat<8> b, vfloat<8> c) { return vfloat<8>(_mm256_fmadd_ps(a.m, b.m, c.m)); }
 inline vfloat<8> nmadd(vfloat<8> a, vfloat<8> b, vfloat<8> c) { return vfloat<8>(_mm256_fnmadd_ps(a.m, b.m, c.m)); } // c - a b

@@ -286,6 +286,36 @@ TEST_P(SimdOps, ConversionsAreExact)
     for (std::size_t i = 0; i < kN; ++i) ASSERT_EQ(back[i], std::int32_t(f[i])) << f[i]; // truncation
 }
 
+// Across a vector's lanes: least, greatest and wrapping sum of int32 (the
+// extremes and wrap-around included), least of floats (signed zeros and
+// infinities included: the least is some lane's value, any zero for zeros).
+TEST_P(SimdOps, LaneReductions)
+{
+    const int W = probe->lanes;
+    std::mt19937 rng(18);
+    std::vector<std::int32_t> a(kN);
+    for (std::int32_t& x : a) x = std::int32_t(rng());
+    for (int i = 0; i < W; ++i) a[std::size_t(i)] = i == W / 2 ? INT32_MIN : INT32_MAX; // both extremes, and wrapping
+    std::vector<float> f = uniform(19, -1000, 1000);
+    f[std::size_t(W)] = -std::numeric_limits<float>::infinity();
+    for (int i = 0; i < W; ++i) f[std::size_t(2 * W + i)] = i % 2 ? 0.0f : -0.0f;
+    const std::size_t vectors = kN / std::size_t(W);
+    std::vector<std::int32_t> out(4 * vectors);
+    probe->lanesReduce(a.data(), f.data(), out.data(), kN);
+    for (std::size_t v = 0; v < vectors; ++v) {
+        const std::int32_t* x = a.data() + v * std::size_t(W);
+        const float* y = f.data() + v * std::size_t(W);
+        std::uint32_t sum = 0;
+        for (int i = 0; i < W; ++i) sum += std::uint32_t(x[i]);
+        ASSERT_EQ(out[4 * v], *std::min_element(x, x + W)) << "vector " << v;
+        ASSERT_EQ(out[4 * v + 1], *std::max_element(x, x + W)) << "vector " << v;
+        ASSERT_EQ(std::uint32_t(out[4 * v + 2]), sum) << "vector " << v;
+        float least;
+        std::memcpy(&least, &out[4 * v + 3], sizeof least);
+        ASSERT_EQ(least, *std::min_element(y, y + W)) << "vector " << v;
+    }
+}
+
 TEST_P(SimdOps, MaskReductionsAndMaskedMemory)
 {
     const int W = probe->lanes;

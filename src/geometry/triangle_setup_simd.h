@@ -111,23 +111,11 @@ inline bool writeBackFaceGroup(const SetupJob& job, std::uint32_t first, vbool<W
     const F size = (zAbs + a * reachX) + b * reachY;
     const F lo = zLo - (size * F(0x1p-18f) + F(0x1p-100f));
     // The drawn lanes' extremes: the others hold values that change none.
-    alignas(64) std::int32_t lanes[5][W];
-    alignas(64) float bound[W];
-    select(drawn, box[0], I(INT32_MAX)).store(lanes[0]);
-    select(drawn, box[1], I(INT32_MAX)).store(lanes[1]);
-    select(drawn, box[2], I(INT32_MIN)).store(lanes[2]);
-    select(drawn, box[3], I(INT32_MIN)).store(lanes[3]);
-    select(drawn, (box[2] - box[0] + I(1)) * (box[3] - box[1] + I(1)), I(0)).store(lanes[4]);
-    select(drawn, select(lo <= F(0.0f), F(0.0f), select(lo >= F(1.0f), F(1.0f), lo)), F(1.0f)).store(bound);
-    int x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
-    float nearest = 1.0f;
-    std::uint32_t areaSum = 0; // at most W boxes of one tile each, when in one tile
-    for (int k = 0; k < W; ++k) {
-        x0 = lanes[0][k] < x0 ? lanes[0][k] : x0, y0 = lanes[1][k] < y0 ? lanes[1][k] : y0;
-        x1 = lanes[2][k] > x1 ? lanes[2][k] : x1, y1 = lanes[3][k] > y1 ? lanes[3][k] : y1;
-        nearest = bound[k] < nearest ? bound[k] : nearest;
-        areaSum += std::uint32_t(lanes[4][k]);
-    }
+    const int x0 = reduceMin(select(drawn, box[0], I(INT32_MAX))), y0 = reduceMin(select(drawn, box[1], I(INT32_MAX)));
+    const int x1 = reduceMax(select(drawn, box[2], I(INT32_MIN))), y1 = reduceMax(select(drawn, box[3], I(INT32_MIN)));
+    const float nearest = reduceMin(select(drawn, select(lo <= F(0.0f), F(0.0f), select(lo >= F(1.0f), F(1.0f), lo)), F(1.0f)));
+    // At most W boxes of one tile each, when in one tile (else unused).
+    const auto areaSum = std::uint32_t(reduceAdd(select(drawn, (box[2] - box[0] + I(1)) * (box[3] - box[1] + I(1)), I(0))));
     if (x1 - x0 >= job.groupSide || y1 - y0 >= job.groupSide) return false;
 
     BackFaceGroup group{};
