@@ -568,18 +568,39 @@ TEST_P(TiledRendererIsa, BackFacesTieOnTheNearPlane)
         m.normals.assign(4, glm::vec3(0.0f, 0.0f, 1.0f));
         return m;
     };
-    Scene scene;
-    scene.meshes.push_back(quad(0.7f, true));   // a back face, first: it keeps the pixels the two share
-    scene.meshes.push_back(quad(1.2f, false));  // a front face over the whole image
-    scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, near, 4.0f};
-    for (Shading s : kShadings) {
-        RenderOptions o = options(w, h, s, 2);
-        o.isa = isa;
-        o.tileWidth = o.tileHeight = 16;
-        const Framebuffer ref = renderRef(scene, o);
-        ASSERT_EQ(std::count(ref.depth.begin(), ref.depth.end(), 0.0f), w * h);
-        ASSERT_GT(std::count(ref.objectId.begin(), ref.objectId.end(), 1u), w * h / 4) << "the back face keeps its ties";
-        EXPECT_TRUE(sameImage(ref, renderFast(scene, o), 1)) << isaName(isa) << ", shading " << int(s);
+    // The same back face as a grid of quads 2.3 pixels a side, so that
+    // set-up makes groups of them (BackFaceGroup): a group's bound is then 0
+    // too, and must not be skipped at the front face's bound of 0 either.
+    const auto grid = [&] {
+        Mesh m;
+        const auto at = [&](float px, float py) {
+            return glm::vec3((px / float(w) * 2.0f - 1.0f) * t * aspect * near, (1.0f - py / float(h) * 2.0f) * t * near,
+                             -near);
+        };
+        for (int j = 0; j < 12; ++j)
+            for (int i = 0; i < 17; ++i) {
+                const float x = 10.3f + 2.3f * float(i), y = 9.7f + 2.3f * float(j);
+                // at() is y-down: these corners run clockwise on screen, a back face as given.
+                addQuad(m, at(x, y), at(x + 2.3f, y), at(x + 2.3f, y + 2.3f), at(x, y + 2.3f));
+            }
+        m.normals.assign(m.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));
+        return m;
+    };
+    for (const bool grouped : {false, true}) {
+        Scene scene;
+        scene.meshes.push_back(grouped ? grid() : quad(0.7f, true)); // back faces, first: they keep the pixels the two share
+        scene.meshes.push_back(quad(1.2f, false));                  // a front face over the whole image
+        scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, near, 4.0f};
+        for (Shading s : kShadings) {
+            RenderOptions o = options(w, h, s, 2);
+            o.isa = isa;
+            o.tileWidth = o.tileHeight = grouped ? 32 : 16; // 32: room for a group's 16 triangles at AVX-512
+            const Framebuffer ref = renderRef(scene, o);
+            ASSERT_EQ(std::count(ref.depth.begin(), ref.depth.end(), 0.0f), w * h);
+            ASSERT_GT(std::count(ref.objectId.begin(), ref.objectId.end(), 1u), w * h / 4) << "the back faces keep their ties";
+            EXPECT_TRUE(sameImage(ref, renderFast(scene, o), 1))
+                << isaName(isa) << (grouped ? ", a grid" : ", one quad") << ", shading " << int(s);
+        }
     }
 }
 

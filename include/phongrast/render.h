@@ -107,14 +107,16 @@ struct FrameStats {
     std::uint64_t trianglesCulled = 0;  // facing, degenerate, outside the frustum or covering no pixel centre
     std::uint64_t trianglesClipped = 0; // triangles that needed clipping
     std::uint64_t trianglesRasterized = 0; // after clipping (a clipped triangle can become several)
-    std::uint64_t trianglesBinned = 0;  // triangle-tile pairs (fast path; a group of back faces set up in
-                                        // the tiles counts as one)
+    std::uint64_t trianglesBinned = 0;  // triangle-tile pairs (fast path; a group of back faces whose
+                                        // set-up waits for the tiles counts as one pair)
     std::uint64_t tilesTouched = 0;     // tiles with at least one triangle (fast path)
     std::uint64_t pixelsCovered = 0;    // pixel-triangle pairs that passed the edge tests (fast path: of
                                         // triangles not hidden by a tile's depth bound)
     std::uint64_t hiddenByTileDepth = 0; // triangle-tile pairs skipped whole: behind every pixel of the
                                          // tile, or of the tile's blocks they touch (fast path; a group of
-                                         // back faces, never set up then, counts as one)
+                                         // back faces skipped before its set-up counts as one pair, the
+                                         // triangles of one set up in a tile one each, so this may exceed
+                                         // trianglesBinned)
     std::uint64_t pixelsShaded = 0;     // pixels on which the lighting equation ran
     double msSetup = 0, msRaster = 0, msTotal = 0;
     std::string isa;                    // kernels used
