@@ -59,6 +59,16 @@ RenderOptions options(int w, int h, Shading s, int threads)
     return o;
 }
 
+// The eye-space point at eye depth z that a camera at the origin looking
+// down -z with a 45-degree vertical field of view projects to pixel
+// coordinates (px, py) of a w x h image (y down).
+glm::vec3 atPixel(int w, int h, float px, float py, float z)
+{
+    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
+    const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
+    return glm::vec3(ndcX * t * aspect * z, ndcY * t * z, -z);
+}
+
 } // namespace
 
 TEST(TiledRenderer, MatchesTheReferenceOnProceduralScenes)
@@ -460,11 +470,7 @@ TEST_P(TiledRendererIsa, TinyTrianglesAroundTileEdgesMatchTheReference)
     const Isa isa = GetParam();
     if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
     const int w = 131, h = 67;
-    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
-    const auto at = [&](float px, float py, float z) { // pixel coordinates, at eye depth -z
-        const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
-        return glm::vec3(ndcX * t * aspect * z, ndcY * t * z, -z);
-    };
+    const auto at = [&](float px, float py, float z) { return atPixel(w, h, px, py, z); };
     Mesh tiny;
     const auto add = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) {
         const auto first = std::uint32_t(tiny.positions.size());
@@ -518,11 +524,7 @@ TEST_P(TiledRendererIsa, BackFacesKeepTheirTiesWithLaterFrontFaces)
     const Isa isa = GetParam();
     if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
     const int w = 120, h = 80;
-    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
-    const auto at = [&](float px, float py, float z) {
-        const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
-        return glm::vec3(ndcX * t * aspect * z, ndcY * t * z, -z);
-    };
+    const auto at = [&](float px, float py, float z) { return atPixel(w, h, px, py, z); };
     for (const bool nearing : {false, true}) {
         Mesh m;
         for (int k = 0; k < 8; ++k) {
@@ -573,10 +575,7 @@ TEST_P(TiledRendererIsa, BackFacesTieOnTheNearPlane)
     // too, and must not be skipped at the front face's bound of 0 either.
     const auto grid = [&] {
         Mesh m;
-        const auto at = [&](float px, float py) {
-            return glm::vec3((px / float(w) * 2.0f - 1.0f) * t * aspect * near, (1.0f - py / float(h) * 2.0f) * t * near,
-                             -near);
-        };
+        const auto at = [&](float px, float py) { return atPixel(w, h, px, py, near); };
         for (int j = 0; j < 12; ++j)
             for (int i = 0; i < 17; ++i) {
                 const float x = 10.3f + 2.3f * float(i), y = 9.7f + 2.3f * float(j);
@@ -677,11 +676,7 @@ TEST_P(TiledRendererIsa, GroupedBackFacesKeepTheirTiesAndShowWhereNothingHidesTh
     const Isa isa = GetParam();
     if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
     const int w = 160, h = 96;
-    const float t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
-    const auto at = [&](float px, float py, float z) {
-        const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
-        return glm::vec3(ndcX * t * aspect * z, ndcY * t * z, -z);
-    };
+    const auto at = [&](float px, float py, float z) { return atPixel(w, h, px, py, z); };
     // A grid of quads 2.3 pixels a side from pixel (x0, y0), columns x rows,
     // back faces unless `front` (at() is y-down: these corners run clockwise
     // on screen, so a quad wound as given faces away).
