@@ -102,7 +102,15 @@ inline vfloat<16> min(vfloat<16> a, vfloat<16> b) { return vfloat<16>(_mm512_min
 // Across the lanes: the least, the greatest, the (wrapping) sum.
 inline std::int32_t reduceMin(vint<16> a) { return _mm512_reduce_min_epi32(a.m); }
 inline std::int32_t reduceMax(vint<16> a) { return _mm512_reduce_max_epi32(a.m); }
-inline std::int32_t reduceAdd(vint<16> a) { return _mm512_reduce_add_epi32(a.m); }
+// Not _mm512_reduce_add_epi32: GCC adds its lanes as signed ints, which
+// UBSan reports as overflow where the sum wraps; these intrinsics wrap.
+inline std::int32_t reduceAdd(vint<16> a)
+{
+    const __m256i half = _mm256_add_epi32(_mm512_castsi512_si256(a.m), _mm512_extracti64x4_epi64(a.m, 1));
+    __m128i v = _mm_add_epi32(_mm256_castsi256_si128(half), _mm256_extracti128_si256(half, 1));
+    v = _mm_add_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(1, 0, 3, 2)));
+    return _mm_cvtsi128_si32(_mm_add_epi32(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(2, 3, 0, 1))));
+}
 inline float reduceMin(vfloat<16> a) { return _mm512_reduce_min_ps(a.m); }
 inline vfloat<16> max(vfloat<16> a, vfloat<16> b) { return vfloat<16>(_mm512_max_ps(a.m, b.m)); }
 inline vfloat<16> madd(vfloat<16> a, vfloat<16> b, vfloat<16> c) { return vfloat<16>(_mm512_fmadd_ps(a.m, b.m, c.m)); }
