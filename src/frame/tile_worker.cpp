@@ -270,8 +270,7 @@ std::size_t setUpGroups(const TileJob& job, const TileBuffers& b, TileScratch& s
         const int x1 = std::min(int(group.maxX), b.x0 + b.width - 1) - b.x0;
         const int y1 = std::min(int(group.maxY), b.y0 + b.height - 1) - b.y0;
         PHONGRAST_DCHECK(x0 <= x1 && y0 <= y1);
-        float bound = b.maxDepth;
-        if (b.blocksBounded) bound = std::min(bound, blockBoundOver(b, x0, y0, x1, y1));
+        const float bound = depthBoundOver(b, x0, y0, x1, y1);
         // The back faces' call is in any order: a tie may win (behindBound).
         if (bound < 1.0f && group.nearest > bound) {
             ++counters.hiddenByTileDepth;
@@ -315,10 +314,10 @@ std::size_t setUpGroups(const TileJob& job, const TileBuffers& b, TileScratch& s
 }
 
 // The records' visit order, as up to two kernel calls (any order gives the
-// same image, TileBin); the groups' triangles come in a call after them. Front faces first, when the tile has both kinds: they
-// hide a closed mesh's back faces, which the depth bounds of the tile or,
-// where the mesh's silhouette leaves pixels empty, of its blocks then skip
-// (depth_simd.h). Else submission order, where ties need no slot test.
+// same image, TileBin); the groups' triangles come in a call after them.
+// Front faces first, when the tile has both kinds: they hide a closed
+// mesh's back faces, which the depth bounds of the tile or, where the mesh's
+// silhouette leaves pixels empty, of its blocks then skip (depth_simd.h). Else submission order, where ties need no slot test.
 // Either way, last to first when later triangles lie in front (a scene
 // drawn back to front). Measured against fronts first only where their boxes
 // summed to twice the tile, for the back faces' tie test (SlotOrder::Any):

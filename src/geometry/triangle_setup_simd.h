@@ -125,17 +125,8 @@ inline bool writeBackFaceGroup(const SetupJob& job, std::uint32_t first, vbool<W
     group.maxX = std::int16_t(x1), group.maxY = std::int16_t(y1);
     group.nearest = nearest;
     std::memcpy(static_cast<void*>(&record), &group, sizeof group);
-    TriangleSummary s{};
-    s.nearest = nearest;
-    s.triangleId = first;
-    s.column = TriangleSummary::kSeveralTiles;
-    if (job.tileShiftX >= 0 && job.tileShiftY >= 0 && (x0 >> job.tileShiftX) == (x1 >> job.tileShiftX) &&
-        (y0 >> job.tileShiftY) == (y1 >> job.tileShiftY)) {
-        s.column = std::uint16_t(x0 >> job.tileShiftX), s.row = std::uint16_t(y0 >> job.tileShiftY);
-        s.area = areaSum;
-    }
-    s.group = 1;
-    s.frontFacing = 0;
+    TriangleSummary s{nearest, first, TriangleSummary::kSeveralTiles, 0, 0, 1, 0};
+    placeInTile(s, job, x0, y0, x1, y1, areaSum);
     summary = s;
     return true;
 }

@@ -101,11 +101,7 @@ template<SlotOrder O>
 inline bool hiddenByTileDepth(const RasterTriangle& t, const TileBuffers& tile, const TileSpan& s,
                               TileCounters& counters)
 {
-    float bound = tile.maxDepth;
-    if (tile.blocksBounded) {
-        const float blocks = blockBoundOver(tile, s.x0, s.y0, s.x1, s.y1);
-        bound = blocks < bound ? blocks : bound;
-    }
+    const float bound = depthBoundOver(tile, s.x0, s.y0, s.x1, s.y1);
     if (!(bound < 1.0f)) return false;
     if (!behindBound<O>(depthLowerBound(t, tile, s), bound)) return false;
     ++counters.hiddenByTileDepth;

@@ -77,6 +77,16 @@ static inline float blockBoundOver(const TileBuffers& tile, int x0, int y0, int 
     return bound;
 }
 
+// The least bound the tile knows of its stored depths over the tile-local
+// pixels [x0, x1] x [y0, y1]: its own, or its blocks' there once
+// blocksBounded. 1 (no bound) while it has neither. Static, like stepX.
+static inline float depthBoundOver(const TileBuffers& tile, int x0, int y0, int x1, int y1)
+{
+    if (!tile.blocksBounded) return tile.maxDepth;
+    const float blocks = blockBoundOver(tile, x0, y0, x1, y1);
+    return blocks < tile.maxDepth ? blocks : tile.maxDepth;
+}
+
 // What lighting a triangle needs besides its RasterTriangle.
 struct ShadeParams {
     const Material* material;
@@ -150,17 +160,26 @@ struct SetupJob {
     int groupSide = 0;
 };
 
+// A summary's tile: the one tile that holds the pixel box [x0, x1] x
+// [y0, y1] (its column, row and `area`), when the job's tiles are powers of
+// two and there is one; else s is left as it was (column kSeveralTiles).
+static inline void placeInTile(TriangleSummary& s, const SetupJob& job, int x0, int y0, int x1, int y1,
+                               std::uint32_t area)
+{
+    if (job.tileShiftX < 0 || job.tileShiftY < 0) return;
+    const int tx0 = x0 >> job.tileShiftX, tx1 = x1 >> job.tileShiftX;
+    const int ty0 = y0 >> job.tileShiftY, ty1 = y1 >> job.tileShiftY;
+    if (tx0 != tx1 || ty0 != ty1) return;
+    s.column = std::uint16_t(tx0), s.row = std::uint16_t(ty0);
+    s.area = area;
+}
+
 // The summary of a set-up record (the scalar definition; setupTriangles'
 // lanes compute the same integers).
 static inline TriangleSummary summarize(const RasterTriangle& r, const SetupJob& job)
 {
     TriangleSummary s{nearestDepth(r), r.triangleId, TriangleSummary::kSeveralTiles, 0, 0, 0, r.frontFacing};
-    if (job.tileShiftX < 0 || job.tileShiftY < 0) return s;
-    const int tx0 = r.minX >> job.tileShiftX, tx1 = r.maxX >> job.tileShiftX;
-    const int ty0 = r.minY >> job.tileShiftY, ty1 = r.maxY >> job.tileShiftY;
-    if (tx0 != tx1 || ty0 != ty1) return s;
-    s.column = std::uint16_t(tx0), s.row = std::uint16_t(ty0);
-    s.area = std::uint32_t((r.maxX - r.minX + 1) * (r.maxY - r.minY + 1));
+    placeInTile(s, job, r.minX, r.minY, r.maxX, r.maxY, std::uint32_t((r.maxX - r.minX + 1) * (r.maxY - r.minY + 1)));
     return s;
 }
 
@@ -208,10 +227,10 @@ struct KernelTable {
     // lighting: within its tolerance), and summary[k] of out[k] (its
     // nearestDepth bit for bit); with job.groupSide, some steps of lanes
     // become a BackFaceGroup each instead (summary[k].group), whose
-    // triangles the same call without groupSide sets up. Stops early (next < end, possibly next ==
-    // first) before a group of lanes whose records might not fit the room
-    // left; with lanes * kMaxRasterTrianglesPerTriangle records of room it
-    // always moves on.
+    // triangles the same call without groupSide sets up. Stops early (next
+    // < end, possibly next == first) before a group of lanes whose records
+    // might not fit the room left; with lanes * kMaxRasterTrianglesPerTriangle
+    // records of room it always moves on.
     SetupProgress (*setupTriangles)(const SetupJob& job, std::uint32_t first, std::uint32_t end, RasterTriangle* out,
                                     TriangleSummary* summary, std::size_t capacity);
     // Vertex stage for vertices [begin, end) of a mesh: the same results as
