@@ -55,7 +55,10 @@ struct Renderer::Impl {
     std::vector<FrameVector<std::uint8_t>> outcodes; // per mesh, per vertex
     std::vector<FrameVector<ScreenVertex>> screen;   // per mesh, per vertex
     std::vector<TriangleBatch> batches;
-    tbb::enumerable_thread_specific<TileScratch> scratch;
+    // From operator new (LineAlignedAllocator), not libtbbmalloc's pools, which
+    // LeakSanitizer does not scan: what the scratch owns (its vectors' storage)
+    // would look unreferenced there, and be reported as leaked, while it lives.
+    tbb::enumerable_thread_specific<TileScratch, LineAlignedAllocator<TileScratch>> scratch;
 
     void configure(const RenderOptions& o)
     {
