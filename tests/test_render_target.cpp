@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <vector>
 
 using namespace phongrast;
@@ -137,23 +138,30 @@ protected:
 
 } // namespace
 
+// Flat shading everywhere too: tiles of flat colours alone are drawn into
+// 8-bit pixels in the forward pass (TileBuffers::pixels8), the others into
+// float planes packed at the write-out; the mixed scene has both kinds.
 TEST_P(RenderTargetIsa, EveryFormatIsTheFramebufferFrameByteForByte)
 {
     const int w = 157, h = 93; // odd: partial tiles and vectors on both sides
     const Scene scene = mixedScene(w, h);
-    for (int threads : {1, 2, 5}) {
-        RenderOptions o = phongrast::test::smallOptions(w, h);
-        o.isa = GetParam();
-        o.threads = threads;
-        o.raiseThreadLimit = true;
-        o.tileWidth = o.tileHeight = 32;
-        Renderer renderer(o);
-        Framebuffer fb;
-        renderer.render(scene, fb);
-        for (PixelFormat f : kFormats) {
-            Planes planes(w, h, f, 12);
-            renderer.render(scene, planes.target);
-            EXPECT_TRUE(matches(planes, fb)) << pixelFormatName(f) << ", " << threads << " threads";
+    for (std::optional<Shading> shading : {std::optional<Shading>(), std::optional<Shading>(Shading::Flat)}) {
+        for (int threads : {1, 2, 5}) {
+            RenderOptions o = phongrast::test::smallOptions(w, h);
+            o.isa = GetParam();
+            o.threads = threads;
+            o.raiseThreadLimit = true;
+            o.tileWidth = o.tileHeight = 32;
+            o.shading = shading;
+            Renderer renderer(o);
+            Framebuffer fb;
+            renderer.render(scene, fb);
+            for (PixelFormat f : kFormats) {
+                Planes planes(w, h, f, 12);
+                renderer.render(scene, planes.target);
+                EXPECT_TRUE(matches(planes, fb)) << pixelFormatName(f) << ", " << threads << " threads"
+                                                 << (shading ? ", all flat" : ", every shading");
+            }
         }
     }
 }

@@ -158,6 +158,7 @@ struct Gathered {
     // faces, slots falling (BackFaceGroups are in scratch.groups instead).
     std::size_t fronts, backs;
     bool vertexColors;   // some triangle's ShadeParams has vertexColors (KernelTable::shadeTile)
+    bool allFlat;        // every triangle is flat-shaded (TileBuffers::pixels8)
 };
 
 // The tile's triangles in submission order (slot k + 1 is triangles[k]),
@@ -193,7 +194,7 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     s.objectIdOfSlot.resize(slots + 1);
     s.triangleIdOfSlot[0] = s.objectIdOfSlot[0] = 0; // the background's
     s.groups.clear();
-    Gathered g{0.0, 0, 0, false};
+    Gathered g{0.0, 0, 0, false, true};
     if (total == 0) return g;
     // Front faces are listed from the start of visit, back faces from its end.
     std::uint32_t* frontOut = s.visit.data();
@@ -241,6 +242,7 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
         }
         g.perPixelArea += double(lightingWeight(params->shading)) * double(batch.binArea[bin]);
         g.vertexColors = g.vertexColors || params->vertexColors;
+        g.allFlat = g.allFlat && params->shading == Shading::Flat;
     }
     PHONGRAST_DCHECK_EQ(k, s.triangles.size());
     g.fronts = std::size_t(frontOut - s.visit.data());
@@ -362,7 +364,7 @@ void dcheckSlots(const TileBuffers& b, std::size_t slots)
 
 TileOutput::TileOutput(const RenderTarget& t, const glm::vec3& bg, int width, int height)
     : target(t), background{bg.x, bg.y, bg.z}, background8(0), layout(pixelLayout8(t.colorFormat)),
-      shade(t.color.data != nullptr)
+      shade(t.color.data != nullptr), forward8(shade && isEightBit(t.colorFormat) && !layout.srgb)
 {
     std::size_t bytesPerPixel = t.color.data ? phongrast::bytesPerPixel(t.colorFormat) : 0;
     for (const PlaneView* p : {&t.depth, &t.triangleIds, &t.objectIds}) bytesPerPixel += p->data ? 4 : 0;
@@ -397,6 +399,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
         s.green.resize(n);
         s.blue.resize(n);
         s.slot.resize(n);
+        s.pixels8.resize(n);
     }
     b.depth = s.depth.data();
     b.slot = s.slot.data();
@@ -423,6 +426,14 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     // slots are exactly those of either shading path.
     const bool shade = job.output->shade;
     const bool deferred = !shade || g.perPixelArea > kDeferredOverdraw * double(tileArea);
+    // Flat colours into 8-bit pixels are packed once per triangle: the
+    // forward pass then stores one plane instead of three, and the
+    // write-out only copies. (Gouraud's, packed per vector in the forward
+    // pass, made sphere:10000 25% slower.)
+    if (!deferred && g.allFlat && job.output->forward8) {
+        b.pixels8 = s.pixels8.data();
+        for (int c = 0; c < 3; ++c) b.shift8[c] = 8 * job.output->layout.offset[c];
+    }
     const auto draw = [&](const TileBin& bin) {
         if (deferred) kernels.rasterizeVisibility(bin, b, counters);
         else kernels.rasterizeAndShade(bin, b, counters);

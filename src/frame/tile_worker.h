@@ -26,6 +26,7 @@ struct TileScratch {
     // vectors then never straddle two cache lines.
     ImagePlane<float> depth, red, green, blue;
     ImagePlane<std::uint32_t> slot;
+    ImagePlane<std::uint32_t> pixels8; // TileBuffers::pixels8
     std::vector<float> blockDepth; // TileBuffers::blockDepth
     std::vector<const RasterTriangle*> triangles; // slot k + 1 <-> triangles[k]
     std::vector<const ShadeParams*> params; // into TileJob::paramsPerMesh: its index is the object id
@@ -62,6 +63,7 @@ struct TileOutput {
     std::uint32_t background8; // the background pixel in target.colorFormat, when that has 8 bits
     PixelLayout8 layout;       // of target.colorFormat, when that has 8 bits
     bool shade;                // colour wanted: without it the tiles resolve visibility only
+    bool forward8;             // 8-bit pixels that packColor8 packs (not sRGB): the forward pass writes them
     bool stream;               // non-temporal stores: the frame is too big to stay in cache (stream_rows.h)
 
     TileOutput(const RenderTarget& target, const glm::vec3& background, int width, int height);

@@ -9,6 +9,7 @@
 #endif
 
 #include "raster/kernel_table.h"
+#include "raster/pixels8_simd.h"
 #include "raster/tile_checks_simd.h"
 #include "simd/vmath.h"
 
@@ -39,16 +40,6 @@ void packColorFloat(const TileBuffers& tile, int y, const float background[3], f
     }
 }
 
-// toByte (phongrast/target.h) lane by lane, bit for bit: c clamped to
-// [0, 1] with NaN to 0 (which toByte maps to 0 as well), then c 255 + 0.5 as
-// a multiply and an add (never madd), truncated.
-template<int W> inline vint<W> toBytes(vfloat<W> c)
-{
-    using F = vfloat<W>;
-    const F v = select(c > F(0.0f), select(c > F(1.0f), F(1.0f), c), F(0.0f));
-    return toInt(v * F(255.0f) + F(0.5f));
-}
-
 template<int W>
 void packColor8(const TileBuffers& tile, int y, std::uint32_t background, const int offset[3], std::uint32_t* pixels)
 {
@@ -56,14 +47,22 @@ void packColor8(const TileBuffers& tile, int y, std::uint32_t background, const 
     PHONGRAST_DCHECK(y >= 0 && y < tile.height);
     using F = vfloat<W>;
     using I = vint<W>;
-    const I alpha{std::int32_t(0xff000000u)}, backgroundPixel{std::int32_t(background)};
-    const int shiftR = 8 * offset[0], shiftG = 8 * offset[1], shiftB = 8 * offset[2];
+    const I backgroundPixel{std::int32_t(background)};
     const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+    if (tile.pixels8) {
+        // The forward pass packed them (in this layout: drawTile asks it to).
+        for (int x = 0; x < tile.width; x += W) {
+            const std::size_t o = row + std::size_t(x);
+            const vbool<W> empty = I::load(tile.slot + o) == I(0);
+            select(empty, backgroundPixel, I::load(tile.pixels8 + o)).store(pixels + x);
+        }
+        return;
+    }
+    const int shift[3] = {8 * offset[0], 8 * offset[1], 8 * offset[2]};
     for (int x = 0; x < tile.width; x += W) {
         const std::size_t o = row + std::size_t(x);
         const vbool<W> empty = I::load(tile.slot + o) == I(0);
-        const I pixel = (toBytes(F::load(tile.red + o)) << shiftR) | (toBytes(F::load(tile.green + o)) << shiftG) |
-                        (toBytes(F::load(tile.blue + o)) << shiftB) | alpha;
+        const I pixel = packPixels8(F::load(tile.red + o), F::load(tile.green + o), F::load(tile.blue + o), shift);
         select(empty, backgroundPixel, pixel).store(pixels + x);
     }
 }

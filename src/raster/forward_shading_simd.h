@@ -10,6 +10,7 @@
 #include "raster/depth_simd.h"
 #include "raster/draw_bin_simd.h"
 #include "raster/kernel_table.h"
+#include "raster/pixels8_simd.h"
 #include "shade/shade_inputs_simd.h"
 
 #include <cstddef>
@@ -20,10 +21,10 @@ namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 // A span that fits the tiny-triangle window (coverage_simd.h): its pixels
 // tested, depth-tested and lit in W / 4-row vectors of it, the same floats
 // reaching the depth test and the lighting as on the row walk.
-template<Shading S, int W, SlotOrder O, bool C>
+template<Shading S, int W, SlotOrder O, bool C, bool P>
 [[gnu::always_inline]] inline void windowShadeOf(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot,
                                                  TileBuffers& tile, const TileSpan& s, ShadeInputs<W>& in,
-                                                 LightingCache<W>& lighting, TileCounters& counters)
+                                                 LightingCache<W>& lighting, vint<W> flat8, TileCounters& counters)
 {
     using F = vfloat<W>;
     using I = vint<W>;
@@ -51,16 +52,20 @@ template<Shading S, int W, SlotOrder O, bool C>
             in.py = toFloat(I(tile.y0 + w.wy) + j) + F(0.5f);
             in.depth = z;
         }
-        storeColorRows4<W>(tile, o, stride, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
+        if constexpr (P) storeRows4(tile.pixels8 + o, stride, select(pass, flat8, loadRows4(tile.pixels8 + o, stride)));
+        else storeColorRows4<W>(tile, o, stride, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
 }
 
-template<Shading S, int W, SlotOrder O, bool C>
+// P: into tile.pixels8, which only flat colours are drawn into (packed
+// once per triangle, flat8).
+template<Shading S, int W, SlotOrder O, bool C, bool P>
 void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uint32_t slot, TileBuffers& tile,
                          TileCounters& counters)
 {
+    static_assert(!P || S == Shading::Flat);
     using F = vfloat<W>;
     using I = vint<W>;
     TileSpan s;
@@ -71,9 +76,11 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     ShadeInputs<W> in;
     broadcastInputs<S, W, C>(t, in); // once per triangle, not per vector
     LightingCache<W> lighting;    // prepared at the first pixel lit
+    I flat8(std::int32_t(0));
+    if constexpr (P) flat8 = packPixels8(in.flat.x, in.flat.y, in.flat.z, tile.shift8);
     if constexpr (W >= kWindowSide) {
         if (fitsWindow(s, tile)) {
-            windowShadeOf<S, W, O, C>(t, p, slot, tile, s, in, lighting, counters);
+            windowShadeOf<S, W, O, C, P>(t, p, slot, tile, s, in, lighting, flat8, counters);
             afterTriangle<W>(t, tile, s);
             return;
         }
@@ -100,7 +107,8 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         in.dy = F(dy);
         if constexpr (S == Shading::Phong)
             setPixels(in, toFloat(I(tile.x0 + x) + I::iota()), float(tile.y0 + y), z);
-        storeColor<W>(tile, o, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
+        if constexpr (P) select(pass, flat8, I::load(tile.pixels8 + o)).store(tile.pixels8 + o);
+        else storeColor<W>(tile, o, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
@@ -108,8 +116,10 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
 }
 
 // AnyColored: some of bin.params has vertexColors (a separate instantiation,
-// so that a tile without them runs the code it always ran).
-template<int W, bool AnyColored> void rasterizeAndShadeOf(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
+// so that a tile without them runs the code it always ran). Pixels8: every
+// triangle is flat, into tile.pixels8.
+template<int W, bool AnyColored, bool Pixels8 = false>
+void rasterizeAndShadeOf(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
 {
     withSlotOrder(bin.order, [&](auto order) {
         constexpr SlotOrder O = decltype(order)::value;
@@ -121,10 +131,16 @@ template<int W, bool AnyColored> void rasterizeAndShadeOf(const TileBin& bin, Ti
         drawBin<W, O>(bin, tile, counters,
                          [triangles, params, firstSlot, t, c](std::uint32_t i) __attribute__((always_inline)) {
                              const ShadeParams& p = *params[i];
-                             withShadingOf<AnyColored>(p, [&](auto s, auto colored) {
-                                 rasterizeAndShadeAs<decltype(s)::value, W, O, decltype(colored)::value>(
-                                     *triangles[i], p, firstSlot + i, *t, *c);
-                             });
+                             if constexpr (Pixels8) {
+                                 PHONGRAST_DCHECK(p.shading == Shading::Flat);
+                                 rasterizeAndShadeAs<Shading::Flat, W, O, false, true>(*triangles[i], p,
+                                                                                       firstSlot + i, *t, *c);
+                             } else {
+                                 withShadingOf<AnyColored>(p, [&](auto s, auto colored) {
+                                     rasterizeAndShadeAs<decltype(s)::value, W, O, decltype(colored)::value, false>(
+                                         *triangles[i], p, firstSlot + i, *t, *c);
+                                 });
+                             }
                          });
     });
 }
@@ -132,7 +148,8 @@ template<int W, bool AnyColored> void rasterizeAndShadeOf(const TileBin& bin, Ti
 template<int W> void rasterizeAndShade(const TileBin& bin, TileBuffers& tile, TileCounters& counters)
 {
     if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
-    if (bin.vertexColors) rasterizeAndShadeOf<W, true>(bin, tile, counters);
+    if (tile.pixels8) rasterizeAndShadeOf<W, false, true>(bin, tile, counters);
+    else if (bin.vertexColors) rasterizeAndShadeOf<W, true>(bin, tile, counters);
     else rasterizeAndShadeOf<W, false>(bin, tile, counters);
 }
 

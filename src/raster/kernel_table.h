@@ -38,6 +38,15 @@ struct TileBuffers {
     float* red;          // colour planes, meaningful only where slot != 0
     float* green;
     float* blue;
+    // Or null: when set (a tile of flat colours only, drawn forward into an
+    // 8-bit target), rasterizeAndShade writes each pixel's colour here
+    // instead of into the colour planes, as the pixel packColor8 would pack
+    // from them (toByte of channel c shifted left by shift8[c] bits, alpha
+    // 255 in the top byte), packed once per triangle: one store instead of
+    // three, and a write-out that only copies. Every triangle drawn into
+    // the tile must then be flat-shaded.
+    std::uint32_t* pixels8 = nullptr;
+    int shift8[3] = {0, 8, 16};
     // An upper bound of every depth stored in the tile (1 when cleared). The
     // kernels lower it once every pixel has a triangle, and skip a triangle
     // whose depths in the tile all lie beyond it (or at it, in ascending slot
@@ -217,7 +226,8 @@ struct KernelTable {
     void (*packColorFloat)(const TileBuffers& tile, int y, const float background[3], float* color);
     // Colour as 8-bit pixels, toByte of each channel (bit for bit), channel c
     // in byte offset[c] of the pixel, alpha 255 in byte 3; background is the
-    // whole background pixel.
+    // whole background pixel. From tile.pixels8 when it is set (whose
+    // shift8 must then be 8 offset).
     void (*packColor8)(const TileBuffers& tile, int y, std::uint32_t background, const int offset[3],
                        std::uint32_t* pixels);
     // Ids: each pixel's slot looked up in idOfSlot, whose entry 0 is the background's.
