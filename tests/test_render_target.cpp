@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -161,6 +162,69 @@ TEST_P(RenderTargetIsa, EveryFormatIsTheFramebufferFrameByteForByte)
                 renderer.render(scene, planes.target);
                 EXPECT_TRUE(matches(planes, fb)) << pixelFormatName(f) << ", " << threads << " threads"
                                                  << (shading ? ", all flat" : ", every shading");
+            }
+        }
+    }
+}
+
+// The write-out's packer (KernelTable::packColor8) against toByte on every
+// float that decides a byte: each rounding boundary k + 0.5 of c 255 and the
+// floats either side of it, the clamps' ends, zeros, infinities, NaNs and
+// the denormals; in both byte orders, with the background where a pixel's
+// slot is 0.
+TEST_P(RenderTargetIsa, ThePackerConvertsEveryFloatAsToByteDoes)
+{
+    std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, 2.0f, std::numeric_limits<float>::max(),
+                                 -std::numeric_limits<float>::max(), std::numeric_limits<float>::infinity(),
+                                 -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
+                                 -std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::denorm_min(),
+                                 -std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::min(),
+                                 std::nextafter(1.0f, 2.0f), std::nextafter(1.0f, 0.0f)};
+    for (int k = 0; k < 255; ++k) {
+        const float boundary = (float(k) + 0.5f) / 255.0f;
+        for (float v : {std::nextafter(boundary, 0.0f), boundary, std::nextafter(boundary, 1.0f)}) values.push_back(v);
+    }
+    const KernelTable& kernels = kernelTable(GetParam());
+    const int width = 64, stride = tileRowStride(width);
+    const std::size_t n = values.size();
+    const int rows = int((n + width - 1) / width);
+    std::vector<float> depth(std::size_t(stride) * std::size_t(rows), 1.0f);
+    std::vector<float> red(depth.size()), green(depth.size()), blue(depth.size());
+    std::vector<std::uint32_t> slot(depth.size());
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+        // Each value in every channel, the others shifted; every seventh pixel empty.
+        red[i] = values[i % n];
+        green[i] = values[(i + 1) % n];
+        blue[i] = values[(i + 2) % n];
+        slot[i] = i % 7 == 3 ? 0 : 1;
+    }
+    TileBuffers tile;
+    tile.x0 = tile.y0 = 0;
+    tile.width = width;
+    tile.height = rows;
+    tile.stride = stride;
+    tile.depth = depth.data();
+    tile.slot = slot.data();
+    tile.red = red.data();
+    tile.green = green.data();
+    tile.blue = blue.data();
+    const std::uint32_t background = 0x80402010u;
+    const std::array<int, 3> orders[] = {{0, 1, 2}, {2, 1, 0}};
+    for (const std::array<int, 3>& order : orders) {
+        for (int y = 0; y < rows; ++y) {
+            std::vector<std::uint32_t> pixels(static_cast<std::size_t>(stride));
+            kernels.packColor8(tile, y, background, order.data(), pixels.data());
+            for (int x = 0; x < width; ++x) {
+                const std::size_t i = std::size_t(y) * std::size_t(stride) + std::size_t(x);
+                std::uint32_t want = background;
+                if (slot[i] != 0) {
+                    want = 0xff000000u;
+                    const float c[3] = {red[i], green[i], blue[i]};
+                    for (int k = 0; k < 3; ++k) want |= std::uint32_t(toByte(c[k])) << (8 * order[std::size_t(k)]);
+                }
+                ASSERT_EQ(pixels[std::size_t(x)], want)
+                    << std::hex << "pixel (" << x << "," << y << "), colour " << red[i] << " " << green[i] << " "
+                    << blue[i] << ", channel offsets " << order[0] << order[1] << order[2];
             }
         }
     }

@@ -15,12 +15,12 @@
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
 // toByte bit for bit: c clamped to [0, 1] with NaN to 0 (which toByte maps
-// to 0 as well), then c 255 + 0.5 as a multiply and an add (never madd),
-// truncated.
+// to 0 as well: max returns its second operand on NaN), then c 255 + 0.5 as
+// a multiply and an add (never madd), truncated.
 template<int W> inline vint<W> toBytes(vfloat<W> c)
 {
     using F = vfloat<W>;
-    const F v = select(c > F(0.0f), select(c > F(1.0f), F(1.0f), c), F(0.0f));
+    const F v = min(max(c, F(0.0f)), F(1.0f));
     return toInt(v * F(255.0f) + F(0.5f));
 }
 
