@@ -288,10 +288,11 @@ std::size_t setUpGroups(const TileJob& job, const TileBuffers& b, TileScratch& s
     s.groupSummaries.resize(kept * lanes);
     RasterTriangle* records = s.groupRecords.data();
     TriangleSummary* summaries = s.groupSummaries.data();
+    AssemblyCounters again; // the front end counted these triangles when it made their group
     for (const TileScratch::PendingGroup& pending : s.groups) {
         const TriangleBatch& batch = *pending.batch;
-        const SetupJob setup{job.frame,     batch.mesh,       batch.vertices, batch.screen, batch.outcodes,
-                             &s.groupClipped, &s.groupCounters, -1,             -1};
+        const SetupJob setup{job.frame,       batch.mesh, batch.vertices, batch.screen, batch.outcodes,
+                             &s.groupClipped, &again,     -1,             -1};
         const std::uint32_t first = pending.firstTriangle, end = first + std::uint32_t(lanes);
         const SetupProgress made = kernels.setupTriangles(setup, first, end, records, summaries, lanes);
         // The group's lanes need no clipping: one record each at most, and room for all.

@@ -52,7 +52,6 @@ struct TileScratch {
     std::vector<TriangleSummary> groupSummaries;
     std::vector<std::uint32_t> groupVisit;
     std::deque<ClipVertex> groupClipped; // set-up's: a group's triangles need no clipping
-    AssemblyCounters groupCounters;      // counted when the group was made
 };
 
 // Where and how the tiles write the frame: the caller's planes (validated),
