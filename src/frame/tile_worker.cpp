@@ -429,8 +429,8 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     const bool deferred = !shade || g.perPixelArea > kDeferredOverdraw * double(tileArea);
     // Flat colours into 8-bit pixels are packed once per triangle: the
     // forward pass then stores one plane instead of three, and the
-    // write-out only copies. (Gouraud's, packed per vector in the forward
-    // pass, made sphere:10000 25% slower.)
+    // write-out only copies. Gouraud's would be packed per vector, which
+    // measured slower than the float planes (README, Performance: session 16).
     if (!deferred && g.allFlat && job.output->forward8) {
         b.pixels8 = s.pixels8.data();
         for (int c = 0; c < 3; ++c) b.shift8[c] = 8 * job.output->layout.offset[c];
