@@ -8,9 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace phongrast::testing {
 
@@ -45,6 +48,28 @@ inline ::testing::AssertionResult sameImage(const Framebuffer& expected, const F
     if (idMismatch || depthMismatch || colorMismatch)
         return ::testing::AssertionFailure() << idMismatch << " id, " << depthMismatch << " depth, " << colorMismatch
                                              << " colour mismatches (tolerance " << colorUnits << "/255)." << first.str();
+    return ::testing::AssertionSuccess();
+}
+
+// The pixels of an Rgba8 target (phongrast/target.h) are fb's colours
+// through toByte, byte for byte, alpha 255: what a Renderer must write into
+// one for the frame it writes into fb.
+inline ::testing::AssertionResult sameAsRgba8(const Framebuffer& fb, const std::vector<std::uint32_t>& pixels)
+{
+    if (pixels.size() != std::size_t(fb.width) * std::size_t(fb.height))
+        return ::testing::AssertionFailure() << "sizes differ";
+    for (int y = 0; y < fb.height; ++y)
+        for (int x = 0; x < fb.width; ++x) {
+            const std::size_t p = fb.index(x, y);
+            std::uint32_t want = 0xff000000u;
+            for (int c = 0; c < 3; ++c) want |= std::uint32_t(toByte(fb.color[3 * p + c])) << (8 * c);
+            if (pixels[p] != want) {
+                char message[96];
+                std::snprintf(message, sizeof message, "pixel (%d,%d) is %08x, toByte of the colour gives %08x", x, y,
+                              unsigned(pixels[p]), unsigned(want));
+                return ::testing::AssertionFailure() << message;
+            }
+        }
     return ::testing::AssertionSuccess();
 }
 

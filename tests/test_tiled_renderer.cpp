@@ -5,6 +5,7 @@
 #include "reference_test_util.h"
 
 #include "phongrast/renderer.h"
+#include "phongrast/target.h"
 #include "raster/kernel_table.h"
 #include "phongrast/procedural.h"
 
@@ -17,10 +18,12 @@
 #include <cmath>
 
 #include <string>
+#include <vector>
 
 using namespace phongrast;
 using phongrast::testing::identicalImage;
 using phongrast::testing::randomSoup;
+using phongrast::testing::sameAsRgba8;
 using phongrast::testing::sameImage;
 
 namespace {
@@ -714,6 +717,12 @@ TEST_P(TiledRendererIsa, GroupedBackFacesKeepTheirTiesAndShowWhereNothingHidesTh
             FrameStats stats;
             renderer.render(scene, fb, &stats);
             EXPECT_TRUE(sameImage(ref, fb, 1)) << isaName(isa) << ", shading " << int(s) << ", tiles " << tile;
+            // Into 8-bit pixels too, where flat tiles store them in the
+            // forward pass (TileBuffers::pixels8), the groups' triangles
+            // among them.
+            std::vector<std::uint32_t> pixels(std::size_t(w) * std::size_t(h));
+            renderer.render(scene, colorTarget(pixels.data(), w, h));
+            EXPECT_TRUE(sameAsRgba8(fb, pixels)) << isaName(isa) << ", shading " << int(s) << ", tiles " << tile;
             o.threads = 1;
             EXPECT_TRUE(identicalImage(fb, renderFast(scene, o)))
                 << isaName(isa) << ", shading " << int(s) << ", tiles " << tile;
