@@ -320,7 +320,8 @@ std::size_t setUpGroups(const TileJob& job, const TileBuffers& b, TileScratch& s
 // same image, TileBin); the groups' triangles come in a call after them.
 // Front faces first, when the tile has both kinds: they hide a closed
 // mesh's back faces, which the depth bounds of the tile or, where the mesh's
-// silhouette leaves pixels empty, of its blocks then skip (depth_simd.h). Else submission order, where ties need no slot test.
+// silhouette leaves pixels empty, of its blocks then skip (depth_simd.h).
+// Else submission order, where ties need no slot test.
 // Either way, last to first when later triangles lie in front (a scene
 // drawn back to front). Measured against fronts first only where their boxes
 // summed to twice the tile, for the back faces' tie test (SlotOrder::Any):

@@ -50,7 +50,9 @@ void packColor8(const TileBuffers& tile, int y, std::uint32_t background, const 
     const I backgroundPixel{std::int32_t(background)};
     const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
     if (tile.pixels8) {
-        // The forward pass packed them (in this layout: drawTile asks it to).
+        // The forward pass packed them, in this layout (drawTile asks it to).
+        PHONGRAST_DCHECK(tile.shift8[0] == 8 * offset[0] && tile.shift8[1] == 8 * offset[1] &&
+                         tile.shift8[2] == 8 * offset[2]);
         for (int x = 0; x < tile.width; x += W) {
             const std::size_t o = row + std::size_t(x);
             const vbool<W> empty = I::load(tile.slot + o) == I(0);
