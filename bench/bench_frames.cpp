@@ -31,7 +31,9 @@
 //
 // FirstFrame/ times a new Renderer's first frame instead. FrameColours/ is
 // Frame/ of sphere:1000000 with a colour per vertex (kd = ka per vertex).
+// Meshes/ is Frame/ of a scene of many small meshes (bench/many_meshes.h).
 #include "bench/frame_timing.h"
+#include "bench/many_meshes.h"
 #include "phongrast/load_scene.h"
 #include "phongrast/procedural.h"
 #include "phongrast/renderer.h"
@@ -65,6 +67,11 @@ const Scene& benchScene(const std::string& name)
     if (slot) return *slot;
     const std::string suffix = kColoursSuffix;
     const bool colours = name.size() > suffix.size() && name.ends_with(suffix);
+    const std::string octahedra = "octahedra:";
+    if (name.starts_with(octahedra)) {
+        slot = std::make_unique<Scene>(bench::manyOctahedra(std::stoi(name.substr(octahedra.size()))));
+        return *slot;
+    }
     slot = std::make_unique<Scene>(loadScene(colours ? name.substr(0, name.size() - suffix.size()) : name, kWidth, kHeight));
     if (colours)
         for (Mesh& m : slot->meshes) {
@@ -237,6 +244,16 @@ int registerFrames()
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
         }
+    // Many small meshes: Meshes/octahedra:N/<shading>/threads:T, Frame/'s
+    // frame of N meshes of 8 triangles (bench/many_meshes.h).
+    for (const std::string scene : {"octahedra:10000", "octahedra:100000"})
+        for (Shading s : {Shading::Flat, Shading::Phong})
+            for (int t : threadCounts) {
+                const std::string name = "Meshes/" + scene + "/" + shadingName(s) + "/threads:" + std::to_string(t);
+                benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t, 0, true)
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+            }
     // The scaling ratio: Scaling/<scene>/<shading>/threads:N, N = 2 and
     // nproc, after N = 1, the control (two one-thread Renderers in turn: its
     // speedup, ideally 1, shows the method's own noise).
