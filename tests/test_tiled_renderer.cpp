@@ -238,6 +238,69 @@ TEST(TiledRenderer, ManySmallMeshesBinOverTheirOwnTiles)
         }
 }
 
+// A tile walks only the batches with triangles in it (TileBatchIndex), in
+// submission order: a big mesh of several batches lies under small meshes
+// submitted before and after it, in its very plane, so that every pixel they
+// share is a depth tie that the first submitted must win; each small mesh is
+// two triangles far apart, whose batch's box spans tiles where it has no
+// triangle.
+TEST(TiledRenderer, TilesWalkTheBatchesTheyHoldInSubmissionOrder)
+{
+    const int w = 160, h = 96;
+    const float z = -2.0f, t = std::tan(glm::radians(45.0f) * 0.5f), aspect = float(w) / float(h);
+    auto at = [&](float px, float py) {
+        const float ndcX = px / float(w) * 2.0f - 1.0f, ndcY = 1.0f - py / float(h) * 2.0f;
+        return glm::vec3(ndcX * t * aspect * -z, ndcY * t * -z, z);
+    };
+    const auto tri = [&](Mesh& m, float x, float y, float size) {
+        const auto b = std::uint32_t(m.positions.size());
+        m.positions.insert(m.positions.end(), {at(x, y), at(x, y + size), at(x + size, y)}); // counter-clockwise
+        m.triangles.push_back({b, b + 1, b + 2});
+    };
+    const auto small = [&](int i) {
+        Mesh m;
+        m.name = "small " + std::to_string(i);
+        const float x = float((i * 37) % (w - 12)), y = float((i * 23) % (h - 12));
+        tri(m, x, y, 10.0f);
+        tri(m, float(w - 12) - x, float(h - 12) - y, 10.0f); // the far corner of the image
+        m.material.kd = glm::vec3(0.1f * float(i % 10), 0.9f, 0.3f);
+        return m;
+    };
+    Mesh big; // 2 x 40 x 60 = 4800 triangles: three batches
+    big.name = "big";
+    for (int j = 0; j < 40; ++j)
+        for (int i = 0; i < 60; ++i) {
+            const float x = float(i) * float(w) / 60.0f, y = float(j) * float(h) / 40.0f;
+            const float dx = float(w) / 60.0f, dy = float(h) / 40.0f;
+            const auto b = std::uint32_t(big.positions.size());
+            big.positions.insert(big.positions.end(), {at(x, y), at(x, y + dy), at(x + dx, y + dy), at(x + dx, y)});
+            big.triangles.push_back({b, b + 1, b + 2});
+            big.triangles.push_back({b, b + 2, b + 3});
+        }
+    big.material.kd = glm::vec3(0.8f, 0.2f, 0.2f);
+    Scene scene;
+    for (int i = 0; i < 40; ++i) scene.meshes.push_back(small(i));
+    scene.meshes.push_back(big);
+    for (int i = 40; i < 80; ++i) scene.meshes.push_back(small(i));
+    scene.camera = Camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, 0.5f, 4.0f};
+    for (Shading s : kShadings)
+        for (int tile : {16, 64})
+            for (int threads : {1, 3}) {
+                RenderOptions o = options(w, h, s, threads);
+                o.tileWidth = o.tileHeight = tile;
+                const Framebuffer fast = renderFast(scene, o);
+                const std::string what = std::to_string(int(s)) + ", tile " + std::to_string(tile) + ", " +
+                                         std::to_string(threads) + " threads";
+                EXPECT_TRUE(sameImage(renderRef(scene, o), fast, 1)) << what;
+                // Both kinds of tie are there: small meshes' pixels won from
+                // the big mesh (those before it) and lost to it (those after).
+                std::vector<bool> shown(scene.meshes.size() + 1, false);
+                for (std::uint32_t id : fast.objectId) shown[id] = true;
+                EXPECT_TRUE(shown[1] && shown[41]) << what;      // the first small mesh; the big one
+                EXPECT_FALSE(std::any_of(shown.begin() + 42, shown.end(), [](bool b) { return b; })) << what;
+            }
+}
+
 TEST(TiledRenderer, EmptyAndFullyCulledScenes)
 {
     const RenderOptions o = options(96, 64, Shading::Phong, 2);

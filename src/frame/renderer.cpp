@@ -3,6 +3,7 @@
 // the thread count. See phongrast/renderer.h for the contract.
 #include "phongrast/renderer.h"
 
+#include "bin/tile_batch_index.h"
 #include "bin/tile_grid.h"
 #include "bin/triangle_batch.h"
 #include "frame/frame_context.h"
@@ -55,6 +56,7 @@ struct Renderer::Impl {
     std::vector<FrameVector<std::uint8_t>> outcodes; // per mesh, per vertex
     std::vector<FrameVector<ScreenVertex>> screen;   // per mesh, per vertex
     std::vector<TriangleBatch> batches;
+    TileBatchIndex tileBatches; // of batches, per tile
     // From operator new (LineAlignedAllocator), not libtbbmalloc's pools, which
     // LeakSanitizer does not scan: what the scratch owns (its vectors' storage)
     // would look unreferenced there, and be reported as leaked, while it lives.
@@ -132,13 +134,14 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
         transformVertices(kernels);
         setUpAndBin(kernels, grid, batchCount);
     });
+    tileBatches.build(batches.data(), batchCount, grid);
     const auto frontEndDone = std::chrono::steady_clock::now();
     std::vector<ShadeParams> params(frame.meshes.size());
     for (std::size_t i = 0; i < frame.meshes.size(); ++i)
         params[i] = {&frame.meshes[i].mesh->material, &frame.lights, frame.meshes[i].shading,
                      !frame.meshes[i].mesh->colors.empty()};
     const TileOutput output(target, frame.background, options.width, options.height);
-    const TileJob job{&frame, &grid, batches.data(), batchCount, &params, &kernels, &output};
+    const TileJob job{&frame, &grid, batches.data(), batchCount, &tileBatches, &params, &kernels, &output};
     tbb::combinable<TileCounters> tileCounters;
     tbb::combinable<std::uint64_t> tilesTouched;
     arena->execute([&] { drawTiles(job, tileCounters, tilesTouched); });

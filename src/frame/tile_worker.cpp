@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <span>
 
 namespace phongrast {
 namespace {
@@ -171,18 +172,18 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     const int column = tile % grid.columns, row = tile / grid.columns;
     // A group holds a slot for each of its triangles (BackFaceGroup).
     const std::uint32_t groupLanes = std::uint32_t(job.kernels->lanes);
+    const std::span<const std::uint32_t> binned = job.tileBatches->of(tile);
     std::size_t total = 0, slots = 0;
-    for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
+    for (const std::uint32_t bi : binned) {
         const TriangleBatch& batch = job.batches[bi];
-        if (!batch.mayTouch(column, row)) continue;
         const std::uint32_t bin = batch.binIndex(column, row);
         const std::uint32_t count = batch.binSize(bin);
+        PHONGRAST_DCHECK_GT(count, 0u);
         total += count;
         slots += count + std::size_t(batch.binGroups[bin]) * (groupLanes - 1);
         // Each batch's bin of this tile and its area were written by the front
         // end long ago: cache misses, a few per batch, that the copy below
         // would take one after another (a fifth of this function's time).
-        if (count == 0) continue;
         __builtin_prefetch(&batch.binArea[bin]);
         __builtin_prefetch(batch.binEntries.data() + batch.binStart[bin]);
     }
@@ -200,12 +201,10 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     std::uint32_t* frontOut = s.visit.data();
     std::uint32_t* backOut = s.visit.data() + total;
     std::uint32_t k = 0;
-    for (std::size_t bi = 0; bi < job.batchCount; ++bi) {
+    for (const std::uint32_t bi : binned) {
         const TriangleBatch& batch = job.batches[bi];
-        if (!batch.mayTouch(column, row)) continue;
         const std::uint32_t bin = batch.binIndex(column, row);
         const std::uint32_t count = batch.binSize(bin);
-        if (count == 0) continue;
         PHONGRAST_DCHECK_LT(batch.mesh->objectId, job.paramsPerMesh->size());
         const ShadeParams* params = &(*job.paramsPerMesh)[batch.mesh->objectId];
         const BinEntry* entry = batch.binEntries.data() + batch.binStart[bin];

@@ -9,6 +9,7 @@
 // which saves the second walk over the triangles.
 #pragma once
 
+#include "bin/tile_batch_index.h"
 #include "bin/tile_grid.h"
 #include "bin/triangle_batch.h"
 #include "frame/render_target.h"
@@ -73,6 +74,7 @@ struct TileJob {
     const TileGrid* grid;
     const TriangleBatch* batches; // this frame's batches, in submission order
     std::size_t batchCount;
+    const TileBatchIndex* tileBatches; // of batches: those with triangles in each tile
     const std::vector<ShadeParams>* paramsPerMesh; // indexed by objectId
     const KernelTable* kernels;
     const TileOutput* output;
