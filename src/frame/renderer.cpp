@@ -213,13 +213,34 @@ void Renderer::Impl::transformVertices(const KernelTable& kernels)
         outcodes[m].resize(n + kOutcodePadding);
         std::fill_n(outcodes[m].end() - kOutcodePadding, kOutcodePadding, std::uint8_t(0));
         screen[m].resize(n);
-        ClipVertex* out = vertices[m].data();
-        std::uint8_t* codes = outcodes[m].data();
-        ScreenVertex* projected = screen[m].data();
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kVertexChunk), [&](const tbb::blocked_range<std::size_t>& r) {
-            kernels.transformVertices(frame, mesh, r.begin(), r.end(), out, projected, codes);
-        });
     }
+    // A task per run of meshes, and within a big mesh per chunk of its
+    // vertices: a scene of many small meshes would otherwise pay a parallel
+    // loop per mesh for a few vertices' work.
+    const auto transform = [&](std::size_t m, std::size_t begin, std::size_t end) {
+        kernels.transformVertices(frame, frame.meshes[m], begin, end, vertices[m].data(), screen[m].data(),
+                                  outcodes[m].data());
+    };
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frame.meshes.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t m = r.begin(); m < r.end(); ++m) {
+            const Mesh& mesh = *frame.meshes[m].mesh;
+            if (mesh.triangles.empty()) continue;
+            // The next mesh's arrays are allocations of their own, likely out
+            // of cache: their first lines are fetched while this one is drawn.
+            if (m + 1 < r.end()) {
+                const Mesh& next = *frame.meshes[m + 1].mesh;
+                __builtin_prefetch(next.positions.data());
+                __builtin_prefetch(next.normals.data());
+            }
+            const std::size_t n = mesh.positions.size();
+            if (n <= kVertexChunk) {
+                transform(m, 0, n);
+                continue;
+            }
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kVertexChunk),
+                              [&](const tbb::blocked_range<std::size_t>& v) { transform(m, v.begin(), v.end()); });
+        }
+    });
 }
 
 void Renderer::Impl::setUpAndBin(const KernelTable& kernels, const TileGrid& grid, std::size_t batchCount)
@@ -234,6 +255,18 @@ void Renderer::Impl::setUpAndBin(const KernelTable& kernels, const TileGrid& gri
         for (std::size_t b = r.begin(); b < r.end(); ++b) {
             TriangleBatch& batch = batches[b];
             const std::uint32_t m = batch.mesh->objectId;
+            // A small mesh's indices and vertices are a few lines each, in
+            // allocations of their own: the next batch's are fetched while
+            // this one is set up, so that their misses overlap, and the Mesh
+            // of the one after (which says where its arrays are).
+            if (b + 2 < r.end()) __builtin_prefetch(batches[b + 2].mesh->mesh);
+            if (b + 1 < r.end()) {
+                const TriangleBatch& next = batches[b + 1];
+                const std::uint32_t nm = next.mesh->objectId;
+                __builtin_prefetch(next.mesh->mesh->triangles.data() + next.firstTriangle);
+                __builtin_prefetch(screen[nm].data());
+                __builtin_prefetch(outcodes[nm].data());
+            }
             setupAndBin(frame, kernels, vertices[m].data(), screen[m].data(), outcodes[m].data(), grid, batch,
                         groupSide);
         }
