@@ -1,8 +1,8 @@
 // Which batches have triangles in each tile: a tile walks its own list
 // instead of every batch of the frame. A scene of many small meshes has a
-// batch per mesh, nearly all of them far from any one tile; checking each
-// against each tile cost 2 x 510 x 200 000 box tests a 1080p frame of
-// 200 000 one-triangle meshes.
+// batch per mesh, nearly all of them far from any one tile, and testing
+// each against each tile made the tiles' work grow with tiles x meshes
+// (README, "Many small meshes").
 #pragma once
 
 #include "bin/tile_grid.h"
