@@ -66,8 +66,9 @@ struct TriangleBatch {
 
     // The tiles the bins may touch: columns [tileX0, tileX1] of rows
     // [tileY0, tileY1], empty when the batch has no triangles. A batch of a
-    // dense mesh covers a small part of the screen, and a tile outside it
-    // skips the batch without reading its bins (two cache misses each).
+    // dense mesh covers a small part of the screen: TileBatchIndex lists it
+    // only for the tiles of its box whose bins hold an entry, so that the
+    // other tiles never read its bins (two cache misses each).
     int tileX0 = 0, tileY0 = 0, tileX1 = -1, tileY1 = -1;
     bool mayTouch(int column, int row) const
     {

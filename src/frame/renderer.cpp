@@ -141,7 +141,7 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
         params[i] = {&frame.meshes[i].mesh->material, &frame.lights, frame.meshes[i].shading,
                      !frame.meshes[i].mesh->colors.empty()};
     const TileOutput output(target, frame.background, options.width, options.height);
-    const TileJob job{&frame, &grid, batches.data(), batchCount, &tileBatches, &params, &kernels, &output};
+    const TileJob job{&frame, &grid, batches.data(), &tileBatches, &params, &kernels, &output};
     tbb::combinable<TileCounters> tileCounters;
     tbb::combinable<std::uint64_t> tilesTouched;
     arena->execute([&] { drawTiles(job, tileCounters, tilesTouched); });

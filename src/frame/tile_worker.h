@@ -72,8 +72,7 @@ struct TileOutput {
 struct TileJob {
     const FrameContext* frame;
     const TileGrid* grid;
-    const TriangleBatch* batches; // this frame's batches, in submission order
-    std::size_t batchCount;
+    const TriangleBatch* batches;      // this frame's batches, in submission order
     const TileBatchIndex* tileBatches; // of batches: those with triangles in each tile
     const std::vector<ShadeParams>* paramsPerMesh; // indexed by objectId
     const KernelTable* kernels;
