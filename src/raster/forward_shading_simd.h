@@ -87,28 +87,33 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     }
     std::uint64_t shaded = 0;
     DepthColumn<W> column;
+    // The planes read from a copy: the intrinsics' stores may alias any
+    // object, tile's pointers and stride included, which would otherwise be
+    // loaded again after every store of the walk. (The window's few
+    // vectors gain nothing from one: instruction counts even.)
+    const TileBuffers planes = tile;
     walkCoverage<W>(t, tile, s, counters, [&](int x, int y, vbool<W> cov) {
-        const std::size_t o = std::size_t(y) * std::size_t(tile.stride) + std::size_t(x);
+        const std::size_t o = std::size_t(y) * std::size_t(planes.stride) + std::size_t(x);
         column.moveTo(depth, x);
         const F dx = column.dx;
         const float dy = depth.dy(y);
         const F z = depth.atRow(column.row, dy);
-        const F old = F::load(tile.depth + o);
-        const I oldSlot = I::load(tile.slot + o);
+        const F old = F::load(planes.depth + o);
+        const I oldSlot = I::load(planes.slot + o);
         const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
         // A flat colour costs less to store unchanged than a mispredicted
         // branch on the depth test (an edge's rows, a hidden layer's).
         if constexpr (S != Shading::Flat) {
             if (none(pass)) return;
         }
-        select(pass, z, old).store(tile.depth + o);
-        select(pass, slotLanes, oldSlot).store(tile.slot + o);
+        select(pass, z, old).store(planes.depth + o);
+        select(pass, slotLanes, oldSlot).store(planes.slot + o);
         in.dx = dx;
         in.dy = F(dy);
         if constexpr (S == Shading::Phong)
-            setPixels(in, toFloat(I(tile.x0 + x) + I::iota()), float(tile.y0 + y), z);
-        if constexpr (P) select(pass, flat8, I::load(tile.pixels8 + o)).store(tile.pixels8 + o);
-        else storeColor<W>(tile, o, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
+            setPixels(in, toFloat(I(planes.x0 + x) + I::iota()), float(planes.y0 + y), z);
+        if constexpr (P) select(pass, flat8, I::load(planes.pixels8 + o)).store(planes.pixels8 + o);
+        else storeColor<W>(planes, o, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
         shaded += std::uint64_t(popcount(pass));
     });
     counters.pixelsShaded += shaded;
