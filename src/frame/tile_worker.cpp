@@ -44,12 +44,20 @@ bool laterInFront(const float* nearest, std::size_t count)
     return nearer > 0;
 }
 
+// n words of p set to the bits `word`, by the string store: it writes whole
+// lines at a time where a loop compiled for the baseline ISA stores 16 bytes
+// at a time (the depth clear was half of drawTile's time).
+void fillWords(void* p, std::size_t n, std::uint32_t word)
+{
+    asm volatile("rep stosl" : "+D"(p), "+c"(n) : "a"(word) : "memory");
+}
+
 // Colour planes are not cleared: a pixel's colour is read only where its
 // slot says a triangle won it (writeTile puts the background elsewhere).
 void clearTile(TileBuffers& b, TileScratch& s)
 {
     const std::size_t n = std::size_t(b.stride) * std::size_t(b.height);
-    std::fill_n(s.depth.begin(), n, 1.0f);
+    fillWords(s.depth.data(), n, 0x3f800000u); // 1.0f
     std::fill_n(s.slot.begin(), n, 0u);
 }
 
