@@ -267,11 +267,19 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
             i = j;
             continue;
         }
+        // Stored field by field: a copy of the whole entry was built on the
+        // stack in two stores and read back in loads that straddled them,
+        // which store forwarding cannot serve (a stall per triangle).
         const BinEntry entry = entryOf(i);
+        const std::uint32_t triangle = entry.triangle, triangleId = entry.triangleId;
+        const float nearest = entry.nearest;
         for (; pair < pairs && pairTriangles[pair] == i; ++pair) {
             PHONGRAST_DCHECK_LT(cursors[pairTile[pair]],
                                 batch.binStart[batch.binIndex(int(pairTile[pair] % columns), int(pairTile[pair] / columns)) + 1]);
-            entries[cursors[pairTile[pair]]++] = entry;
+            BinEntry& e = entries[cursors[pairTile[pair]]++];
+            e.triangle = triangle;
+            e.nearest = nearest;
+            e.triangleId = triangleId;
         }
         ++i;
     }
