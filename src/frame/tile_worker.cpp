@@ -45,8 +45,8 @@ bool laterInFront(const float* nearest, std::size_t count)
 }
 
 // n words of p set to the bits `word`, by the string store: it writes whole
-// lines at a time where a loop compiled for the baseline ISA stores 16 bytes
-// at a time (the depth clear was half of drawTile's time).
+// lines at a time, where a loop compiled for the baseline ISA (this file's)
+// stores 16 bytes at a time, which made the clear a large part of drawTile.
 void fillWords(void* p, std::size_t n, std::uint32_t word)
 {
     asm volatile("rep stosl" : "+D"(p), "+c"(n) : "a"(word) : "memory");
