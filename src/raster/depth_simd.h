@@ -115,27 +115,37 @@ inline bool hiddenByTileDepth(const RasterTriangle& t, const TileBuffers& tile, 
 // nearer one), while the tile has no bound yet, and every kBoundEvery
 // triangles of a bin, so that a dense mesh's tiles get one too (no one of
 // their triangles covers a tile) and it tightens as nearer surfaces arrive.
-// The pixel loops carry no bookkeeping; a scan stops at the first vector
-// with an empty pixel.
+// The pixel loops carry no bookkeeping. The depth plane alone tells whether
+// every pixel has a triangle: an empty pixel holds the cleared 1, and no
+// depth test stores 1 (boundTileBlocks), so a largest depth of 1 means an
+// empty pixel, and the scan stops at the first row that has one.
 inline constexpr std::size_t kBoundEvery = 256;
 
 template<int W> inline void boundTileDepth(TileBuffers& tile)
 {
     if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
     using F = vfloat<W>;
-    using I = vint<W>;
-    const vbool<W> inRow = firstLanes(tile.width % W == 0 ? W : tile.width % W);
-    F deepest(0.0f);
+    // Whole vectors of the row, then the lanes of a last one inside the tile
+    // (the plane's padding holds the cleared 1).
+    const int whole = tile.width / W * W;
+    const vbool<W> inLast = firstLanes(tile.width - whole);
+    F deepest(0.0f), deepest2(0.0f); // two chains of max
     for (int y = 0; y < tile.height; ++y) {
-        const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
-        for (int x = 0; x < tile.width; x += W) {
-            const vbool<W> lanes = x + W <= tile.width ? vbool<W>(true) : inRow;
-            if (any(lanes & (I::load(tile.slot + row + std::size_t(x)) == I(0)))) return;
-            deepest = select(lanes, max(deepest, F::load(tile.depth + row + std::size_t(x))), deepest);
+        const float* row = tile.depth + std::size_t(y) * std::size_t(tile.stride);
+        int x = 0;
+        for (; x + 2 * W <= whole; x += 2 * W) {
+            deepest = max(deepest, F::load(row + x));
+            deepest2 = max(deepest2, F::load(row + x + W));
         }
+        if (x < whole) deepest = max(deepest, F::load(row + x));
+        if (whole < tile.width) deepest = select(inLast, max(deepest, F::load(row + whole)), deepest);
+        if (any(max(deepest, deepest2) >= F(1.0f))) return;
+        if constexpr (dcheck::kOn)
+            for (int k = 0; k < tile.width; ++k)
+                PHONGRAST_DCHECK_NE(tile.slot[std::size_t(y) * std::size_t(tile.stride) + std::size_t(k)], 0u);
     }
     alignas(64) float lane[W];
-    deepest.store(lane);
+    max(deepest, deepest2).store(lane);
     float bound = 0.0f;
     for (int k = 0; k < W; ++k) bound = lane[k] > bound ? lane[k] : bound;
     if (bound < tile.maxDepth) tile.maxDepth = bound;
