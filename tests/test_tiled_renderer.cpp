@@ -734,7 +734,7 @@ TEST_P(TiledRendererIsa, BlockBoundsSkipTheFarSideInsideASilhouette)
 // every pixel a tie, which the earlier back face must win), then the grid
 // again facing away and a little farther (hidden: skipped by the depth
 // bounds), and a back-facing grid beside the others that nothing hides. At
-// tiles of 16 (groups within a tile or two), 24 (not a power of two: binning
+// tiles of 16 (groups reaching up to three a side), 24 (not a power of two: binning
 // reads the groups' boxes) and 64, at one and three threads. The lone grid
 // has vertex colours.
 TEST_P(TiledRendererIsa, GroupedBackFacesKeepTheirTiesAndShowWhereNothingHidesThem)

@@ -246,10 +246,14 @@ void Renderer::Impl::transformVertices(const KernelTable& kernels)
 void Renderer::Impl::setUpAndBin(const KernelTable& kernels, const TileGrid& grid, std::size_t batchCount)
 {
     // Back faces wait for the tiles in groups (BackFaceGroup) only where
-    // front faces may hide them (no culling), and a group's box reaches at
-    // most two tiles a side (so at most four set it up, should it show).
+    // front faces may hide them (no culling), and a group's box is narrower
+    // than two tiles: it then reaches at most three tiles a side (nine set it
+    // up, should it show). Under one tile, the lanes of a mesh of moderate
+    // triangles (sphere:10000's) rarely fit, and their back faces were set
+    // up and binned one by one; under four, the groups' nearest depths grew
+    // too coarse to be skipped in the tiles they reach (README, Performance).
     const int groupSide = frame.viewport.cull == Cull::None && kernels.lanes > 1
-                              ? std::min(grid.tileWidth, grid.tileHeight)
+                              ? 2 * std::min(grid.tileWidth, grid.tileHeight)
                               : 0;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batchCount, 1), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t b = r.begin(); b < r.end(); ++b) {
