@@ -64,6 +64,8 @@ struct VectorProbe {
     // Per vector of W lanes: reduceMin, reduceMax and reduceAdd of a, and
     // reduceMin of f, into out[4 v + 0 .. 3] (the float's bits last).
     void (*lanesReduce)(const std::int32_t* a, const float* f, std::int32_t* out, std::size_t n);
+    // packBytes of c[0 n + i], c[1 n + i], c[2 n + i], c[3 n + i] into out[i].
+    void (*packBytes)(const std::int32_t* c, std::uint32_t* out, std::size_t n);
 };
 
 // The probe of a supported instruction set, nullptr otherwise (Auto: the

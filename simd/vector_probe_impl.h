@@ -230,11 +230,17 @@ template<int W> struct ProbeImpl {
         }
     }
 
+    static void packBytesArray(const std::int32_t* c, std::uint32_t* out, std::size_t n)
+    {
+        for (std::size_t i = 0; i < n; i += W)
+            packBytes(I::load(c + i), I::load(c + n + i), I::load(c + 2 * n + i), I::load(c + 3 * n + i)).store(out + i);
+    }
+
     static constexpr VectorProbe table()
     {
         return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce,
                 &masked, &triples, &quads, &interleave, &floatTriples, &quadInterleave, &records13, &bytes, &rows4,
-                &rows16, &lanesReduce};
+                &rows16, &lanesReduce, &packBytesArray};
     }
 };
 

@@ -359,6 +359,18 @@ inline void storeRecords13(float* p, const vfloat<16> v[13])
     _mm_store_ss(last + 12, _mm512_extractf32x4_ps(record[15], 3));
 }
 
+// packBytes: lane i = c0[i] | c1[i] << 8 | c2[i] << 16 | c3[i] << 24, each
+// c saturated to [0, 255] first (below 0 gives 0, above 255 gives 255): four
+// channels of 8-bit pixels. Two saturating packs put the bytes
+// channel by channel in each 128-bit quarter (lanes 4q to 4q + 3), a byte
+// shuffle interleaves them there.
+inline vint<16> packBytes(vint<16> c0, vint<16> c1, vint<16> c2, vint<16> c3)
+{
+    const __m512i bytes = _mm512_packus_epi16(_mm512_packs_epi32(c0.m, c1.m), _mm512_packs_epi32(c2.m, c3.m));
+    const __m512i interleave = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15));
+    return vint<16>(_mm512_shuffle_epi8(bytes, interleave));
+}
+
 // storeBytes: p[i] = the low byte of lane i (std::uint8_t(lane), truncating),
 // i < W: outcodes, say.
 inline void storeBytes(std::uint8_t* p, vint<16> v)

@@ -16,6 +16,7 @@
 #define PHONGRAST_ISA_NAMESPACE scalar
 #include "simd/vtypes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -163,6 +164,15 @@ inline void storeQuads(float* p, vfloat<1> a, vfloat<1> b, vfloat<1> c, vfloat<1
 inline void storeRecords13(float* p, const vfloat<1> v[13])
 {
     for (int j = 0; j < 13; ++j) v[j].store(p + j);
+}
+
+// packBytes: lane i = c0[i] | c1[i] << 8 | c2[i] << 16 | c3[i] << 24, each
+// c saturated to [0, 255] first (below 0 gives 0, above 255 gives 255): four
+// channels of 8-bit pixels.
+inline vint<1> packBytes(vint<1> c0, vint<1> c1, vint<1> c2, vint<1> c3)
+{
+    const auto byte = [](vint<1> c) { return std::uint32_t(std::clamp(c.m, 0, 255)); };
+    return vint<1>(std::int32_t(byte(c0) | byte(c1) << 8 | byte(c2) << 16 | byte(c3) << 24));
 }
 
 // storeBytes: p[i] = the low byte of lane i (std::uint8_t(lane), truncating).

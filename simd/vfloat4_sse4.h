@@ -294,6 +294,17 @@ inline void storeRecords13(float* p, const vfloat<4> v[13])
     __builtin_memcpy(p + 25, &w1, 4), __builtin_memcpy(p + 38, &w2, 4), __builtin_memcpy(p + 51, &w3, 4);
 }
 
+// packBytes: lane i = c0[i] | c1[i] << 8 | c2[i] << 16 | c3[i] << 24, each
+// c saturated to [0, 255] first (below 0 gives 0, above 255 gives 255): four
+// channels of 8-bit pixels. Two saturating packs put the bytes
+// channel by channel, a byte shuffle interleaves them.
+inline vint<4> packBytes(vint<4> c0, vint<4> c1, vint<4> c2, vint<4> c3)
+{
+    const __m128i bytes = _mm_packus_epi16(_mm_packs_epi32(c0.m, c1.m), _mm_packs_epi32(c2.m, c3.m));
+    const __m128i interleave = _mm_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+    return vint<4>(_mm_shuffle_epi8(bytes, interleave));
+}
+
 // storeBytes: p[i] = the low byte of lane i (std::uint8_t(lane), truncating),
 // i < W: outcodes, say. A byte shuffle gathers the four low bytes.
 inline void storeBytes(std::uint8_t* p, vint<4> v)

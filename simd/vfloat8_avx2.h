@@ -334,6 +334,19 @@ inline void storeRecords13(float* p, const vfloat<8> v[13])
     }
 }
 
+// packBytes: lane i = c0[i] | c1[i] << 8 | c2[i] << 16 | c3[i] << 24, each
+// c saturated to [0, 255] first (below 0 gives 0, above 255 gives 255): four
+// channels of 8-bit pixels. Two saturating packs put the bytes
+// channel by channel in each 128-bit half (lanes 0-3, 4-7), a byte shuffle
+// interleaves them there.
+inline vint<8> packBytes(vint<8> c0, vint<8> c1, vint<8> c2, vint<8> c3)
+{
+    const __m256i bytes = _mm256_packus_epi16(_mm256_packs_epi32(c0.m, c1.m), _mm256_packs_epi32(c2.m, c3.m));
+    const __m256i interleave = _mm256_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15, 0, 4, 8, 12, 1,
+                                                5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+    return vint<8>(_mm256_shuffle_epi8(bytes, interleave));
+}
+
 // storeBytes: p[i] = the low byte of lane i (std::uint8_t(lane), truncating),
 // i < W: outcodes, say. A byte shuffle gathers each half's four low bytes.
 inline void storeBytes(std::uint8_t* p, vint<8> v)

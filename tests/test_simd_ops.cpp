@@ -499,6 +499,28 @@ TEST_P(SimdOps, StoreBytesKeepsEachLanesLowByte)
     for (std::size_t k = kN; k < out.size(); ++k) ASSERT_EQ(int(out[k]), 0x5a) << "byte " << k << " past the end";
 }
 
+// Each channel saturated on its own, at its byte: the edges of both packs'
+// saturation (int16, then uint8) in every lane position and every channel.
+TEST_P(SimdOps, PackBytesSaturatesEachChannelIntoItsByte)
+{
+    std::vector<std::int32_t> c(4 * kN);
+    std::mt19937 rng(12);
+    for (std::int32_t& x : c) x = std::int32_t(rng()) >> (rng() % 32); // every magnitude, both signs
+    const std::int32_t edges[] = {0,      1,      127,     128,    254,     255,   256,
+                                  -1,     -128,   -129,    -255,   -256,    32767, 32768,
+                                  -32768, -32769, 65535,   65536,  0x7fffffff, std::numeric_limits<std::int32_t>::min()};
+    for (std::size_t e = 0; e < std::size(edges); ++e)
+        for (std::size_t j = 0; j < 4; ++j) c[j * kN + 16 * e + (e + j) % 16] = edges[e];
+    std::vector<std::uint32_t> out(kN);
+    probe->packBytes(c.data(), out.data(), kN);
+    for (std::size_t i = 0; i < kN; ++i) {
+        std::uint32_t want = 0;
+        for (std::size_t j = 0; j < 4; ++j) want |= std::uint32_t(std::clamp(c[j * kN + i], 0, 255)) << (8 * j);
+        ASSERT_EQ(out[i], want) << std::hex << "lane " << i << ": " << c[i] << " " << c[kN + i] << " "
+                                << c[2 * kN + i] << " " << c[3 * kN + i];
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllIsas, SimdOps, ::testing::Values(Isa::Scalar, Isa::Sse4, Isa::Avx2, Isa::Avx512),
                          [](const ::testing::TestParamInfo<Isa>& i) { return std::string(isaName(i.param)); });
 
