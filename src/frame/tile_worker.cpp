@@ -441,7 +441,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     // measured slower than the float planes (README, Performance: session 16).
     if (!deferred && g.allFlat && job.output->forward8) {
         b.pixels8 = s.pixels8.data();
-        for (int c = 0; c < 3; ++c) b.shift8[c] = 8 * job.output->layout.offset[c];
+        b.bgra8 = job.output->layout.offset[0] == 2;
     }
     const auto draw = [&](const TileBin& bin) {
         if (deferred) kernels.rasterizeVisibility(bin, b, counters);

@@ -49,22 +49,30 @@ void packColor8(const TileBuffers& tile, int y, std::uint32_t background, const 
     using I = vint<W>;
     const I backgroundPixel{std::int32_t(background)};
     const std::size_t row = std::size_t(y) * std::size_t(tile.stride);
+    // Locals, not tile's members: the stores may alias those and would reload them.
+    const std::uint32_t* const slots = tile.slot;
+    const int width = tile.width;
+    const bool bgra = offset[0] == 2;
+    PHONGRAST_DCHECK((offset[0] == 0 || bgra) && offset[1] == 1 && offset[2] == 2 - offset[0]);
     if (tile.pixels8) {
         // The forward pass packed them, in this layout (drawTile asks it to).
-        PHONGRAST_DCHECK(tile.shift8[0] == 8 * offset[0] && tile.shift8[1] == 8 * offset[1] &&
-                         tile.shift8[2] == 8 * offset[2]);
-        for (int x = 0; x < tile.width; x += W) {
+        PHONGRAST_DCHECK(tile.bgra8 == bgra);
+        const std::uint32_t* const packed = tile.pixels8;
+        for (int x = 0; x < width; x += W) {
             const std::size_t o = row + std::size_t(x);
-            const vbool<W> empty = I::load(tile.slot + o) == I(0);
-            select(empty, backgroundPixel, I::load(tile.pixels8 + o)).store(pixels + x);
+            const vbool<W> empty = I::load(slots + o) == I(0);
+            select(empty, backgroundPixel, I::load(packed + o)).store(pixels + x);
         }
         return;
     }
-    const int shift[3] = {8 * offset[0], 8 * offset[1], 8 * offset[2]};
-    for (int x = 0; x < tile.width; x += W) {
+    // The planes in byte order, once per row rather than a choice per vector.
+    const float* const byte0 = bgra ? tile.blue : tile.red;
+    const float* const byte1 = tile.green;
+    const float* const byte2 = bgra ? tile.red : tile.blue;
+    for (int x = 0; x < width; x += W) {
         const std::size_t o = row + std::size_t(x);
-        const vbool<W> empty = I::load(tile.slot + o) == I(0);
-        const I pixel = packPixels8(F::load(tile.red + o), F::load(tile.green + o), F::load(tile.blue + o), shift);
+        const vbool<W> empty = I::load(slots + o) == I(0);
+        const I pixel = packPixels8(F::load(byte0 + o), F::load(byte1 + o), F::load(byte2 + o), false);
         select(empty, backgroundPixel, pixel).store(pixels + x);
     }
 }

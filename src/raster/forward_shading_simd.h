@@ -77,7 +77,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
     broadcastInputs<S, W, C>(t, in); // once per triangle, not per vector
     LightingCache<W> lighting;    // prepared at the first pixel lit
     I flat8(std::int32_t(0));
-    if constexpr (P) flat8 = packPixels8(in.flat.x, in.flat.y, in.flat.z, tile.shift8);
+    if constexpr (P) flat8 = packPixels8(in.flat.x, in.flat.y, in.flat.z, tile.bgra8);
     if constexpr (W >= kWindowSide) {
         if (fitsWindow(s, tile)) {
             windowShadeOf<S, W, O, C, P>(t, p, slot, tile, s, in, lighting, flat8, counters);

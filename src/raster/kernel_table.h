@@ -41,12 +41,12 @@ struct TileBuffers {
     // Or null: when set (a tile of flat colours only, drawn forward into an
     // 8-bit target), rasterizeAndShade writes each pixel's colour here
     // instead of into the colour planes, as the pixel packColor8 would pack
-    // from them (toByte of channel c shifted left by shift8[c] bits, alpha
-    // 255 in the top byte), packed once per triangle: one store instead of
-    // three, and a write-out that only copies. Every triangle drawn into
-    // the tile must then be flat-shaded.
+    // from them (toByte of each channel: bytes R, G, B, A from the lowest,
+    // or B, G, R, A when bgra8; alpha 255), packed once per triangle: one
+    // store instead of three, and a write-out that only copies. Every
+    // triangle drawn into the tile must then be flat-shaded.
     std::uint32_t* pixels8 = nullptr;
-    int shift8[3] = {0, 8, 16};
+    bool bgra8 = false;
     // An upper bound of every depth stored in the tile (1 when cleared). The
     // kernels lower it once every pixel has a triangle, and skip a triangle
     // whose depths in the tile all lie beyond it (or at it, in ascending slot
@@ -226,8 +226,9 @@ struct KernelTable {
     void (*packColorFloat)(const TileBuffers& tile, int y, const float background[3], float* color);
     // Colour as 8-bit pixels, toByte of each channel (bit for bit), channel c
     // in byte offset[c] of the pixel, alpha 255 in byte 3; background is the
-    // whole background pixel. From tile.pixels8 when it is set (whose
-    // shift8 must then be 8 offset).
+    // whole background pixel. Offset is {0, 1, 2} or {2, 1, 0} (RGBA or
+    // BGRA). From tile.pixels8 when it is set (whose bgra8 must then say
+    // the same).
     void (*packColor8)(const TileBuffers& tile, int y, std::uint32_t background, const int offset[3],
                        std::uint32_t* pixels);
     // Ids: each pixel's slot looked up in idOfSlot, whose entry 0 is the background's.
