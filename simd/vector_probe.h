@@ -66,6 +66,11 @@ struct VectorProbe {
     void (*lanesReduce)(const std::int32_t* a, const float* f, std::int32_t* out, std::size_t n);
     // packBytes of c[0 n + i], c[1 n + i], c[2 n + i], c[3 n + i] into out[i].
     void (*packBytes)(const std::int32_t* c, std::uint32_t* out, std::size_t n);
+    // The W lanes at plane + at (rows4: the window of loadRows4 there, stride
+    // elements a row) loaded, then written back + 1 by storeWhere
+    // (storeRows4Where) in the lanes k with on[k] != 0, float and uint32.
+    void (*storeWhere)(const std::int32_t* on, bool rows4, float* plane, std::uint32_t* planeInt, std::size_t at,
+                       std::size_t stride);
 };
 
 // The probe of a supported instruction set, nullptr otherwise (Auto: the

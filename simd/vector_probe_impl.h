@@ -236,11 +236,28 @@ template<int W> struct ProbeImpl {
             packBytes(I::load(c + i), I::load(c + n + i), I::load(c + 2 * n + i), I::load(c + 3 * n + i)).store(out + i);
     }
 
+    static void storeWhereProbe(const std::int32_t* on, bool rows4, float* plane, std::uint32_t* planeInt,
+                                std::size_t at, std::size_t stride)
+    {
+        const vbool<W> m = I::load(on) != I(0);
+        if (rows4) {
+            const F v = loadRows4(plane + at, stride);
+            const I vi = loadRows4(planeInt + at, stride);
+            storeRows4Where(m, plane + at, stride, v + F(1.0f), v);
+            storeRows4Where(m, planeInt + at, stride, vi + I(1), vi);
+        } else {
+            const F v = F::load(plane + at);
+            const I vi = I::load(planeInt + at);
+            storeWhere(m, plane + at, v + F(1.0f), v);
+            storeWhere(m, planeInt + at, vi + I(1), vi);
+        }
+    }
+
     static constexpr VectorProbe table()
     {
         return {W, &float1, &float2, &float3, &pow, &compare, &int2, &toFloatArray, &toIntArray, &maskReduce,
                 &masked, &triples, &quads, &interleave, &floatTriples, &quadInterleave, &records13, &bytes, &rows4,
-                &rows16, &lanesReduce, &packBytesArray};
+                &rows16, &lanesReduce, &packBytesArray, &storeWhereProbe};
     }
 };
 

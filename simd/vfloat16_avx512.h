@@ -141,6 +141,13 @@ inline vint<16> maskedLoad(vbool<16> m, const std::uint32_t* p) { return vint<16
 inline void maskedStore(vbool<16> m, float* p, vfloat<16> v) { _mm512_mask_storeu_ps(p, m.m, v.m); }
 inline void maskedStore(vbool<16> m, std::uint32_t* p, vint<16> v) { _mm512_mask_storeu_epi32(p, m.m, v.m); }
 
+// storeWhere: p[i] = v[i] in the lanes of m, the others as they were; old
+// is p's vector as the caller loaded it. A masked store, which needs no
+// old (the compiler drops a load made only for it): one store instead of a
+// load, a blend and a store.
+inline void storeWhere(vbool<16> m, float* p, vfloat<16> v, vfloat<16>) { maskedStore(m, p, v); }
+inline void storeWhere(vbool<16> m, std::uint32_t* p, vint<16> v, vint<16>) { maskedStore(m, p, v); }
+
 // Gathers: lane i reads p[index_i] (indices in elements, >= 0 and < 2^29 so
 // that the byte offset fits int32); gatherBytes reads the byte p[index_i]
 // (through a 4-byte load: p must be readable 3 bytes past the last index).
@@ -407,6 +414,29 @@ inline void storeRows4(float* p, std::size_t stride, vfloat<16> v)
 inline void storeRows4(std::uint32_t* p, std::size_t stride, vint<16> v)
 {
     const auto row = [&](std::size_t r, __m128i x) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p + r * stride), x); };
+    row(0, _mm512_castsi512_si128(v.m));
+    row(1, _mm512_extracti32x4_epi32(v.m, 1));
+    row(2, _mm512_extracti32x4_epi32(v.m, 2));
+    row(3, _mm512_extracti32x4_epi32(v.m, 3));
+}
+
+// storeRows4Where: storeRows4 of v in the lanes of m, the others as they
+// were; old is the window as the caller loaded it (loadRows4). A masked
+// store per row (no old needed, as storeWhere).
+inline void storeRows4Where(vbool<16> m, float* p, std::size_t stride, vfloat<16> v, vfloat<16>)
+{
+    const unsigned k = m.m;
+    _mm_mask_storeu_ps(p, __mmask8(k & 15), _mm512_castps512_ps128(v.m));
+    _mm_mask_storeu_ps(p + stride, __mmask8(k >> 4 & 15), _mm512_extractf32x4_ps(v.m, 1));
+    _mm_mask_storeu_ps(p + 2 * stride, __mmask8(k >> 8 & 15), _mm512_extractf32x4_ps(v.m, 2));
+    _mm_mask_storeu_ps(p + 3 * stride, __mmask8(k >> 12), _mm512_extractf32x4_ps(v.m, 3));
+}
+inline void storeRows4Where(vbool<16> m, std::uint32_t* p, std::size_t stride, vint<16> v, vint<16>)
+{
+    const unsigned k = m.m;
+    const auto row = [&](std::size_t r, __m128i x) {
+        _mm_mask_storeu_epi32(p + r * stride, __mmask8(k >> (4 * r) & 15), x);
+    };
     row(0, _mm512_castsi512_si128(v.m));
     row(1, _mm512_extracti32x4_epi32(v.m, 1));
     row(2, _mm512_extracti32x4_epi32(v.m, 2));

@@ -118,6 +118,12 @@ inline vint<1> maskedLoad(vbool<1> m, const std::uint32_t* p) { return m.m ? std
 inline void maskedStore(vbool<1> m, float* p, vfloat<1> v) { if (m.m) *p = v.m; }
 inline void maskedStore(vbool<1> m, std::uint32_t* p, vint<1> v) { if (m.m) *p = std::uint32_t(v.m); }
 
+// storeWhere: p[i] = v[i] in the lanes of m, the others as they were; old
+// is p's vector as the caller loaded it. A select and a store, no
+// branch.
+inline void storeWhere(vbool<1> m, float* p, vfloat<1> v, vfloat<1> old) { select(m, v, old).store(p); }
+inline void storeWhere(vbool<1> m, std::uint32_t* p, vint<1> v, vint<1> old) { select(m, v, old).store(p); }
+
 // Gathers: lane i reads p[index_i] (indices in elements, >= 0 and < 2^29 so
 // that the byte offset fits int32); gatherBytes reads the byte p[index_i]
 // (through a 4-byte load: p must be readable 3 bytes past the last index).
@@ -184,6 +190,18 @@ inline vfloat<1> loadRows4(const float* p, std::size_t) { return vfloat<1>(*p); 
 inline vint<1> loadRows4(const std::uint32_t* p, std::size_t) { return vint<1>(std::int32_t(*p)); }
 inline void storeRows4(float* p, std::size_t, vfloat<1> v) { v.store(p); }
 inline void storeRows4(std::uint32_t* p, std::size_t, vint<1> v) { v.store(p); }
+
+// storeRows4Where: storeRows4 of v in the lanes of m, the others as they
+// were; old is the window as the caller loaded it (loadRows4). A select and
+// storeRows4.
+inline void storeRows4Where(vbool<1> m, float* p, std::size_t stride, vfloat<1> v, vfloat<1> old)
+{
+    storeRows4(p, stride, select(m, v, old));
+}
+inline void storeRows4Where(vbool<1> m, std::uint32_t* p, std::size_t stride, vint<1> v, vint<1> old)
+{
+    storeRows4(p, stride, select(m, v, old));
+}
 
 // gatherQuadsStrided: lane i of v[j] reads p[stride index_i + j], j < 4:
 // W runs of 16 bytes (a ScreenVertex at stride 4, a ClipVertex's eye

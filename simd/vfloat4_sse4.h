@@ -171,6 +171,12 @@ inline void maskedStore(vbool<4> m, std::uint32_t* p, vint<4> v)
     for (unsigned b = bits(m); b; b &= b - 1) p[__builtin_ctz(b)] = s[__builtin_ctz(b)];
 }
 
+// storeWhere: p[i] = v[i] in the lanes of m, the others as they were; old
+// is p's vector as the caller loaded it. A blend with old and a whole
+// store (SSE's only masked store, maskmovdqu, bypasses the cache).
+inline void storeWhere(vbool<4> m, float* p, vfloat<4> v, vfloat<4> old) { select(m, v, old).store(p); }
+inline void storeWhere(vbool<4> m, std::uint32_t* p, vint<4> v, vint<4> old) { select(m, v, old).store(p); }
+
 // Gathers: lane i reads p[index_i] (indices in elements, >= 0 and < 2^29 so
 // that the byte offset fits int32); gatherBytes reads the byte p[index_i]
 // (through a 4-byte load: p must be readable 3 bytes past the last index).
@@ -325,6 +331,18 @@ inline vint<4> loadRows4(const std::uint32_t* p, std::size_t)
 }
 inline void storeRows4(float* p, std::size_t, vfloat<4> v) { _mm_storeu_ps(p, v.m); }
 inline void storeRows4(std::uint32_t* p, std::size_t, vint<4> v) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v.m); }
+
+// storeRows4Where: storeRows4 of v in the lanes of m, the others as they
+// were; old is the window as the caller loaded it (loadRows4). A blend and
+// storeRows4 (see storeWhere).
+inline void storeRows4Where(vbool<4> m, float* p, std::size_t stride, vfloat<4> v, vfloat<4> old)
+{
+    storeRows4(p, stride, select(m, v, old));
+}
+inline void storeRows4Where(vbool<4> m, std::uint32_t* p, std::size_t stride, vint<4> v, vint<4> old)
+{
+    storeRows4(p, stride, select(m, v, old));
+}
 
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp
 // computes the same values one triangle at a time): N = size lanes, loaded

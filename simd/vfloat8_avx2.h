@@ -159,6 +159,13 @@ inline void maskedStore(vbool<8> m, std::uint32_t* p, vint<8> v)
     _mm256_maskstore_epi32(reinterpret_cast<int*>(p), _mm256_castps_si256(m.m), v.m);
 }
 
+// storeWhere: p[i] = v[i] in the lanes of m, the others as they were; old
+// is p's vector as the caller loaded it. A blend with old and a whole
+// store: vpmaskmovd stores are microcoded on AMD's Zen 2 and 3 (42 uops, one
+// per 12 cycles, per uops.info; even with the blend on Zen 5, README).
+inline void storeWhere(vbool<8> m, float* p, vfloat<8> v, vfloat<8> old) { select(m, v, old).store(p); }
+inline void storeWhere(vbool<8> m, std::uint32_t* p, vint<8> v, vint<8> old) { select(m, v, old).store(p); }
+
 // Gathers: lane i reads p[index_i] (indices in elements, >= 0 and < 2^29 so
 // that the byte offset fits int32); gatherBytes reads the byte p[index_i]
 // (through a 4-byte load: p must be readable 3 bytes past the last index).
@@ -381,6 +388,18 @@ inline void storeRows4(std::uint32_t* p, std::size_t stride, vint<8> v)
 {
     _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm256_castsi256_si128(v.m));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(p + stride), _mm256_extracti128_si256(v.m, 1));
+}
+
+// storeRows4Where: storeRows4 of v in the lanes of m, the others as they
+// were; old is the window as the caller loaded it (loadRows4). A blend and
+// storeRows4 (see storeWhere).
+inline void storeRows4Where(vbool<8> m, float* p, std::size_t stride, vfloat<8> v, vfloat<8> old)
+{
+    storeRows4(p, stride, select(m, v, old));
+}
+inline void storeRows4Where(vbool<8> m, std::uint32_t* p, std::size_t stride, vint<8> v, vint<8> old)
+{
+    storeRows4(p, stride, select(m, v, old));
 }
 
 // Doubles, for set-up's exact plane arithmetic (geometry/triangle_setup.cpp

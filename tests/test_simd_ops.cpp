@@ -411,6 +411,47 @@ TEST_P(SimdOps, Rows4ReadAndWriteAWindowOfRowsFourWide)
     }
 }
 
+// storeWhere and storeRows4Where write the lanes of the mask and nothing
+// else: every single lane, a row of four, alternate lanes and random masks,
+// contiguous and as windows.
+TEST_P(SimdOps, StoreWhereWritesTheMaskedLanesOnly)
+{
+    const VectorProbe* probe = vectorProbe(GetParam());
+    const int W = probe->lanes;
+    constexpr std::size_t kStride = 16, kRowsInPlane = 6, kAt = kStride + 3;
+    std::vector<std::vector<std::int32_t>> masks;
+    for (int k = 0; k < W; ++k) {
+        masks.emplace_back(std::size_t(W), 0);
+        masks.back()[std::size_t(k)] = -1;
+    }
+    masks.emplace_back(std::size_t(W), 0);
+    for (int k = 0; k < std::min(W, 4); ++k) masks.back()[std::size_t(W - 1 - k)] = 1;
+    masks.emplace_back(std::size_t(W), 0);
+    for (int k = 0; k < W; k += 2) masks.back()[std::size_t(k)] = 7;
+    std::mt19937 rng(13);
+    for (int r = 0; r < 32; ++r) {
+        masks.emplace_back(std::size_t(W), 0);
+        for (std::int32_t& on : masks.back()) on = std::int32_t(rng() % 2);
+    }
+    for (bool rows4 : {false, true}) {
+        for (const std::vector<std::int32_t>& on : masks) {
+            std::vector<float> plane(kStride * kRowsInPlane);
+            std::vector<std::uint32_t> planeInt(plane.size());
+            for (std::size_t p = 0; p < plane.size(); ++p) plane[p] = float(p) + 0.5f, planeInt[p] = std::uint32_t(1000 + p);
+            probe->storeWhere(on.data(), rows4, plane.data(), planeInt.data(), kAt, kStride);
+            std::vector<bool> written(plane.size(), false);
+            for (int k = 0; k < W; ++k) {
+                const std::size_t p = rows4 ? kAt + std::size_t(k / 4) * kStride + std::size_t(k % 4) : kAt + std::size_t(k);
+                written[p] = on[std::size_t(k)] != 0;
+            }
+            for (std::size_t p = 0; p < plane.size(); ++p) {
+                ASSERT_EQ(plane[p], float(p) + 0.5f + (written[p] ? 1.0f : 0.0f)) << "element " << p << (rows4 ? ", rows of four" : "");
+                ASSERT_EQ(planeInt[p], std::uint32_t(1000 + p + (written[p] ? 1 : 0))) << "element " << p << (rows4 ? ", rows of four" : "");
+            }
+        }
+    }
+}
+
 TEST_P(SimdOps, LoadTriplesSplitsPackedTriangles)
 {
     const VectorProbe* probe = vectorProbe(GetParam());

@@ -43,8 +43,8 @@ template<Shading S, int W, SlotOrder O, bool C, bool P>
         const I oldSlot = loadRows4(tile.slot + o, stride);
         const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
         if (none(pass)) return;
-        storeRows4(tile.depth + o, stride, select(pass, z, old));
-        storeRows4(tile.slot + o, stride, select(pass, slotLanes, oldSlot));
+        storeRows4Where(pass, tile.depth + o, stride, z, old);
+        storeRows4Where(pass, tile.slot + o, stride, slotLanes, oldSlot);
         in.dx = dx;
         in.dy = dy;
         if constexpr (S == Shading::Phong) {
@@ -52,7 +52,7 @@ template<Shading S, int W, SlotOrder O, bool C, bool P>
             in.py = toFloat(I(tile.y0 + w.wy) + j) + F(0.5f);
             in.depth = z;
         }
-        if constexpr (P) storeRows4(tile.pixels8 + o, stride, select(pass, flat8, loadRows4(tile.pixels8 + o, stride)));
+        if constexpr (P) storeRows4Where(pass, tile.pixels8 + o, stride, flat8, loadRows4(tile.pixels8 + o, stride));
         else storeColorRows4<W>(tile, o, stride, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
         shaded += std::uint64_t(popcount(pass));
     });
@@ -106,13 +106,13 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
         if constexpr (S != Shading::Flat) {
             if (none(pass)) return;
         }
-        select(pass, z, old).store(planes.depth + o);
-        select(pass, slotLanes, oldSlot).store(planes.slot + o);
+        storeWhere(pass, planes.depth + o, z, old);
+        storeWhere(pass, planes.slot + o, slotLanes, oldSlot);
         in.dx = dx;
         in.dy = F(dy);
         if constexpr (S == Shading::Phong)
             setPixels(in, toFloat(I(planes.x0 + x) + I::iota()), float(planes.y0 + y), z);
-        if constexpr (P) select(pass, flat8, I::load(planes.pixels8 + o)).store(planes.pixels8 + o);
+        if constexpr (P) storeWhere(pass, planes.pixels8 + o, flat8, I::load(planes.pixels8 + o));
         else storeColor<W>(planes, o, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
         shaded += std::uint64_t(popcount(pass));
     });

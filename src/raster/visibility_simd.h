@@ -32,6 +32,9 @@ template<int W, SlotOrder O>
         const F old = loadRows4(tile.depth + o, stride);
         const I oldSlot = loadRows4(tile.slot + o, stride);
         const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
+        // A blend and whole stores, not storeRows4Where: masked stores here
+        // measured slower on sphere:1000000's deferred frames (README,
+        // Performance), where the next tiny triangle soon reloads the window.
         storeRows4(tile.depth + o, stride, select(pass, z, old));
         storeRows4(tile.slot + o, stride, select(pass, slotLanes, oldSlot));
     });
@@ -68,8 +71,8 @@ template<int W, SlotOrder O>
         const F old = F::load(depthPlane + o);
         const I oldSlot = I::load(slotPlane + o);
         const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
-        select(pass, z, old).store(depthPlane + o);
-        select(pass, slotLanes, oldSlot).store(slotPlane + o);
+        storeWhere(pass, depthPlane + o, z, old);
+        storeWhere(pass, slotPlane + o, slotLanes, oldSlot);
     });
     afterTriangle<W>(t, tile, s);
 }

@@ -238,18 +238,18 @@ template<Shading S, int W, bool C = false>
 template<int W> inline void storeColor(const TileBuffers& tile, std::size_t o, vbool<W> m, const vvec3<W>& c)
 {
     using F = vfloat<W>;
-    select(m, c.x, F::load(tile.red + o)).store(tile.red + o);
-    select(m, c.y, F::load(tile.green + o)).store(tile.green + o);
-    select(m, c.z, F::load(tile.blue + o)).store(tile.blue + o);
+    storeWhere(m, tile.red + o, c.x, F::load(tile.red + o));
+    storeWhere(m, tile.green + o, c.y, F::load(tile.green + o));
+    storeWhere(m, tile.blue + o, c.z, F::load(tile.blue + o));
 }
 
 // The same for a window of rows of four (loadRows4 / storeRows4) at o.
 template<int W>
 inline void storeColorRows4(const TileBuffers& tile, std::size_t o, std::size_t stride, vbool<W> m, const vvec3<W>& c)
 {
-    storeRows4(tile.red + o, stride, select(m, c.x, loadRows4(tile.red + o, stride)));
-    storeRows4(tile.green + o, stride, select(m, c.y, loadRows4(tile.green + o, stride)));
-    storeRows4(tile.blue + o, stride, select(m, c.z, loadRows4(tile.blue + o, stride)));
+    storeRows4Where(m, tile.red + o, stride, c.x, loadRows4(tile.red + o, stride));
+    storeRows4Where(m, tile.green + o, stride, c.y, loadRows4(tile.green + o, stride));
+    storeRows4Where(m, tile.blue + o, stride, c.z, loadRows4(tile.blue + o, stride));
 }
 
 // Calls body(shading, colored), std::integral_constant<Shading, s> and
