@@ -225,6 +225,27 @@ TEST_P(SimdOps, FastPowBySquaringRelativeErrorBelowNMinus1Ulp)
     recordWorst("worstSquaringPowErrorUlps", worstRelativeInUlps);
 }
 
+// min(a, b) is a < b ? a : b and max(a, b) is a > b ? a : b to the bit, NaN
+// and signed zeros included: the second operand on NaN. The depth clamp
+// (raster/depth_simd.h) and the 8-bit packer (raster/pixels8_simd.h) rely
+// on that operand order to keep a NaN.
+TEST_P(SimdOps, MinAndMaxGiveTheSecondOperandOnNaN)
+{
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float values[] = {nan, -nan, 0.0f, -0.0f, 1.0f, -1.0f, inf, -inf, 0.5f, std::numeric_limits<float>::denorm_min()};
+    std::vector<float> a(kN, 2.0f), b(kN, 3.0f), out(kN);
+    std::size_t i = 0;
+    for (float x : values)
+        for (float y : values) a[i] = x, b[i] = y, ++i;
+    for (const auto& [op, name] : {std::pair{FloatOp2::Min, "min"}, std::pair{FloatOp2::Max, "max"}}) {
+        probe->float2(op, a.data(), b.data(), out.data(), kN);
+        for (std::size_t k = 0; k < kN; ++k) {
+            const float want = op == FloatOp2::Min ? (a[k] < b[k] ? a[k] : b[k]) : (a[k] > b[k] ? a[k] : b[k]);
+            ASSERT_TRUE(sameBits(out[k], want)) << name << "(" << a[k] << ", " << b[k] << ") = " << out[k];
+        }
+    }
+}
+
 TEST_P(SimdOps, ComparesAndSelectFollowCIncludingNaN)
 {
     std::vector<float> a = uniform(11, -2, 2), b = uniform(12, -2, 2);

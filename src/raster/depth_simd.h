@@ -20,12 +20,15 @@
 
 namespace phongrast::PHONGRAST_ISA_NAMESPACE {
 
-// depthAt()'s clamp, with the reference's comparisons.
+// depthAt()'s clamp, with the reference's comparisons: max(a, b) is
+// a > b ? a : b and min(a, b) is a < b ? a : b in every ISA (x86's maxps and
+// minps to the letter), so with the constant first, 0 > z ? 0 : z keeps a
+// NaN and -0 as depthAt's z < 0 ? 0 : z does, and likewise at 1. One
+// instruction each instead of a compare and a blend.
 template<int W> inline vfloat<W> clampDepth(vfloat<W> z)
 {
     using F = vfloat<W>;
-    z = select(z < F(0.0f), F(0.0f), z);
-    return select(z > F(1.0f), F(1.0f), z);
+    return min(F(1.0f), max(F(0.0f), z));
 }
 
 // depthAt() for W pixels of a triangle, bit for bit, its coefficients
