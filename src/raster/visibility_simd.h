@@ -34,7 +34,8 @@ template<int W, SlotOrder O>
         const vbool<W> pass = cov & winsDepth<O, W>(z, old, slotLanes, oldSlot);
         // A blend and whole stores, not storeRows4Where: masked stores here
         // measured slower on sphere:1000000's deferred frames (README,
-        // Performance), where the next tiny triangle soon reloads the window.
+        // Performance). Perhaps as the next tiny triangle soon reloads the
+        // window, which a masked store may not forward to.
         storeRows4(tile.depth + o, stride, select(pass, z, old));
         storeRows4(tile.slot + o, stride, select(pass, slotLanes, oldSlot));
     });
