@@ -57,6 +57,16 @@ inline constexpr int kBlockRows = 8;
 inline constexpr int kDirectSide = 64;
 static_assert(((std::int64_t(1) << 24) - 1) * (2 * kDirectSide - 1) < (std::int64_t(1) << 31), "lanes in int32");
 
+// The lanes of masks counted W at a time and summed once at the end: a
+// masked add a vector (one instruction at AVX-512) rather than a movemask,
+// a popcount and an add. A lane counts one pixel of each vector visited: at
+// most a tile's pixels over W, far from overflowing.
+template<int W> struct LaneTally {
+    vint<W> counts{0};
+    void add(vbool<W> m) { counts = select(m, counts + vint<W>(1), counts); }
+    std::uint64_t total() const { return std::uint64_t(reduceAdd(counts)); }
+};
+
 // The triangle's pixel box clipped to the tile, tile-local, inclusive.
 struct TileSpan {
     int x0, y0, x1, y1;
@@ -110,7 +120,7 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
             laneS[i] = I(stepX(t, i)) * I::iota();
             rowStep[i] = I(stepY(t, i));
         }
-        std::uint64_t covered = 0;
+        LaneTally<W> covered;
         for (int c = 0; c < directWidth && xStart + c <= s.x1; c += W) {
             const int x = xStart + c;
             const I px = I(x) + I::iota();
@@ -122,12 +132,12 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
                 if constexpr (!EveryRow) {
                     if (none(cov)) continue;
                 }
-                covered += unsigned(popcount(cov));
+                covered.add(cov);
                 if constexpr (dcheck::kOn) dcheckVector<W>(tile, x, y);
                 visit(x, y, cov);
             }
         }
-        counters.pixelsCovered += covered;
+        counters.pixelsCovered += covered.total();
         return;
     }
     std::int32_t sx[3], sy[3];
@@ -144,7 +154,7 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
         blockStepY[i] = std::int64_t(sy[i]) * kSubpixelScale * BH;
     }
     const I lanes = I::iota();
-    std::uint64_t covered = 0; // a local: stores to the tile's planes cannot alias it
+    LaneTally<W> covered; // a local: stores to the tile's planes cannot alias it
     for (int by = s.y0; by <= s.y1; by += BH) {
         const int rows = imin(BH, s.y1 - by + 1);
         std::int64_t e[3] = {eRow[0], eRow[1], eRow[2]};
@@ -174,7 +184,7 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
                         for (int i = 0; i < 3; ++i)
                             cov &= (laneS[i] + I(sx[i] * c + sy[i] * j)) > I(threshold[i]);
                     if (none(cov)) continue;
-                    covered += unsigned(popcount(cov));
+                    covered.add(cov);
                     if constexpr (dcheck::kOn) dcheckVector<W>(tile, x, y);
                     visit(x, y, cov);
                 }
@@ -182,7 +192,7 @@ inline void walkCoverage(const RasterTriangle& t, const TileBuffers& tile, const
         }
         for (int i = 0; i < 3; ++i) eRow[i] += blockStepY[i];
     }
-    counters.pixelsCovered += covered;
+    counters.pixelsCovered += covered.total();
 }
 
 // True when t covers every pixel centre of the tile: each edge is

@@ -85,7 +85,7 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
             return;
         }
     }
-    std::uint64_t shaded = 0;
+    LaneTally<W> shaded;
     DepthColumn<W> column;
     // The planes read from a copy: the intrinsics' stores may alias any
     // object, tile's pointers and stride included, which would otherwise be
@@ -114,9 +114,9 @@ void rasterizeAndShadeAs(const RasterTriangle& t, const ShadeParams& p, std::uin
             setPixels(in, toFloat(I(planes.x0 + x) + I::iota()), float(planes.y0 + y), z);
         if constexpr (P) storeWhere(pass, planes.pixels8 + o, flat8, I::load(planes.pixels8 + o));
         else storeColor<W>(planes, o, pass, shadeInputs<S, W, C>(in, lighting.template forShading<S>(p)));
-        shaded += std::uint64_t(popcount(pass));
+        shaded.add(pass);
     });
-    counters.pixelsShaded += shaded;
+    counters.pixelsShaded += shaded.total();
     afterTriangle<W>(t, tile, s);
 }
 
