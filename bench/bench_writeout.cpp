@@ -26,7 +26,7 @@ enum class Packer { Rgba8, Bgra8, Float };
 struct TilePlanes {
     std::vector<float> depth, red, green, blue;
     std::vector<std::uint32_t> slot;
-    TileBuffers tile;
+    TileBuffers tile{};
 
     TilePlanes()
     {
@@ -40,14 +40,8 @@ struct TilePlanes {
             red[i] = colour(rng), green[i] = colour(rng), blue[i] = colour(rng);
             slot[i] = rng() % 7 == 0 ? 0 : 1;
         }
-        tile.x0 = tile.y0 = 0;
-        tile.width = tile.height = kSide;
-        tile.stride = stride;
-        tile.depth = depth.data();
-        tile.slot = slot.data();
-        tile.red = red.data();
-        tile.green = green.data();
-        tile.blue = blue.data();
+        tile = TileBuffers{0, 0, kSide, kSide, stride, depth.data(), slot.data(), red.data(), green.data(),
+                           blue.data()};
     }
 };
 
