@@ -53,15 +53,13 @@ void writeOut(benchmark::State& state, Isa isa, Packer packer)
     }
     const KernelTable& kernels = kernelTable(isa);
     const TilePlanes planes;
-    const int offsets[2][3] = {{0, 1, 2}, {2, 1, 0}};
-    const int* offset = offsets[packer == Packer::Bgra8 ? 1 : 0];
     const float background[3] = {0.1f, 0.2f, 0.3f};
     std::vector<std::uint32_t> pixels(std::size_t(planes.tile.stride));
     std::vector<float> color(3 * std::size_t(planes.tile.stride));
     for (auto _ : state) {
         for (int y = 0; y < kSide; ++y) {
             if (packer == Packer::Float) kernels.packColorFloat(planes.tile, y, background, color.data());
-            else kernels.packColor8(planes.tile, y, 0xff302010u, offset, pixels.data());
+            else kernels.packColor8(planes.tile, y, 0xff302010u, packer == Packer::Bgra8, pixels.data());
             benchmark::ClobberMemory();
         }
     }

@@ -209,11 +209,11 @@ TEST_P(RenderTargetIsa, ThePackerConvertsEveryFloatAsToByteDoes)
     tile.green = green.data();
     tile.blue = blue.data();
     const std::uint32_t background = 0x80402010u;
-    const std::array<int, 3> orders[] = {{0, 1, 2}, {2, 1, 0}};
-    for (const std::array<int, 3>& order : orders) {
+    for (const bool bgra : {false, true}) {
+        const std::array<int, 3> order = bgra ? std::array<int, 3>{2, 1, 0} : std::array<int, 3>{0, 1, 2};
         for (int y = 0; y < rows; ++y) {
             std::vector<std::uint32_t> pixels(static_cast<std::size_t>(stride));
-            kernels.packColor8(tile, y, background, order.data(), pixels.data());
+            kernels.packColor8(tile, y, background, bgra, pixels.data());
             for (int x = 0; x < width; ++x) {
                 const std::size_t i = std::size_t(y) * std::size_t(stride) + std::size_t(x);
                 std::uint32_t want = background;

@@ -108,7 +108,7 @@ void writeTile(const TileBuffers& b, TileScratch& s, const TileJob& job)
                     kernels.packColorFloat(b, y, out.background, color);
                     encodeSrgb(color, width, out.layout, words);
                 } else {
-                    kernels.packColor8(b, y, out.background8, out.layout.offset, words);
+                    kernels.packColor8(b, y, out.background8, out.layout.bgra, words);
                 }
                 copyWords(planeRow<std::uint32_t>(t.color, b.x0, iy), words, width, out.stream);
             }
@@ -441,7 +441,7 @@ bool drawTile(const TileJob& job, int tile, TileScratch& s, TileCounters& counte
     // measured slower than the float planes (README, Performance: session 16).
     if (!deferred && g.allFlat && job.output->forward8) {
         b.pixels8 = s.pixels8.data();
-        b.bgra8 = job.output->layout.offset[0] == 2;
+        b.bgra8 = job.output->layout.bgra;
     }
     const auto draw = [&](const TileBin& bin) {
         if (deferred) kernels.rasterizeVisibility(bin, b, counters);

@@ -41,7 +41,7 @@ void packColorFloat(const TileBuffers& tile, int y, const float background[3], f
 }
 
 template<int W>
-void packColor8(const TileBuffers& tile, int y, std::uint32_t background, const int offset[3], std::uint32_t* pixels)
+void packColor8(const TileBuffers& tile, int y, std::uint32_t background, bool bgra, std::uint32_t* pixels)
 {
     if constexpr (dcheck::kOn) dcheckTileLayout<W>(tile);
     PHONGRAST_DCHECK(y >= 0 && y < tile.height);
@@ -52,8 +52,6 @@ void packColor8(const TileBuffers& tile, int y, std::uint32_t background, const 
     // Locals, not tile's members: the stores may alias those and would reload them.
     const std::uint32_t* const slots = tile.slot;
     const int width = tile.width;
-    const bool bgra = offset[0] == 2;
-    PHONGRAST_DCHECK((offset[0] == 0 || bgra) && offset[1] == 1 && offset[2] == 2 - offset[0]);
     if (tile.pixels8) {
         // The forward pass packed them, in this layout (drawTile asks it to).
         PHONGRAST_DCHECK(tile.bgra8 == bgra);

@@ -224,13 +224,11 @@ struct KernelTable {
     // tile's width of them out). Pixels whose slot is 0 get the background.
     // Colour as interleaved linear RGB floats:
     void (*packColorFloat)(const TileBuffers& tile, int y, const float background[3], float* color);
-    // Colour as 8-bit pixels, toByte of each channel (bit for bit), channel c
-    // in byte offset[c] of the pixel, alpha 255 in byte 3; background is the
-    // whole background pixel. Offset is {0, 1, 2} or {2, 1, 0} (RGBA or
-    // BGRA). From tile.pixels8 when it is set (whose bgra8 must then say
-    // the same).
-    void (*packColor8)(const TileBuffers& tile, int y, std::uint32_t background, const int offset[3],
-                       std::uint32_t* pixels);
+    // Colour as 8-bit pixels, toByte of each channel (bit for bit): bytes R,
+    // G, B from the lowest, or B, G, R when bgra, alpha 255 in byte 3;
+    // background is the whole background pixel. From tile.pixels8 when it is
+    // set (whose bgra8 must then say the same).
+    void (*packColor8)(const TileBuffers& tile, int y, std::uint32_t background, bool bgra, std::uint32_t* pixels);
     // Ids: each pixel's slot looked up in idOfSlot, whose entry 0 is the background's.
     void (*packIds)(const TileBuffers& tile, int y, const std::uint32_t* idOfSlot, std::uint32_t* ids);
     // assembleTriangle for mesh triangles [first, end), in order, into out:
