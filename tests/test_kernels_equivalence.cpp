@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -131,6 +132,60 @@ TEST_P(KernelEquivalence, RandomSoupOnSmallTilesWithOddImageSize)
     const Scene soup = randomSoup(7, 150, 0.2f, o.width, o.height);
     compareAllShadings(soup, o, "soup on 24x20 tiles", 24, 20);
     compareAllShadings(soup, o, "soup on 5x3 tiles", 5, 3);
+}
+
+// The row walk's columns over tall spans (12 to 40 rows, several vectors
+// wide, under the direct walk's 64 pixels) whose edges test the fill rule
+// hardest: horizontal and vertical ones, and vertices on pixel centres, so
+// that edges run through centres. Right triangles in all four corners of
+// their box, in either winding, tall slivers and random ones on centres.
+TEST_P(KernelEquivalence, TallSpansWithAxisAlignedAndCentredEdges)
+{
+    const RenderOptions o = smallImage(160, 120);
+    Scene scene = randomSoup(1, 1, 0.1f, o.width, o.height); // its camera, lights and material
+    Mesh& m = scene.meshes[0];
+    m.positions.clear(), m.normals.clear(), m.triangles.clear();
+    const float tanHalf = std::tan(glm::radians(scene.camera->fovyDegrees) * 0.5f);
+    const float aspect = float(o.width) / float(o.height);
+    // A vertex at pixel coordinates (px, py), at eye depth w.
+    const auto vertex = [&](float px, float py, float w) {
+        const float x = 2.0f * px / float(o.width) - 1.0f, y = 1.0f - 2.0f * py / float(o.height);
+        m.positions.push_back({x * w * tanHalf * aspect, y * w * tanHalf, -w});
+        m.normals.push_back(glm::normalize(glm::vec3(x, y, 2.0f)));
+    };
+    const auto triangle = [&](glm::vec2 a, glm::vec2 b, glm::vec2 c, float w) {
+        const unsigned first = unsigned(m.positions.size());
+        vertex(a.x, a.y, w), vertex(b.x, b.y, w * 1.1f), vertex(c.x, c.y, w * 0.9f);
+        m.triangles.push_back({first, first + 1, first + 2});
+    };
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> px(0, o.width - 1), py(0, o.height - 1), side(12, 40);
+    const auto centre = [](int x, int y) { return glm::vec2(float(x) + 0.5f, float(y) + 0.5f); };
+    for (int k = 0; k < 24; ++k) {
+        const int x = px(rng) % (o.width - 48), y = py(rng) % (o.height - 48), w = side(rng), h = side(rng);
+        const glm::vec2 corner[4] = {centre(x, y), centre(x + w, y), centre(x + w, y + h), centre(x, y + h)};
+        // Legs along the box's sides at corner k % 4, either winding.
+        const int c = k % 4;
+        if (k % 8 < 4) triangle(corner[c], corner[(c + 1) % 4], corner[(c + 3) % 4], 1.0f + 0.05f * float(k));
+        else triangle(corner[c], corner[(c + 3) % 4], corner[(c + 1) % 4], 1.0f + 0.05f * float(k));
+        // A sliver two pixels wide and h tall, leaning by w / 3.
+        triangle(centre(x, y), centre(x + 2 + w / 3, y + h), centre(x + w / 3, y + h), 1.5f);
+        // Any three centres of the box.
+        triangle(centre(x + px(rng) % w, y), centre(x + w, y + py(rng) % h), centre(x + px(rng) % w, y + h), 2.0f);
+    }
+    compareAllShadings(scene, o, "tall spans on pixel centres");
+    compareAllShadings(scene, o, "tall spans on pixel centres, 64 x 64 tiles", 64, 64);
+    // The tiled Renderer sets its triangles up in lanes (geometry/triangle_setup_simd.h).
+    RenderOptions tiled = o;
+    tiled.isa = GetParam();
+    for (Shading s : kShadings) {
+        tiled.shading = s;
+        Framebuffer ref, fast;
+        renderReference(scene, tiled, ref);
+        Renderer renderer(tiled);
+        renderer.render(scene, fast);
+        EXPECT_TRUE(sameImage(ref, fast, 1)) << "tall spans on pixel centres, tiled, " << shadingName(s);
+    }
 }
 
 TEST_P(KernelEquivalence, ProceduralScenesOfTheBenchmarkSet)
