@@ -270,15 +270,19 @@ int registerFrames()
             const std::string name = "PhongCost/" + scene + "/threads:" + std::to_string(t);
             benchmark::RegisterBenchmark(name.c_str(), phongCost, scene, t)->Unit(benchmark::kMillisecond)->UseManualTime();
         }
-    // Tile size: FrameTile/<scene>/phong/tile:N at 1 and 2 threads.
-    for (const std::string scene : {"sphere:1000000", "quads:16"})
-        for (int tile : {32, 64, 128})
-            for (int t : {1, 2}) {
-                const std::string name = "FrameTile/" + scene + "/phong/tile:" + std::to_string(tile) + "/threads:" + std::to_string(t);
-                benchmark::RegisterBenchmark(name.c_str(), frame, scene, Shading::Phong, t, tile, true)
-                    ->Unit(benchmark::kMillisecond)
-                    ->UseRealTime();
-            }
+    // Tile size: FrameTile/<scene>/<shading>/tile:N, Frame/ with square tiles
+    // of side N, at 1 and 2 threads.
+    for (const std::string& scene : scenes)
+        for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+            for (int tile : {32, 64, 128})
+                for (int t : {1, 2}) {
+                    const std::string label = scene == kWuson ? "Wuson.ply" : scene;
+                    const std::string name = "FrameTile/" + label + "/" + shadingName(s) + "/tile:" +
+                                             std::to_string(tile) + "/threads:" + std::to_string(t);
+                    benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t, tile, true)
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime();
+                }
     for (const std::string scene : {"sphere:1000000", "quads:16"})
         for (int t : {1, 2}) {
             const std::string name = "FirstFrame/" + scene + "/phong/threads:" + std::to_string(t);
