@@ -63,6 +63,23 @@ protected:
         compareAllShadings(scene, o, what, tile, tile);
     }
 
+    // Reference vs the tiled Renderer at this ISA, every shading.
+    void compareTiledRenderer(const Scene& scene, RenderOptions o, const std::string& what)
+    {
+        o.isa = GetParam();
+        for (Shading s : kShadings) {
+            o.shading = s;
+            Framebuffer ref, fast;
+            renderReference(scene, o, ref);
+            Renderer renderer(o);
+            ASSERT_EQ(renderer.isa(), GetParam());
+            FrameStats stats;
+            renderer.render(scene, fast, &stats);
+            EXPECT_EQ(stats.isa, isaName(GetParam()));
+            EXPECT_TRUE(sameImage(ref, fast, 1)) << what << ", " << shadingName(s);
+        }
+    }
+
     // Reference vs both kernel paths in three visit orders, every shading;
     // tileW/H 0 = one tile.
     void compareAllShadings(const Scene& scene, RenderOptions options, const std::string& what, int tileW = 0,
@@ -176,16 +193,7 @@ TEST_P(KernelEquivalence, TallSpansWithAxisAlignedAndCentredEdges)
     compareAllShadings(scene, o, "tall spans on pixel centres");
     compareAllShadings(scene, o, "tall spans on pixel centres, 64 x 64 tiles", 64, 64);
     // The tiled Renderer sets its triangles up in lanes (geometry/triangle_setup_simd.h).
-    RenderOptions tiled = o;
-    tiled.isa = GetParam();
-    for (Shading s : kShadings) {
-        tiled.shading = s;
-        Framebuffer ref, fast;
-        renderReference(scene, tiled, ref);
-        Renderer renderer(tiled);
-        renderer.render(scene, fast);
-        EXPECT_TRUE(sameImage(ref, fast, 1)) << "tall spans on pixel centres, tiled, " << shadingName(s);
-    }
+    compareTiledRenderer(scene, o, "tall spans on pixel centres, tiled");
 }
 
 TEST_P(KernelEquivalence, ProceduralScenesOfTheBenchmarkSet)
@@ -376,20 +384,8 @@ TEST_P(KernelEquivalence, RealMeshFile)
 TEST_P(KernelEquivalence, ThroughTheTiledRenderer)
 {
     for (const char* name : {"quads:16", "sphere:10000"}) {
-        RenderOptions o = smallImage(200, 120);
-        o.isa = GetParam();
-        const Scene scene = *makeProceduralScene(name, o.width, o.height);
-        for (Shading s : kShadings) {
-            o.shading = s;
-            Framebuffer ref, fast;
-            renderReference(scene, o, ref);
-            Renderer renderer(o);
-            ASSERT_EQ(renderer.isa(), GetParam());
-            FrameStats stats;
-            renderer.render(scene, fast, &stats);
-            EXPECT_EQ(stats.isa, isaName(GetParam()));
-            EXPECT_TRUE(sameImage(ref, fast, 1)) << name << ", " << shadingName(s);
-        }
+        const RenderOptions o = smallImage(200, 120);
+        compareTiledRenderer(*makeProceduralScene(name, o.width, o.height), o, name);
     }
 }
 
