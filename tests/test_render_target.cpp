@@ -269,6 +269,19 @@ TEST(RenderTarget, PlanesAreWrittenOnlyWhenGiven)
     expected.assign(fb.objectId.begin(), fb.objectId.end());
     EXPECT_EQ(idsOnly.objectIds, expected);
 
+    // Either id plane alone: the tiles fill its table without the other's.
+    Planes triangleIdsOnly(w, h, PixelFormat::Rgba8), objectIdsOnly(w, h, PixelFormat::Rgba8);
+    t = RenderTarget{};
+    t.triangleIds = triangleIdsOnly.target.triangleIds;
+    renderer.render(scene, t);
+    expected.assign(fb.triangleId.begin(), fb.triangleId.end());
+    EXPECT_EQ(triangleIdsOnly.triangleIds, expected);
+    t = RenderTarget{};
+    t.objectIds = objectIdsOnly.target.objectIds;
+    renderer.render(scene, t);
+    expected.assign(fb.objectId.begin(), fb.objectId.end());
+    EXPECT_EQ(objectIdsOnly.objectIds, expected);
+
     Planes depthOnly(w, h, PixelFormat::Rgba8);
     t = RenderTarget{};
     t.depth = depthOnly.target.depth;

@@ -208,6 +208,17 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     // Front faces are listed from the start of visit, back faces from its end.
     std::uint32_t* frontOut = s.visit.data();
     std::uint32_t* backOut = s.visit.data() + total;
+    // The copy writes through locals: a store through a vector's element
+    // may alias another vector's data pointer, which would be loaded again
+    // after every store. The id tables are read only for an id plane
+    // (writeTile).
+    const RasterTriangle** const outTriangles = s.triangles.data();
+    const ShadeParams** const outParams = s.params.data();
+    float* const outNearest = s.nearest.data();
+    std::uint32_t* const outTriangleIds = s.triangleIdOfSlot.data() + 1;
+    std::uint32_t* const outObjectIds = s.objectIdOfSlot.data() + 1;
+    const RenderTarget& target = job.output->target;
+    const bool ids = target.triangleIds.data != nullptr || target.objectIds.data != nullptr;
     std::uint32_t k = 0;
     for (const std::uint32_t bi : binned) {
         const TriangleBatch& batch = job.batches[bi];
@@ -235,11 +246,13 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
                 k += groupLanes - 1;
                 continue;
             }
-            s.triangles[k] = triangles + (entry[e].triangle & BinEntry::kIndex);
-            s.params[k] = params;
-            s.nearest[k] = entry[e].nearest;
-            s.triangleIdOfSlot[k + 1] = entry[e].triangleId + 1;
-            s.objectIdOfSlot[k + 1] = objectId;
+            outTriangles[k] = triangles + (entry[e].triangle & BinEntry::kIndex);
+            outParams[k] = params;
+            outNearest[k] = entry[e].nearest;
+            if (ids) {
+                outTriangleIds[k] = entry[e].triangleId + 1;
+                outObjectIds[k] = objectId;
+            }
             // Branch-free: facing is unpredictable on a closed mesh.
             const bool backFacing = (entry[e].triangle & BinEntry::kBackFacing) != 0;
             *frontOut = k;

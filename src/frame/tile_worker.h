@@ -33,7 +33,9 @@ struct TileScratch {
     std::vector<const ShadeParams*> params; // into TileJob::paramsPerMesh: its index is the object id
     std::vector<float> nearest;             // nearestDepth(*triangles[k])
     std::vector<std::uint32_t> visit;       // the draw order (planVisits in tile_worker.cpp)
-    std::vector<std::uint32_t> triangleIdOfSlot, objectIdOfSlot; // id + 1 of slot k, entry 0 the background's 0
+    // id + 1 of slot k, entry 0 the background's 0; filled only when the
+    // target has an id plane (writeTile alone reads them).
+    std::vector<std::uint32_t> triangleIdOfSlot, objectIdOfSlot;
 
     // The tile's BackFaceGroups (frame_data.h), each holding the slots of
     // its triangles from firstSlot on (triangles[firstSlot + lane], null
