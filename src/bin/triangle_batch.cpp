@@ -34,6 +34,25 @@ PixelBox boxOf(const RasterTriangle& record)
 // long thin diagonal triangle's box holds many tiles it never touches.
 constexpr int kEdgeTestTileCount = 4;
 
+// The counting sort's storage, kept by each thread between the batches it
+// bins. Reached once per batch, through the reference a call returns: in
+// the shared library a thread_local's address is a call to __tls_get_addr,
+// which GCC repeats at each use rather than keep (once inlined, this too):
+// in the pair loop below two calls, and the spills around them, a pair.
+struct BinScratch {
+    std::vector<std::uint32_t> singleTile, pairTile, pairTriangle;
+    // Counts, areas and groups per grid tile, all zero between batches.
+    std::vector<std::uint32_t> gridCount;
+    std::vector<std::uint64_t> gridArea;
+    std::vector<std::uint32_t> gridGroups;
+    std::vector<std::uint32_t> cursor; // each tile's next entry, for the fill
+};
+[[gnu::noinline]] BinScratch& binScratch()
+{
+    thread_local BinScratch scratch;
+    return scratch;
+}
+
 } // namespace
 
 void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const ClipVertex* vertices,
@@ -94,7 +113,10 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     // dense mesh) remembers its tile; the others list their (tile, triangle)
     // pairs on the side, in order.
     const std::size_t tiles = std::size_t(grid.count());
-    thread_local std::vector<std::uint32_t> singleTile, pairTile, pairTriangle;
+    BinScratch& scratch = binScratch();
+    std::vector<std::uint32_t>& singleTile = scratch.singleTile;
+    std::vector<std::uint32_t>& pairTile = scratch.pairTile;
+    std::vector<std::uint32_t>& pairTriangle = scratch.pairTriangle;
     constexpr std::uint32_t kSeveralTiles = 0xffffffffu;
     singleTile.resize(batch.triangleCount);
     pairTile.clear();
@@ -102,10 +124,10 @@ void setupAndBin(const FrameContext& frame, const KernelTable& kernels, const Cl
     // Counts and areas per grid tile, all zero between batches: the count
     // pass adds into them, and the copy into the batch's box-sized bins
     // zeroes the tiles it read (those in the box, the only ones counted).
-    thread_local std::vector<std::uint32_t> gridCount;
-    thread_local std::vector<std::uint64_t> gridArea;
-    thread_local std::vector<std::uint32_t> gridGroups;
-    thread_local std::vector<std::uint32_t> cursor; // each tile's next entry, for the fill
+    std::vector<std::uint32_t>& gridCount = scratch.gridCount;
+    std::vector<std::uint64_t>& gridArea = scratch.gridArea;
+    std::vector<std::uint32_t>& gridGroups = scratch.gridGroups;
+    std::vector<std::uint32_t>& cursor = scratch.cursor;
     if (gridCount.size() < tiles || gridArea.size() < tiles || gridGroups.size() < tiles)
         gridCount.assign(tiles, 0), gridArea.assign(tiles, 0), gridGroups.assign(tiles, 0);
     if (cursor.size() < tiles) cursor.resize(tiles);
