@@ -56,6 +56,9 @@ namespace {
 constexpr int kWidth = 1920, kHeight = 1080;
 const char* const kWuson = "/usr/share/assimp/models/PLY/Wuson.ply";
 
+// A scene's part of a benchmark name: the Wuson mesh by its file name, not its path.
+std::string sceneLabel(const std::string& scene) { return scene == kWuson ? "Wuson.ply" : scene; }
+
 // A scene name with the suffix "+colours" is that scene with a colour per
 // vertex (Mesh::colors: kd = ka per vertex), a smooth pattern over position.
 constexpr const char* kColoursSuffix = "+colours";
@@ -226,7 +229,7 @@ int registerFrames()
         for (const std::string& scene : scenes)
             for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
                 for (int t : threadCounts) {
-                    const std::string label = scene == kWuson ? "Wuson.ply" : scene;
+                    const std::string label = sceneLabel(scene);
                     const std::string name = std::string(display ? "Frame/" : "FrameFloat/") + label + "/" +
                                              shadingName(s) + "/threads:" + std::to_string(t);
                     benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t, 0, display)
@@ -260,7 +263,7 @@ int registerFrames()
     for (const std::string& scene : scenes)
         for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
             for (int t : threadCounts) {
-                const std::string label = scene == kWuson ? "Wuson.ply" : scene;
+                const std::string label = sceneLabel(scene);
                 const std::string name = "Scaling/" + label + "/" + shadingName(s) + "/threads:" + std::to_string(t);
                 benchmark::RegisterBenchmark(name.c_str(), scaling, scene, s, t)->Unit(benchmark::kMillisecond)->UseManualTime();
             }
@@ -276,7 +279,7 @@ int registerFrames()
         for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
             for (int tile : {32, 64, 128})
                 for (int t : {1, 2}) {
-                    const std::string label = scene == kWuson ? "Wuson.ply" : scene;
+                    const std::string label = sceneLabel(scene);
                     const std::string name = "FrameTile/" + label + "/" + shadingName(s) + "/tile:" +
                                              std::to_string(tile) + "/threads:" + std::to_string(t);
                     benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t, tile, true)
