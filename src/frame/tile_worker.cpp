@@ -210,15 +210,13 @@ Gathered gatherTriangles(const TileJob& job, int tile, TileScratch& s)
     std::uint32_t* backOut = s.visit.data() + total;
     // The copy writes through locals: a store through a vector's element
     // may alias another vector's data pointer, which would be loaded again
-    // after every store. The id tables are read only for an id plane
-    // (writeTile).
+    // after every store.
     const RasterTriangle** const outTriangles = s.triangles.data();
     const ShadeParams** const outParams = s.params.data();
     float* const outNearest = s.nearest.data();
     std::uint32_t* const outTriangleIds = s.triangleIdOfSlot.data() + 1;
     std::uint32_t* const outObjectIds = s.objectIdOfSlot.data() + 1;
-    const RenderTarget& target = job.output->target;
-    const bool ids = target.triangleIds.data != nullptr || target.objectIds.data != nullptr;
+    const bool ids = job.output->ids;
     std::uint32_t k = 0;
     for (const std::uint32_t bi : binned) {
         const TriangleBatch& batch = job.batches[bi];
@@ -326,8 +324,10 @@ std::size_t setUpGroups(const TileJob& job, const TileBuffers& b, TileScratch& s
             s.triangles[slot] = &t;
             s.params[slot] = pending.params;
             s.nearest[slot] = summaries[r].nearest;
-            s.triangleIdOfSlot[slot + 1] = t.triangleId + 1;
-            s.objectIdOfSlot[slot + 1] = pending.objectId;
+            if (job.output->ids) {
+                s.triangleIdOfSlot[slot + 1] = t.triangleId + 1;
+                s.objectIdOfSlot[slot + 1] = pending.objectId;
+            }
             s.groupVisit.push_back(slot);
         }
         records += made.written;
@@ -386,7 +386,8 @@ void dcheckSlots(const TileBuffers& b, std::size_t slots)
 
 TileOutput::TileOutput(const RenderTarget& t, const glm::vec3& bg, int width, int height)
     : target(t), background{bg.x, bg.y, bg.z}, background8(0), layout(pixelLayout8(t.colorFormat)),
-      shade(t.color.data != nullptr), forward8(shade && isEightBit(t.colorFormat) && !layout.srgb)
+      shade(t.color.data != nullptr), ids(t.triangleIds.data != nullptr || t.objectIds.data != nullptr),
+      forward8(shade && isEightBit(t.colorFormat) && !layout.srgb)
 {
     std::size_t bytesPerPixel = t.color.data ? phongrast::bytesPerPixel(t.colorFormat) : 0;
     for (const PlaneView* p : {&t.depth, &t.triangleIds, &t.objectIds}) bytesPerPixel += p->data ? 4 : 0;

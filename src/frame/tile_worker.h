@@ -34,7 +34,7 @@ struct TileScratch {
     std::vector<float> nearest;             // nearestDepth(*triangles[k])
     std::vector<std::uint32_t> visit;       // the draw order (planVisits in tile_worker.cpp)
     // id + 1 of slot k, entry 0 the background's 0; filled only when the
-    // target has an id plane (writeTile alone reads them).
+    // target has an id plane (TileOutput::ids: writeTile alone reads them).
     std::vector<std::uint32_t> triangleIdOfSlot, objectIdOfSlot;
 
     // The tile's BackFaceGroups (frame_data.h), each holding the slots of
@@ -65,6 +65,7 @@ struct TileOutput {
     std::uint32_t background8; // the background pixel in target.colorFormat, when that has 8 bits
     PixelLayout8 layout;       // of target.colorFormat, when that has 8 bits
     bool shade;                // colour wanted: without it the tiles resolve visibility only
+    bool ids;                  // an id plane wanted: only then are the slots' id tables filled
     bool forward8;             // 8-bit pixels that packColor8 packs (not sRGB): the forward pass writes them
     bool stream;               // non-temporal stores: the frame is too big to stay in cache (stream_rows.h)
 
