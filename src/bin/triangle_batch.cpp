@@ -37,12 +37,12 @@ constexpr int kEdgeTestTileCount = 4;
 // The counting sort's storage, kept by each thread between the batches it
 // bins. Reached once per batch, through the reference a call returns: in
 // the shared library a thread_local's address is a call to __tls_get_addr,
-// which GCC repeats at each use rather than keep (once inlined, this too):
-// in the pair loop below two calls, and the spills around them, a pair.
+// which GCC repeats at each use rather than keep, and would repeat again if
+// binScratch() were inlined: in the pair loop below that was two calls, and
+// the spills around them, per pair.
 struct BinScratch {
     std::vector<std::uint32_t> singleTile, pairTile, pairTriangle;
-    // Counts, areas and groups per grid tile, all zero between batches.
-    std::vector<std::uint32_t> gridCount;
+    std::vector<std::uint32_t> gridCount; // per grid tile, see setupAndBin
     std::vector<std::uint64_t> gridArea;
     std::vector<std::uint32_t> gridGroups;
     std::vector<std::uint32_t> cursor; // each tile's next entry, for the fill
