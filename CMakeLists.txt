@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(phongrast VERSION 0.2.0 DESCRIPTION "A CPU rasterizer that makes per-pixel Phong lighting fast"
+project(phongrast VERSION 0.3.0 DESCRIPTION "A CPU rasterizer that makes per-pixel Phong lighting fast"
         LANGUAGES C CXX)
 
 # phongrast: a CPU rasterizer for per-pixel Phong lighting.
@@ -188,7 +188,7 @@ add_library(phongrast::pick ALIAS phongrast_pick)
 target_link_libraries(phongrast_pick PUBLIC phongrast PRIVATE TBB::tbb embree)
 
 # Before 1.0 every minor version may change the ABI, so the soname carries
-# MAJOR.MINOR (libphongrast.so.0.2); from 1.0 on it would be MAJOR alone.
+# MAJOR.MINOR (libphongrast.so.0.3); from 1.0 on it would be MAJOR alone.
 foreach(lib phongrast phongrast_io phongrast_pick)
   set_target_properties(${lib} PROPERTIES VERSION ${PROJECT_VERSION}
                         SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

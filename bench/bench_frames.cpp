@@ -274,14 +274,14 @@ int registerFrames()
             benchmark::RegisterBenchmark(name.c_str(), phongCost, scene, t)->Unit(benchmark::kMillisecond)->UseManualTime();
         }
     // Tile size: FrameTile/<scene>/<shading>/tile:N, Frame/ with square tiles
-    // of side N, at 1 and 2 threads.
+    // of side N (auto: the Renderer's choice, as in Frame/), at 1 and 2 threads.
     for (const std::string& scene : scenes)
         for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})
-            for (int tile : {32, 64, 128})
+            for (int tile : {0, 32, 64, 128})
                 for (int t : {1, 2}) {
                     const std::string label = sceneLabel(scene);
                     const std::string name = "FrameTile/" + label + "/" + shadingName(s) + "/tile:" +
-                                             std::to_string(tile) + "/threads:" + std::to_string(t);
+                                             (tile ? std::to_string(tile) : std::string("auto")) + "/threads:" + std::to_string(t);
                     benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t, tile, true)
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();

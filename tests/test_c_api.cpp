@@ -416,6 +416,8 @@ TEST(CApi, EveryPlaneOfATargetAndTheStatsMatchTheCppApi)
     EXPECT_EQ(stats.triangles_rasterized, cppStats.trianglesRasterized);
     EXPECT_EQ(stats.pixels_shaded, cppStats.pixelsShaded);
     EXPECT_EQ(stats.threads, 2);
+    EXPECT_EQ(stats.tile_width, 32);
+    EXPECT_EQ(stats.tile_height, 16);
     EXPECT_STREQ(phongrast_isa_name(stats.isa), cppStats.isa.c_str());
     phongrast_isa isa;
     ASSERT_C_OK(phongrast_renderer_isa(renderer.get(), &isa));
@@ -606,6 +608,8 @@ TEST(CApi, MeshDescDefaultsAreTheCppDefaults)
     EXPECT_EQ(o.height, r.height);
     EXPECT_EQ(o.override_shading, 0);
     EXPECT_EQ(o.tile_width, r.tileWidth);
+    EXPECT_EQ(o.tile_height, r.tileHeight);
+    EXPECT_EQ(o.tile_width, 0); // chosen per frame
     EXPECT_EQ(o.isa, PHONGRAST_ISA_AUTO);
     EXPECT_EQ(o.threads, 0);
 

@@ -98,6 +98,27 @@ TEST_F(Cli, FramesAndStats)
     EXPECT_GT(j["pixels"]["shaded"].get<int>(), 0);
     const CliRun text = run("render quads:4 --size 64x64 --stats -o q.png");
     EXPECT_NE(text.out.find("triangles in   8"), std::string::npos) << text.out;
+    // The tile size the Renderer chose (the first frame: 64x64), or the one given.
+    EXPECT_EQ(j["tile"]["width"], 64);
+    EXPECT_NE(text.out.find("tiles touched  1 (64x64 pixels)"), std::string::npos) << text.out;
+    const CliRun given = run("render quads:4 --size 64x64 --tile 32x16 --stats=json -o q.png");
+    ASSERT_EQ(given.exitCode, 0) << given.err;
+    const nlohmann::json g = nlohmann::json::parse(given.out);
+    EXPECT_EQ(g["tile"]["width"], 32);
+    EXPECT_EQ(g["tile"]["height"], 16);
+    EXPECT_EQ(run("render quads:4 --size 64x64 --tile auto -o q.png").exitCode, 0);
+}
+
+// --frames renders one image again and again with one Renderer: from the
+// second frame on, the tile size follows what the frame before drew.
+TEST_F(Cli, FramesChooseTheTileSizeFromTheFrameBefore)
+{
+    const CliRun r = run("render sphere:5000 --size 480x320 --threads 1 --frames 2 --stats=json -o s.png");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["tile"]["width"], 128) << r.out; // the last frame's
+    const CliRun big = run("render sphere:200 --size 480x320 --threads 1 --frames 2 --stats=json -o s.png");
+    ASSERT_EQ(big.exitCode, 0) << big.err;
+    EXPECT_EQ(nlohmann::json::parse(big.out)["tile"]["width"], 64) << big.out; // triangles of hundreds of pixels
 }
 
 TEST_F(Cli, HelpIsThereForANewcomer)
@@ -114,7 +135,7 @@ TEST_F(Cli, BadArgumentsAreUsageErrors)
     for (const char* args : {"render", "render sphere:10 --size 0x10", "render sphere:10 --size 20000x10",
                              "render sphere:10 --size abc", "render sphere:10 --shading glossy",
                              "render sphere:10 --frobnicate", "render sphere:10 --threads -1",
-                             "render sphere:10 --tile 12x12", "render sphere:10 --isa neon", "frobnicate",
+                             "render sphere:10 --tile 12x12", "render sphere:10 --tile automatic", "render sphere:10 --isa neon", "frobnicate",
                              "pick sphere:10 --at 1,1 --threads 0"}) {
         const CliRun r = run(args);
         EXPECT_EQ(r.exitCode, 2) << args;

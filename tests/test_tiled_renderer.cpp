@@ -524,6 +524,48 @@ TEST_P(TiledRendererIsa, MatchesTheReference)
     }
 }
 
+// Every kernel works relative to its triangle's box, never to the tile: the
+// image is the same bytes at any tile size, so the size the Renderer chooses
+// per frame (RenderOptions 0x0) changes no pixel. A sphere of triangles of
+// some 25 pixels, for which the choice moves from 64x64 (the first frame,
+// with nothing measured) to 128x128, and a soup of triangles from a pixel to
+// hundreds, its back faces grouped (BackFaceGroup, whose box is two tiles).
+TEST_P(TiledRendererIsa, ImageIsTheSameBytesAtEveryTileSize)
+{
+    const Isa isa = GetParam();
+    if (!isaSupported(isa)) GTEST_SKIP() << isaName(isa) << " is not supported by this CPU";
+    const int w = 480, h = 320;
+    Scene sphere = *makeProceduralScene("sphere:5000", w, h);
+    phongrast::testing::addRandomColors(sphere, 3);
+    const Scene soup = randomSoup(12, 600, 0.25f, w, h);
+    for (Shading s : kShadings)
+        for (const Scene* scene : {static_cast<const Scene*>(&sphere), &soup}) {
+            const std::string what = std::string(isaName(isa)) + ", shading " + std::to_string(int(s)) +
+                                     (scene == &sphere ? ", sphere" : ", soup");
+            RenderOptions o = options(w, h, s, 1);
+            o.isa = isa;
+            o.tileWidth = o.tileHeight = 64;
+            const Framebuffer at64 = renderFast(*scene, o);
+            EXPECT_TRUE(sameImage(renderRef(*scene, o), at64, 1)) << what;
+            for (auto [tw, th] : {std::pair{8, 8}, {16, 40}, {128, 128}, {128, 32}, {512, 512}}) {
+                o.tileWidth = tw, o.tileHeight = th;
+                EXPECT_TRUE(identicalImage(at64, renderFast(*scene, o))) << what << ", tiles " << tw << "x" << th;
+            }
+            o.tileWidth = o.tileHeight = 0;
+            Renderer renderer(o);
+            for (int frame = 0; frame < 2; ++frame) {
+                Framebuffer fb;
+                FrameStats stats;
+                renderer.render(*scene, fb, &stats);
+                EXPECT_TRUE(identicalImage(at64, fb)) << what << ", chosen tiles, frame " << frame;
+                if (scene == &sphere) {
+                    EXPECT_EQ(stats.tileWidth, frame == 0 ? 64 : 128) << what << ", frame " << frame;
+                }
+                EXPECT_EQ(stats.tileHeight, stats.tileWidth) << what;
+            }
+        }
+}
+
 // Tiny triangles (spans up to 4 x 4 pixels: the kernels' window path) at
 // every offset around tile corners and the image's right and bottom edges,
 // where the window is pulled back inside the tile, and in tiles narrower or

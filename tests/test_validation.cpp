@@ -88,7 +88,10 @@ TEST(Validation, BadTileSizesAndThreadCounts)
 {
     RenderOptions o = test::smallOptions(32, 32);
     o.tileWidth = 12;
+    o.tileHeight = 64;
     expectError(goodScene(), o, {"tile size 12x64"});
+    o.tileWidth = 0; // 0x0 is chosen per frame; half of it is not
+    expectError(goodScene(), o, {"tile size 0x64", "0x0 (chosen per frame)"});
     o = test::smallOptions(32, 32);
     o.threads = -2;
     expectError(goodScene(), o, {"thread count -2"});

@@ -6,7 +6,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(phongrast_embed_c LANGUAGES C)
 
-find_package(phongrast 0.2 CONFIG REQUIRED)
+find_package(phongrast 0.3 CONFIG REQUIRED)
 
 add_executable(embed_c main.c)
 set_target_properties(embed_c PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)

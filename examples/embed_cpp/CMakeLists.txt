@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(phongrast_embed_cpp LANGUAGES CXX)
 
-find_package(phongrast 0.2 CONFIG REQUIRED)
+find_package(phongrast 0.3 CONFIG REQUIRED)
 
 add_executable(embed_cpp main.cpp)
 # phongrast::phongrast brings its include directory, GLM and C++20 (its

@@ -358,12 +358,15 @@ typedef struct phongrast_render_options {
     /* Nonzero: oneTBB's process-wide thread limit is raised to `threads` for
      * as long as the renderer lives (see RenderOptions::raiseThreadLimit). */
     int raise_thread_limit;
-    int tile_width, tile_height;    /* 1 .. 1024 */
+    /* Multiples of 8 from 8 to 1024, or both 0: the renderer chooses 64x64
+     * or 128x128 per frame (RenderOptions::tileWidth); the image is the
+     * same at any tile size. */
+    int tile_width, tile_height;
 } phongrast_render_options;
 
 /* The C++ defaults: 1920x1080, each mesh's own shading, no culling,
- * perspective-correct interpolation, ISA auto, all CPUs, 64x64 tiles. NULL
- * is ignored. Cannot fail. */
+ * perspective-correct interpolation, ISA auto, all CPUs, tiles chosen per
+ * frame (0x0). NULL is ignored. Cannot fail. */
 PHONGRAST_API void phongrast_render_options_init(phongrast_render_options* options) PHONGRAST_NOEXCEPT;
 
 /* One plane of the caller's memory (phongrast::PlaneView); data NULL: not
@@ -406,6 +409,7 @@ typedef struct phongrast_frame_stats {
     double ms_setup, ms_raster, ms_total;
     phongrast_isa isa; /* the kernels used */
     int threads;
+    int tile_width, tile_height; /* the tile size used (0 from the reference) */
 } phongrast_frame_stats;
 
 /* Fails (INVALID_INPUT) for options out of range. */

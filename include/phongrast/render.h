@@ -61,13 +61,16 @@ struct RenderOptions {
     // Renderer changes no process-wide setting, and threads beyond the CPUs
     // only split the work finer.
     bool raiseThreadLimit = false;
-    // Screen tile of the fast path, multiples of 8 up to kMaxTileSide. 64x64:
-    // its five planes (depth, slot, RGB; 80 KB) stay in L2 while the tile is
-    // worked, and a 1080p frame has 510 tiles, enough to keep 16+ workers
-    // busy with stealing (larger tiles are a little faster on few cores, see
-    // the README's FrameTile/ figures, but too coarse a grain for many).
-    int tileWidth = 64;
-    int tileHeight = 64;
+    // Screen tile of the fast path: multiples of 8 up to kMaxTileSide, or
+    // 0x0 (the default) for the Renderer to choose 64x64 or 128x128 each
+    // frame from what the frame before drew (FrameStats says which). The
+    // image is the same at every tile size; only the time differs. 64x64
+    // keeps a tile's five planes (depth, slot, RGB; 80 KB) in L2 and gives a
+    // 1080p frame 510 tiles to spread over the workers; 128x128 halves the
+    // triangle-tile pairs of triangles of tens of pixels, which cost a fixed
+    // few hundred instructions each.
+    int tileWidth = 0;
+    int tileHeight = 0;
 };
 
 // Allocator of the Framebuffer's planes: 64-byte (cache-line) aligned, so
@@ -121,6 +124,7 @@ struct FrameStats {
     double msSetup = 0, msRaster = 0, msTotal = 0;
     std::string isa;                    // kernels used
     int threads = 1;
+    int tileWidth = 0, tileHeight = 0;  // tile size used (fast path; 0 from the reference)
 };
 
 // Checks the scene and options as a frame would (throws Error naming the mesh

@@ -79,6 +79,8 @@ void store(phongrast_frame_stats& out, const FrameStats& s, Isa fallbackIsa)
     out.ms_total = s.msTotal;
     out.isa = static_cast<phongrast_isa>(parseIsa(s.isa).value_or(fallbackIsa));
     out.threads = s.threads;
+    out.tile_width = s.tileWidth;
+    out.tile_height = s.tileHeight;
 }
 
 } // namespace

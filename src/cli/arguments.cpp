@@ -115,6 +115,7 @@ Isa parseIsaOption(const std::string& text)
 
 std::pair<int, int> parseTile(const std::string& text)
 {
+    if (text == "auto") return {0, 0};
     const auto size = parseSize("--tile", text, 8, kMaxTileSide);
     if (size.first % 8 || size.second % 8) throw UsageError("--tile: both sides must be multiples of 8");
     return size;

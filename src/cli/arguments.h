@@ -47,7 +47,8 @@ bool parseLoadOption(ArgumentCursor& cursor, const std::string& arg, LoadOptions
 Cull parseCull(const std::string& text);
 // --isa's value: scalar, sse4, avx2, avx512 or auto.
 Isa parseIsaOption(const std::string& text);
-// --tile's value: WxH, both sides multiples of 8 from 8 to kMaxTileSide.
+// --tile's value: WxH, both sides multiples of 8 from 8 to kMaxTileSide, or
+// auto (0x0: chosen per frame).
 std::pair<int, int> parseTile(const std::string& text);
 // "1920x1080" -> {1920, 1080}
 std::pair<int, int> parseSize(const std::string& option, const std::string& text, int lo, int hi);

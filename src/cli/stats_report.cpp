@@ -16,7 +16,7 @@ std::string formatStatsText(const FrameStats& s)
                   "  clipped      %llu\n"
                   "  rasterized   %llu\n"
                   "  binned       %llu triangle-tile pairs\n"
-                  "tiles touched  %llu\n"
+                  "tiles touched  %llu (%dx%d pixels)\n"
                   "  hidden       %llu triangle-tile pairs behind the depth bounds of tiles or blocks\n"
                   "pixels covered %llu\n"
                   "pixels shaded  %llu\n"
@@ -24,7 +24,7 @@ std::string formatStatsText(const FrameStats& s)
                   s.isa.c_str(), s.threads, s.threads == 1 ? "" : "s", (unsigned long long)s.trianglesIn,
                   (unsigned long long)s.trianglesCulled, (unsigned long long)s.trianglesClipped,
                   (unsigned long long)s.trianglesRasterized, (unsigned long long)s.trianglesBinned,
-                  (unsigned long long)s.tilesTouched, (unsigned long long)s.hiddenByTileDepth,
+                  (unsigned long long)s.tilesTouched, s.tileWidth, s.tileHeight, (unsigned long long)s.hiddenByTileDepth,
                   (unsigned long long)s.pixelsCovered,
                   (unsigned long long)s.pixelsShaded, s.msSetup, s.msRaster, s.msTotal);
     return buf;
@@ -39,6 +39,7 @@ nlohmann::json statsJson(const FrameStats& s)
         {"threads", s.threads},
         {"triangles", {{"in", s.trianglesIn}, {"culled", s.trianglesCulled}, {"clipped", s.trianglesClipped},
                        {"rasterized", s.trianglesRasterized}, {"binned", s.trianglesBinned}}},
+        {"tile", {{"width", s.tileWidth}, {"height", s.tileHeight}}},
         {"tilesTouched", s.tilesTouched},
         {"hiddenByTileDepth", s.hiddenByTileDepth},
         {"pixels", {{"covered", s.pixelsCovered}, {"shaded", s.pixelsShaded}}},

@@ -36,7 +36,8 @@ Render options:
   --stats[=text|json]   print frame counters and times on stdout (a turntable's frame by
                         frame: a JSON array); nothing else goes to stdout
   --threads N           worker threads (default: the CPUs this process may use)
-  --tile WxH            screen tile size (default 64x64, multiples of 8)
+  --tile WxH|auto       screen tile size, multiples of 8 (default auto: 64x64 or 128x128,
+                        chosen each frame from the one before; the image is the same)
   --isa scalar|sse4|avx2|avx512|auto   cap the kernels' instruction set (default auto)
   --reference           draw with the scalar reference renderer instead
   --cull none|back|front  face culling (default none)

@@ -7,6 +7,7 @@
 #include "bin/tile_grid.h"
 #include "bin/triangle_batch.h"
 #include "frame/frame_context.h"
+#include "frame/tile_size_choice.h"
 #include "frame/tile_worker.h"
 #include "frame/validate_scene.h"
 #include "memory/huge_pages.h"
@@ -61,12 +62,16 @@ struct Renderer::Impl {
     // LeakSanitizer does not scan: what the scratch owns (its vectors' storage)
     // would look unreferenced there, and be reported as leaked, while it lives.
     tbb::enumerable_thread_specific<TileScratch, LineAlignedAllocator<TileScratch>> scratch;
+    // The last frame's counters, for the tile size the options leave to us.
+    TileSizeEvidence lastFrame;
 
     void configure(const RenderOptions& o)
     {
         validateOptions(o);
         const int wanted = o.threads > 0 ? o.threads : availableCpus();
         const bool sameWorkers = arena && wanted == threads && o.raiseThreadLimit == options.raiseThreadLimit;
+        // Pixels per triangle scale with the image's area.
+        if (o.width != options.width || o.height != options.height) lastFrame = {};
         options = o;
         isa = resolveIsa(o.isa);
         if (sameWorkers) return;
@@ -105,6 +110,11 @@ struct Renderer::Impl {
     void transformVertices(const KernelTable& kernels);
     void setUpAndBin(const KernelTable& kernels, const TileGrid& grid, std::size_t batchCount);
     // The back end: every tile, from its bins to its pixels in the target.
+    TileSize tileSize() const
+    {
+        if (options.tileWidth > 0) return {options.tileWidth, options.tileHeight};
+        return chooseTileSize(lastFrame, threads);
+    }
     void drawTiles(const TileJob& job, tbb::combinable<TileCounters>& counters,
                    tbb::combinable<std::uint64_t>& tilesTouched);
 };
@@ -128,7 +138,8 @@ void Renderer::render(const PreparedScene& scene, Framebuffer& out, FrameStats* 
 void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock::time_point start, FrameStats* statsOut)
 {
     const KernelTable& kernels = kernelTable(isa);
-    const TileGrid grid(options.width, options.height, options.tileWidth, options.tileHeight);
+    const TileSize tile = tileSize();
+    const TileGrid grid(options.width, options.height, tile.width, tile.height);
     const std::size_t batchCount = planBatches(kernels);
     arena->execute([&] {
         transformVertices(kernels);
@@ -146,10 +157,8 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
     tbb::combinable<std::uint64_t> tilesTouched;
     arena->execute([&] { drawTiles(job, tileCounters, tilesTouched); });
 
-    if (!statsOut) return;
+    // The counters are kept for the next frame's tile size, wanted or not.
     FrameStats stats;
-    stats.isa = kernels.name;
-    stats.threads = threads;
     for (std::size_t b = 0; b < batchCount; ++b) {
         const TriangleBatch& batch = batches[b];
         stats.trianglesIn += batch.endTriangle - batch.firstTriangle;
@@ -164,6 +173,12 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
         stats.hiddenByTileDepth += c.hiddenByTileDepth;
     });
     stats.tilesTouched = tilesTouched.combine([](std::uint64_t a, std::uint64_t b) { return a + b; });
+    lastFrame = {stats.trianglesRasterized, stats.pixelsCovered, stats.tilesTouched, tile.width, tile.height};
+    if (!statsOut) return;
+    stats.isa = kernels.name;
+    stats.threads = threads;
+    stats.tileWidth = tile.width;
+    stats.tileHeight = tile.height;
     stats.msSetup = std::chrono::duration<double, std::milli>(frontEndDone - start).count();
     stats.msRaster = msSince(frontEndDone);
     stats.msTotal = msSince(start);

@@ -304,10 +304,11 @@ void validateOptions(const RenderOptions& o)
     if (o.width < 1 || o.height < 1 || o.width > kMaxImageSide || o.height > kMaxImageSide)
         throw Error("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                     " is outside 1x1 .. " + std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide));
-    if (o.tileWidth < 8 || o.tileHeight < 8 || o.tileWidth > kMaxTileSide || o.tileHeight > kMaxTileSide ||
-        o.tileWidth % 8 != 0 || o.tileHeight % 8 != 0)
+    const bool chosenPerFrame = o.tileWidth == 0 && o.tileHeight == 0;
+    if (!chosenPerFrame && (o.tileWidth < 8 || o.tileHeight < 8 || o.tileWidth > kMaxTileSide ||
+                            o.tileHeight > kMaxTileSide || o.tileWidth % 8 != 0 || o.tileHeight % 8 != 0))
         throw Error("tile size " + std::to_string(o.tileWidth) + "x" + std::to_string(o.tileHeight) +
-                    " must be a multiple of 8 from 8 to 1024 on each side");
+                    " must be 0x0 (chosen per frame) or a multiple of 8 from 8 to 1024 on each side");
     if (o.threads < 0 || o.threads > kMaxThreads)
         throw Error("thread count " + std::to_string(o.threads) + " is outside 0 .. " + std::to_string(kMaxThreads));
 }

@@ -19,7 +19,7 @@ const char* const kMpiUsage =
     "  --frames N             render N times and report the median times\n"
     "  --stats                compositing figures, triangles held and peak memory per\n"
     "                         rank as JSON on stdout (rank 0)\n"
-    "  --threads N, --tile WxH, --isa ISA, --cull none|back|front, --linear\n"
+    "  --threads N, --tile WxH|auto, --isa ISA, --cull none|back|front, --linear\n"
     "  --max-triangles N, --max-memory BYTES, --allow-any-path\n";
 
 MpiJob parseMpiJob(const std::vector<std::string>& args)
