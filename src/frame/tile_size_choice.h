@@ -4,8 +4,8 @@
 // same at either size (every kernel works relative to its triangle's box,
 // never to the tile), so the choice changes only the time.
 //
-// Why the two sizes win on different frames (README, Performance, "The tile
-// size"):
+// Why the two sizes win on different frames (README, Performance, "Tile size
+// chosen per frame"):
 // - A triangle-tile pair costs a fixed few hundred instructions (gather,
 //   clamping, depth bound, the row walk's set-up). Triangles of a few dozen
 //   pixels make several pairs each at 64 x 64, and 128 x 128 halves their
