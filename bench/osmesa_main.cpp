@@ -7,13 +7,16 @@
 // warm-up frames, into its RGBA8 colour buffer) and one render() call for
 // phongrast (a PreparedScene, built once, into an RGBA8 plane), which
 // includes resolving the frame. Each result is the median of --frames frames
-// after --warmup frames. See docs/LLVMPIPE.md.
+// after --warmup frames, the two renderers taking turns in runs of a few
+// frames (alternate_runs.h), so that both see the same phases of a shared
+// machine whose speed drifts by 2x within minutes. See docs/LLVMPIPE.md.
 //
 // glibc's malloc is tuned by default: llvmpipe allocates its per-frame
 // buffers afresh, and above glibc's mmap threshold each comes back from mmap
 // as fresh pages that fault in every frame. The process re-executes itself
 // with GLIBC_TUNABLES keeping freed memory (see kMallocTunables), so that
 // llvmpipe is measured at its best; --untuned-malloc keeps glibc's defaults.
+#include "bench/alternate_runs.h"
 #include "bench/osmesa_gl.h"
 #include "bench/osmesa_gl_frame.h"
 #include "bench/osmesa_phongrast.h"
@@ -26,12 +29,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iostream>
 #include <sched.h>
 #include <unistd.h>
@@ -84,7 +85,8 @@ void usage()
     std::cout <<
         "usage: phongrast_bench_llvmpipe [options]\n"
         "  --threads N      llvmpipe (LP_NUM_THREADS) and phongrast threads (default: nproc)\n"
-        "  --frames N       timed frames per scene and shading, median reported (default 5)\n"
+        "  --frames N       timed frames of each renderer per scene and shading, taking turns\n"
+        "                   in runs of 4 after an untimed frame; medians reported (default 5)\n"
         "  --warmup N       untimed frames first (default 3)\n"
         "  --size WxH       image size (default 1920x1080)\n"
         "  --scenes LIST    comma-separated: sphere:N, torus:N, quads:K or mesh files\n"
@@ -213,20 +215,6 @@ std::string fileStem(const std::string& scene)
     return s;
 }
 
-double medianMs(int warmup, int frames, const std::function<void()>& frame)
-{
-    for (int i = 0; i < warmup; ++i) frame();
-    std::vector<double> ms;
-    for (int i = 0; i < frames; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        frame();
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    }
-    std::sort(ms.begin(), ms.end());
-    const std::size_t n = ms.size();
-    return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
-}
-
 // Fraction of pixels where some 8-bit channel differs by more than tolerance
 // units, between llvmpipe's RGB rows and phongrast's RGBA8 pixels.
 double differingFraction(const std::vector<std::uint8_t>& gl, const std::vector<std::uint8_t>& rgba, int tolerance)
@@ -271,8 +259,9 @@ int run(const Options& o)
                 context.renderer().c_str(), context.version().c_str(), context.glslVersion().c_str(), threads,
                 countLlvmpipeThreads());
     std::printf("phongrast: %s\n", phongrast.description().c_str());
-    std::printf("frames: %dx%d RGBA8, median of %d after %d warm-up; nproc = %d\n", o.width, o.height, o.frames,
-                o.warmup, nproc());
+    std::printf("frames: %dx%d RGBA8, median of %d each, llvmpipe and phongrast taking turns in runs of %d (and one "
+                "untimed), after %d warm-up; nproc = %d\n",
+                o.width, o.height, o.frames, kRunFrames, o.warmup, nproc());
     const char* tunables = std::getenv("GLIBC_TUNABLES");
     std::printf("malloc: %s\n", tunables ? (std::string("GLIBC_TUNABLES=") + tunables).c_str()
                                           : "glibc's defaults (--untuned-malloc)");
@@ -296,17 +285,18 @@ int run(const Options& o)
             for (const MeshFrame& m : frame.meshes) triangles += m.mesh->triangles.size();
 
             const GlFrame gl(context, frame, o.flat);
-            const double llvmpipeMs = medianMs(o.warmup, o.frames, [&] {
-                gl.draw();
-                glFinish();
-            });
-            checkGl("drawing");
-            const std::vector<std::uint8_t> image = context.readColor();
-
             std::vector<std::uint8_t> rgba(4 * std::size_t(o.width) * std::size_t(o.height));
             const RenderTarget target = colorTarget(rgba.data(), o.width, o.height);
-            const double phongrastMs =
-                medianMs(o.warmup, o.frames, [&] { phongrast.render(*scene, prepared, shading, target); });
+            const std::vector<double> seconds = alternateRuns(
+                {[&] {
+                     gl.draw();
+                     glFinish();
+                 },
+                 [&] { phongrast.render(*scene, prepared, shading, target); }},
+                o.frames, o.warmup);
+            checkGl("drawing");
+            const std::vector<std::uint8_t> image = context.readColor();
+            const double llvmpipeMs = 1000.0 * seconds[0], phongrastMs = 1000.0 * seconds[1];
 
             const std::string shown = std::filesystem::path(name).filename().string();
             const Result r{shown, triangles, shading, llvmpipeMs, phongrastMs,
