@@ -11,10 +11,12 @@ namespace {
 
 constexpr TileSize kSmall{64, 64}, kLarge{128, 128};
 
-// rasterized, covered, touched tiles of 64 x 64.
+// rasterized, covered, touched tiles of 64 x 64 (whole ones: the figures
+// below are of 1920 x 1080, whose last row of tiles is 56 pixels tall, but
+// the sphere and Wuson.ply do not reach it).
 TileSizeEvidence at64(std::uint64_t rasterized, std::uint64_t covered, std::uint64_t touched)
 {
-    return {rasterized, covered, touched, 64, 64};
+    return {rasterized, covered, touched * 64 * 64, 64, 64};
 }
 
 } // namespace
@@ -57,6 +59,9 @@ TEST(TileSizeChoice, TooFewTilesForTheWorkersKeepSmallTiles)
     EXPECT_EQ(chooseTileSize(at64(10190, 957643, 262), 17), kSmall);
     // Wuson.ply's 10: two workers, not three.
     EXPECT_EQ(chooseTileSize(at64(3658, 163924, 40), 3), kSmall);
+    // A 200 x 120 image drawn in one 1024 x 1024 tile is 1.5 large tiles,
+    // not 64: the pixels counted are the image's.
+    EXPECT_EQ(chooseTileSize({1000, 24000, 200 * 120, 1024, 1024}, 1), kSmall);
 }
 
 TEST(TileSizeChoice, AFrameAtABoundKeepsItsSize)
@@ -66,7 +71,7 @@ TEST(TileSizeChoice, AFrameAtABoundKeepsItsSize)
     const TileSizeEvidence small = at64(5000, 1000000, 262);
     TileSizeEvidence large = small;
     large.tileWidth = large.tileHeight = 128;
-    large.tilesTouched = 66;
+    large.touchedTilePixels = 66 * 128 * 128;
     EXPECT_EQ(chooseTileSize(small, 2), kSmall);
     EXPECT_EQ(chooseTileSize(large, 2), kLarge);
     large.pixelsCovered = 1050000; // 210: past the bound by 10%
@@ -74,6 +79,6 @@ TEST(TileSizeChoice, AFrameAtABoundKeepsItsSize)
     // Other tile sizes (the options' own) are not the large size.
     TileSizeEvidence other = small;
     other.tileWidth = 128, other.tileHeight = 64;
-    other.tilesTouched = 131;
+    other.touchedTilePixels = 131 * 128 * 64;
     EXPECT_EQ(chooseTileSize(other, 2), kSmall);
 }

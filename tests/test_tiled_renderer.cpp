@@ -566,6 +566,25 @@ TEST_P(TiledRendererIsa, ImageIsTheSameBytesAtEveryTileSize)
         }
 }
 
+// The choice weighs the pixels of the tiles a frame touched within the
+// image: a small image drawn in one huge tile is too few tiles for 128x128
+// (it would count as 64 large tiles by the tile's own area).
+TEST(TiledRenderer, ChosenTileSizeWeighsOnlyTheImagesPixels)
+{
+    const Scene scene = *makeProceduralScene("sphere:2000", 200, 120);
+    RenderOptions o = options(200, 120, Shading::Gouraud, 1);
+    o.tileWidth = o.tileHeight = 1024;
+    Renderer renderer(o);
+    Framebuffer fb;
+    FrameStats stats;
+    renderer.render(scene, fb, &stats);
+    EXPECT_EQ(stats.tileWidth, 1024);
+    o.tileWidth = o.tileHeight = 0;
+    renderer.setOptions(o); // the same size: the frame before still counts
+    renderer.render(scene, fb, &stats);
+    EXPECT_EQ(stats.tileWidth, 64) << "1.5 large tiles of pixels, fewer than 4 for the one worker";
+}
+
 // Tiny triangles (spans up to 4 x 4 pixels: the kernels' window path) at
 // every offset around tile corners and the image's right and bottom edges,
 // where the window is pulled back inside the tile, and in tiles narrower or

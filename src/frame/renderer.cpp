@@ -35,6 +35,11 @@ constexpr std::uint32_t kBatchTriangles = 2048;
 // Vertices per vertex-stage task.
 constexpr std::size_t kVertexChunk = 4096;
 
+// Tiles that held a triangle, and their pixels (within the image).
+struct TouchedTiles {
+    std::uint64_t tiles = 0, pixels = 0;
+};
+
 double msSince(std::chrono::steady_clock::time_point start)
 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -116,7 +121,7 @@ struct Renderer::Impl {
         return chooseTileSize(lastFrame, threads);
     }
     void drawTiles(const TileJob& job, tbb::combinable<TileCounters>& counters,
-                   tbb::combinable<std::uint64_t>& tilesTouched);
+                   tbb::combinable<TouchedTiles>& touched);
 };
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>()) { impl_->configure(options); }
@@ -154,8 +159,8 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
     const TileOutput output(target, frame.background, options.width, options.height);
     const TileJob job{&frame, &grid, batches.data(), &tileBatches, &params, &kernels, &output};
     tbb::combinable<TileCounters> tileCounters;
-    tbb::combinable<std::uint64_t> tilesTouched;
-    arena->execute([&] { drawTiles(job, tileCounters, tilesTouched); });
+    tbb::combinable<TouchedTiles> touchedTiles;
+    arena->execute([&] { drawTiles(job, tileCounters, touchedTiles); });
 
     // The counters are kept for the next frame's tile size, wanted or not.
     FrameStats stats;
@@ -172,8 +177,13 @@ void Renderer::Impl::draw(const RenderTarget& target, std::chrono::steady_clock:
         stats.pixelsShaded += c.pixelsShaded;
         stats.hiddenByTileDepth += c.hiddenByTileDepth;
     });
-    stats.tilesTouched = tilesTouched.combine([](std::uint64_t a, std::uint64_t b) { return a + b; });
-    lastFrame = {stats.trianglesRasterized, stats.pixelsCovered, stats.tilesTouched, tile.width, tile.height};
+    TouchedTiles touched;
+    touchedTiles.combine_each([&](const TouchedTiles& t) {
+        touched.tiles += t.tiles;
+        touched.pixels += t.pixels;
+    });
+    stats.tilesTouched = touched.tiles;
+    lastFrame = {stats.trianglesRasterized, stats.pixelsCovered, touched.pixels, tile.width, tile.height};
     if (!statsOut) return;
     stats.isa = kernels.name;
     stats.threads = threads;
@@ -293,13 +303,17 @@ void Renderer::Impl::setUpAndBin(const KernelTable& kernels, const TileGrid& gri
 }
 
 void Renderer::Impl::drawTiles(const TileJob& job, tbb::combinable<TileCounters>& counters,
-                               tbb::combinable<std::uint64_t>& tilesTouched)
+                               tbb::combinable<TouchedTiles>& touched)
 {
     tbb::parallel_for(tbb::blocked_range<int>(0, job.grid->count(), 1), [&](const tbb::blocked_range<int>& r) {
         TileScratch& s = scratch.local();
         TileCounters& c = counters.local();
         for (int tile = r.begin(); tile < r.end(); ++tile)
-            if (drawTile(job, tile, s, c)) ++tilesTouched.local();
+            if (drawTile(job, tile, s, c)) {
+                TouchedTiles& t = touched.local();
+                ++t.tiles;
+                t.pixels += std::uint64_t(job.grid->width(tile)) * std::uint64_t(job.grid->height(tile));
+            }
     });
 }
 

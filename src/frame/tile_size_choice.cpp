@@ -5,11 +5,10 @@ namespace phongrast {
 TileSize chooseTileSize(const TileSizeEvidence& last, int threads)
 {
     constexpr TileSize small{kSmallTileSide, kSmallTileSide}, large{kLargeTileSide, kLargeTileSide};
-    if (last.trianglesRasterized == 0 || last.tilesTouched == 0) return small;
+    if (last.trianglesRasterized == 0 || last.touchedTilePixels == 0) return small;
     const double pixelsPerTriangle = double(last.pixelsCovered) / double(last.trianglesRasterized);
     // The area the last frame's tiles touched, in 128 x 128 tiles.
-    const double largeTiles = double(last.tilesTouched) * last.tileWidth * last.tileHeight /
-                              (double(kLargeTileSide) * kLargeTileSide);
+    const double largeTiles = double(last.touchedTilePixels) / (double(kLargeTileSide) * kLargeTileSide);
     const double trianglesPerLargeTile = double(last.trianglesRasterized) / largeTiles;
     const double slack = last.tileWidth == kLargeTileSide && last.tileHeight == kLargeTileSide ? kTileSizeHysteresis : 1;
     if (pixelsPerTriangle > kLargeTileMaxPixelsPerTriangle * slack ||

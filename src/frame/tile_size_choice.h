@@ -27,11 +27,12 @@ namespace phongrast {
 
 // What the rule reads of a frame: counters that depend little on the tile
 // size it was drawn at (covered pixels per rasterized triangle moved by
-// 0.5% between 64 and 128 on sphere:10000), and the area its tiles covered.
+// 0.5% between 64 and 128 on sphere:10000), and the pixels of the tiles that
+// held a triangle (within the image).
 struct TileSizeEvidence {
     std::uint64_t trianglesRasterized = 0;
     std::uint64_t pixelsCovered = 0;
-    std::uint64_t tilesTouched = 0;
+    std::uint64_t touchedTilePixels = 0;
     int tileWidth = 0, tileHeight = 0; // of the frame measured
 };
 
