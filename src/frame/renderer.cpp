@@ -107,6 +107,12 @@ struct Renderer::Impl {
         fb.resize(options.width, options.height); // every pixel is written by its tile
         draw(targetOf(fb), start, stats);
     }
+    // The options' tile size, or the one the last frame suggests.
+    TileSize tileSize() const
+    {
+        if (options.tileWidth > 0) return {options.tileWidth, options.tileHeight};
+        return chooseTileSize(lastFrame, threads);
+    }
     // The frame resolved in `frame`, into a validated target: the pipeline.
     void draw(const RenderTarget& target, std::chrono::steady_clock::time_point start, FrameStats* stats);
     // Its stages, in order. The front end: batches of triangles and their
@@ -115,11 +121,6 @@ struct Renderer::Impl {
     void transformVertices(const KernelTable& kernels);
     void setUpAndBin(const KernelTable& kernels, const TileGrid& grid, std::size_t batchCount);
     // The back end: every tile, from its bins to its pixels in the target.
-    TileSize tileSize() const
-    {
-        if (options.tileWidth > 0) return {options.tileWidth, options.tileHeight};
-        return chooseTileSize(lastFrame, threads);
-    }
     void drawTiles(const TileJob& job, tbb::combinable<TileCounters>& counters,
                    tbb::combinable<TouchedTiles>& touched);
 };

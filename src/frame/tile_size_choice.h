@@ -8,16 +8,12 @@
 // chosen per frame"):
 // - A triangle-tile pair costs a fixed few hundred instructions (gather,
 //   clamping, depth bound, the row walk's set-up). Triangles of a few dozen
-//   pixels make several pairs each at 64 x 64, and 128 x 128 halves their
-//   pairs: 5-7% fewer instructions a frame (sphere:10000, Wuson.ply).
+//   pixels make several pairs each at 64 x 64; 128 x 128 halves their pairs.
 // - Large triangles gain nothing from fewer pairs and lose the finer tiles'
-//   depth bounds, which skip a hidden pair whole (quads:64: 70% more
-//   instructions at 128 x 128).
-// - Triangles of about a pixel crowd a tile: at 128 x 128 one of
-//   sphere:1000000's holds ~4000, and the records the visibility pass
-//   prefetches for the deferred lighting no longer stay in L2 next to the
-//   tile's planes (3.6x the lighting's cache misses; Phong at 0.8x-0.9x
-//   the speed).
+//   depth bounds, which skip a hidden pair whole.
+// - Triangles of about a pixel crowd a tile: at 128 x 128 the records the
+//   visibility pass prefetches for the deferred lighting no longer stay in
+//   L2 next to the tile's planes until the lighting reads them.
 // - Fewer tiles balance worse over the workers.
 #pragma once
 
