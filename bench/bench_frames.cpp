@@ -280,8 +280,9 @@ int registerFrames()
             for (int tile : {0, 32, 64, 128})
                 for (int t : {1, 2}) {
                     const std::string label = sceneLabel(scene);
-                    const std::string name = "FrameTile/" + label + "/" + shadingName(s) + "/tile:" +
-                                             (tile ? std::to_string(tile) : std::string("auto")) + "/threads:" + std::to_string(t);
+                    const std::string side = tile ? std::to_string(tile) : std::string("auto");
+                    const std::string name = "FrameTile/" + label + "/" + shadingName(s) + "/tile:" + side +
+                                             "/threads:" + std::to_string(t);
                     benchmark::RegisterBenchmark(name.c_str(), frame, scene, s, t, tile, true)
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();

@@ -10,7 +10,8 @@ TileSize chooseTileSize(const TileSizeEvidence& last, int threads)
     // The area the last frame's tiles touched, in 128 x 128 tiles.
     const double largeTiles = double(last.touchedTilePixels) / (double(kLargeTileSide) * kLargeTileSide);
     const double trianglesPerLargeTile = double(last.trianglesRasterized) / largeTiles;
-    const double slack = last.tileWidth == kLargeTileSide && last.tileHeight == kLargeTileSide ? kTileSizeHysteresis : 1;
+    const bool wasLarge = last.tileWidth == kLargeTileSide && last.tileHeight == kLargeTileSide;
+    const double slack = wasLarge ? kTileSizeHysteresis : 1;
     if (pixelsPerTriangle > kLargeTileMaxPixelsPerTriangle * slack ||
         trianglesPerLargeTile > kLargeTileMaxTriangles * slack ||
         largeTiles * slack < kLargeTileMinTilesPerThread * threads)
