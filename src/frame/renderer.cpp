@@ -309,9 +309,9 @@ void Renderer::Impl::drawTiles(const TileJob& job, tbb::combinable<TileCounters>
     tbb::parallel_for(tbb::blocked_range<int>(0, job.grid->count(), 1), [&](const tbb::blocked_range<int>& r) {
         TileScratch& s = scratch.local();
         TileCounters& c = counters.local();
+        TouchedTiles& t = touched.local();
         for (int tile = r.begin(); tile < r.end(); ++tile)
             if (drawTile(job, tile, s, c)) {
-                TouchedTiles& t = touched.local();
                 ++t.tiles;
                 t.pixels += std::uint64_t(job.grid->width(tile)) * std::uint64_t(job.grid->height(tile));
             }
