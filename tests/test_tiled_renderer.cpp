@@ -585,6 +585,25 @@ TEST(TiledRenderer, ChosenTileSizeWeighsOnlyTheImagesPixels)
     EXPECT_EQ(stats.tileWidth, 64) << "1.5 large tiles of pixels, fewer than 4 for the one worker";
 }
 
+// Pixels per triangle scale with the image's area: a new image size starts
+// again from 64x64, whatever the frames before at the old size chose.
+TEST(TiledRenderer, ChosenTileSizeStartsAgainAtANewImageSize)
+{
+    const Scene scene = *makeProceduralScene("sphere:5000", 480, 320);
+    RenderOptions o = options(480, 320, Shading::Gouraud, 1);
+    Renderer renderer(o);
+    Framebuffer fb;
+    FrameStats stats;
+    for (int frame = 0; frame < 2; ++frame) renderer.render(scene, fb, &stats);
+    EXPECT_EQ(stats.tileWidth, 128);
+    o.width = 488;
+    renderer.setOptions(o);
+    renderer.render(scene, fb, &stats);
+    EXPECT_EQ(stats.tileWidth, 64) << "the first frame at 488x320";
+    renderer.render(scene, fb, &stats);
+    EXPECT_EQ(stats.tileWidth, 128) << "the second";
+}
+
 // Tiny triangles (spans up to 4 x 4 pixels: the kernels' window path) at
 // every offset around tile corners and the image's right and bottom edges,
 // where the window is pulled back inside the tile, and in tiles narrower or
